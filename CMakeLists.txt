@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.25)
+project(Suiboku VERSION 0.1.0 LANGUAGES CXX)
+
+option(SUIBOKU_BUILD_TESTS "Build the unit and integration tests" ON)
+option(SUIBOKU_BUILD_BENCHMARKS "Build the Google Benchmark suite in tests/bench" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Warnings are errors in project code (third-party headers come in as SYSTEM).
+set(SUIBOKU_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(SUIBOKU_BUILD_TESTS OR SUIBOKU_BUILD_BENCHMARKS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

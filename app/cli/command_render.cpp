@@ -1,0 +1,27 @@
+// suiboku-cli render MESH [camera options] -o OUT.png: the shaded model from the same camera.
+#include <iostream>
+
+#include "app/cli/camera_options.hpp"
+#include "app/cli/commands.hpp"
+#include "core/depth_buffer.hpp"
+#include "core/image_io.hpp"
+#include "core/mesh_io.hpp"
+#include "core/shading.hpp"
+
+namespace suiboku::cli {
+
+int run_render(int argc, char** argv) {
+  std::vector<Flag> flags = camera_flags();
+  flags.push_back({"-o", true});
+  const Arguments args(argc, argv, 2, flags);
+  if (args.positional().size() != 1) throw UsageError("render needs exactly one MESH file");
+  const std::string out_png = args.required("-o");
+  const Mesh mesh = load_mesh(args.positional()[0]);
+  const Camera camera = camera_from_arguments(args, mesh);
+  const DepthBuffer depth = rasterize_depth(mesh, camera);
+  write_png(out_png, render_shaded(mesh, camera, depth));
+  std::cout << "wrote " << out_png << " (" << camera.width << "x" << camera.height << ")\n";
+  return 0;
+}
+
+}  // namespace suiboku::cli

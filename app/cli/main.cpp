@@ -1,0 +1,42 @@
+// suiboku-cli: the headless face of Suiboku.
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/commands.hpp"
+#include "core/error.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: suiboku-cli COMMAND ...\n"
+    "  lines MESH [camera] [--types oc,sc,ar,boundary,crease] [--sc-threshold X] [--ar-threshold X]\n"
+    "        [--crease-angle DEG] [--no-fade] [--hidden] -o OUT.png [--svg OUT.svg] [--json OUT.json]\n"
+    "  render MESH [camera] -o OUT.png\n"
+    "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] [--ortho]\n"
+    "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string command = argc > 1 ? argv[1] : "";
+  try {
+    if (command == "lines") return suiboku::cli::run_lines(argc, argv);
+    if (command == "render") return suiboku::cli::run_render(argc, argv);
+    if (command == "-h" || command == "--help" || command == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    throw suiboku::cli::UsageError(command.empty() ? "no command given" : "unknown command '" + command + "'");
+  } catch (const suiboku::cli::UsageError& e) {
+    std::cerr << "suiboku-cli: " << (command.empty() ? "" : command + ": ") << e.what() << '\n' << kUsage;
+    return 2;
+  } catch (const suiboku::Error& e) {
+    std::cerr << "suiboku-cli: error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "suiboku-cli: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,23 @@
+add_library(suiboku_core STATIC
+  atomic_file.cpp
+  camera.cpp
+  camera_io.cpp
+  curvature.cpp
+  depth_buffer.cpp
+  image_io.cpp
+  line_chaining.cpp
+  lines.cpp
+  lines_io.cpp
+  mesh.cpp
+  mesh_io.cpp
+  raster.cpp
+  shading.cpp
+  visibility.cpp
+)
+target_include_directories(suiboku_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(suiboku_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(suiboku_core
+  PUBLIC Eigen3::Eigen ${OpenCV_LIBS}
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+target_compile_options(suiboku_core PRIVATE ${SUIBOKU_WARNINGS})
+set_target_properties(suiboku_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

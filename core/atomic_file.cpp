@@ -1,0 +1,57 @@
+#include "core/atomic_file.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace suiboku {
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+  const std::string name = path.string();
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw file_error(name, "cannot write: directory " + dir.string() + " does not exist");
+  if (std::filesystem::is_directory(path, ec)) throw file_error(name, "cannot write: is a directory");
+
+  std::string leaf = path.filename().string();
+  leaf.insert(0, 1, '.');
+  leaf.append(".XXXXXX");
+  std::string tmp = (dir / leaf).string();
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw file_error(name, std::string("cannot create a temporary file: ") + std::strerror(errno));
+  const char* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw file_error(name, std::string("write failed: ") + std::strerror(err));
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw file_error(name, std::string("write failed: ") + std::strerror(err));
+  }
+  // mkstemp creates 0600; give the file the usual permissions of a user file.
+  ::chmod(tmp.c_str(), 0644);
+  if (std::rename(tmp.c_str(), name.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw file_error(name, std::string("cannot replace the file: ") + std::strerror(err));
+  }
+}
+
+}  // namespace suiboku

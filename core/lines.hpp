@@ -1,0 +1,53 @@
+// Line extraction for one view (paper §IV.A): occluding contours, suggestive contours (DeCarlo et
+// al. 2003/2004), apparent ridges (Judd, Durand, Adelson 2007), mesh boundaries and sharp creases,
+// as chained world-space polylines with their image positions. Visibility is a separate stage
+// (visibility.hpp). Behaviour and thresholds follow shared/reference/line-drawing.md §5.5–5.7.
+//
+//   OC: zero set of the interpolated n·v, where the radial curvature κr > 0 (trim_contours)
+//   SC: zero set of κr where tanθ·D_wκr > sc_threshold / fs², faded by x / (x + sc_fade / fs²)
+//   AR: maxima of the view-dependent curvature q1 along t1 where q1 > ar_threshold / fs²,
+//       faded by k / (k + ar_threshold / fs²) (q1 is a squared curvature, hence fs²)
+//   boundary: edges with one face;  crease: edges whose faces' normals differ by more than
+//   crease_angle_deg
+// View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
+#pragma once
+
+#include <vector>
+
+#include "core/camera.hpp"
+#include "core/curvature.hpp"
+#include "core/line_types.hpp"
+#include "core/mesh.hpp"
+
+namespace suiboku {
+
+struct LineOptions {
+  LineTypeSet types = LineTypeSet::all();
+  float sc_threshold = 0.01f;  // rtsc sug_thresh
+  float sc_fade = 0.03f;       // rtsc fade; used when `fade`
+  float ar_threshold = 0.1f;   // rtsc ar_thresh
+  bool fade = true;            // SC and AR strengths fade in from their thresholds
+  bool trim_contours = true;   // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
+  float crease_angle_deg = 60.0f;
+};
+
+// Per-vertex view-dependent quantities (rtsc's compute_perview), exposed for tests.
+struct ViewFields {
+  std::vector<float> ndotv;    // cos θ
+  std::vector<float> kr;       // κr·sin²θ = k1 u² + k2 u'²
+  std::vector<float> sc_num;   // tanθ·D_wκr − threshold, times cosθ
+  std::vector<float> q1;       // squared maximum view-dependent curvature
+  std::vector<Eigen::Vector3f> t1;  // its direction, world space
+  std::vector<float> dt1q1;    // derivative of q1 along t1 in screen-foreshortened distance
+};
+ViewFields compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                               const LineOptions& options);
+
+// All requested line types, chained, with image positions; nothing is hidden yet.
+LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                      const LineOptions& options = {});
+
+// Fills each polyline's image positions from its points.
+void project_lines(LineSet& lines, const Camera& camera);
+
+}  // namespace suiboku

@@ -1,0 +1,24 @@
+// Shading: a Lambert render of the mesh from a camera on the CPU — the GUI's "refer to the
+// original model" view and a debugging aid. Smooth (interpolated vertex normals), lit from a
+// light fixed to the camera, two-sided, on a white ground.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/camera.hpp"
+#include "core/depth_buffer.hpp"
+#include "core/mesh.hpp"
+
+namespace suiboku {
+
+struct ShadingOptions {
+  Eigen::Vector3f light_dir{-0.4f, -0.6f, -1.0f};  // towards the light, camera space (x right, y down)
+  float ambient = 0.15f;
+  float background = 1.0f;  // 0 black … 1 white
+};
+
+// CV_8UC1 image; `depth` must come from rasterize_depth() with the same mesh and camera.
+cv::Mat render_shaded(const Mesh& mesh, const Camera& camera, const DepthBuffer& depth,
+                      const ShadingOptions& options = {});
+
+}  // namespace suiboku

@@ -1,0 +1,26 @@
+// Hidden-line removal in image space on the CPU: each polyline is sampled along its image every
+// `step_px`, each sample is depth-tested against the DepthBuffer (with the face's slope-scaled
+// offset), short flickers are smoothed away, and the polyline is cut where visibility changes.
+// Samples outside the image count as hidden.
+#pragma once
+
+#include "core/camera.hpp"
+#include "core/depth_buffer.hpp"
+#include "core/line_types.hpp"
+#include "core/lines.hpp"
+
+namespace suiboku {
+
+struct VisibilityOptions {
+  float step_px = 0.5f;     // sampling step along the image of each segment
+  float min_run_px = 2.0f;  // shorter visible or hidden runs take their neighbours' state
+  bool keep_hidden = true;  // keep hidden pieces (visible = false) in the output
+};
+
+// True where the world point is in the image and not behind the surface.
+bool point_visible(const Eigen::Vector3f& world, const Camera& camera, const DepthBuffer& depth);
+
+LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,
+                            const VisibilityOptions& options = {});
+
+}  // namespace suiboku

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs the headless pipeline on the shipped bunny.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/bootstrap.sh"
+"$root/scripts/build.sh"
+mkdir -p "$root/out"
+"$root/build/app/suiboku-cli" lines "$root/models/bunny.ply" \
+  -o "$root/out/bunny_lines.png" --svg "$root/out/bunny_lines.svg" --json "$root/out/bunny_lines.json"
+"$root/build/app/suiboku-cli" render "$root/models/bunny.ply" -o "$root/out/bunny_shaded.png"
+echo
+echo "demo: bunny line drawing  -> $root/out/bunny_lines.png (vector: bunny_lines.svg, data: bunny_lines.json)"
+echo "demo: bunny shaded render -> $root/out/bunny_shaded.png"
