@@ -25,78 +25,106 @@ ProjectedVertices project_vertices(const Mesh& m, const Camera& camera) {
   return pv;
 }
 
-DepthBuffer rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& options) {
+DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options) {
   DepthBuffer db;
+  rasterize_depth(mesh, camera, options, db);
+  return db;
+}
+
+namespace {
+
+// Scans one triangle (pixel positions a, b, c; nearness w0, w1, w2) into the buffer. Rows are
+// cut to the covered run directly: edge k is crossed at x = A_k + B_k·y, so a row costs three
+// multiply-adds whatever its length, and pixels outside the triangle are never visited.
+void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c, float w0,
+                   float w1, float w2, float area, int f, DepthBuffer& db) {
+  const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5f)));
+  const int x1 = std::min(db.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5f)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5f)));
+  const int y1 = std::min(db.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
+  if (x0 > x1 || y0 > y1) return;
+  // Barycentrics λ_k = c_k + lx_k·x + ly_k·y, scaled by 1/area (positive inside, either winding).
+  const float inv = 1.0f / area;
+  const float lx[3] = {(b.y() - c.y()) * inv, (c.y() - a.y()) * inv, (a.y() - b.y()) * inv};
+  const float ly[3] = {(c.x() - b.x()) * inv, (a.x() - c.x()) * inv, (b.x() - a.x()) * inv};
+  float lc[3] = {(b.x() * c.y() - b.y() * c.x()) * inv, (c.x() * a.y() - c.y() * a.x()) * inv, 0.0f};
+  lc[2] = 1.0f - lc[0] - lc[1];
+  const float wc = w2 + lc[0] * (w0 - w2) + lc[1] * (w1 - w2);
+  const float wx = lx[0] * (w0 - w2) + lx[1] * (w1 - w2);
+  const float wy = ly[0] * (w0 - w2) + ly[1] * (w1 - w2);
+  float A[3] = {0.0f, 0.0f, 0.0f}, B[3] = {0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < 3; ++k)
+    if (lx[k] != 0.0f) A[k] = -lc[k] / lx[k], B[k] = -ly[k] / lx[k];
+  for (int y = y0; y <= y1; ++y) {
+    const float py = static_cast<float>(y) + 0.5f;
+    float lo = static_cast<float>(x0) + 0.5f, hi = static_cast<float>(x1) + 0.5f;  // pixel centres
+    for (int k = 0; k < 3; ++k) {
+      if (lx[k] > 0.0f)
+        lo = std::max(lo, A[k] + B[k] * py);
+      else if (lx[k] < 0.0f)
+        hi = std::min(hi, A[k] + B[k] * py);
+      else if (lc[k] + ly[k] * py < 0.0f)
+        hi = -1.0f;
+    }
+    if (lo > hi) continue;
+    const int first = static_cast<int>(std::ceil(lo - 0.5f)), last = static_cast<int>(std::floor(hi - 0.5f));
+    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(db.width);
+    float* near_row = db.nearness.data() + row;
+    int* face_row = db.face.data() + row;
+    float w = wc + wx * (static_cast<float>(first) + 0.5f) + wy * py;
+    for (int x = first; x <= last; ++x, w += wx) {
+      const bool nearer = w > near_row[x];  // branch-free: the outcome is a coin toss
+      near_row[x] = nearer ? w : near_row[x];
+      face_row[x] = nearer ? f : face_row[x];
+    }
+  }
+}
+
+}  // namespace
+
+void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& options, DepthBuffer& db) {
   db.width = camera.width;
   db.height = camera.height;
   const std::size_t npix = static_cast<std::size_t>(db.width) * static_cast<std::size_t>(db.height);
-  db.depth.assign(npix, std::numeric_limits<float>::infinity());
+  db.perspective = camera.projection == Projection::Perspective;
+  db.nearness.assign(npix, db.perspective ? 0.0f : -std::numeric_limits<float>::infinity());
   db.face.assign(npix, -1);
-  db.face_offset.assign(static_cast<std::size_t>(m.num_faces()), 0.0f);
+  const int nf = m.num_faces();
+  db.face_offset.assign(static_cast<std::size_t>(nf), 0.0f);
 
   const ProjectedVertices pv = project_vertices(m, camera);
-  const bool perspective = camera.projection == Projection::Perspective;
+  const bool perspective = db.perspective;
   const float near = 1e-4f * m.radius;
   const float max_slope = options.max_slope_offset * m.radius;
   const float constant = options.constant_offset * m.radius;
-
-  for (int f = 0; f < m.num_faces(); ++f) {
+  const bool cull_back_faces = m.closed_outward;
+  const Eigen::Vector3f eye = camera.eye().cast<float>(), forward = camera.forward().cast<float>();
+  for (int f = 0; f < nf; ++f) {
     const int i0 = m.F(f, 0), i1 = m.F(f, 1), i2 = m.F(f, 2);
     const Eigen::Vector3f& c0 = pv.camera[static_cast<std::size_t>(i0)];
     const Eigen::Vector3f& c1 = pv.camera[static_cast<std::size_t>(i1)];
     const Eigen::Vector3f& c2 = pv.camera[static_cast<std::size_t>(i2)];
-    if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near)) continue;
+    if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near)) continue;  // no clipping
+    // On a closed, outward mesh a back face is always behind a front one.
+    if (cull_back_faces) {
+      const Eigen::Vector3f view = perspective ? Eigen::Vector3f(m.V.row(i0)) - eye : forward;
+      if (Eigen::Vector3f(m.FN.row(f)).dot(view) >= 0.0f) continue;
+    }
     const Eigen::Vector2f& a = pv.pixel[static_cast<std::size_t>(i0)];
     const Eigen::Vector2f& b = pv.pixel[static_cast<std::size_t>(i1)];
     const Eigen::Vector2f& c = pv.pixel[static_cast<std::size_t>(i2)];
     const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
     if (area == 0.0f || !std::isfinite(area)) continue;
-
-    // Slope of camera z across the screen (plane through the projected corners).
+    // Slope of camera z across the screen (plane through the projected corners) → offset.
     const float dzdx = ((c1.z() - c0.z()) * (c.y() - a.y()) - (c2.z() - c0.z()) * (b.y() - a.y())) / area;
     const float dzdy = ((c2.z() - c0.z()) * (b.x() - a.x()) - (c1.z() - c0.z()) * (c.x() - a.x())) / area;
     db.face_offset[static_cast<std::size_t>(f)] =
         std::min(options.slope_factor * std::max(std::abs(dzdx), std::abs(dzdy)), max_slope) + constant;
-
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5f)));
-    const int x1 = std::min(db.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5f)));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5f)));
-    const int y1 = std::min(db.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
-    if (x0 > x1 || y0 > y1) continue;
-
-    // Edge functions, scaled so the barycentrics are positive inside for either winding.
-    const float inv = 1.0f / area;
-    const float w0 = perspective ? 1.0f / c0.z() : c0.z();
-    const float w1 = perspective ? 1.0f / c1.z() : c1.z();
-    const float w2 = perspective ? 1.0f / c2.z() : c2.z();
-    // Barycentric of corner 0 is the edge (b, c), etc.; each affine in (x, y).
-    const float l0x = (b.y() - c.y()) * inv, l0y = (c.x() - b.x()) * inv;
-    const float l1x = (c.y() - a.y()) * inv, l1y = (a.x() - c.x()) * inv;
-    const float px0 = static_cast<float>(x0) + 0.5f, py0 = static_cast<float>(y0) + 0.5f;
-    float l0_row = ((b.x() - px0) * (c.y() - py0) - (b.y() - py0) * (c.x() - px0)) * inv;
-    float l1_row = ((c.x() - px0) * (a.y() - py0) - (c.y() - py0) * (a.x() - px0)) * inv;
-    for (int y = y0; y <= y1; ++y) {
-      float l0 = l0_row, l1 = l1_row;
-      float* drow = db.depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(db.width);
-      int* frow = db.face.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(db.width);
-      for (int x = x0; x <= x1; ++x) {
-        const float l2 = 1.0f - l0 - l1;
-        if (l0 >= 0.0f && l1 >= 0.0f && l2 >= 0.0f) {
-          const float w = l0 * w0 + l1 * w1 + l2 * w2;
-          const float z = perspective ? 1.0f / w : w;
-          if (z < drow[x]) {
-            drow[x] = z;
-            frow[x] = f;
-          }
-        }
-        l0 += l0x;
-        l1 += l1x;
-      }
-      l0_row += l0y;
-      l1_row += l1y;
-    }
+    const float w0 = perspective ? 1.0f / c0.z() : -c0.z();
+    const float w1 = perspective ? 1.0f / c1.z() : -c1.z();
+    const float w2 = perspective ? 1.0f / c2.z() : -c2.z();
+    scan_triangle(a, b, c, w0, w1, w2, area, f, db);
   }
-  return db;
 }
 
 }  // namespace suiboku

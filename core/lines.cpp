@@ -150,6 +150,29 @@ void apparent_ridge_in_face(const Mesh& m, const ViewFields& vf, int f, float th
   }
 }
 
+// Faces with a vertex on one of `edges`: there the surface is not smooth, so n·v, curvature
+// and their lines mean nothing; the crease itself is the line.
+void faces_touching_edges(const Mesh& m, const std::vector<int>& edges, std::vector<char>& vertex,
+                          std::vector<char>& face) {
+  face.assign(static_cast<std::size_t>(m.num_faces()), 0);
+  if (edges.empty()) return;
+  vertex.assign(static_cast<std::size_t>(m.num_vertices()), 0);
+  for (int e : edges) vertex[static_cast<std::size_t>(m.E(e, 0))] = vertex[static_cast<std::size_t>(m.E(e, 1))] = 1;
+  for (int f = 0; f < m.num_faces(); ++f)
+    face[static_cast<std::size_t>(f)] = vertex[static_cast<std::size_t>(m.F(f, 0))] |
+                                        vertex[static_cast<std::size_t>(m.F(f, 1))] |
+                                        vertex[static_cast<std::size_t>(m.F(f, 2))];
+}
+
+void crease_edges(const Mesh& m, float crease_angle_deg, std::vector<int>& creases) {
+  const float cos_limit = std::cos(crease_angle_deg * std::numbers::pi_v<float> / 180.0f);
+  creases.clear();
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const int f0 = m.EF(e, 0), f1 = m.EF(e, 1);
+    if (f1 >= 0 && Vec3(m.FN.row(f0)).dot(Vec3(m.FN.row(f1))) < cos_limit) creases.push_back(e);
+  }
+}
+
 void edge_segments(const Mesh& m, const std::vector<int>& edges, std::vector<LineSegment>& out) {
   for (int e : edges) {
     LineSegment seg;
@@ -163,8 +186,8 @@ void edge_segments(const Mesh& m, const std::vector<int>& edges, std::vector<Lin
 
 }  // namespace
 
-ViewFields compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera,
-                               const LineOptions& options) {
+void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera,
+                         const LineOptions& options, ViewFields& vf) {
   const int nv = m.num_vertices();
   const float fs2 = c.feature_size * c.feature_size;
   const float sc_thresh = options.sc_threshold / fs2;
@@ -174,7 +197,6 @@ ViewFields compute_view_fields(const Mesh& m, const Curvature& c, const Camera& 
   const Vec3 eye = camera.eye().cast<float>();
   const Vec3 axis = (-camera.forward()).cast<float>();
 
-  ViewFields vf;
   vf.ndotv.resize(static_cast<std::size_t>(nv));
   vf.kr.resize(static_cast<std::size_t>(nv));
   if (want_sc) vf.sc_num.resize(static_cast<std::size_t>(nv));
@@ -231,10 +253,22 @@ ViewFields compute_view_fields(const Mesh& m, const Curvature& c, const Camera& 
   }
 
   if (want_ar) {
+    // Dt1q1 is needed only at the corners of faces that reach the AR threshold (the others are
+    // skipped by the extraction), which on a smooth model is a small part of the mesh.
+    const float ar_thresh = options.ar_threshold / fs2;
+    std::vector<char>& needed = vf.needed;
+    needed.assign(static_cast<std::size_t>(nv), 0);
+    for (int f = 0; f < m.num_faces(); ++f) {
+      const int a = m.F(f, 0), b = m.F(f, 1), d = m.F(f, 2);
+      if (vf.q1[static_cast<std::size_t>(a)] > ar_thresh || vf.q1[static_cast<std::size_t>(b)] > ar_thresh ||
+          vf.q1[static_cast<std::size_t>(d)] > ar_thresh)
+        needed[static_cast<std::size_t>(a)] = needed[static_cast<std::size_t>(b)] = needed[static_cast<std::size_t>(d)] = 1;
+    }
     // Dt1q1: difference quotient towards the point straight along ±t1 on each face's opposite
     // edge, with the distance foreshortened by |cos θ|; the first two estimates are averaged.
     for (int i = 0; i < nv; ++i) {
       const auto si = static_cast<std::size_t>(i);
+      if (!needed[si]) continue;
       const Vec3 p = m.V.row(i);
       const Vec3 t1 = vf.t1[si];
       const Vec3 t2 = Vec3(m.N.row(i)).cross(t1);
@@ -260,23 +294,40 @@ ViewFields compute_view_fields(const Mesh& m, const Curvature& c, const Camera& 
       vf.dt1q1[si] = count > 0 ? sum / static_cast<float>(count) : 0.0f;
     }
   }
+}
+
+ViewFields compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                               const LineOptions& options) {
+  ViewFields vf;
+  compute_view_fields(mesh, curv, camera, options, vf);
   return vf;
 }
 
-LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
+LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                       const LineOptions& options) {
-  const ViewFields vf = compute_view_fields(m, c, camera, options);
+  LineWorkspace ws;
+  return extract_lines(mesh, curv, camera, options, ws);
+}
+
+LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera, const LineOptions& options,
+                      LineWorkspace& ws) {
+  compute_view_fields(m, c, camera, options, ws.fields);
+  const ViewFields& vf = ws.fields;
   const float fs2 = c.feature_size * c.feature_size;
   const int nf = m.num_faces();
+  crease_edges(m, options.crease_angle_deg, ws.creases);
+  const std::vector<int>& creases = ws.creases;
+  faces_touching_edges(m, creases, ws.vertex_marks, ws.near_crease);
+  const std::vector<char>& near_crease = ws.near_crease;
   const int key_count = std::max(m.num_edges() + nf, m.num_vertices());
-  std::vector<int> workspace(static_cast<std::size_t>(key_count), -1);
-  std::vector<LineSegment> segments;
-  segments.reserve(4096);
+  std::vector<int>& workspace = ws.keys;
+  std::vector<LineSegment>& segments = ws.segments;
   LineSet out;
 
   if (options.types.has(LineType::Contour)) {
     segments.clear();
     for (int f = 0; f < nf; ++f) {
+      if (near_crease[static_cast<std::size_t>(f)]) continue;
       isoline_in_face(m, f, vf.ndotv, options.trim_contours ? &vf.kr : nullptr, nullptr, 0.0f,
                       segments);
     }
@@ -286,6 +337,7 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
     segments.clear();
     const float fade = options.fade ? options.sc_fade / fs2 : 0.0f;
     for (int f = 0; f < nf; ++f) {
+      if (near_crease[static_cast<std::size_t>(f)]) continue;
       const int v0 = m.F(f, 0), v1 = m.F(f, 1), v2 = m.F(f, 2);
       const float d[3] = {vf.ndotv[static_cast<std::size_t>(v0)], vf.ndotv[static_cast<std::size_t>(v1)],
                           vf.ndotv[static_cast<std::size_t>(v2)]};
@@ -301,7 +353,8 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   if (options.types.has(LineType::ApparentRidge)) {
     segments.clear();
     const float thresh = options.ar_threshold / fs2;
-    for (int f = 0; f < nf; ++f) apparent_ridge_in_face(m, vf, f, thresh, options.fade, segments);
+    for (int f = 0; f < nf; ++f)
+      if (!near_crease[static_cast<std::size_t>(f)]) apparent_ridge_in_face(m, vf, f, thresh, options.fade, segments);
     chain_segments(segments, LineType::ApparentRidge, key_count, workspace, out.polylines);
   }
   if (options.types.has(LineType::Boundary)) {
@@ -311,17 +364,17 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   }
   if (options.types.has(LineType::Crease)) {
     segments.clear();
-    const float cos_limit = std::cos(options.crease_angle_deg * std::numbers::pi_v<float> / 180.0f);
-    std::vector<int> creases;
-    for (int e = 0; e < m.num_edges(); ++e) {
-      const int f0 = m.EF(e, 0), f1 = m.EF(e, 1);
-      if (f1 >= 0 && Vec3(m.FN.row(f0)).dot(Vec3(m.FN.row(f1))) < cos_limit) creases.push_back(e);
-    }
     edge_segments(m, creases, segments);
     chain_segments(segments, LineType::Crease, key_count, workspace, out.polylines);
   }
   project_lines(out, camera);
   return out;
+}
+
+std::vector<int> crease_edges(const Mesh& mesh, float crease_angle_deg) {
+  std::vector<int> creases;
+  crease_edges(mesh, crease_angle_deg, creases);
+  return creases;
 }
 
 void project_lines(LineSet& lines, const Camera& camera) {

@@ -8,7 +8,9 @@
 //   AR: maxima of the view-dependent curvature q1 along t1 where q1 > ar_threshold / fs²,
 //       faded by k / (k + ar_threshold / fs²) (q1 is a squared curvature, hence fs²)
 //   boundary: edges with one face;  crease: edges whose faces' normals differ by more than
-//   crease_angle_deg
+//   crease_angle_deg. OC, SC and AR are not extracted on faces that touch a crease: the surface
+//   is not smooth there (a cube's smoothed corner normals would give false contours) and the
+//   crease is the line.
 // View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
 #pragma once
 
@@ -16,6 +18,7 @@
 
 #include "core/camera.hpp"
 #include "core/curvature.hpp"
+#include "core/line_chaining.hpp"
 #include "core/line_types.hpp"
 #include "core/mesh.hpp"
 
@@ -39,13 +42,32 @@ struct ViewFields {
   std::vector<float> q1;       // squared maximum view-dependent curvature
   std::vector<Eigen::Vector3f> t1;  // its direction, world space
   std::vector<float> dt1q1;    // derivative of q1 along t1 in screen-foreshortened distance
+                               // (0 at vertices of faces wholly below the AR threshold)
+  std::vector<char> needed;    // scratch: vertices where dt1q1 is computed
 };
 ViewFields compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                                const LineOptions& options);
+void compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                         const LineOptions& options, ViewFields& out);
+
+// Scratch memory for extract_lines, kept between views of one mesh (the GUI re-extracts as the
+// view turns) so that large buffers are not allocated and page-faulted in anew each time.
+struct LineWorkspace {
+  ViewFields fields;
+  std::vector<int> keys;
+  std::vector<LineSegment> segments;
+  std::vector<int> creases;
+  std::vector<char> vertex_marks, near_crease;
+};
 
 // All requested line types, chained, with image positions; nothing is hidden yet.
 LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                       const LineOptions& options = {});
+LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                      const LineOptions& options, LineWorkspace& workspace);
+
+// Edges whose two faces' normals differ by more than the angle.
+std::vector<int> crease_edges(const Mesh& mesh, float crease_angle_deg);
 
 // Fills each polyline's image positions from its points.
 void project_lines(LineSet& lines, const Camera& camera);

@@ -84,6 +84,59 @@ void clean(const RowMatrixX3f& V_in, const RowMatrixX3i& F_in, RowMatrixX3f& V, 
       F(static_cast<Eigen::Index>(f), k) = remap[static_cast<std::size_t>(faces[f][k])];
 }
 
+// Interleaves the low 10 bits of x, y, z (a Morton code): nearby cells get nearby codes.
+std::uint32_t morton3(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  const auto spread = [](std::uint32_t v) {
+    v &= 0x3FF;
+    v = (v | (v << 16)) & 0x030000FF;
+    v = (v | (v << 8)) & 0x0300F00F;
+    v = (v | (v << 4)) & 0x030C30C3;
+    v = (v | (v << 2)) & 0x09249249;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
+// Renumbers vertices and faces along a Morton curve through space, so that every per-face or
+// per-vertex loop (line extraction, rasterization) walks memory in order instead of jumping
+// around as scanned meshes' orderings do. The geometry is unchanged.
+void reorder_for_locality(RowMatrixX3f& V, RowMatrixX3i& F) {
+  const Eigen::Vector3f lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff();
+  const Eigen::Vector3f scale = (1023.0f / (hi - lo).array().max(1e-30f)).matrix();
+  const auto code = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3f q = (p - lo).cwiseProduct(scale);
+    return morton3(static_cast<std::uint32_t>(q.x()), static_cast<std::uint32_t>(q.y()),
+                   static_cast<std::uint32_t>(q.z()));
+  };
+  const auto sorted_order = [](std::vector<std::uint64_t>& keys) {
+    std::sort(keys.begin(), keys.end());
+    std::vector<int> order(keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i) order[i] = static_cast<int>(keys[i] & 0xFFFFFFFFu);
+    return order;
+  };
+  std::vector<std::uint64_t> keys(static_cast<std::size_t>(V.rows()));
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    keys[static_cast<std::size_t>(i)] = (std::uint64_t{code(V.row(i))} << 32) | static_cast<std::uint64_t>(i);
+  const std::vector<int> vorder = sorted_order(keys);
+  std::vector<int> new_id(vorder.size());
+  RowMatrixX3f V2(V.rows(), 3);
+  for (std::size_t k = 0; k < vorder.size(); ++k) {
+    new_id[static_cast<std::size_t>(vorder[k])] = static_cast<int>(k);
+    V2.row(static_cast<Eigen::Index>(k)) = V.row(vorder[k]);
+  }
+  keys.resize(static_cast<std::size_t>(F.rows()));
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector3f c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0f;
+    keys[static_cast<std::size_t>(f)] = (std::uint64_t{code(c)} << 32) | static_cast<std::uint64_t>(f);
+  }
+  const std::vector<int> forder = sorted_order(keys);
+  RowMatrixX3i F2(F.rows(), 3);
+  for (std::size_t k = 0; k < forder.size(); ++k)
+    for (int j = 0; j < 3; ++j) F2(static_cast<Eigen::Index>(k), j) = new_id[static_cast<std::size_t>(F(forder[k], j))];
+  V = std::move(V2);
+  F = std::move(F2);
+}
+
 // Max (1999) weights: each corner adds the face's cross product over |a|²|b|².
 void compute_normals(Mesh& m) {
   const int nf = m.num_faces();
@@ -161,9 +214,15 @@ void compute_adjacency(Mesh& m) {
   edges.reserve(half.size() / 2 + 16);
   m.FE.resize(nf, 3);
   m.non_manifold_edges = 0;
+  bool oriented = true;
   for (std::size_t i = 0; i < half.size();) {
     std::size_t j = i;
     while (j < half.size() && half[j].lo == half[i].lo && half[j].hi == half[i].hi) ++j;
+    if (j - i == 2) {
+      const bool forward0 = m.F(half[i].face, half[i].corner) == half[i].lo;
+      const bool forward1 = m.F(half[i + 1].face, half[i + 1].corner) == half[i + 1].lo;
+      oriented = oriented && forward0 != forward1;
+    }
     const int id = static_cast<int>(edges.size());
     edges.emplace_back(half[i].lo, half[i].hi, half[i].face, j - i > 1 ? half[i + 1].face : -1);
     if (j - i > 2) ++m.non_manifold_edges;
@@ -179,6 +238,11 @@ void compute_adjacency(Mesh& m) {
     m.EF.row(r) << edges[i][2], edges[i][3];
     if (edges[i][3] < 0) m.boundary_edges.push_back(static_cast<int>(i));
   }
+  double volume = 0.0;
+  for (int f = 0; f < nf; ++f)
+    volume += Eigen::Vector3d(m.V.row(m.F(f, 0)).cast<double>())
+                  .dot(Eigen::Vector3d(m.V.row(m.F(f, 1)).cast<double>()).cross(Eigen::Vector3d(m.V.row(m.F(f, 2)).cast<double>())));
+  m.closed_outward = oriented && m.boundary_edges.empty() && m.non_manifold_edges == 0 && volume > 0.0;
 
   m.vertex_face_offsets.assign(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
@@ -215,6 +279,7 @@ Mesh build_mesh(const RowMatrixX3f& V, const RowMatrixX3i& F, const std::string&
   if (m.F.rows() == 0)
     throw file_error(source, "no triangles (" + std::to_string(F.rows()) + " faces read, " +
                                  std::to_string(local.degenerate_faces) + " of them degenerate)");
+  reorder_for_locality(m.V, m.F);
   compute_normals(m);
   compute_point_areas(m);
   compute_adjacency(m);

@@ -33,6 +33,9 @@ struct Mesh {
   std::vector<int> vertex_faces;         // faces of vertex v: [offsets[v], offsets[v+1])
   std::vector<int> boundary_edges;       // edges with one face
   int non_manifold_edges = 0;            // edges with more than two faces
+  // Watertight, manifold, every edge used once in each direction, normals outward (positive
+  // volume): back faces are then always hidden and rasterization may skip them.
+  bool closed_outward = false;
   Eigen::Vector3f center = Eigen::Vector3f::Zero();  // bounding sphere
   float radius = 0.0f;
 
@@ -49,7 +52,8 @@ struct MeshCleanReport {
 };
 
 // Builds a Mesh from raw triangles: welds vertices at identical positions, drops degenerate
-// faces and unreferenced vertices, then computes normals, areas, adjacency and the bounding
+// faces and unreferenced vertices, renumbers vertices and faces along a space-filling curve for
+// memory locality (ids differ from the input's), then computes normals, areas, adjacency and the bounding
 // sphere. Throws Error when nothing is left or a coordinate is not finite. `source` names the
 // input in messages.
 Mesh build_mesh(const RowMatrixX3f& V, const RowMatrixX3i& F, const std::string& source,

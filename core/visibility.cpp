@@ -42,11 +42,23 @@ bool point_visible(const Eigen::Vector3f& world, const Camera& camera, const Dep
   const Eigen::Vector2d p = camera.project_camera(c);
   const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
   if (x < 0 || y < 0 || x >= depth.width || y >= depth.height) return false;
-  const int i = depth.index(x, y);
-  const int f = depth.face[static_cast<std::size_t>(i)];
-  if (f < 0) return true;
-  return static_cast<float>(c.z()) <=
-         depth.depth[static_cast<std::size_t>(i)] + depth.face_offset[static_cast<std::size_t>(f)];
+  const float z = static_cast<float>(c.z());
+  const auto passes = [&](int px, int py) {
+    const int i = depth.index(px, py);
+    const int f = depth.face[static_cast<std::size_t>(i)];
+    return f < 0 || z <= depth.depth_at(i) + depth.face_offset[static_cast<std::size_t>(f)];
+  };
+  if (passes(x, y)) return true;
+  // Like a drawn line's fragments, a point counts as seen when a pixel next to it passes: a
+  // contour sits exactly where the surface turns away, so its own pixel is often covered by the
+  // surface just in front of it while the neighbour beyond the silhouette is empty.
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int px = x + dx, py = y + dy;
+      if ((dx || dy) && px >= 0 && py >= 0 && px < depth.width && py < depth.height && passes(px, py))
+        return true;
+    }
+  return false;
 }
 
 LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,

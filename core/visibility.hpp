@@ -1,6 +1,6 @@
 // Hidden-line removal in image space on the CPU: each polyline is sampled along its image every
 // `step_px`, each sample is depth-tested against the DepthBuffer (with the face's slope-scaled
-// offset), short flickers are smoothed away, and the polyline is cut where visibility changes.
+// offset, within one pixel), short flickers are smoothed away, and the polyline is cut where visibility changes.
 // Samples outside the image count as hidden.
 #pragma once
 
@@ -17,7 +17,8 @@ struct VisibilityOptions {
   bool keep_hidden = true;  // keep hidden pieces (visible = false) in the output
 };
 
-// True where the world point is in the image and not behind the surface.
+// True where the world point is in the image and not behind the surface at its pixel or at one
+// of the 8 pixels around it.
 bool point_visible(const Eigen::Vector3f& world, const Camera& camera, const DepthBuffer& depth);
 
 LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,

@@ -1,1 +1,37 @@
-# placeholder; filled below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(suiboku_test_support STATIC support/shapes.cpp support/temp_dir.cpp)
+target_include_directories(suiboku_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest)
+target_compile_options(suiboku_test_support PRIVATE ${SUIBOKU_WARNINGS})
+target_compile_definitions(suiboku_test_support PUBLIC
+  SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  SUIBOKU_CLI="$<TARGET_FILE:suiboku-cli>")
+
+if(SUIBOKU_BUILD_TESTS)
+  add_executable(suiboku_core_tests
+    core/test_atomic_file.cpp
+    core/test_camera.cpp
+    core/test_curvature.cpp
+    core/test_line_chaining.cpp
+    core/test_lines.cpp
+    core/test_mesh.cpp
+    core/test_raster.cpp
+    core/test_shading.cpp
+    core/test_visibility.cpp
+  )
+  target_link_libraries(suiboku_core_tests PRIVATE suiboku_test_support GTest::gtest_main)
+  target_compile_options(suiboku_core_tests PRIVATE ${SUIBOKU_WARNINGS})
+  gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
+
+  add_executable(suiboku_cli_tests cli/test_cli.cpp)
+  target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
+  target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
+  add_dependencies(suiboku_cli_tests suiboku-cli)
+  gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(SUIBOKU_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,148 @@
+// suiboku-cli end to end: outputs, exit codes, error messages, nothing half-written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <set>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/support/temp_dir.hpp"
+
+using suiboku::test::read_text;
+using suiboku::test::TempDir;
+
+namespace {
+
+struct CliRun {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+CliRun cli(const std::string& args) {
+  const std::string cmd = std::string(SUIBOKU_CLI) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  CliRun r{-1, ""};
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int st = ::pclose(pipe);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+const std::string kBunny = std::string(SUIBOKU_MODELS_DIR) + "/bunny.ply";
+const std::string kTeapot = std::string(SUIBOKU_MODELS_DIR) + "/teapot.ply";
+
+}  // namespace
+
+TEST(Cli, LinesWritesPngSvgAndJson) {
+  TempDir dir;
+  const auto png = dir.file("b.png"), svg = dir.file("b.svg"), json = dir.file("b.json");
+  const CliRun r = cli("lines " + kBunny + " --azimuth 30 --elevation 10 --size 640x480 -o " + png.string() +
+                    " --svg " + svg.string() + " --json " + json.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 640);
+  EXPECT_EQ(img.rows, 480);
+  EXPECT_EQ(img.type(), CV_8UC1);
+  const double ink = 1.0 - cv::mean(img)[0] / 255.0;
+  EXPECT_GT(ink, 0.005);  // some lines …
+  EXPECT_LT(ink, 0.2);    // … on mostly white paper
+
+  const auto j = nlohmann::json::parse(read_text(json));
+  EXPECT_EQ(j["camera"]["width"], 640);
+  ASSERT_GT(j["polylines"].size(), 10u);
+  std::set<std::string> types;
+  for (const auto& p : j["polylines"]) {
+    types.insert(p["type"].get<std::string>());
+    EXPECT_EQ(p["points_2d"].size(), p["points_3d"].size());
+    EXPECT_EQ(p["points_2d"].size(), p["strength"].size());
+    EXPECT_TRUE(p["visible"].is_boolean());
+  }
+  EXPECT_TRUE(types.count("oc") && types.count("sc") && types.count("ar"));
+  const std::string s = read_text(svg);
+  EXPECT_NE(s.find("<svg"), std::string::npos);
+  EXPECT_NE(s.find("<g id=\"oc\""), std::string::npos);
+  EXPECT_NE(s.find("<polyline"), std::string::npos);
+}
+
+TEST(Cli, OutputIsByteIdenticalFromRunToRun) {
+  TempDir dir;
+  for (const char* name : {"1", "2"}) {
+    const CliRun r = cli("lines " + kBunny + " --size 512 -o " + dir.file(std::string(name) + ".png").string() +
+                      " --json " + dir.file(std::string(name) + ".json").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  EXPECT_EQ(read_text(dir.file("1.png")), read_text(dir.file("2.png")));
+  EXPECT_EQ(read_text(dir.file("1.json")), read_text(dir.file("2.json")));
+}
+
+TEST(Cli, SavedCameraReproducesTheView) {
+  TempDir dir;
+  const auto cam = dir.file("cam.json");
+  ASSERT_EQ(cli("lines " + kTeapot + " --azimuth 20 --elevation 25 --ortho --size 300 --save-camera " +
+                cam.string() + " -o " + dir.file("a.png").string()).status, 0);
+  ASSERT_EQ(cli("lines " + kTeapot + " --camera " + cam.string() + " -o " + dir.file("b.png").string()).status, 0);
+  EXPECT_EQ(read_text(dir.file("a.png")), read_text(dir.file("b.png")));
+  // The teapot is open: its rim and spout boundaries are drawn.
+  ASSERT_EQ(cli("lines " + kTeapot + " --camera " + cam.string() + " --types boundary -o " +
+                dir.file("c.png").string()).status, 0);
+  const cv::Mat c = cv::imread(dir.file("c.png").string(), cv::IMREAD_GRAYSCALE);
+  EXPECT_GT(cv::countNonZero(c < 128), 100);
+}
+
+TEST(Cli, RenderWritesAShadedImage) {
+  TempDir dir;
+  const auto png = dir.file("s.png");
+  const CliRun r = cli("render " + kBunny + " --size 256 -o " + png.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_GRAYSCALE);
+  EXPECT_EQ(img.at<unsigned char>(0, 0), 255);
+  EXPECT_LT(img.at<unsigned char>(128, 128), 255);
+}
+
+TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
+  TempDir dir;
+  const std::string out = dir.file("out.png").string();
+  const std::string garbage = dir.write("garbage.obj", "this is not a mesh\n\x01\x02\x03").string();
+  const std::string nan_mesh = dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n").string();
+  const std::string bad_cam = dir.write("cam.json", R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": "x"}})").string();
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"", 2, "no command"},
+      {"paint-everything", 2, "unknown command"},
+      {"lines -o " + out, 2, "exactly one MESH"},
+      {"lines " + kBunny, 2, "-o is required"},
+      {"lines " + kBunny + " --azimuth abc -o " + out, 2, "--azimuth: expected a number"},
+      {"lines " + kBunny + " --elevation 100 -o " + out, 2, "--elevation: 100 is out of range"},
+      {"lines " + kBunny + " --size 10x10 -o " + out, 2, "--size"},
+      {"lines " + kBunny + " --size 12ax3 -o " + out, 2, "--size"},
+      {"lines " + kBunny + " --types oc,ridges -o " + out, 2, "unknown line type 'ridges'"},
+      {"lines " + kBunny + " --wobble -o " + out, 2, "unknown option --wobble"},
+      {"lines " + kBunny + " --camera " + bad_cam + " --azimuth 3 -o " + out, 2, "cannot be combined"},
+      {"lines " + dir.file("missing.ply").string() + " -o " + out, 1, "missing.ply: no such file"},
+      {"lines " + garbage + " -o " + out, 1, "garbage.obj"},
+      {"lines " + nan_mesh + " -o " + out, 1, "not a finite number"},
+      {"lines " + kBunny + " --camera " + bad_cam + " -o " + out, 1, "orbit.azimuth_deg"},
+      {"lines " + kBunny + " --camera " + dir.file("nocam.json").string() + " -o " + out, 1, "nocam.json"},
+      {"lines " + kBunny + " -o " + dir.file("no/such/dir/x.png").string(), 1, "does not exist"},
+      {"render " + garbage + " -o " + out, 1, "garbage.obj"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = cli(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+  }
+  // No temporary files were left behind either.
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().filename().string().rfind(".out.png", 0), std::string::npos) << e.path();
+}
