@@ -216,11 +216,12 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
     vf.ndotv[si] = ndotv;
     vf.kr[si] = k1 * u2 + k2 * up2;
     const float sin2 = u2 + up2;
+    const float inv_sin2 = sin2 > 1e-12f ? 1.0f / sin2 : 0.0f;
     if (want_sc) {
       if (sin2 > 1e-12f) {
         const float d = c.dcurv(i, 0), e = c.dcurv(i, 1), g = c.dcurv(i, 2), h = c.dcurv(i, 3);
-        const float dwkr = (u2 * (u * d + 3.0f * up * e) + up2 * (3.0f * u * g + up * h)) / sin2;
-        const float tr = (k2 - k1) * u * up / sin2;
+        const float dwkr = (u2 * (u * d + 3.0f * up * e) + up2 * (3.0f * u * g + up * h)) * inv_sin2;
+        const float tr = (k2 - k1) * u * up * inv_sin2;
         vf.sc_num[si] = dwkr - 2.0f * ndotv * tr * tr - sc_thresh * ndotv;
       } else {
         vf.sc_num[si] = -sc_thresh * ndotv;  // facing the eye: no radial direction, no SC
@@ -230,7 +231,7 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
       const float sec = 1.0f / std::max(std::abs(ndotv), 1e-4f);
       float uh = 1.0f, uph = 0.0f;
       if (sin2 > 1e-12f) {
-        const float inv = 1.0f / std::sqrt(sin2);
+        const float inv = std::sqrt(inv_sin2);
         uh = u * inv;
         uph = up * inv;
       }
@@ -246,9 +247,9 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
       const float a2 = lambda - m22, b2 = m12;
       if (a2 * a2 + b2 * b2 > a * a + b * b) a = a2, b = b2;
       if (a * a + b * b == 0.0f) a = 1.0f, b = 0.0f;  // isotropic: any direction
-      const float len = std::sqrt(a * a + b * b);
+      const float inv_len = 1.0f / std::sqrt(a * a + b * b);
       vf.q1[si] = lambda;
-      vf.t1[si] = (a / len) * Vec3(c.e1.row(i)) + (b / len) * Vec3(c.e2.row(i));
+      vf.t1[si] = (a * inv_len) * Vec3(c.e1.row(i)) + (b * inv_len) * Vec3(c.e2.row(i));
     }
   }
 
@@ -276,9 +277,8 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
       float sum = 0.0f;
       int count = 0;
       for (int o = m.vertex_face_offsets[si]; o < m.vertex_face_offsets[si + 1] && count < 2; ++o) {
-        const int f = m.vertex_faces[static_cast<std::size_t>(o)];
-        const int k = m.F(f, 0) == i ? 0 : (m.F(f, 1) == i ? 1 : 2);
-        const int a = m.F(f, (k + 1) % 3), b = m.F(f, (k + 2) % 3);
+        const int a = m.vertex_face_opposite[static_cast<std::size_t>(o)][0];
+        const int b = m.vertex_face_opposite[static_cast<std::size_t>(o)][1];
         const Vec3 pa = m.V.row(a), pb = m.V.row(b);
         const float da = (pa - p).dot(t2), db = (pb - p).dot(t2);
         if ((da > 0.0f && db > 0.0f) || (da < 0.0f && db < 0.0f) || da == db) continue;
@@ -315,48 +315,53 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera, c
   const ViewFields& vf = ws.fields;
   const float fs2 = c.feature_size * c.feature_size;
   const int nf = m.num_faces();
-  crease_edges(m, options.crease_angle_deg, ws.creases);
+  // Creases depend on the mesh and the angle only: kept in the workspace across views.
+  if (ws.crease_angle_deg != options.crease_angle_deg || ws.near_crease.size() != static_cast<std::size_t>(nf)) {
+    crease_edges(m, options.crease_angle_deg, ws.creases);
+    faces_touching_edges(m, ws.creases, ws.vertex_marks, ws.near_crease);
+    ws.crease_angle_deg = options.crease_angle_deg;
+  }
   const std::vector<int>& creases = ws.creases;
-  faces_touching_edges(m, creases, ws.vertex_marks, ws.near_crease);
   const std::vector<char>& near_crease = ws.near_crease;
   const int key_count = std::max(m.num_edges() + nf, m.num_vertices());
   std::vector<int>& workspace = ws.keys;
-  std::vector<LineSegment>& segments = ws.segments;
   LineSet out;
 
-  if (options.types.has(LineType::Contour)) {
-    segments.clear();
+  // One pass over the faces for the three surface line types, while each face's data is hot.
+  const bool want_oc = options.types.has(LineType::Contour);
+  const bool want_sc = options.types.has(LineType::Suggestive);
+  const bool want_ar = options.types.has(LineType::ApparentRidge);
+  std::vector<LineSegment>& oc = ws.segments[0];
+  std::vector<LineSegment>& sc = ws.segments[1];
+  std::vector<LineSegment>& ar = ws.segments[2];
+  oc.clear();
+  sc.clear();
+  ar.clear();
+  const float sc_fade = options.fade ? options.sc_fade / fs2 : 0.0f;
+  const float ar_thresh = options.ar_threshold / fs2;
+  const std::vector<float>* oc_trim = options.trim_contours ? &vf.kr : nullptr;
+  if (want_oc || want_sc || want_ar) {
     for (int f = 0; f < nf; ++f) {
       if (near_crease[static_cast<std::size_t>(f)]) continue;
-      isoline_in_face(m, f, vf.ndotv, options.trim_contours ? &vf.kr : nullptr, nullptr, 0.0f,
-                      segments);
+      if (want_oc) isoline_in_face(m, f, vf.ndotv, oc_trim, nullptr, 0.0f, oc);
+      if (want_sc) {
+        const auto v0 = static_cast<std::size_t>(m.F(f, 0)), v1 = static_cast<std::size_t>(m.F(f, 1)),
+                   v2 = static_cast<std::size_t>(m.F(f, 2));
+        const float d[3] = {vf.ndotv[v0], vf.ndotv[v1], vf.ndotv[v2]};
+        const float n[3] = {vf.sc_num[v0], vf.sc_num[v1], vf.sc_num[v2]};
+        const bool back = d[0] <= 0.0f && d[1] <= 0.0f && d[2] <= 0.0f;  // wholly back-facing
+        const bool fails = n[0] <= 0.0f && n[1] <= 0.0f && n[2] <= 0.0f && d[0] >= 0.0f && d[1] >= 0.0f &&
+                           d[2] >= 0.0f;  // the test fails on the whole face
+        if (!back && !fails) isoline_in_face(m, f, vf.kr, &vf.sc_num, &vf.ndotv, sc_fade, sc);
+      }
+      if (want_ar) apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, ar);
     }
-    chain_segments(segments, LineType::Contour, key_count, workspace, out.polylines);
   }
-  if (options.types.has(LineType::Suggestive)) {
-    segments.clear();
-    const float fade = options.fade ? options.sc_fade / fs2 : 0.0f;
-    for (int f = 0; f < nf; ++f) {
-      if (near_crease[static_cast<std::size_t>(f)]) continue;
-      const int v0 = m.F(f, 0), v1 = m.F(f, 1), v2 = m.F(f, 2);
-      const float d[3] = {vf.ndotv[static_cast<std::size_t>(v0)], vf.ndotv[static_cast<std::size_t>(v1)],
-                          vf.ndotv[static_cast<std::size_t>(v2)]};
-      if (d[0] <= 0.0f && d[1] <= 0.0f && d[2] <= 0.0f) continue;  // wholly back-facing
-      const float n[3] = {vf.sc_num[static_cast<std::size_t>(v0)], vf.sc_num[static_cast<std::size_t>(v1)],
-                          vf.sc_num[static_cast<std::size_t>(v2)]};
-      if (n[0] <= 0.0f && n[1] <= 0.0f && n[2] <= 0.0f && d[0] >= 0.0f && d[1] >= 0.0f && d[2] >= 0.0f)
-        continue;  // the test fails on the whole face
-      isoline_in_face(m, f, vf.kr, &vf.sc_num, &vf.ndotv, fade, segments);
-    }
-    chain_segments(segments, LineType::Suggestive, key_count, workspace, out.polylines);
-  }
-  if (options.types.has(LineType::ApparentRidge)) {
-    segments.clear();
-    const float thresh = options.ar_threshold / fs2;
-    for (int f = 0; f < nf; ++f)
-      if (!near_crease[static_cast<std::size_t>(f)]) apparent_ridge_in_face(m, vf, f, thresh, options.fade, segments);
-    chain_segments(segments, LineType::ApparentRidge, key_count, workspace, out.polylines);
-  }
+  if (want_oc) chain_segments(oc, LineType::Contour, key_count, workspace, out.polylines);
+  if (want_sc) chain_segments(sc, LineType::Suggestive, key_count, workspace, out.polylines);
+  if (want_ar) chain_segments(ar, LineType::ApparentRidge, key_count, workspace, out.polylines);
+
+  std::vector<LineSegment>& segments = ws.segments[0];
   if (options.types.has(LineType::Boundary)) {
     segments.clear();
     edge_segments(m, m.boundary_edges, segments);

@@ -14,6 +14,7 @@
 // View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/camera.hpp"
@@ -50,12 +51,14 @@ ViewFields compute_view_fields(const Mesh& mesh, const Curvature& curv, const Ca
 void compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                          const LineOptions& options, ViewFields& out);
 
-// Scratch memory for extract_lines, kept between views of one mesh (the GUI re-extracts as the
-// view turns) so that large buffers are not allocated and page-faulted in anew each time.
+// Scratch memory for extract_lines, kept between views of ONE mesh (the GUI re-extracts as the
+// view turns) so that large buffers are not allocated and page-faulted in anew each time, and
+// the view-independent creases are found once per crease angle. Use a new one for another mesh.
 struct LineWorkspace {
   ViewFields fields;
   std::vector<int> keys;
-  std::vector<LineSegment> segments;
+  std::array<std::vector<LineSegment>, 3> segments;  // OC, SC, AR
+  float crease_angle_deg = -1.0f;  // the angle `creases` was computed for
   std::vector<int> creases;
   std::vector<char> vertex_marks, near_crease;
 };

@@ -251,9 +251,13 @@ void compute_adjacency(Mesh& m) {
                    m.vertex_face_offsets.begin());
   m.vertex_faces.resize(static_cast<std::size_t>(nf) * 3);
   std::vector<int> fill(m.vertex_face_offsets.begin(), m.vertex_face_offsets.end() - 1);
+  m.vertex_face_opposite.resize(m.vertex_faces.size());
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      m.vertex_faces[static_cast<std::size_t>(fill[static_cast<std::size_t>(m.F(f, k))]++)] = f;
+    for (int k = 0; k < 3; ++k) {
+      const auto slot = static_cast<std::size_t>(fill[static_cast<std::size_t>(m.F(f, k))]++);
+      m.vertex_faces[slot] = f;
+      m.vertex_face_opposite[slot] = Eigen::Vector2i(m.F(f, (k + 1) % 3), m.F(f, (k + 2) % 3));
+    }
 }
 
 void compute_bounding_sphere(Mesh& m) {

@@ -31,6 +31,8 @@ struct Mesh {
   RowMatrixX3i FE;
   std::vector<int> vertex_face_offsets;  // size n+1
   std::vector<int> vertex_faces;         // faces of vertex v: [offsets[v], offsets[v+1])
+  std::vector<Eigen::Vector2i> vertex_face_opposite;  // per entry of vertex_faces: the face's
+                                                      // other two vertices, in face order
   std::vector<int> boundary_edges;       // edges with one face
   int non_manifold_edges = 0;            // edges with more than two faces
   // Watertight, manifold, every edge used once in each direction, normals outward (positive
