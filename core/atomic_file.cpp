@@ -6,16 +6,42 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "core/error.hpp"
 
 namespace suiboku {
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+namespace {
+
+// Devices and pipes (/dev/null, /dev/stdout, a FIFO) are written in place: renaming a file over
+// them would replace the device node itself.
+void write_in_place(const std::filesystem::path& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.flush();
+  if (!out) throw file_error(path.string(), "write failed");
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& requested, std::string_view bytes) {
+  std::error_code ec;
+  // Write through symbolic links to the file they name, so that the link survives.
+  std::filesystem::path path = requested;
+  if (std::filesystem::is_symlink(requested, ec)) {
+    path = std::filesystem::weakly_canonical(requested, ec);
+    if (ec) throw file_error(requested.string(), "cannot resolve the symbolic link: " + ec.message());
+  }
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    write_in_place(path, bytes);
+    return;
+  }
   const std::string name = path.string();
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw file_error(name, "cannot write: directory " + dir.string() + " does not exist");
   if (std::filesystem::is_directory(path, ec)) throw file_error(name, "cannot write: is a directory");

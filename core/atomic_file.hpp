@@ -7,7 +7,9 @@
 
 namespace suiboku {
 
-// Throws Error naming `path` when the directory is missing or the write or rename fails.
+// Symbolic links are written through (the link stays); devices and pipes such as /dev/null are
+// written in place. Throws Error naming `path` when the directory is missing or the write or
+// rename fails.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace suiboku

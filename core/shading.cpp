@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace suiboku {
 
-cv::Mat render_shaded(const Mesh& m, const Camera& camera, const DepthBuffer& depth,
-                      const ShadingOptions& options) {
+namespace {
+
+cv::Mat shade(const Mesh& m, const Camera& camera, const DepthBuffer& depth, const ShadingOptions& options) {
   cv::Mat image(depth.height, depth.width, CV_8UC1,
                 cv::Scalar(std::lround(255.0f * options.background)));
   const ProjectedVertices pv = project_vertices(m, camera);
@@ -44,6 +46,27 @@ cv::Mat render_shaded(const Mesh& m, const Camera& camera, const DepthBuffer& de
     }
   }
   return image;
+}
+
+}  // namespace
+
+Camera scaled_camera(const Camera& camera, int factor) {
+  Camera c = camera;
+  c.width *= factor;
+  c.height *= factor;
+  c.focal_px *= factor;
+  c.principal_px *= factor;
+  return c;
+}
+
+cv::Mat render_shaded(const Mesh& mesh, const Camera& camera, const ShadingOptions& options) {
+  const int s = std::max(1, options.supersample);
+  const Camera big = scaled_camera(camera, s);
+  const cv::Mat image = shade(mesh, big, rasterize_depth(mesh, big), options);
+  if (s == 1) return image;
+  cv::Mat out;
+  cv::resize(image, out, cv::Size(camera.width, camera.height), 0.0, 0.0, cv::INTER_AREA);
+  return out;
 }
 
 }  // namespace suiboku

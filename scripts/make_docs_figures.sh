@@ -93,7 +93,7 @@ robot paints these polylines; this page shows what each line type contributes.
 | `sc` | suggestive contours | Places that would become contours under a small change of viewpoint: zero crossings of the radial curvature κr where its directional derivative towards the viewer is positive (DeCarlo, Finkelstein, Rusinkiewicz & Santella, "Suggestive Contours for Conveying Shape", SIGGRAPH 2003). They draw creases, hollows and the inside of bends that a silhouette alone misses. |
 | `ar` | apparent ridges | Ridges and valleys of the *view-dependent* curvature, i.e. of the surface as it looks projected on the image: maxima of the largest view-dependent curvature q1 along its direction (Judd, Durand & Adelson, "Apparent Ridges for Line Drawing", SIGGRAPH 2007). They mark where the surface bends most sharply as it appears in the image, also on parts seen face-on; in practice they also run just inside most silhouettes (compare the AR panels below). |
 | `boundary` | boundary edges | Mesh edges used by only one triangle: the open rims of a mesh that is not closed (the teapot's rim, lid edge, spout and handle ends). |
-| `crease` | sharp creases | Edges whose two faces' normals differ by more than `--crease-angle` (60° by default). |
+| `crease` | sharp creases | Edges whose two faces' normals differ by more than `--crease-angle` (60° by default). Faces touching a crease carry no OC, SC or AR: the surface is not smooth there (a cube's averaged corner normals would give false contours across its faces), and the crease is the line. |
 
 Without `--types` all five are drawn. Weak suggestive contours and apparent ridges are culled
 by thresholds, which are rtsc's defaults (Rusinkiewicz's *Real-Time Suggestive Contours*
@@ -117,13 +117,16 @@ Hidden lines are removed in image space, entirely on the CPU (no GPU or OpenGL c
 needed, so the tool runs headless):
 
 1. The mesh is rasterized into a **CPU depth buffer** from the same camera: nearest camera-space
-   depth and face per pixel.
+   depth and face per pixel. On a closed, consistently outward mesh back faces are skipped (they
+   can never be nearest); on open meshes such as the teapot they are kept, since they show
+   through the holes.
 2. Each face gets a **slope-scaled depth offset**, like `glPolygonOffset`: 1.5 × the face's
    largest depth change per pixel (capped at 0.02 bounding radii) plus a constant 0.002 bounding
    radii. Lines lie *on* the surface, and contours lie where it is seen edge-on, so without this
    tolerance they would fail the depth test against their own faces.
 3. Every polyline is **sampled every 0.5 px** along its image and each sample is
-   **depth-tested** against the buffer (samples outside the image count as hidden). Visible or
+   **depth-tested** against the buffer at its pixel and the 8 around it, like a drawn line's
+   fragments (samples outside the image count as hidden). Visible or
    hidden runs shorter than 2 px take the state of their neighbours, so lines do not flicker,
    and the polyline is cut wherever visibility changes.
 

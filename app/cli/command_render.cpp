@@ -3,7 +3,6 @@
 
 #include "app/cli/camera_options.hpp"
 #include "app/cli/commands.hpp"
-#include "core/depth_buffer.hpp"
 #include "core/image_io.hpp"
 #include "core/mesh_io.hpp"
 #include "core/shading.hpp"
@@ -18,8 +17,7 @@ int run_render(int argc, char** argv) {
   const std::string out_png = args.required("-o");
   const Mesh mesh = load_mesh(args.positional()[0]);
   const Camera camera = camera_from_arguments(args, mesh);
-  const DepthBuffer depth = rasterize_depth(mesh, camera);
-  write_png(out_png, render_shaded(mesh, camera, depth));
+  write_png(out_png, render_shaded(mesh, camera));
   std::cout << "wrote " << out_png << " (" << camera.width << "x" << camera.height << ")\n";
   return 0;
 }

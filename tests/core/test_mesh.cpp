@@ -236,3 +236,28 @@ TEST(Mesh, ShippedModelsLoad) {
   EXPECT_EQ(bunny.num_faces(), 75408);
   EXPECT_EQ(bunny.num_vertices(), 37706);
 }
+
+TEST(Mesh, ClosedOutwardIsDetected) {
+  EXPECT_TRUE(test::make_cube(1.0f, 2).closed_outward);
+  EXPECT_TRUE(test::make_icosphere(2, 1.0f).closed_outward);
+  EXPECT_FALSE(test::make_cylinder(1.0f, 1.0f, 16, 2).closed_outward);  // open
+  Mesh cube = test::make_cube(1.0f, 1);
+  RowMatrixX3i flipped = cube.F;
+  flipped.col(1).swap(flipped.col(2));
+  EXPECT_FALSE(build_mesh(cube.V, flipped, "inside-out").closed_outward);  // normals inward
+  RowMatrixX3i mixed = cube.F;
+  std::swap(mixed(0, 1), mixed(0, 2));
+  EXPECT_FALSE(build_mesh(cube.V, mixed, "one face flipped").closed_outward);
+}
+
+TEST(Mesh, OppositeVerticesListTheRestOfEachFace) {
+  const Mesh m = test::make_torus(1.0f, 0.3f, 12, 8);
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int o = m.vertex_face_offsets[static_cast<std::size_t>(v)]; o < m.vertex_face_offsets[static_cast<std::size_t>(v) + 1]; ++o) {
+      const int f = m.vertex_faces[static_cast<std::size_t>(o)];
+      const Eigen::Vector2i ab = m.vertex_face_opposite[static_cast<std::size_t>(o)];
+      const int k = m.F(f, 0) == v ? 0 : (m.F(f, 1) == v ? 1 : 2);
+      EXPECT_EQ(ab[0], m.F(f, (k + 1) % 3));
+      EXPECT_EQ(ab[1], m.F(f, (k + 2) % 3));
+    }
+}

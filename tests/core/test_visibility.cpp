@@ -65,3 +65,24 @@ TEST(Visibility, DepthBufferCoversTheDiscAndRecordsDepth) {
   EXPECT_NEAR(depth.depth_at(i), 3.0f, 0.01f);
   EXPECT_EQ(depth.face[0], -1);  // corner: background
 }
+
+TEST(Visibility, BackFaceCullingOnClosedMeshesChangesNothing) {
+  Mesh m = test::make_torus(1.0f, 0.4f, 64, 32);  // closed, with self-occlusion from this view
+  ASSERT_TRUE(m.closed_outward);
+  OrbitView view;
+  view.elevation_deg = 30.0;
+  const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 300, 300);
+  const DepthBuffer culled = rasterize_depth(m, cam);
+  m.closed_outward = false;  // forces every face to be rasterized
+  const DepthBuffer all = rasterize_depth(m, cam);
+  int covered = 0, differ = 0;
+  for (std::size_t i = 0; i < all.face.size(); ++i) {
+    if (all.face[i] < 0) continue;
+    ++covered;
+    if (std::abs(culled.depth_at(static_cast<int>(i)) - all.depth_at(static_cast<int>(i))) > 1e-4f) ++differ;
+  }
+  // A ray into a closed polyhedron enters through a front face, so only pixel centres that graze
+  // a silhouette edge exactly (fill-rule ties) may differ.
+  EXPECT_GT(covered, 10000);
+  EXPECT_LE(differ, covered / 1000);
+}
