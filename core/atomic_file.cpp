@@ -32,7 +32,8 @@ void write_file_atomically(const std::filesystem::path& requested, std::string_v
   std::filesystem::path path = requested;
   if (std::filesystem::is_symlink(requested, ec)) {
     path = std::filesystem::weakly_canonical(requested, ec);
-    if (ec) throw file_error(requested.string(), "cannot resolve the symbolic link: " + ec.message());
+    if (ec)
+      throw file_error(requested.string(), "cannot resolve the symbolic link: " + ec.message());
   }
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
@@ -44,14 +45,16 @@ void write_file_atomically(const std::filesystem::path& requested, std::string_v
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   if (!std::filesystem::is_directory(dir, ec))
     throw file_error(name, "cannot write: directory " + dir.string() + " does not exist");
-  if (std::filesystem::is_directory(path, ec)) throw file_error(name, "cannot write: is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw file_error(name, "cannot write: is a directory");
 
   std::string leaf = path.filename().string();
   leaf.insert(0, 1, '.');
   leaf.append(".XXXXXX");
   std::string tmp = (dir / leaf).string();
   const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw file_error(name, std::string("cannot create a temporary file: ") + std::strerror(errno));
+  if (fd < 0)
+    throw file_error(name, std::string("cannot create a temporary file: ") + std::strerror(errno));
   const char* data = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {

@@ -29,7 +29,7 @@ Camera orbit_camera(const OrbitView& view, const Eigen::Vector3f& center, float 
   Eigen::Vector3d up(0.0, 1.0, 0.0);
   if (std::abs(z.dot(up)) > 0.999) up = Eigen::Vector3d(0.0, 0.0, z.y() > 0 ? 1.0 : -1.0);
   const Eigen::Vector3d x = z.cross(up).normalized();  // right
-  const Eigen::Vector3d y = z.cross(x);                 // down
+  const Eigen::Vector3d y = z.cross(x);                // down
 
   Camera cam;
   cam.width = width;

@@ -38,7 +38,9 @@ struct Camera {
     const double s = projection == Projection::Perspective ? focal_px / c.z() : focal_px;
     return principal_px + s * c.head<2>();
   }
-  Eigen::Vector2d project(const Eigen::Vector3d& world) const { return project_camera(to_camera(world)); }
+  Eigen::Vector2d project(const Eigen::Vector3d& world) const {
+    return project_camera(to_camera(world));
+  }
 };
 
 struct OrbitView {

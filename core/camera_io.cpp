@@ -43,7 +43,8 @@ OrbitView parse_orbit(const json& o, const std::string& source) {
   if (o.contains("fit_margin")) v.fit_margin = number_field(o, "fit_margin", p, source);
   v.projection = projection_field(o, p, source);
   if (!(v.distance_radii > 1.0))
-    throw field_error(source, "orbit.distance_radii", "must be > 1 (the eye must be outside the model)");
+    throw field_error(source, "orbit.distance_radii",
+                      "must be > 1 (the eye must be outside the model)");
   if (!(v.fov_deg > 0.0 && v.fov_deg < 180.0))
     throw field_error(source, "orbit.fov_deg", "must be in (0, 180)");
   if (!(v.fit_margin < 0.5)) throw field_error(source, "orbit.fit_margin", "must be < 0.5");
@@ -54,8 +55,10 @@ Camera parse_explicit(const json& j, const std::string& source) {
   Camera c;
   c.projection = projection_field(j, "", source);
   const double w = number_field(j, "width", "", source), h = number_field(j, "height", "", source);
-  if (w != std::floor(w) || w < 1 || w > 32768) throw field_error(source, "width", "must be an integer in [1, 32768]");
-  if (h != std::floor(h) || h < 1 || h > 32768) throw field_error(source, "height", "must be an integer in [1, 32768]");
+  if (w != std::floor(w) || w < 1 || w > 32768)
+    throw field_error(source, "width", "must be an integer in [1, 32768]");
+  if (h != std::floor(h) || h < 1 || h > 32768)
+    throw field_error(source, "height", "must be an integer in [1, 32768]");
   c.width = static_cast<int>(w);
   c.height = static_cast<int>(h);
   c.focal_px = number_field(j, "focal_px", "", source);
@@ -78,7 +81,8 @@ Camera parse_explicit(const json& j, const std::string& source) {
     for (int k = 0; k < 4; ++k) {
       const json& x = row[static_cast<std::size_t>(k)];
       if (!x.is_number() || !std::isfinite(x.get<double>()))
-        throw field_error(source, "world_to_camera[" + std::to_string(r) + "][" + std::to_string(k) + "]",
+        throw field_error(source,
+                          "world_to_camera[" + std::to_string(r) + "][" + std::to_string(k) + "]",
                           "must be a finite number");
       c.world_to_camera(r, k) = x.get<double>();
     }
@@ -106,7 +110,8 @@ CameraFile parse_camera_json(const std::string& text, const std::string& source)
     throw field_error(source, "suiboku_camera", "missing or not an integer (the file version)");
   if (version->get<int>() > kCameraFileVersion || version->get<int>() < 1)
     throw field_error(source, "suiboku_camera",
-                      "version " + std::to_string(version->get<int>()) + " is not supported (this build reads 1)");
+                      "version " + std::to_string(version->get<int>()) +
+                          " is not supported (this build reads 1)");
   CameraFile out;
   if (j.contains("orbit")) out.orbit = parse_orbit(j["orbit"], source);
   if (j.contains("world_to_camera")) out.camera = parse_explicit(j, source);
@@ -124,7 +129,9 @@ CameraFile load_camera_file(const std::filesystem::path& path) {
 }
 
 std::string camera_to_json(const Camera& camera, const std::optional<OrbitView>& orbit) {
-  const auto proj = [](Projection p) { return p == Projection::Perspective ? "perspective" : "orthographic"; };
+  const auto proj = [](Projection p) {
+    return p == Projection::Perspective ? "perspective" : "orthographic";
+  };
   json j;
   j["suiboku_camera"] = kCameraFileVersion;
   j["projection"] = proj(camera.projection);
@@ -134,13 +141,14 @@ std::string camera_to_json(const Camera& camera, const std::optional<OrbitView>&
   j["principal_px"] = {camera.principal_px.x(), camera.principal_px.y()};
   json m = json::array();
   for (int r = 0; r < 4; ++r)
-    m.push_back({camera.world_to_camera(r, 0), camera.world_to_camera(r, 1), camera.world_to_camera(r, 2),
-                 camera.world_to_camera(r, 3)});
+    m.push_back({camera.world_to_camera(r, 0), camera.world_to_camera(r, 1),
+                 camera.world_to_camera(r, 2), camera.world_to_camera(r, 3)});
   j["world_to_camera"] = m;
   if (orbit) {
-    j["orbit"] = {{"azimuth_deg", orbit->azimuth_deg},     {"elevation_deg", orbit->elevation_deg},
-                  {"distance_radii", orbit->distance_radii}, {"fov_deg", orbit->fov_deg},
-                  {"fit_margin", orbit->fit_margin},         {"projection", proj(orbit->projection)}};
+    j["orbit"] = {
+        {"azimuth_deg", orbit->azimuth_deg},       {"elevation_deg", orbit->elevation_deg},
+        {"distance_radii", orbit->distance_radii}, {"fov_deg", orbit->fov_deg},
+        {"fit_margin", orbit->fit_margin},         {"projection", proj(orbit->projection)}};
   }
   return j.dump(2) + "\n";
 }

@@ -31,7 +31,8 @@ void rotate_frame(const Vec3& u, const Vec3& v, const Vec3& normal, Vec3& ru, Ve
 struct FrameChange {
   float u1, v1, u2, v2;
 };
-FrameChange frame_change(const Vec3& old_u, const Vec3& old_v, const Vec3& new_u, const Vec3& new_v) {
+FrameChange frame_change(const Vec3& old_u, const Vec3& old_v, const Vec3& new_u,
+                         const Vec3& new_v) {
   Vec3 ru, rv;
   rotate_frame(new_u, new_v, old_u.cross(old_v), ru, rv);
   return {ru.dot(old_u), ru.dot(old_v), rv.dot(old_u), rv.dot(old_v)};
@@ -47,12 +48,14 @@ Eigen::Vector3f transform_form2(const FrameChange& c, const Eigen::Vector3f& k) 
 // Symmetric cubic form (C111, C112, C122, C222) re-expressed in another frame.
 Eigen::Vector4f transform_form3(const FrameChange& c, const Eigen::Vector4f& d) {
   const float u1 = c.u1, v1 = c.v1, u2 = c.u2, v2 = c.v2;
-  return {d[0] * u1 * u1 * u1 + d[1] * 3.0f * u1 * u1 * v1 + d[2] * 3.0f * u1 * v1 * v1 + d[3] * v1 * v1 * v1,
+  return {d[0] * u1 * u1 * u1 + d[1] * 3.0f * u1 * u1 * v1 + d[2] * 3.0f * u1 * v1 * v1 +
+              d[3] * v1 * v1 * v1,
           d[0] * u1 * u1 * u2 + d[1] * (u1 * u1 * v2 + 2.0f * u2 * u1 * v1) +
               d[2] * (u2 * v1 * v1 + 2.0f * u1 * v1 * v2) + d[3] * v1 * v1 * v2,
           d[0] * u1 * u2 * u2 + d[1] * (u2 * u2 * v1 + 2.0f * u1 * u2 * v2) +
               d[2] * (u1 * v2 * v2 + 2.0f * u2 * v2 * v1) + d[3] * v1 * v2 * v2,
-          d[0] * u2 * u2 * u2 + d[1] * 3.0f * u2 * u2 * v2 + d[2] * 3.0f * u2 * v2 * v2 + d[3] * v2 * v2 * v2};
+          d[0] * u2 * u2 * u2 + d[1] * 3.0f * u2 * u2 * v2 + d[2] * 3.0f * u2 * v2 * v2 +
+              d[3] * v2 * v2 * v2};
 }
 
 struct FaceFrame {
@@ -96,7 +99,8 @@ Curvature compute_curvature(const Mesh& m) {
 
   // Starting frame per vertex: an incident edge, made tangent.
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) c.e1.row(m.F(f, k)) = m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k));
+    for (int k = 0; k < 3; ++k)
+      c.e1.row(m.F(f, k)) = m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k));
   for (int v = 0; v < nv; ++v) {
     const Vec3 n = m.N.row(v);
     const Vec3 e1 = Vec3(c.e1.row(v)).cross(n).normalized();
@@ -206,7 +210,8 @@ Curvature compute_curvature(const Mesh& m) {
       const int vj = m.F(f, j);
       if (!(m.point_area[vj] > 0.0f)) continue;
       const FrameChange ch = frame_change(fr.t, fr.b, c.e1.row(vj), c.e2.row(vj));
-      c.dcurv.row(vj) += (m.corner_area(f, j) / m.point_area[vj]) * transform_form3(ch, C).transpose();
+      c.dcurv.row(vj) +=
+          (m.corner_area(f, j) / m.point_area[vj]) * transform_form3(ch, C).transpose();
     }
   }
 

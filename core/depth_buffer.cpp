@@ -36,18 +36,21 @@ namespace {
 // Scans one triangle (pixel positions a, b, c; nearness w0, w1, w2) into the buffer. Rows are
 // cut to the covered run directly: edge k is crossed at x = A_k + B_k·y, so a row costs three
 // multiply-adds whatever its length, and pixels outside the triangle are never visited.
-void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c, float w0,
-                   float w1, float w2, float area, int f, DepthBuffer& db) {
+void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
+                   float w0, float w1, float w2, float area, int f, DepthBuffer& db) {
   const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5f)));
-  const int x1 = std::min(db.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5f)));
+  const int x1 =
+      std::min(db.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5f)));
   const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5f)));
-  const int y1 = std::min(db.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
+  const int y1 =
+      std::min(db.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
   if (x0 > x1 || y0 > y1) return;
   // Barycentrics λ_k = c_k + lx_k·x + ly_k·y, scaled by 1/area (positive inside, either winding).
   const float inv = 1.0f / area;
   const float lx[3] = {(b.y() - c.y()) * inv, (c.y() - a.y()) * inv, (a.y() - b.y()) * inv};
   const float ly[3] = {(c.x() - b.x()) * inv, (a.x() - c.x()) * inv, (b.x() - a.x()) * inv};
-  float lc[3] = {(b.x() * c.y() - b.y() * c.x()) * inv, (c.x() * a.y() - c.y() * a.x()) * inv, 0.0f};
+  float lc[3] = {(b.x() * c.y() - b.y() * c.x()) * inv, (c.x() * a.y() - c.y() * a.x()) * inv,
+                 0.0f};
   lc[2] = 1.0f - lc[0] - lc[1];
   const float wc = w2 + lc[0] * (w0 - w2) + lc[1] * (w1 - w2);
   const float wx = lx[0] * (w0 - w2) + lx[1] * (w1 - w2);
@@ -67,7 +70,8 @@ void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eig
         hi = -1.0f;
     }
     if (lo > hi) continue;
-    const int first = static_cast<int>(std::ceil(lo - 0.5f)), last = static_cast<int>(std::floor(hi - 0.5f));
+    const int first = static_cast<int>(std::ceil(lo - 0.5f)),
+              last = static_cast<int>(std::floor(hi - 0.5f));
     const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(db.width);
     float* near_row = db.nearness.data() + row;
     int* face_row = db.face.data() + row;
@@ -82,7 +86,8 @@ void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eig
 
 }  // namespace
 
-void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& options, DepthBuffer& db) {
+void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& options,
+                     DepthBuffer& db) {
   db.width = camera.width;
   db.height = camera.height;
   const std::size_t npix = static_cast<std::size_t>(db.width) * static_cast<std::size_t>(db.height);
@@ -104,7 +109,8 @@ void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& op
     const Eigen::Vector3f& c0 = pv.camera[static_cast<std::size_t>(i0)];
     const Eigen::Vector3f& c1 = pv.camera[static_cast<std::size_t>(i1)];
     const Eigen::Vector3f& c2 = pv.camera[static_cast<std::size_t>(i2)];
-    if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near)) continue;  // no clipping
+    if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near))
+      continue;  // no clipping
     // On a closed, outward mesh a back face is always behind a front one.
     if (cull_back_faces) {
       const Eigen::Vector3f view = perspective ? Eigen::Vector3f(m.V.row(i0)) - eye : forward;
@@ -116,10 +122,13 @@ void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& op
     const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
     if (area == 0.0f || !std::isfinite(area)) continue;
     // Slope of camera z across the screen (plane through the projected corners) → offset.
-    const float dzdx = ((c1.z() - c0.z()) * (c.y() - a.y()) - (c2.z() - c0.z()) * (b.y() - a.y())) / area;
-    const float dzdy = ((c2.z() - c0.z()) * (b.x() - a.x()) - (c1.z() - c0.z()) * (c.x() - a.x())) / area;
+    const float dzdx =
+        ((c1.z() - c0.z()) * (c.y() - a.y()) - (c2.z() - c0.z()) * (b.y() - a.y())) / area;
+    const float dzdy =
+        ((c2.z() - c0.z()) * (b.x() - a.x()) - (c1.z() - c0.z()) * (c.x() - a.x())) / area;
     db.face_offset[static_cast<std::size_t>(f)] =
-        std::min(options.slope_factor * std::max(std::abs(dzdx), std::abs(dzdy)), max_slope) + constant;
+        std::min(options.slope_factor * std::max(std::abs(dzdx), std::abs(dzdy)), max_slope) +
+        constant;
     const float w0 = perspective ? 1.0f / c0.z() : -c0.z();
     const float w1 = perspective ? 1.0f / c1.z() : -c1.z();
     const float w2 = perspective ? 1.0f / c2.z() : -c2.z();

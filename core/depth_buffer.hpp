@@ -20,9 +20,9 @@
 namespace suiboku {
 
 struct DepthOptions {
-  float slope_factor = 1.5f;        // multiples of the face's depth change per pixel
-  float max_slope_offset = 0.02f;   // cap of the slope term, in bounding radii
-  float constant_offset = 0.002f;   // in bounding radii
+  float slope_factor = 1.5f;       // multiples of the face's depth change per pixel
+  float max_slope_offset = 0.02f;  // cap of the slope term, in bounding radii
+  float constant_offset = 0.002f;  // in bounding radii
 };
 
 struct DepthBuffer {
@@ -40,10 +40,12 @@ struct DepthBuffer {
   }
 };
 
-DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options = {});
+DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera,
+                            const DepthOptions& options = {});
 // The same into an existing buffer, reusing its memory (for repeated views: fresh multi-megabyte
 // buffers cost more in page faults than the rasterization itself).
-void rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options, DepthBuffer& out);
+void rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options,
+                     DepthBuffer& out);
 
 // Camera-space positions and pixel positions of every vertex (shared by raster passes).
 struct ProjectedVertices {

@@ -8,7 +8,8 @@ void chain_segments(const std::vector<LineSegment>& segments, LineType type, int
   if (ns == 0) return;
   // workspace[key] holds the first end seen at that key (end = 2·segment + side); a second end
   // pairs with it; a third marks the key as a junction (-2) and unpairs everything there.
-  if (static_cast<int>(workspace.size()) < key_count) workspace.resize(static_cast<std::size_t>(key_count), -1);
+  if (static_cast<int>(workspace.size()) < key_count)
+    workspace.resize(static_cast<std::size_t>(key_count), -1);
   std::vector<int> partner(static_cast<std::size_t>(ns) * 2, -1);
   for (int e = 0; e < 2 * ns; ++e) {
     const int key = segments[static_cast<std::size_t>(e >> 1)].key[e & 1];

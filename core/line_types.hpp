@@ -38,8 +38,8 @@ struct Polyline {
   std::vector<Eigen::Vector3f> points;
   std::vector<Eigen::Vector2f> image;
   std::vector<float> strength;
-  bool closed = false;   // last point connects back to the first
-  bool visible = true;   // false for the hidden pieces that hidden-line removal keeps
+  bool closed = false;  // last point connects back to the first
+  bool visible = true;  // false for the hidden pieces that hidden-line removal keeps
 };
 
 struct LineSet {

@@ -15,7 +15,7 @@ using Vec3 = Eigen::Vector3f;
 // vertex id to the higher so that both faces of an edge produce the very same point.
 struct Crossing {
   Vec3 p;
-  float s;   // parameter from the lower-id vertex
+  float s;  // parameter from the lower-id vertex
   int lo, hi;
 };
 Crossing cross_edge(const Mesh& m, int a, int b, float fa, float fb) {
@@ -157,7 +157,8 @@ void faces_touching_edges(const Mesh& m, const std::vector<int>& edges, std::vec
   face.assign(static_cast<std::size_t>(m.num_faces()), 0);
   if (edges.empty()) return;
   vertex.assign(static_cast<std::size_t>(m.num_vertices()), 0);
-  for (int e : edges) vertex[static_cast<std::size_t>(m.E(e, 0))] = vertex[static_cast<std::size_t>(m.E(e, 1))] = 1;
+  for (int e : edges)
+    vertex[static_cast<std::size_t>(m.E(e, 0))] = vertex[static_cast<std::size_t>(m.E(e, 1))] = 1;
   for (int f = 0; f < m.num_faces(); ++f)
     face[static_cast<std::size_t>(f)] = vertex[static_cast<std::size_t>(m.F(f, 0))] |
                                         vertex[static_cast<std::size_t>(m.F(f, 1))] |
@@ -220,7 +221,8 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
     if (want_sc) {
       if (sin2 > 1e-12f) {
         const float d = c.dcurv(i, 0), e = c.dcurv(i, 1), g = c.dcurv(i, 2), h = c.dcurv(i, 3);
-        const float dwkr = (u2 * (u * d + 3.0f * up * e) + up2 * (3.0f * u * g + up * h)) * inv_sin2;
+        const float dwkr =
+            (u2 * (u * d + 3.0f * up * e) + up2 * (3.0f * u * g + up * h)) * inv_sin2;
         const float tr = (k2 - k1) * u * up * inv_sin2;
         vf.sc_num[si] = dwkr - 2.0f * ndotv * tr * tr - sc_thresh * ndotv;
       } else {
@@ -261,9 +263,11 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
     needed.assign(static_cast<std::size_t>(nv), 0);
     for (int f = 0; f < m.num_faces(); ++f) {
       const int a = m.F(f, 0), b = m.F(f, 1), d = m.F(f, 2);
-      if (vf.q1[static_cast<std::size_t>(a)] > ar_thresh || vf.q1[static_cast<std::size_t>(b)] > ar_thresh ||
+      if (vf.q1[static_cast<std::size_t>(a)] > ar_thresh ||
+          vf.q1[static_cast<std::size_t>(b)] > ar_thresh ||
           vf.q1[static_cast<std::size_t>(d)] > ar_thresh)
-        needed[static_cast<std::size_t>(a)] = needed[static_cast<std::size_t>(b)] = needed[static_cast<std::size_t>(d)] = 1;
+        needed[static_cast<std::size_t>(a)] = needed[static_cast<std::size_t>(b)] =
+            needed[static_cast<std::size_t>(d)] = 1;
     }
     // Dt1q1: difference quotient towards the point straight along ±t1 on each face's opposite
     // edge, with the distance foreshortened by |cos θ|; the first two estimates are averaged.
@@ -286,8 +290,9 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
         const Vec3 x = pa + s * (pb - pa);
         const float dist = (x - p).dot(t1) * scale;
         if (std::abs(dist) < 1e-12f) continue;
-        const float qx = vf.q1[static_cast<std::size_t>(a)] +
-                         s * (vf.q1[static_cast<std::size_t>(b)] - vf.q1[static_cast<std::size_t>(a)]);
+        const float qx =
+            vf.q1[static_cast<std::size_t>(a)] +
+            s * (vf.q1[static_cast<std::size_t>(b)] - vf.q1[static_cast<std::size_t>(a)]);
         sum += (qx - vf.q1[si]) / dist;
         ++count;
       }
@@ -309,14 +314,15 @@ LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& cam
   return extract_lines(mesh, curv, camera, options, ws);
 }
 
-LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera, const LineOptions& options,
-                      LineWorkspace& ws) {
+LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
+                      const LineOptions& options, LineWorkspace& ws) {
   compute_view_fields(m, c, camera, options, ws.fields);
   const ViewFields& vf = ws.fields;
   const float fs2 = c.feature_size * c.feature_size;
   const int nf = m.num_faces();
   // Creases depend on the mesh and the angle only: kept in the workspace across views.
-  if (ws.crease_angle_deg != options.crease_angle_deg || ws.near_crease.size() != static_cast<std::size_t>(nf)) {
+  if (ws.crease_angle_deg != options.crease_angle_deg ||
+      ws.near_crease.size() != static_cast<std::size_t>(nf)) {
     crease_edges(m, options.crease_angle_deg, ws.creases);
     faces_touching_edges(m, ws.creases, ws.vertex_marks, ws.near_crease);
     ws.crease_angle_deg = options.crease_angle_deg;
@@ -345,13 +351,14 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera, c
       if (near_crease[static_cast<std::size_t>(f)]) continue;
       if (want_oc) isoline_in_face(m, f, vf.ndotv, oc_trim, nullptr, 0.0f, oc);
       if (want_sc) {
-        const auto v0 = static_cast<std::size_t>(m.F(f, 0)), v1 = static_cast<std::size_t>(m.F(f, 1)),
+        const auto v0 = static_cast<std::size_t>(m.F(f, 0)),
+                   v1 = static_cast<std::size_t>(m.F(f, 1)),
                    v2 = static_cast<std::size_t>(m.F(f, 2));
         const float d[3] = {vf.ndotv[v0], vf.ndotv[v1], vf.ndotv[v2]};
         const float n[3] = {vf.sc_num[v0], vf.sc_num[v1], vf.sc_num[v2]};
         const bool back = d[0] <= 0.0f && d[1] <= 0.0f && d[2] <= 0.0f;  // wholly back-facing
-        const bool fails = n[0] <= 0.0f && n[1] <= 0.0f && n[2] <= 0.0f && d[0] >= 0.0f && d[1] >= 0.0f &&
-                           d[2] >= 0.0f;  // the test fails on the whole face
+        const bool fails = n[0] <= 0.0f && n[1] <= 0.0f && n[2] <= 0.0f && d[0] >= 0.0f &&
+                           d[1] >= 0.0f && d[2] >= 0.0f;  // the test fails on the whole face
         if (!back && !fails) isoline_in_face(m, f, vf.kr, &vf.sc_num, &vf.ndotv, sc_fade, sc);
       }
       if (want_ar) apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, ar);
@@ -396,11 +403,16 @@ namespace suiboku {
 
 std::string_view line_type_name(LineType type) {
   switch (type) {
-    case LineType::Contour: return "oc";
-    case LineType::Suggestive: return "sc";
-    case LineType::ApparentRidge: return "ar";
-    case LineType::Boundary: return "boundary";
-    case LineType::Crease: return "crease";
+    case LineType::Contour:
+      return "oc";
+    case LineType::Suggestive:
+      return "sc";
+    case LineType::ApparentRidge:
+      return "ar";
+    case LineType::Boundary:
+      return "boundary";
+    case LineType::Crease:
+      return "crease";
   }
   return "?";
 }

@@ -31,20 +31,20 @@ struct LineOptions {
   float sc_fade = 0.03f;       // rtsc fade; used when `fade`
   float ar_threshold = 0.1f;   // rtsc ar_thresh
   bool fade = true;            // SC and AR strengths fade in from their thresholds
-  bool trim_contours = true;   // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
+  bool trim_contours = true;  // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
   float crease_angle_deg = 60.0f;
 };
 
 // Per-vertex view-dependent quantities (rtsc's compute_perview), exposed for tests.
 struct ViewFields {
-  std::vector<float> ndotv;    // cos θ
-  std::vector<float> kr;       // κr·sin²θ = k1 u² + k2 u'²
-  std::vector<float> sc_num;   // tanθ·D_wκr − threshold, times cosθ
-  std::vector<float> q1;       // squared maximum view-dependent curvature
+  std::vector<float> ndotv;         // cos θ
+  std::vector<float> kr;            // κr·sin²θ = k1 u² + k2 u'²
+  std::vector<float> sc_num;        // tanθ·D_wκr − threshold, times cosθ
+  std::vector<float> q1;            // squared maximum view-dependent curvature
   std::vector<Eigen::Vector3f> t1;  // its direction, world space
-  std::vector<float> dt1q1;    // derivative of q1 along t1 in screen-foreshortened distance
-                               // (0 at vertices of faces wholly below the AR threshold)
-  std::vector<char> needed;    // scratch: vertices where dt1q1 is computed
+  std::vector<float> dt1q1;         // derivative of q1 along t1 in screen-foreshortened distance
+                                    // (0 at vertices of faces wholly below the AR threshold)
+  std::vector<char> needed;         // scratch: vertices where dt1q1 is computed
 };
 ViewFields compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                                const LineOptions& options);
@@ -58,7 +58,7 @@ struct LineWorkspace {
   ViewFields fields;
   std::vector<int> keys;
   std::array<std::vector<LineSegment>, 3> segments;  // OC, SC, AR
-  float crease_angle_deg = -1.0f;  // the angle `creases` was computed for
+  float crease_angle_deg = -1.0f;                    // the angle `creases` was computed for
   std::vector<int> creases;
   std::vector<char> vertex_marks, near_crease;
 };

@@ -36,7 +36,8 @@ std::string lines_to_json(const LineSet& lines, const Camera& camera, const Line
   return j.dump() + "\n";
 }
 
-std::string lines_to_svg(const LineSet& lines, int width, int height, const RasterOptions& options) {
+std::string lines_to_svg(const LineSet& lines, int width, int height,
+                         const RasterOptions& options) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(2);
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

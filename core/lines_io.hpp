@@ -13,7 +13,7 @@
 namespace suiboku {
 
 struct LineDrawingInfo {
-  std::string mesh;           // the mesh file the lines came from
+  std::string mesh;  // the mesh file the lines came from
   float feature_size = 0.0f;
 };
 

@@ -26,7 +26,9 @@ struct PositionKeyHash {
 };
 
 // Bit pattern of a coordinate with -0 folded onto +0, so equal positions weld.
-std::uint32_t coordinate_bits(float v) { return std::bit_cast<std::uint32_t>(v == 0.0f ? 0.0f : v); }
+std::uint32_t coordinate_bits(float v) {
+  return std::bit_cast<std::uint32_t>(v == 0.0f ? 0.0f : v);
+}
 
 void check_finite(const RowMatrixX3f& V, const std::string& source) {
   for (Eigen::Index i = 0; i < V.rows(); ++i)
@@ -77,7 +79,8 @@ void clean(const RowMatrixX3f& V_in, const RowMatrixX3i& F_in, RowMatrixX3f& V, 
 
   V.resize(used, 3);
   for (Eigen::Index i = 0; i < n; ++i)
-    if (remap[static_cast<std::size_t>(i)] >= 0) V.row(remap[static_cast<std::size_t>(i)]) = V_in.row(i);
+    if (remap[static_cast<std::size_t>(i)] >= 0)
+      V.row(remap[static_cast<std::size_t>(i)]) = V_in.row(i);
   F.resize(static_cast<Eigen::Index>(faces.size()), 3);
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k)
@@ -111,12 +114,14 @@ void reorder_for_locality(RowMatrixX3f& V, RowMatrixX3i& F) {
   const auto sorted_order = [](std::vector<std::uint64_t>& keys) {
     std::sort(keys.begin(), keys.end());
     std::vector<int> order(keys.size());
-    for (std::size_t i = 0; i < keys.size(); ++i) order[i] = static_cast<int>(keys[i] & 0xFFFFFFFFu);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      order[i] = static_cast<int>(keys[i] & 0xFFFFFFFFu);
     return order;
   };
   std::vector<std::uint64_t> keys(static_cast<std::size_t>(V.rows()));
   for (Eigen::Index i = 0; i < V.rows(); ++i)
-    keys[static_cast<std::size_t>(i)] = (std::uint64_t{code(V.row(i))} << 32) | static_cast<std::uint64_t>(i);
+    keys[static_cast<std::size_t>(i)] =
+        (std::uint64_t{code(V.row(i))} << 32) | static_cast<std::uint64_t>(i);
   const std::vector<int> vorder = sorted_order(keys);
   std::vector<int> new_id(vorder.size());
   RowMatrixX3f V2(V.rows(), 3);
@@ -127,12 +132,14 @@ void reorder_for_locality(RowMatrixX3f& V, RowMatrixX3i& F) {
   keys.resize(static_cast<std::size_t>(F.rows()));
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const Eigen::Vector3f c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0f;
-    keys[static_cast<std::size_t>(f)] = (std::uint64_t{code(c)} << 32) | static_cast<std::uint64_t>(f);
+    keys[static_cast<std::size_t>(f)] =
+        (std::uint64_t{code(c)} << 32) | static_cast<std::uint64_t>(f);
   }
   const std::vector<int> forder = sorted_order(keys);
   RowMatrixX3i F2(F.rows(), 3);
   for (std::size_t k = 0; k < forder.size(); ++k)
-    for (int j = 0; j < 3; ++j) F2(static_cast<Eigen::Index>(k), j) = new_id[static_cast<std::size_t>(F(forder[k], j))];
+    for (int j = 0; j < 3; ++j)
+      F2(static_cast<Eigen::Index>(k), j) = new_id[static_cast<std::size_t>(F(forder[k], j))];
   V = std::move(V2);
   F = std::move(F2);
 }
@@ -205,7 +212,7 @@ void compute_adjacency(Mesh& m) {
     for (int k = 0; k < 3; ++k) {
       const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
       half[static_cast<std::size_t>(f) * 3 + static_cast<std::size_t>(k)] = {std::min(a, b),
-                                                                              std::max(a, b), f, k};
+                                                                             std::max(a, b), f, k};
     }
   std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
     return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.face < y.face);
@@ -241,8 +248,10 @@ void compute_adjacency(Mesh& m) {
   double volume = 0.0;
   for (int f = 0; f < nf; ++f)
     volume += Eigen::Vector3d(m.V.row(m.F(f, 0)).cast<double>())
-                  .dot(Eigen::Vector3d(m.V.row(m.F(f, 1)).cast<double>()).cross(Eigen::Vector3d(m.V.row(m.F(f, 2)).cast<double>())));
-  m.closed_outward = oriented && m.boundary_edges.empty() && m.non_manifold_edges == 0 && volume > 0.0;
+                  .dot(Eigen::Vector3d(m.V.row(m.F(f, 1)).cast<double>())
+                           .cross(Eigen::Vector3d(m.V.row(m.F(f, 2)).cast<double>())));
+  m.closed_outward =
+      oriented && m.boundary_edges.empty() && m.non_manifold_edges == 0 && volume > 0.0;
 
   m.vertex_face_offsets.assign(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)

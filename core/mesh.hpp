@@ -33,8 +33,8 @@ struct Mesh {
   std::vector<int> vertex_faces;         // faces of vertex v: [offsets[v], offsets[v+1])
   std::vector<Eigen::Vector2i> vertex_face_opposite;  // per entry of vertex_faces: the face's
                                                       // other two vertices, in face order
-  std::vector<int> boundary_edges;       // edges with one face
-  int non_manifold_edges = 0;            // edges with more than two faces
+  std::vector<int> boundary_edges;                    // edges with one face
+  int non_manifold_edges = 0;                         // edges with more than two faces
   // Watertight, manifold, every edge used once in each direction, normals outward (positive
   // volume): back faces are then always hidden and rasterization may skip them.
   bool closed_outward = false;
@@ -48,16 +48,16 @@ struct Mesh {
 
 // What cleaning did, for summaries and tests.
 struct MeshCleanReport {
-  int welded_vertices = 0;     // vertices merged into an earlier one at the same position
-  int degenerate_faces = 0;    // faces dropped: repeated vertex or zero area
-  int unused_vertices = 0;     // vertices no face refers to, dropped
+  int welded_vertices = 0;   // vertices merged into an earlier one at the same position
+  int degenerate_faces = 0;  // faces dropped: repeated vertex or zero area
+  int unused_vertices = 0;   // vertices no face refers to, dropped
 };
 
 // Builds a Mesh from raw triangles: welds vertices at identical positions, drops degenerate
 // faces and unreferenced vertices, renumbers vertices and faces along a space-filling curve for
-// memory locality (ids differ from the input's), then computes normals, areas, adjacency and the bounding
-// sphere. Throws Error when nothing is left or a coordinate is not finite. `source` names the
-// input in messages.
+// memory locality (ids differ from the input's), then computes normals, areas, adjacency and the
+// bounding sphere. Throws Error when nothing is left or a coordinate is not finite. `source` names
+// the input in messages.
 Mesh build_mesh(const RowMatrixX3f& V, const RowMatrixX3i& F, const std::string& source,
                 MeshCleanReport* report = nullptr);
 

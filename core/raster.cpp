@@ -10,9 +10,11 @@ void draw_segment(cv::Mat& image, const Eigen::Vector2f& a, const Eigen::Vector2
   const float hw = 0.5f * width;
   const float reach = hw + 0.5f;
   const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x(), b.x()) - reach)));
-  const int x1 = std::min(image.cols - 1, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + reach)));
+  const int x1 =
+      std::min(image.cols - 1, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + reach)));
   const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y(), b.y()) - reach)));
-  const int y1 = std::min(image.rows - 1, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + reach)));
+  const int y1 =
+      std::min(image.rows - 1, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + reach)));
   if (x0 > x1 || y0 > y1) return;
   const Eigen::Vector2f d = b - a;
   const float len2 = d.squaredNorm();

@@ -8,7 +8,8 @@ namespace suiboku {
 
 namespace {
 
-cv::Mat shade(const Mesh& m, const Camera& camera, const DepthBuffer& depth, const ShadingOptions& options) {
+cv::Mat shade(const Mesh& m, const Camera& camera, const DepthBuffer& depth,
+              const ShadingOptions& options) {
   cv::Mat image(depth.height, depth.width, CV_8UC1,
                 cv::Scalar(std::lround(255.0f * options.background)));
   const ProjectedVertices pv = project_vertices(m, camera);
@@ -27,7 +28,8 @@ cv::Mat shade(const Mesh& m, const Camera& camera, const DepthBuffer& depth, con
       const Eigen::Vector2f& c = pv.pixel[static_cast<std::size_t>(v[2])];
       const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
       float l[3] = {((b.x() - p.x()) * (c.y() - p.y()) - (b.y() - p.y()) * (c.x() - p.x())) / area,
-                    ((c.x() - p.x()) * (a.y() - p.y()) - (c.y() - p.y()) * (a.x() - p.x())) / area, 0.0f};
+                    ((c.x() - p.x()) * (a.y() - p.y()) - (c.y() - p.y()) * (a.x() - p.x())) / area,
+                    0.0f};
       l[2] = 1.0f - l[0] - l[1];
       if (perspective) {  // perspective-correct weights
         float sum = 0.0f;
@@ -38,8 +40,9 @@ cv::Mat shade(const Mesh& m, const Camera& camera, const DepthBuffer& depth, con
       for (int k = 0; k < 3; ++k) n += l[k] * Eigen::Vector3f(m.N.row(v[k]));
       n = R * n.normalized();
       // Two-sided: a surface seen from behind is lit as if it faced the eye.
-      const Eigen::Vector3f to_eye = perspective ? Eigen::Vector3f(-(pv.camera[static_cast<std::size_t>(v[0])]).normalized())
-                                                 : Eigen::Vector3f(0.0f, 0.0f, -1.0f);
+      const Eigen::Vector3f to_eye =
+          perspective ? Eigen::Vector3f(-(pv.camera[static_cast<std::size_t>(v[0])]).normalized())
+                      : Eigen::Vector3f(0.0f, 0.0f, -1.0f);
       if (n.dot(to_eye) < 0.0f) n = -n;
       const float shade = options.ambient + (1.0f - options.ambient) * std::max(0.0f, n.dot(light));
       row[x] = static_cast<unsigned char>(std::lround(255.0f * std::clamp(shade, 0.0f, 1.0f)));

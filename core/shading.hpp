@@ -12,7 +12,8 @@
 namespace suiboku {
 
 struct ShadingOptions {
-  Eigen::Vector3f light_dir{-0.4f, -0.6f, -1.0f};  // towards the light, camera space (x right, y down)
+  Eigen::Vector3f light_dir{-0.4f, -0.6f,
+                            -1.0f};  // towards the light, camera space (x right, y down)
   float ambient = 0.15f;
   float background = 1.0f;  // 0 black … 1 white
   int supersample = 2;      // rendered at this many times the size per axis, then averaged down

@@ -9,8 +9,8 @@ namespace {
 struct Sample {
   Eigen::Vector3f point;
   float strength;
-  float arc_px;   // image arc length from the polyline's start
-  bool vertex;    // an original point of the polyline (kept in the output)
+  float arc_px;  // image arc length from the polyline's start
+  bool vertex;   // an original point of the polyline (kept in the output)
   bool visible;
 };
 
@@ -55,7 +55,8 @@ bool point_visible(const Eigen::Vector3f& world, const Camera& camera, const Dep
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int px = x + dx, py = y + dy;
-      if ((dx || dy) && px >= 0 && py >= 0 && px < depth.width && py < depth.height && passes(px, py))
+      if ((dx || dy) && px >= 0 && py >= 0 && px < depth.width && py < depth.height &&
+          passes(px, py))
         return true;
     }
   return false;
@@ -89,8 +90,9 @@ LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const De
     }
     smooth_runs(samples, options.min_run_px);
 
-    const bool uniform = std::all_of(samples.begin(), samples.end(),
-                                     [&](const Sample& s) { return s.visible == samples[0].visible; });
+    const bool uniform = std::all_of(samples.begin(), samples.end(), [&](const Sample& s) {
+      return s.visible == samples[0].visible;
+    });
     if (uniform) {
       if (samples[0].visible || options.keep_hidden) {
         Polyline copy = line;
@@ -102,7 +104,9 @@ LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const De
     // For a loop, start at a change of state so that no piece wraps around the seam.
     std::size_t start = 0;
     if (line.closed)
-      while (samples[start].visible == samples[(start + samples.size() - 1) % samples.size()].visible) ++start;
+      while (samples[start].visible ==
+             samples[(start + samples.size() - 1) % samples.size()].visible)
+        ++start;
     const std::size_t total = samples.size() + (line.closed ? 1 : 0);
     Polyline piece;
     const auto flush = [&]() {

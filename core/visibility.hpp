@@ -1,7 +1,7 @@
 // Hidden-line removal in image space on the CPU: each polyline is sampled along its image every
 // `step_px`, each sample is depth-tested against the DepthBuffer (with the face's slope-scaled
-// offset, within one pixel), short flickers are smoothed away, and the polyline is cut where visibility changes.
-// Samples outside the image count as hidden.
+// offset, within one pixel), short flickers are smoothed away, and the polyline is cut where
+// visibility changes. Samples outside the image count as hidden.
 #pragma once
 
 #include "core/camera.hpp"

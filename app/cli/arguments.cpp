@@ -8,7 +8,8 @@ namespace suiboku::cli {
 Arguments::Arguments(int argc, char** argv, int first, const std::vector<Flag>& flags) {
   for (int i = first; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.size() > 1 && arg[0] == '-' && !(arg.size() > 1 && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))) {
+    if (arg.size() > 1 && arg[0] == '-' &&
+        !(arg.size() > 1 && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))) {
       const Flag* flag = nullptr;
       for (const Flag& f : flags)
         if (f.name == arg) flag = &f;
@@ -47,7 +48,8 @@ std::optional<double> Arguments::number(const std::string& flag, double lo, doub
   if (ec != std::errc() || ptr != end || !std::isfinite(x))
     throw UsageError(flag + ": expected a number, got '" + *v + "'");
   if (x < lo || x > hi)
-    throw UsageError(flag + ": " + *v + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    throw UsageError(flag + ": " + *v + " is out of range [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
   return x;
 }
 
@@ -57,7 +59,8 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
     if (ec != std::errc() || ptr != s.data() + s.size() || s.empty())
       throw UsageError(flag + ": expected W or WxH in pixels, got '" + text + "'");
-    if (x < 16 || x > 16384) throw UsageError(flag + ": " + std::to_string(x) + " is out of range [16, 16384]");
+    if (x < 16 || x > 16384)
+      throw UsageError(flag + ": " + std::to_string(x) + " is out of range [16, 16384]");
     return x;
   };
   const auto x = text.find('x');
@@ -65,7 +68,8 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
     const int w = parse_int(text);
     return {w, w};
   }
-  return {parse_int(std::string_view(text).substr(0, x)), parse_int(std::string_view(text).substr(x + 1))};
+  return {parse_int(std::string_view(text).substr(0, x)),
+          parse_int(std::string_view(text).substr(x + 1))};
 }
 
 }  // namespace suiboku::cli

@@ -5,9 +5,9 @@
 namespace suiboku::cli {
 
 std::vector<Flag> camera_flags() {
-  return {{"--azimuth", true}, {"--elevation", true}, {"--distance", true}, {"--fov", true},
-          {"--margin", true},  {"--ortho", false},    {"--camera", true},   {"--size", true},
-          {"--save-camera", true}};
+  return {{"--azimuth", true}, {"--elevation", true}, {"--distance", true},
+          {"--fov", true},     {"--margin", true},    {"--ortho", false},
+          {"--camera", true},  {"--size", true},      {"--save-camera", true}};
 }
 
 Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {
@@ -17,7 +17,8 @@ Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {
   std::optional<OrbitView> orbit;
   Camera camera;
   if (const auto file = args.value("--camera")) {
-    for (const char* flag : {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho"})
+    for (const char* flag :
+         {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho"})
       if (args.has(flag)) throw UsageError(std::string(flag) + " cannot be combined with --camera");
     const CameraFile cf = load_camera_file(*file);
     if (cf.camera) {

@@ -25,7 +25,9 @@ LineTypeSet parse_types(const std::string& text) {
   std::string item;
   while (std::getline(ss, item, ',')) {
     const auto type = parse_line_type(item);
-    if (!type) throw UsageError("--types: unknown line type '" + item + "' (use oc, sc, ar, boundary, crease)");
+    if (!type)
+      throw UsageError("--types: unknown line type '" + item +
+                       "' (use oc, sc, ar, boundary, crease)");
     set.add(*type);
   }
   if (set.bits == 0) throw UsageError("--types: no line type given");
@@ -36,18 +38,27 @@ LineTypeSet parse_types(const std::string& text) {
 
 int run_lines(int argc, char** argv) {
   std::vector<Flag> flags = camera_flags();
-  flags.insert(flags.end(), {{"-o", true}, {"--svg", true}, {"--json", true}, {"--types", true},
-                             {"--sc-threshold", true}, {"--ar-threshold", true},
-                             {"--crease-angle", true}, {"--no-fade", false}, {"--hidden", false}});
+  flags.insert(flags.end(), {{"-o", true},
+                             {"--svg", true},
+                             {"--json", true},
+                             {"--types", true},
+                             {"--sc-threshold", true},
+                             {"--ar-threshold", true},
+                             {"--crease-angle", true},
+                             {"--no-fade", false},
+                             {"--hidden", false}});
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("lines needs exactly one MESH file");
   const std::string out_png = args.required("-o");
 
   LineOptions options;
   if (const auto t = args.value("--types")) options.types = parse_types(*t);
-  options.sc_threshold = static_cast<float>(args.number("--sc-threshold", 0.0, 10.0).value_or(options.sc_threshold));
-  options.ar_threshold = static_cast<float>(args.number("--ar-threshold", 1e-6, 10.0).value_or(options.ar_threshold));
-  options.crease_angle_deg = static_cast<float>(args.number("--crease-angle", 0.0, 180.0).value_or(options.crease_angle_deg));
+  options.sc_threshold =
+      static_cast<float>(args.number("--sc-threshold", 0.0, 10.0).value_or(options.sc_threshold));
+  options.ar_threshold =
+      static_cast<float>(args.number("--ar-threshold", 1e-6, 10.0).value_or(options.ar_threshold));
+  options.crease_angle_deg = static_cast<float>(
+      args.number("--crease-angle", 0.0, 180.0).value_or(options.crease_angle_deg));
   options.fade = !args.has("--no-fade");
 
   const std::string mesh_path = args.positional()[0];
@@ -61,17 +72,20 @@ int run_lines(int argc, char** argv) {
   RasterOptions raster;
   raster.draw_hidden = args.has("--hidden");
   write_png(out_png, render_lines(lines, camera.width, camera.height, raster));
-  if (const auto svg = args.value("--svg")) save_lines_svg(*svg, lines, camera.width, camera.height, raster);
+  if (const auto svg = args.value("--svg"))
+    save_lines_svg(*svg, lines, camera.width, camera.height, raster);
   if (const auto json = args.value("--json"))
     save_lines_json(*json, lines, camera, {mesh_path, curv.feature_size});
 
   std::array<int, kLineTypeCount> count{};
   for (const Polyline& p : lines.polylines)
     if (p.visible) ++count[static_cast<std::size_t>(p.type)];
-  std::cout << "wrote " << out_png << " (" << camera.width << "x" << camera.height << "); visible polylines:";
+  std::cout << "wrote " << out_png << " (" << camera.width << "x" << camera.height
+            << "); visible polylines:";
   for (int t = 0; t < kLineTypeCount; ++t)
     if (options.types.has(static_cast<LineType>(t)))
-      std::cout << ' ' << line_type_name(static_cast<LineType>(t)) << ' ' << count[static_cast<std::size_t>(t)];
+      std::cout << ' ' << line_type_name(static_cast<LineType>(t)) << ' '
+                << count[static_cast<std::size_t>(t)];
   std::cout << '\n';
   return 0;
 }

@@ -11,10 +11,13 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: suiboku-cli COMMAND ...\n"
-    "  lines MESH [camera] [--types oc,sc,ar,boundary,crease] [--sc-threshold X] [--ar-threshold X]\n"
-    "        [--crease-angle DEG] [--no-fade] [--hidden] -o OUT.png [--svg OUT.svg] [--json OUT.json]\n"
+    "  lines MESH [camera] [--types oc,sc,ar,boundary,crease] [--sc-threshold X] [--ar-threshold "
+    "X]\n"
+    "        [--crease-angle DEG] [--no-fade] [--hidden] -o OUT.png [--svg OUT.svg] [--json "
+    "OUT.json]\n"
     "  render MESH [camera] -o OUT.png\n"
-    "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] [--ortho]\n"
+    "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
+    "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
 
 }  // namespace
@@ -28,9 +31,11 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
-    throw suiboku::cli::UsageError(command.empty() ? "no command given" : "unknown command '" + command + "'");
+    throw suiboku::cli::UsageError(command.empty() ? "no command given"
+                                                   : "unknown command '" + command + "'");
   } catch (const suiboku::cli::UsageError& e) {
-    std::cerr << "suiboku-cli: " << (command.empty() ? "" : command + ": ") << e.what() << '\n' << kUsage;
+    std::cerr << "suiboku-cli: " << (command.empty() ? "" : command + ": ") << e.what() << '\n'
+              << kUsage;
     return 2;
   } catch (const suiboku::Error& e) {
     std::cerr << "suiboku-cli: error: " << e.what() << '\n';

@@ -30,7 +30,8 @@ const Bunny& bunny() {
 
 LineOptions oc_sc_ar() {
   LineOptions o;
-  o.types = LineTypeSet{}.add(LineType::Contour).add(LineType::Suggestive).add(LineType::ApparentRidge);
+  o.types =
+      LineTypeSet{}.add(LineType::Contour).add(LineType::Suggestive).add(LineType::ApparentRidge);
   return o;
 }
 

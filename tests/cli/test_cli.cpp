@@ -3,10 +3,10 @@
 #include <sys/wait.h>
 
 #include <array>
-#include <set>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -41,8 +41,8 @@ const std::string kTeapot = std::string(SUIBOKU_MODELS_DIR) + "/teapot.ply";
 TEST(Cli, LinesWritesPngSvgAndJson) {
   TempDir dir;
   const auto png = dir.file("b.png"), svg = dir.file("b.svg"), json = dir.file("b.json");
-  const CliRun r = cli("lines " + kBunny + " --azimuth 30 --elevation 10 --size 640x480 -o " + png.string() +
-                    " --svg " + svg.string() + " --json " + json.string());
+  const CliRun r = cli("lines " + kBunny + " --azimuth 30 --elevation 10 --size 640x480 -o " +
+                       png.string() + " --svg " + svg.string() + " --json " + json.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const cv::Mat img = cv::imread(png.string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(img.empty());
@@ -73,8 +73,9 @@ TEST(Cli, LinesWritesPngSvgAndJson) {
 TEST(Cli, OutputIsByteIdenticalFromRunToRun) {
   TempDir dir;
   for (const char* name : {"1", "2"}) {
-    const CliRun r = cli("lines " + kBunny + " --size 512 -o " + dir.file(std::string(name) + ".png").string() +
-                      " --json " + dir.file(std::string(name) + ".json").string());
+    const CliRun r =
+        cli("lines " + kBunny + " --size 512 -o " + dir.file(std::string(name) + ".png").string() +
+            " --json " + dir.file(std::string(name) + ".json").string());
     ASSERT_EQ(r.status, 0) << r.output;
   }
   EXPECT_EQ(read_text(dir.file("1.png")), read_text(dir.file("2.png")));
@@ -84,13 +85,21 @@ TEST(Cli, OutputIsByteIdenticalFromRunToRun) {
 TEST(Cli, SavedCameraReproducesTheView) {
   TempDir dir;
   const auto cam = dir.file("cam.json");
-  ASSERT_EQ(cli("lines " + kTeapot + " --azimuth 20 --elevation 25 --ortho --size 300 --save-camera " +
-                cam.string() + " -o " + dir.file("a.png").string()).status, 0);
-  ASSERT_EQ(cli("lines " + kTeapot + " --camera " + cam.string() + " -o " + dir.file("b.png").string()).status, 0);
+  ASSERT_EQ(
+      cli("lines " + kTeapot + " --azimuth 20 --elevation 25 --ortho --size 300 --save-camera " +
+          cam.string() + " -o " + dir.file("a.png").string())
+          .status,
+      0);
+  ASSERT_EQ(
+      cli("lines " + kTeapot + " --camera " + cam.string() + " -o " + dir.file("b.png").string())
+          .status,
+      0);
   EXPECT_EQ(read_text(dir.file("a.png")), read_text(dir.file("b.png")));
   // The teapot is open: its rim and spout boundaries are drawn.
   ASSERT_EQ(cli("lines " + kTeapot + " --camera " + cam.string() + " --types boundary -o " +
-                dir.file("c.png").string()).status, 0);
+                dir.file("c.png").string())
+                .status,
+            0);
   const cv::Mat c = cv::imread(dir.file("c.png").string(), cv::IMREAD_GRAYSCALE);
   EXPECT_GT(cv::countNonZero(c < 128), 100);
 }
@@ -109,8 +118,10 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("out.png").string();
   const std::string garbage = dir.write("garbage.obj", "this is not a mesh\n\x01\x02\x03").string();
-  const std::string nan_mesh = dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n").string();
-  const std::string bad_cam = dir.write("cam.json", R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": "x"}})").string();
+  const std::string nan_mesh =
+      dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n").string();
+  const std::string bad_cam =
+      dir.write("cam.json", R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": "x"}})").string();
   struct Case {
     std::string args;
     int status;
@@ -127,12 +138,14 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"lines " + kBunny + " --size 12ax3 -o " + out, 2, "--size"},
       {"lines " + kBunny + " --types oc,ridges -o " + out, 2, "unknown line type 'ridges'"},
       {"lines " + kBunny + " --wobble -o " + out, 2, "unknown option --wobble"},
-      {"lines " + kBunny + " --camera " + bad_cam + " --azimuth 3 -o " + out, 2, "cannot be combined"},
+      {"lines " + kBunny + " --camera " + bad_cam + " --azimuth 3 -o " + out, 2,
+       "cannot be combined"},
       {"lines " + dir.file("missing.ply").string() + " -o " + out, 1, "missing.ply: no such file"},
       {"lines " + garbage + " -o " + out, 1, "garbage.obj"},
       {"lines " + nan_mesh + " -o " + out, 1, "not a finite number"},
       {"lines " + kBunny + " --camera " + bad_cam + " -o " + out, 1, "orbit.azimuth_deg"},
-      {"lines " + kBunny + " --camera " + dir.file("nocam.json").string() + " -o " + out, 1, "nocam.json"},
+      {"lines " + kBunny + " --camera " + dir.file("nocam.json").string() + " -o " + out, 1,
+       "nocam.json"},
       {"lines " + kBunny + " -o " + dir.file("no/such/dir/x.png").string(), 1, "does not exist"},
       {"render " + garbage + " -o " + out, 1, "garbage.obj"},
   };

@@ -89,18 +89,26 @@ TEST(CameraFile, MalformedFilesNameTheField) {
   expect_field_error(std::string("{") + kGood + "}", "suiboku_camera");
   expect_field_error(std::string(R"({"suiboku_camera": 99, )") + kGood + "}", "suiboku_camera");
   expect_field_error(R"({"suiboku_camera": 1})", "neither");
-  expect_field_error(R"({"suiboku_camera": 1, "width": 100, "height": 100, "world_to_camera": [[1,0,0,0],[0,1,0,0],[0,0,1,5],[0,0,0,1]]})",
-                     "focal_px");
-  expect_field_error(R"({"suiboku_camera": 1, "width": "wide", "height": 100, "focal_px": 5, "world_to_camera": []})",
-                     "width");
-  expect_field_error(R"({"suiboku_camera": 1, "width": 100, "height": 100, "focal_px": 50, "world_to_camera": [[2,0,0,0],[0,1,0,0],[0,0,1,5],[0,0,0,1]]})",
-                     "world_to_camera");
-  expect_field_error(R"({"suiboku_camera": 1, "width": 100, "height": 100, "focal_px": 50, "world_to_camera": [[1,0,0],[0,1,0,0],[0,0,1,5],[0,0,0,1]]})",
-                     "world_to_camera[0]");
-  expect_field_error(R"({"suiboku_camera": 1, "projection": "fisheye", )" + std::string(kGood) + "}", "projection");
-  expect_field_error(R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": 1}})", "orbit.elevation_deg");
-  expect_field_error(R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": 1, "elevation_deg": 2, "distance_radii": 0.5}})",
-                     "orbit.distance_radii");
+  expect_field_error(
+      R"({"suiboku_camera": 1, "width": 100, "height": 100, "world_to_camera": [[1,0,0,0],[0,1,0,0],[0,0,1,5],[0,0,0,1]]})",
+      "focal_px");
+  expect_field_error(
+      R"({"suiboku_camera": 1, "width": "wide", "height": 100, "focal_px": 5, "world_to_camera": []})",
+      "width");
+  expect_field_error(
+      R"({"suiboku_camera": 1, "width": 100, "height": 100, "focal_px": 50, "world_to_camera": [[2,0,0,0],[0,1,0,0],[0,0,1,5],[0,0,0,1]]})",
+      "world_to_camera");
+  expect_field_error(
+      R"({"suiboku_camera": 1, "width": 100, "height": 100, "focal_px": 50, "world_to_camera": [[1,0,0],[0,1,0,0],[0,0,1,5],[0,0,0,1]]})",
+      "world_to_camera[0]");
+  expect_field_error(
+      R"({"suiboku_camera": 1, "projection": "fisheye", )" + std::string(kGood) + "}",
+      "projection");
+  expect_field_error(R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": 1}})",
+                     "orbit.elevation_deg");
+  expect_field_error(
+      R"({"suiboku_camera": 1, "orbit": {"azimuth_deg": 1, "elevation_deg": 2, "distance_radii": 0.5}})",
+      "orbit.distance_radii");
 }
 
 TEST(CameraFile, MissingFileIsAnError) {

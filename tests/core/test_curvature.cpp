@@ -35,7 +35,7 @@ TEST(Curvature, CylinderHasOneCurvatureAcrossTheAxis) {
     ++checked;
     EXPECT_NEAR(c.k1[v], 1.0f / r, 0.02f / r);  // |k1| ≥ |k2|: k1 is the curvature around
     EXPECT_NEAR(c.k2[v], 0.0f, 0.02f / r);
-    EXPECT_LT(std::abs(c.e1(v, 1)), 0.05f);     // e1 runs around, perpendicular to the y axis
+    EXPECT_LT(std::abs(c.e1(v, 1)), 0.05f);  // e1 runs around, perpendicular to the y axis
   }
   EXPECT_GT(checked, 1000);
 }

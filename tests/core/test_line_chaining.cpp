@@ -17,7 +17,8 @@ LineSegment seg(float x0, float y0, float x1, float y1, int k0, int k1) {
 
 TEST(LineChaining, JoinsSegmentsInAnyOrientationIntoOnePath) {
   // A path 0-1-2-3 with the middle segment reversed and the segments shuffled.
-  const std::vector<LineSegment> s = {seg(2, 0, 3, 0, 2, 3), seg(0, 0, 1, 0, 0, 1), seg(2, 0, 1, 0, 2, 1)};
+  const std::vector<LineSegment> s = {seg(2, 0, 3, 0, 2, 3), seg(0, 0, 1, 0, 0, 1),
+                                      seg(2, 0, 1, 0, 2, 1)};
   std::vector<int> ws;
   std::vector<Polyline> out;
   chain_segments(s, LineType::Contour, 4, ws, out);
@@ -31,8 +32,8 @@ TEST(LineChaining, JoinsSegmentsInAnyOrientationIntoOnePath) {
 }
 
 TEST(LineChaining, LoopsComeOutClosed) {
-  const std::vector<LineSegment> s = {seg(0, 0, 1, 0, 0, 1), seg(1, 0, 1, 1, 1, 2), seg(1, 1, 0, 1, 2, 3),
-                                      seg(0, 1, 0, 0, 3, 0)};
+  const std::vector<LineSegment> s = {seg(0, 0, 1, 0, 0, 1), seg(1, 0, 1, 1, 1, 2),
+                                      seg(1, 1, 0, 1, 2, 3), seg(0, 1, 0, 0, 3, 0)};
   std::vector<int> ws;
   std::vector<Polyline> out;
   chain_segments(s, LineType::Contour, 4, ws, out);
@@ -43,8 +44,8 @@ TEST(LineChaining, LoopsComeOutClosed) {
 
 TEST(LineChaining, JunctionsAndFreeEndsStopChains) {
   // Three segments meeting at key 9 (a Y), plus one with free ends.
-  const std::vector<LineSegment> s = {seg(0, 0, 1, 1, 0, 9), seg(2, 0, 1, 1, 1, 9), seg(1, 2, 1, 1, 2, 9),
-                                      seg(5, 5, 6, 6, -1, -1)};
+  const std::vector<LineSegment> s = {seg(0, 0, 1, 1, 0, 9), seg(2, 0, 1, 1, 1, 9),
+                                      seg(1, 2, 1, 1, 2, 9), seg(5, 5, 6, 6, -1, -1)};
   std::vector<int> ws;
   std::vector<Polyline> out;
   chain_segments(s, LineType::Crease, 10, ws, out);

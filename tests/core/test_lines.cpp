@@ -13,7 +13,8 @@ using namespace suiboku;
 
 namespace {
 
-LineSet visible_lines(const Mesh& m, const Curvature& c, const Camera& cam, const LineOptions& opt) {
+LineSet visible_lines(const Mesh& m, const Curvature& c, const Camera& cam,
+                      const LineOptions& opt) {
   const LineSet all = extract_lines(m, c, cam, opt);
   return remove_hidden_lines(all, cam, rasterize_depth(m, cam));
 }
@@ -69,7 +70,8 @@ TEST(Lines, SphereHasNoSuggestiveContoursOrCreases) {
 }
 
 TEST(Lines, CubeBackEdgesAreHiddenAndFrontCreasesDrawn) {
-  const Mesh m = test::make_cube(1.0f, 4);  // subdivided faces: interior edges are flat, not creases
+  const Mesh m =
+      test::make_cube(1.0f, 4);  // subdivided faces: interior edges are flat, not creases
   const Curvature c = compute_curvature(m);
   OrbitView view;
   view.azimuth_deg = 35.0;
@@ -80,7 +82,9 @@ TEST(Lines, CubeBackEdgesAreHiddenAndFrontCreasesDrawn) {
   // Expected by another route: on a convex solid an edge is seen iff one of its two faces faces
   // the eye. Classify each of the 12 cube edges by its two face normals.
   const Eigen::Vector3d eye = cam.eye();
-  const auto faces_eye = [&](const Eigen::Vector3d& n) { return n.dot(eye - n) > 0.0; };  // face plane n·x = 1
+  const auto faces_eye = [&](const Eigen::Vector3d& n) {
+    return n.dot(eye - n) > 0.0;
+  };  // face plane n·x = 1
   float front_len = 0.0f, back_len = 0.0f;
   for (int a = 0; a < 3; ++a)
     for (int b = a + 1; b < 3; ++b)
@@ -147,8 +151,8 @@ TEST(Lines, TorusHasSuggestiveContoursOnItsInnerSide) {
       (rho < R ? inner : outer) += len;
     }
   }
-  EXPECT_GT(inner, 60.0f);           // visible SCs extending the inner contour's ends, in pixels
-  EXPECT_LT(outer, 0.05f * inner);   // all of it where the torus is saddle-shaped
+  EXPECT_GT(inner, 60.0f);          // visible SCs extending the inner contour's ends, in pixels
+  EXPECT_LT(outer, 0.05f * inner);  // all of it where the torus is saddle-shaped
   // Faded strengths lie in [0, 1].
   for (const Polyline& p : lines.polylines)
     for (float s : p.strength) EXPECT_TRUE(s >= 0.0f && s <= 1.0f);

@@ -36,7 +36,8 @@ std::string cube_off() {
 }
 std::string cube_ply() {
   std::ostringstream s;
-  s << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+  s << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty "
+       "float z\n"
        "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
   for (const auto& c : kCorners) s << c[0] << ' ' << c[1] << ' ' << c[2] << '\n';
   for (const auto& t : kTris) s << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
@@ -49,7 +50,8 @@ std::string cube_stl() {
   for (const auto& t : kTris) {
     s << "facet normal 0 0 0\nouter loop\n";
     for (int k = 0; k < 3; ++k)
-      s << "vertex " << kCorners[t[k]][0] << ' ' << kCorners[t[k]][1] << ' ' << kCorners[t[k]][2] << '\n';
+      s << "vertex " << kCorners[t[k]][0] << ' ' << kCorners[t[k]][1] << ' ' << kCorners[t[k]][2]
+        << '\n';
     s << "endloop\nendfacet\n";
   }
   s << "endsolid cube\n";
@@ -61,7 +63,8 @@ std::string base64(const std::string& in) {
   std::string out;
   std::size_t i = 0;
   for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8) |
+    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
+                       (static_cast<unsigned char>(in[i + 1]) << 8) |
                        static_cast<unsigned char>(in[i + 2]);
     for (int k = 3; k >= 0; --k) out += tbl[(v >> (6 * k)) & 63];
   }
@@ -117,7 +120,10 @@ class MeshFormats : public ::testing::TestWithParam<std::string> {};
 TEST_P(MeshFormats, LoadsTheCubeWelded) {
   TempDir dir;
   const std::string ext = GetParam();
-  const std::string text = ext == "obj" ? cube_obj() : ext == "off" ? cube_off() : ext == "ply" ? cube_ply() : cube_stl();
+  const std::string text = ext == "obj"   ? cube_obj()
+                           : ext == "off" ? cube_off()
+                           : ext == "ply" ? cube_ply()
+                                          : cube_stl();
   MeshCleanReport report;
   const Mesh m = load_mesh(dir.write("cube." + ext, text), &report);
   EXPECT_EQ(m.num_vertices(), 8);
@@ -165,16 +171,19 @@ TEST(Mesh, DropsDegenerateFacesAndUnusedVertices) {
 
 TEST(Mesh, SphereNormalsAreRadialAndAreasSumToTheSurface) {
   const Mesh m = test::make_icosphere(4, 2.0f);
-  for (int v = 0; v < m.num_vertices(); ++v) EXPECT_GT(m.N.row(v).dot(m.V.row(v).normalized()), 0.9999f);
+  for (int v = 0; v < m.num_vertices(); ++v)
+    EXPECT_GT(m.N.row(v).dot(m.V.row(v).normalized()), 0.9999f);
   // The inscribed polyhedron has slightly less area than the sphere (4π·4).
-  EXPECT_NEAR(m.point_area.sum(), 16.0f * std::numbers::pi_v<float>, 0.01f * 16.0f * std::numbers::pi_v<float>);
+  EXPECT_NEAR(m.point_area.sum(), 16.0f * std::numbers::pi_v<float>,
+              0.01f * 16.0f * std::numbers::pi_v<float>);
   float face_area = 0.0f;
   for (int f = 0; f < m.num_faces(); ++f) face_area += m.corner_area.row(f).sum();
   EXPECT_NEAR(face_area, m.point_area.sum(), 1e-3);
   EXPECT_TRUE(m.boundary_edges.empty());
   // Adjacency: every vertex lists exactly the faces that contain it.
   for (int v = 0; v < m.num_vertices(); ++v)
-    for (int o = m.vertex_face_offsets[static_cast<std::size_t>(v)]; o < m.vertex_face_offsets[static_cast<std::size_t>(v) + 1]; ++o) {
+    for (int o = m.vertex_face_offsets[static_cast<std::size_t>(v)];
+         o < m.vertex_face_offsets[static_cast<std::size_t>(v) + 1]; ++o) {
       const int f = m.vertex_faces[static_cast<std::size_t>(o)];
       EXPECT_TRUE(m.F(f, 0) == v || m.F(f, 1) == v || m.F(f, 2) == v);
     }
@@ -197,33 +206,39 @@ TEST(MeshErrors, Directory) {
 
 TEST(MeshErrors, UnsupportedFormat) {
   TempDir dir;
-  expect_error_naming(dir.write("noise.xyz123", std::string("\x01\x02garbage\xff\xfe", 12)), "not a mesh assimp can read");
+  expect_error_naming(dir.write("noise.xyz123", std::string("\x01\x02garbage\xff\xfe", 12)),
+                      "not a mesh assimp can read");
 }
 
 TEST(MeshErrors, MalformedPly) {
   TempDir dir;
-  expect_error_naming(dir.write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n"),
-                      "not a mesh assimp can read");
+  expect_error_naming(
+      dir.write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n"),
+      "not a mesh assimp can read");
 }
 
 TEST(MeshErrors, NoTriangles) {
   TempDir dir;
-  expect_error_naming(dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"), "no triangles");
+  expect_error_naming(dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"),
+                      "no triangles");
 }
 
 TEST(MeshErrors, OnlyDegenerateTriangles) {
   TempDir dir;
-  expect_error_naming(dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"), "no triangles");
+  expect_error_naming(dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"),
+                      "no triangles");
 }
 
 TEST(MeshErrors, NanCoordinate) {
   TempDir dir;
-  expect_error_naming(dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), "not a finite number");
+  expect_error_naming(dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"),
+                      "not a finite number");
 }
 
 TEST(MeshErrors, InfiniteCoordinate) {
   TempDir dir;
-  expect_error_naming(dir.write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n"), "not a finite number");
+  expect_error_naming(dir.write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n"),
+                      "not a finite number");
 }
 
 TEST(Mesh, ShippedModelsLoad) {
@@ -253,7 +268,8 @@ TEST(Mesh, ClosedOutwardIsDetected) {
 TEST(Mesh, OppositeVerticesListTheRestOfEachFace) {
   const Mesh m = test::make_torus(1.0f, 0.3f, 12, 8);
   for (int v = 0; v < m.num_vertices(); ++v)
-    for (int o = m.vertex_face_offsets[static_cast<std::size_t>(v)]; o < m.vertex_face_offsets[static_cast<std::size_t>(v) + 1]; ++o) {
+    for (int o = m.vertex_face_offsets[static_cast<std::size_t>(v)];
+         o < m.vertex_face_offsets[static_cast<std::size_t>(v) + 1]; ++o) {
       const int f = m.vertex_faces[static_cast<std::size_t>(o)];
       const Eigen::Vector2i ab = m.vertex_face_opposite[static_cast<std::size_t>(o)];
       const int k = m.F(f, 0) == v ? 0 : (m.F(f, 1) == v ? 1 : 2);

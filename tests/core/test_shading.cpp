@@ -20,7 +20,8 @@ TEST(Shading, SphereIsBrightestTowardsTheLightAndTheGroundIsWhite) {
   EXPECT_GT(img.at<unsigned char>(100, 100), 245);  // facing the light
   // Near the rim the surface turns away: darker, but still lit by the ambient term.
   const Eigen::Vector2d rim = cam.project(Eigen::Vector3d(0.97, 0.0, 0.0));
-  const unsigned char edge = img.at<unsigned char>(static_cast<int>(rim.y()), static_cast<int>(rim.x()));
+  const unsigned char edge =
+      img.at<unsigned char>(static_cast<int>(rim.y()), static_cast<int>(rim.x()));
   EXPECT_LT(edge, 180);
   EXPECT_GE(edge, static_cast<unsigned char>(255 * opt.ambient) - 1);
 }

@@ -79,7 +79,8 @@ TEST(Visibility, BackFaceCullingOnClosedMeshesChangesNothing) {
   for (std::size_t i = 0; i < all.face.size(); ++i) {
     if (all.face[i] < 0) continue;
     ++covered;
-    if (std::abs(culled.depth_at(static_cast<int>(i)) - all.depth_at(static_cast<int>(i))) > 1e-4f) ++differ;
+    if (std::abs(culled.depth_at(static_cast<int>(i)) - all.depth_at(static_cast<int>(i))) > 1e-4f)
+      ++differ;
   }
   // A ray into a closed polyhedron enters through a front face, so only pixel centres that graze
   // a silhouette edge exactly (fill-rule ties) may differ.

@@ -20,8 +20,9 @@ Mesh to_mesh(const std::vector<Eigen::Vector3f>& pts, const std::vector<Eigen::V
 
 Mesh make_icosphere(int levels, float radius) {
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-  std::vector<Eigen::Vector3f> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3f> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                    {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                    {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
   std::vector<Eigen::Vector3i> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                     {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -40,7 +41,8 @@ Mesh make_icosphere(int levels, float radius) {
     };
     std::vector<Eigen::Vector3i> next;
     for (const auto& tri : f) {
-      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]),
+                c = midpoint(tri[2], tri[0]);
       next.push_back({tri[0], a, c});
       next.push_back({tri[1], b, a});
       next.push_back({tri[2], c, b});
@@ -57,9 +59,12 @@ Mesh make_torus(float R, float r, int nu, int nv) {
   std::vector<Eigen::Vector3i> f;
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
-      const float u = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(nu);
-      const float v = 2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(nv);
-      p.emplace_back((R + r * std::cos(v)) * std::cos(u), r * std::sin(v), (R + r * std::cos(v)) * std::sin(u));
+      const float u =
+          2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(nu);
+      const float v =
+          2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / static_cast<float>(nv);
+      p.emplace_back((R + r * std::cos(v)) * std::cos(u), r * std::sin(v),
+                     (R + r * std::cos(v)) * std::sin(u));
     }
   const auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
   for (int i = 0; i < nu; ++i)
@@ -105,8 +110,10 @@ Mesh make_cylinder(float r, float h, int around, int along) {
   std::vector<Eigen::Vector3i> f;
   for (int j = 0; j <= along; ++j)
     for (int i = 0; i < around; ++i) {
-      const float u = 2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(around);
-      p.emplace_back(r * std::cos(u), -0.5f * h + h * static_cast<float>(j) / static_cast<float>(along),
+      const float u =
+          2.0f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(around);
+      p.emplace_back(r * std::cos(u),
+                     -0.5f * h + h * static_cast<float>(j) / static_cast<float>(along),
                      r * std::sin(u));
     }
   const auto id = [&](int i, int j) { return j * around + (i + around) % around; };
