@@ -159,9 +159,17 @@ void compute_normals(Mesh& m) {
     m.N.row(m.F(f, 1)) += fn * (1.0f / (l2b * l2a));
     m.N.row(m.F(f, 2)) += fn * (1.0f / (l2c * l2b));
   }
+  // Where the weighted face normals cancel (a vertex between faces folded back onto each other)
+  // the normal of its first face stands in, so that no later stage meets a zero vector.
+  std::vector<int> first_face(static_cast<std::size_t>(m.num_vertices()), -1);
+  for (int f = nf - 1; f >= 0; --f)
+    for (int k = 0; k < 3; ++k) first_face[static_cast<std::size_t>(m.F(f, k))] = f;
   for (int v = 0; v < m.num_vertices(); ++v) {
     const float len = m.N.row(v).norm();
-    if (len > 0.0f) m.N.row(v) /= len;
+    if (len > 0.0f && std::isfinite(len))
+      m.N.row(v) /= len;
+    else
+      m.N.row(v) = m.FN.row(first_face[static_cast<std::size_t>(v)]);
   }
 }
 

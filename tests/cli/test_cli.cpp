@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
+#include "core/camera_io.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using suiboku::test::read_text;
@@ -64,6 +65,17 @@ TEST(Cli, LinesWritesPngSvgAndJson) {
     EXPECT_TRUE(p["visible"].is_boolean());
   }
   EXPECT_TRUE(types.count("oc") && types.count("sc") && types.count("ar"));
+  // By another route: the 2-D points are the saved camera's projection of the 3-D points.
+  const auto cam = suiboku::parse_camera_json(j["camera"].dump(), "json camera").camera;
+  ASSERT_TRUE(cam.has_value());
+  double worst = 0.0;
+  for (const auto& p : j["polylines"])
+    for (std::size_t i = 0; i < p["points_3d"].size(); ++i) {
+      const Eigen::Vector3d x(p["points_3d"][i][0], p["points_3d"][i][1], p["points_3d"][i][2]);
+      const Eigen::Vector2d q(p["points_2d"][i][0], p["points_2d"][i][1]);
+      worst = std::max(worst, (cam->project(x) - q).norm());
+    }
+  EXPECT_LT(worst, 0.01);
   const std::string s = read_text(svg);
   EXPECT_NE(s.find("<svg"), std::string::npos);
   EXPECT_NE(s.find("<g id=\"oc\""), std::string::npos);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/curvature.hpp"
 #include "core/error.hpp"
 #include "core/mesh_io.hpp"
 #include "tests/support/shapes.hpp"
@@ -276,4 +277,19 @@ TEST(Mesh, OppositeVerticesListTheRestOfEachFace) {
       EXPECT_EQ(ab[0], m.F(f, (k + 1) % 3));
       EXPECT_EQ(ab[1], m.F(f, (k + 2) % 3));
     }
+}
+
+TEST(Mesh, CancellingFaceNormalsStillGiveAUnitNormal) {
+  // One triangle and its mirror image on the same three vertices: the weighted normals cancel
+  // exactly at every vertex.
+  RowMatrixX3f V(3, 3);
+  V << 0, 0, 0, 1, 0, 0, 0.5f, 1, 0;
+  RowMatrixX3i F(2, 3);
+  F << 0, 1, 2, 1, 0, 2;
+  const Mesh m = build_mesh(V, F, "folded");
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    EXPECT_NEAR(m.N.row(v).norm(), 1.0f, 1e-5f) << v;
+    EXPECT_NEAR(std::abs(m.N(v, 2)), 1.0f, 1e-5f) << v;
+  }
+  EXPECT_TRUE(compute_curvature(m).k1.allFinite());
 }
