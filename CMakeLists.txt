@@ -18,7 +18,7 @@ set(SUIBOKU_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 
 add_subdirectory(core)
 add_subdirectory(app)

@@ -4,7 +4,11 @@ add_executable(suiboku-cli
   cli/camera_options.cpp
   cli/command_lines.cpp
   cli/command_render.cpp
+  cli/command_simplify.cpp
+  cli/command_training_pairs.cpp
 
 )
 target_link_libraries(suiboku-cli PRIVATE suiboku_core)
+target_compile_definitions(suiboku-cli PRIVATE
+  SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx")
 target_compile_options(suiboku-cli PRIVATE ${SUIBOKU_WARNINGS})

@@ -6,12 +6,16 @@ add_library(suiboku_core STATIC
   depth_buffer.cpp
   image_io.cpp
   line_chaining.cpp
+  line_filters.cpp
   lines.cpp
   lines_io.cpp
   mesh.cpp
   mesh_io.cpp
+  mesh_smoothing.cpp
   raster.cpp
   shading.cpp
+  simplifier.cpp
+  training_pairs.cpp
   visibility.cpp
 )
 target_include_directories(suiboku_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -86,10 +86,12 @@ void isoline_in_face(const Mesh& m, int f, const std::vector<float>& field,
 // Apparent ridge in face f (Judd et al. 2007): where the derivative of q1 along t1 changes sign,
 // q1 is above the threshold, and q1 is a maximum across the segment.
 void apparent_ridge_in_face(const Mesh& m, const ViewFields& vf, int f, float thresh, bool fade,
-                            std::vector<LineSegment>& out) {
+                            float min_ndotv, std::vector<LineSegment>& out) {
   const int v[3] = {m.F(f, 0), m.F(f, 1), m.F(f, 2)};
   const auto q = [&](int i) { return vf.q1[static_cast<std::size_t>(v[i])]; };
   if (q(0) <= thresh && q(1) <= thresh && q(2) <= thresh) return;
+  for (int i : v)
+    if (std::abs(vf.ndotv[static_cast<std::size_t>(i)]) < min_ndotv) return;
   // Signed derivatives with t1 made consistent with corner 0's t1.
   const Vec3& t0 = vf.t1[static_cast<std::size_t>(v[0])];
   float D[3];
@@ -152,17 +154,27 @@ void apparent_ridge_in_face(const Mesh& m, const ViewFields& vf, int f, float th
 
 // Faces with a vertex on one of `edges`: there the surface is not smooth, so n·v, curvature
 // and their lines mean nothing; the crease itself is the line.
-void faces_touching_edges(const Mesh& m, const std::vector<int>& edges, std::vector<char>& vertex,
-                          std::vector<char>& face) {
+// A right-angled edge averages its vertex normals 45° away from each face, a cube corner 55°.
+constexpr float kMaxCornerDeviationDeg = 40.0f;
+
+void faces_touching_edges(const Mesh& m, const std::vector<int>& edges, float max_deviation_deg,
+                          std::vector<char>& vertex, std::vector<char>& face) {
   face.assign(static_cast<std::size_t>(m.num_faces()), 0);
   if (edges.empty()) return;
   vertex.assign(static_cast<std::size_t>(m.num_vertices()), 0);
   for (int e : edges)
     vertex[static_cast<std::size_t>(m.E(e, 0))] = vertex[static_cast<std::size_t>(m.E(e, 1))] = 1;
+  // A crease corner spoils a face only where its averaged normal is far from the face's own: that
+  // is what makes false contours (a cube's corner normal is 55° off every face). Irregular scans
+  // have many sharp edges whose vertex normals still fit their faces; their lines stay.
+  const float cos_limit = std::cos(max_deviation_deg * std::numbers::pi_v<float> / 180.0f);
   for (int f = 0; f < m.num_faces(); ++f)
-    face[static_cast<std::size_t>(f)] = vertex[static_cast<std::size_t>(m.F(f, 0))] |
-                                        vertex[static_cast<std::size_t>(m.F(f, 1))] |
-                                        vertex[static_cast<std::size_t>(m.F(f, 2))];
+    for (int k = 0; k < 3; ++k) {
+      const int v = m.F(f, k);
+      if (vertex[static_cast<std::size_t>(v)] &&
+          Vec3(m.N.row(v)).dot(Vec3(m.FN.row(f))) < cos_limit)
+        face[static_cast<std::size_t>(f)] = 1;
+    }
 }
 
 void crease_edges(const Mesh& m, float crease_angle_deg, std::vector<int>& creases) {
@@ -324,7 +336,7 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   if (ws.crease_angle_deg != options.crease_angle_deg ||
       ws.near_crease.size() != static_cast<std::size_t>(nf)) {
     crease_edges(m, options.crease_angle_deg, ws.creases);
-    faces_touching_edges(m, ws.creases, ws.vertex_marks, ws.near_crease);
+    faces_touching_edges(m, ws.creases, kMaxCornerDeviationDeg, ws.vertex_marks, ws.near_crease);
     ws.crease_angle_deg = options.crease_angle_deg;
   }
   const std::vector<int>& creases = ws.creases;
@@ -361,7 +373,8 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
                            d[1] >= 0.0f && d[2] >= 0.0f;  // the test fails on the whole face
         if (!back && !fails) isoline_in_face(m, f, vf.kr, &vf.sc_num, &vf.ndotv, sc_fade, sc);
       }
-      if (want_ar) apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, ar);
+      if (want_ar)
+        apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, options.ar_min_ndotv, ar);
     }
   }
   if (want_oc) chain_segments(oc, LineType::Contour, key_count, workspace, out.polylines);

@@ -8,9 +8,9 @@
 //   AR: maxima of the view-dependent curvature q1 along t1 where q1 > ar_threshold / fs²,
 //       faded by k / (k + ar_threshold / fs²) (q1 is a squared curvature, hence fs²)
 //   boundary: edges with one face;  crease: edges whose faces' normals differ by more than
-//   crease_angle_deg. OC, SC and AR are not extracted on faces that touch a crease: the surface
-//   is not smooth there (a cube's smoothed corner normals would give false contours) and the
-//   crease is the line.
+//   crease_angle_deg. OC, SC and AR are not extracted on faces that touch a crease at a vertex
+//   whose normal is more than 40° off the face's: the surface is not smooth
+//   there (a cube's averaged corner normals would give false contours) and the crease is the line.
 // View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
 #pragma once
 
@@ -33,6 +33,9 @@ struct LineOptions {
   bool fade = true;            // SC and AR strengths fade in from their thresholds
   bool trim_contours = true;  // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
   float crease_angle_deg = 60.0f;
+  // ARs are dropped on faces with a vertex where |n·v| is below this: there q1 → ∞ and the AR
+  // only doubles the occluding contour. 0 keeps them all, as rtsc does.
+  float ar_min_ndotv = 0.0f;
 };
 
 // Per-vertex view-dependent quantities (rtsc's compute_perview), exposed for tests.

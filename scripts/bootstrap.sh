@@ -10,6 +10,7 @@ packages=(
   libnlopt-cxx-dev libserialport-dev
   qt6-base-dev libqt6svg6-dev libqt6opengl6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-numpy python3-opencv python3-torch python3-onnx libcgal-demo
 )
 
 missing=()

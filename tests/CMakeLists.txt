@@ -19,6 +19,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_mesh.cpp
     core/test_raster.cpp
     core/test_shading.cpp
+    core/test_simplifier.cpp
     core/test_visibility.cpp
   )
   target_link_libraries(suiboku_core_tests PRIVATE suiboku_test_support GTest::gtest_main)
@@ -30,6 +31,12 @@ if(SUIBOKU_BUILD_TESTS)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
   add_dependencies(suiboku_cli_tests suiboku-cli)
   gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
+
+
+  # The training script must not rot: a few iterations on a tiny generated set, in a temp dir.
+  add_test(NAME simplifier_training_smoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train/smoke_test.sh $<TARGET_FILE:suiboku-cli>)
+  set_tests_properties(simplifier_training_smoke PROPERTIES TIMEOUT 300)
 endif()
 
 if(SUIBOKU_BUILD_BENCHMARKS)

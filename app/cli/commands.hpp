@@ -4,7 +4,9 @@
 
 namespace suiboku::cli {
 
-int run_lines(int argc, char** argv);   // suiboku-cli lines MESH ... -o OUT.png
-int run_render(int argc, char** argv);  // suiboku-cli render MESH ... -o OUT.png
+int run_lines(int argc, char** argv);           // suiboku-cli lines MESH ... -o OUT.png
+int run_render(int argc, char** argv);          // suiboku-cli render MESH ... -o OUT.png
+int run_training_pairs(int argc, char** argv);  // suiboku-cli training-pairs MESH ... -o DIR
+int run_simplify(int argc, char** argv);        // suiboku-cli simplify IN.png -o OUT.png
 
 }  // namespace suiboku::cli

@@ -16,6 +16,8 @@ constexpr const char* kUsage =
     "        [--crease-angle DEG] [--no-fade] [--hidden] -o OUT.png [--svg OUT.svg] [--json "
     "OUT.json]\n"
     "  render MESH [camera] -o OUT.png\n"
+    "  simplify IN.png -o OUT.png [--model PATH] [--threshold T] [--compare SIDE_BY_SIDE.png]\n"
+    "  training-pairs MESH [--views N] [--seed S] [--size W[xH]] [--prefix NAME] -o DIR\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
@@ -27,6 +29,8 @@ int main(int argc, char** argv) {
   try {
     if (command == "lines") return suiboku::cli::run_lines(argc, argv);
     if (command == "render") return suiboku::cli::run_render(argc, argv);
+    if (command == "training-pairs") return suiboku::cli::run_training_pairs(argc, argv);
+    if (command == "simplify") return suiboku::cli::run_simplify(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

@@ -126,6 +126,20 @@ TEST(Cli, RenderWritesAShadedImage) {
   EXPECT_LT(img.at<unsigned char>(128, 128), 255);
 }
 
+TEST(Cli, SimplifyCleansALineDrawing) {
+  TempDir dir;
+  const auto rough = dir.file("rough.png"), clean = dir.file("clean.png");
+  ASSERT_EQ(cli("lines " + kBunny + " --size 300x200 --types oc,sc,ar -o " + rough.string()).status,
+            0);
+  const CliRun r = cli("simplify " + rough.string() + " -o " + clean.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const cv::Mat a = cv::imread(rough.string(), cv::IMREAD_GRAYSCALE),
+                b = cv::imread(clean.string(), cv::IMREAD_GRAYSCALE);
+  EXPECT_EQ(b.size(), a.size());
+  EXPECT_EQ(cv::countNonZero((b != 0) & (b != 255)), 0);  // binary for the vectorizer
+  EXPECT_GT(cv::countNonZero(b == 0), 100);               // it kept lines
+}
+
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("out.png").string();
@@ -160,6 +174,16 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
        "nocam.json"},
       {"lines " + kBunny + " -o " + dir.file("no/such/dir/x.png").string(), 1, "does not exist"},
       {"render " + garbage + " -o " + out, 1, "garbage.obj"},
+      {"simplify " + garbage + " -o " + out, 1, "garbage.obj: not an image"},
+      {"simplify " + kBunny + " -o " + out, 1, "not an image"},
+      {"simplify " + std::string(SUIBOKU_MODELS_DIR) +
+           "/simplifier_reference/96x128_input.png --model " + dir.file("none.onnx").string() +
+           " -o " + out,
+       1, "none.onnx: no such file"},
+      {"simplify " + std::string(SUIBOKU_MODELS_DIR) +
+           "/simplifier_reference/96x128_input.png --model " + garbage + " -o " + out,
+       1, "garbage.obj: not an ONNX model"},
+      {"simplify x.png --threshold 2 -o " + out, 2, "--threshold"},
   };
   for (const Case& c : cases) {
     const CliRun r = cli(c.args);

@@ -133,6 +133,40 @@ TEST(Lines, CubeBackEdgesAreHiddenAndFrontCreasesDrawn) {
   }
 }
 
+TEST(Lines, ACubeWithEveryLineTypeDrawsOnlyItsCreases) {
+  // Averaged corner normals would put false contours across the faces; the faces touching the
+  // creases carry no smooth-surface lines.
+  for (int n : {1, 4}) {
+    const Mesh m = test::make_cube(1.0f, n);
+    OrbitView view;
+    view.azimuth_deg = 35.0;
+    view.elevation_deg = 25.0;
+    const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 512, 512);
+    const LineSet lines = extract_lines(m, compute_curvature(m), cam);
+    ASSERT_FALSE(lines.polylines.empty());
+    for (const Polyline& p : lines.polylines) EXPECT_EQ(p.type, LineType::Crease) << n;
+  }
+}
+
+TEST(Lines, SharpEdgesWhoseNormalsFitTheirFacesKeepTheirContours) {
+  // A 12-sided cylinder: neighbouring faces turn by 30°, so at a 25° crease angle every
+  // lengthwise edge is a crease, yet each vertex normal is only 15° off its faces. The surface
+  // is still smooth enough for contours, and they are drawn (two silhouette lines down its sides).
+  const Mesh m = test::make_cylinder(0.5f, 2.0f, 12, 8);
+  LineOptions oc = only(LineType::Contour);
+  oc.crease_angle_deg = 25.0f;
+  ASSERT_EQ(crease_edges(m, oc.crease_angle_deg).size(), 12u * 8u);
+  OrbitView view;
+  view.azimuth_deg = 7.0;
+  const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 512, 512);
+  float length = 0.0f;
+  for (const Polyline& p : extract_lines(m, compute_curvature(m), cam, oc).polylines)
+    length += image_length(p);
+  const float height_px = static_cast<float>(
+      (cam.project(Eigen::Vector3d(0, 1, 0)) - cam.project(Eigen::Vector3d(0, -1, 0))).norm());
+  EXPECT_GT(length, 1.5f * height_px);
+}
+
 TEST(Lines, TorusHasSuggestiveContoursOnItsInnerSide) {
   const float R = 1.0f, r = 0.4f;
   const Mesh m = test::make_torus(R, r, 256, 128);

@@ -1,0 +1,37 @@
+// suiboku-cli simplify IN.png -o OUT.png [--model PATH] [--threshold T] [--compare SIDE.png]
+// Runs the contour simplifier (core/simplifier.hpp) on a line drawing and writes the binary
+// result (black ink on white) for the vectorizer.
+#include <iostream>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/commands.hpp"
+#include "core/image_io.hpp"
+#include "core/simplifier.hpp"
+
+namespace suiboku::cli {
+
+int run_simplify(int argc, char** argv) {
+  const Arguments args(
+      argc, argv, 2, {{"-o", true}, {"--model", true}, {"--threshold", true}, {"--compare", true}});
+  if (args.positional().size() != 1) throw UsageError("simplify needs exactly one input image");
+  const std::string out = args.required("-o");
+  const auto threshold = args.number("--threshold", 0.0, 1.0);
+  const std::string model = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
+  const cv::Mat input = read_gray_image(args.positional()[0]);
+  const Simplifier simplifier(model);
+  const cv::Mat simplified = threshold ? simplifier.simplify(input, static_cast<float>(*threshold))
+                                       : simplifier.simplify(input);
+  write_png(out, simplified);
+  if (const auto compare = args.value("--compare")) {
+    // Input and output side by side, with a grey rule between them.
+    cv::Mat side(input.rows, 2 * input.cols + 4, CV_8UC1, cv::Scalar(160));
+    input.copyTo(side(cv::Rect(0, 0, input.cols, input.rows)));
+    simplified.copyTo(side(cv::Rect(input.cols + 4, 0, input.cols, input.rows)));
+    write_png(*compare, side);
+  }
+  std::cout << "wrote " << out << " (" << input.cols << "x" << input.rows << ", model " << model
+            << ")\n";
+  return 0;
+}
+
+}  // namespace suiboku::cli

@@ -1,0 +1,65 @@
+#include "core/training_pairs.hpp"
+
+#include "core/depth_buffer.hpp"
+#include "core/line_filters.hpp"
+#include "core/raster.hpp"
+#include "core/visibility.hpp"
+
+namespace suiboku {
+namespace {
+
+// Every line type: boundaries and creases (a teapot's rim, a CAD part's edges) are strokes an
+// ink painter keeps, so the network sees them in both images.
+LineOptions all_lines() {
+  return LineOptions{};
+}
+
+}  // namespace
+
+TrainingPairRenderer::TrainingPairRenderer(const Mesh& mesh, const TrainingTargetOptions& options)
+    : mesh_(mesh),
+      options_(options),
+      curv_(compute_curvature(mesh)),
+      smoothed_(smooth_mesh(mesh, options.smoothing)),
+      smoothed_curv_(compute_curvature(smoothed_)) {
+  // Thresholds of the target are in units of the ORIGINAL mesh's feature size, so that smoothing
+  // (which flattens the curvature histogram) does not loosen them.
+  smoothed_curv_.feature_size = curv_.feature_size;
+}
+
+TrainingPair TrainingPairRenderer::render(const Camera& camera) const {
+  TrainingPair pair;
+  const LineSet rough = remove_hidden_lines(extract_lines(mesh_, curv_, camera, all_lines()),
+                                            camera, rasterize_depth(mesh_, camera));
+  pair.input = render_lines(rough, camera.width, camera.height);
+
+  LineOptions strict = all_lines();
+  strict.sc_threshold = options_.sc_threshold;
+  strict.ar_threshold = options_.ar_threshold;
+  strict.ar_min_ndotv = options_.ar_min_ndotv;
+  strict.fade = false;
+  LineSet clean = remove_hidden_lines(extract_lines(smoothed_, smoothed_curv_, camera, strict),
+                                      camera, rasterize_depth(smoothed_, camera));
+  remove_hidden_polylines(clean);
+  const float scale = static_cast<float>(std::max(camera.width, camera.height)) / 1024.0f;
+  // Short SC and AR pieces are the clutter; contours, boundaries and creases stay whatever their
+  // length (visibility and trimming cut a silhouette into short pieces that all belong to it).
+  remove_short_polylines(clean, options_.min_length_px * scale,
+                         LineTypeSet{}.add(LineType::Suggestive).add(LineType::ApparentRidge));
+  make_opaque(clean);
+  RasterOptions uniform;
+  uniform.width_px.fill(options_.width_px * scale);
+  pair.target = render_lines(clean, camera.width, camera.height, uniform);
+  return pair;
+}
+
+OrbitView random_training_view(std::mt19937& rng) {
+  std::uniform_real_distribution<double> az(0.0, 360.0), el(-20.0, 50.0), dist(3.0, 6.0);
+  OrbitView v;
+  v.azimuth_deg = az(rng);
+  v.elevation_deg = el(rng);
+  v.distance_radii = dist(rng);
+  return v;
+}
+
+}  // namespace suiboku

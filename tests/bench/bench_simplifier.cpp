@@ -1,0 +1,57 @@
+// Simplifier inference through OpenCV DNN on the shipped model, on the bunny's rough drawing.
+// "First" is the first forward of a fresh Net at that size (buffer allocation included),
+// "Steady" every later one. OpenCV uses all cores (2 here).
+#include <benchmark/benchmark.h>
+
+#include "core/curvature.hpp"
+#include "core/depth_buffer.hpp"
+#include "core/lines.hpp"
+#include "core/mesh_io.hpp"
+#include "core/raster.hpp"
+#include "core/simplifier.hpp"
+#include "core/visibility.hpp"
+
+using namespace suiboku;
+
+namespace {
+
+cv::Mat bunny_drawing(int size) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  const Curvature c = compute_curvature(m);
+  OrbitView view;
+  view.azimuth_deg = 30.0;
+  view.elevation_deg = 10.0;
+  const Camera cam = orbit_camera(view, m.center, m.radius, m.V, size, size);
+  return render_lines(remove_hidden_lines(extract_lines(m, c, cam), cam, rasterize_depth(m, cam)),
+                      size, size);
+}
+
+const std::filesystem::path kModel = std::filesystem::path(SUIBOKU_MODELS_DIR) / "simplifier.onnx";
+
+void BM_SimplifierSteady(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const cv::Mat img = bunny_drawing(size);
+  const Simplifier net(kModel);
+  benchmark::DoNotOptimize(net.run(img));  // warm: buffers for this size
+  for (auto _ : state) benchmark::DoNotOptimize(net.run(img));
+}
+BENCHMARK(BM_SimplifierSteady)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SimplifierFirst(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  const cv::Mat img = bunny_drawing(size);
+  for (auto _ : state) {
+    state.PauseTiming();
+    const Simplifier net(kModel);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(net.run(img));
+  }
+}
+BENCHMARK(BM_SimplifierFirst)
+    ->Arg(512)
+    ->Arg(1024)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
+
+}  // namespace
