@@ -17,13 +17,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 
 
-def run(net, gray, mean, std):
+def run(net, gray, mean, std, threshold):
     h, w = gray.shape
     H, W = (h + 7) // 8 * 8, (w + 7) // 8 * 8
     padded = cv2.copyMakeBorder(gray, 0, H - h, 0, W - w, cv2.BORDER_CONSTANT, value=255)
     net.setInput(cv2.dnn.blobFromImage(padded, 1.0 / (255.0 * std), (W, H), 255.0 * mean))
     out = net.forward()[0, 0, :h, :w]
-    return np.where(out < 0.5, 0, 255).astype(np.uint8)
+    return np.where(out < threshold, 0, 255).astype(np.uint8)
 
 
 def label(img, text):
@@ -40,7 +40,7 @@ def main():
     ap.add_argument("--bunny", default="", help="rough bunny drawing (PNG) to simplify as well")
     args = ap.parse_args()
     meta = json.load(open(os.path.splitext(args.model)[0] + ".json"))
-    mean, std = meta["input_mean"], meta["input_std"]
+    mean, std, thr = meta["input_mean"], meta["input_std"], meta.get("threshold", 0.5)
     net = cv2.dnn.readNetFromONNX(args.model)
 
     rows = []
@@ -56,7 +56,7 @@ def main():
             path = sorted(glob.glob(os.path.join(args.data, "test", f"{stem}_*_input.png")))[0]
         rough = cv2.imread(path, cv2.IMREAD_GRAYSCALE)
         target = cv2.imread(path.replace("_input.png", "_target.png"), cv2.IMREAD_GRAYSCALE)
-        out = run(net, rough, mean, std)
+        out = run(net, rough, mean, std, thr)
         tiles = [label(cv2.resize(t, (384, 384), interpolation=cv2.INTER_AREA), f"{name} ({stem})")
                  for t, name in ((rough, "input"), (out, "output"), (target, "target"))]
         rows.append(np.hstack(tiles))
@@ -64,7 +64,7 @@ def main():
         cv2.imwrite(os.path.join(args.out, "simplifier_examples.png"), np.vstack(rows))
     if args.bunny:
         rough = cv2.imread(args.bunny, cv2.IMREAD_GRAYSCALE)
-        out = run(net, rough, mean, std)
+        out = run(net, rough, mean, std, thr)
         pair = np.hstack([label(cv2.resize(rough, (640, 640), interpolation=cv2.INTER_AREA), "rough OC+SC+AR"),
                           label(cv2.resize(out, (640, 640), interpolation=cv2.INTER_AREA), "simplified")])
         cv2.imwrite(os.path.join(args.out, "simplifier_bunny.png"), pair)
