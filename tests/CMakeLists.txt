@@ -20,6 +20,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_raster.cpp
     core/test_shading.cpp
     core/test_simplifier.cpp
+    core/test_training_pairs.cpp
     core/test_visibility.cpp
   )
   target_link_libraries(suiboku_core_tests PRIVATE suiboku_test_support GTest::gtest_main)

@@ -184,6 +184,11 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
            "/simplifier_reference/96x128_input.png --model " + garbage + " -o " + out,
        1, "garbage.obj: not an ONNX model"},
       {"simplify x.png --threshold 2 -o " + out, 2, "--threshold"},
+      {"training-pairs " + kBunny + " --views 0 -o " + dir.path().string(), 2,
+       "--views: 0 is out of range"},
+      {"training-pairs " + kBunny + " -o " + dir.file("nodir").string(), 1,
+       "nodir: output directory does not exist"},
+      {"training-pairs " + garbage + " -o " + dir.path().string(), 1, "garbage.obj"},
   };
   for (const Case& c : cases) {
     const CliRun r = cli(c.args);

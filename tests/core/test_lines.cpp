@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/depth_buffer.hpp"
+#include "core/line_filters.hpp"
 #include "core/mesh_io.hpp"
 #include "core/visibility.hpp"
 #include "tests/support/shapes.hpp"
@@ -17,13 +18,6 @@ LineSet visible_lines(const Mesh& m, const Curvature& c, const Camera& cam,
                       const LineOptions& opt) {
   const LineSet all = extract_lines(m, c, cam, opt);
   return remove_hidden_lines(all, cam, rasterize_depth(m, cam));
-}
-
-float image_length(const Polyline& p) {
-  float len = 0.0f;
-  for (std::size_t i = 0; i + 1 < p.image.size(); ++i) len += (p.image[i + 1] - p.image[i]).norm();
-  if (p.closed && p.image.size() > 2) len += (p.image.front() - p.image.back()).norm();
-  return len;
 }
 
 LineOptions only(LineType t) {
