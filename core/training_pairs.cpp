@@ -1,6 +1,5 @@
 #include "core/training_pairs.hpp"
 
-#include "core/depth_buffer.hpp"
 #include "core/line_filters.hpp"
 #include "core/raster.hpp"
 #include "core/visibility.hpp"
@@ -29,8 +28,7 @@ TrainingPairRenderer::TrainingPairRenderer(const Mesh& mesh, const TrainingTarge
 
 TrainingPair TrainingPairRenderer::render(const Camera& camera) const {
   TrainingPair pair;
-  const LineSet rough = remove_hidden_lines(extract_lines(mesh_, curv_, camera, all_lines()),
-                                            camera, rasterize_depth(mesh_, camera));
+  const LineSet rough = extract_visible_lines(mesh_, curv_, camera, all_lines());
   pair.input = render_lines(rough, camera.width, camera.height);
 
   LineOptions strict = all_lines();
@@ -38,8 +36,7 @@ TrainingPair TrainingPairRenderer::render(const Camera& camera) const {
   strict.ar_threshold = options_.ar_threshold;
   strict.ar_min_ndotv = options_.ar_min_ndotv;
   strict.fade = false;
-  LineSet clean = remove_hidden_lines(extract_lines(smoothed_, smoothed_curv_, camera, strict),
-                                      camera, rasterize_depth(smoothed_, camera));
+  LineSet clean = extract_visible_lines(smoothed_, smoothed_curv_, camera, strict);
   remove_hidden_polylines(clean);
   const float scale = static_cast<float>(std::max(camera.width, camera.height)) / 1024.0f;
   // Short SC and AR pieces are the clutter; contours, boundaries and creases stay whatever their

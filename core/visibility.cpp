@@ -143,4 +143,10 @@ LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const De
   return out;
 }
 
+LineSet extract_visible_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                              const LineOptions& options) {
+  return remove_hidden_lines(extract_lines(mesh, curv, camera, options), camera,
+                             rasterize_depth(mesh, camera));
+}
+
 }  // namespace suiboku

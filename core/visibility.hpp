@@ -24,4 +24,9 @@ bool point_visible(const Eigen::Vector3f& world, const Camera& camera, const Dep
 LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,
                             const VisibilityOptions& options = {});
 
+// The usual composition: extract_lines, then a depth buffer of the same mesh, then
+// remove_hidden_lines (hidden pieces kept, marked).
+LineSet extract_visible_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                              const LineOptions& options = {});
+
 }  // namespace suiboku

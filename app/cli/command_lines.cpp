@@ -8,7 +8,6 @@
 #include "app/cli/camera_options.hpp"
 #include "app/cli/commands.hpp"
 #include "core/curvature.hpp"
-#include "core/depth_buffer.hpp"
 #include "core/image_io.hpp"
 #include "core/lines.hpp"
 #include "core/lines_io.hpp"
@@ -65,9 +64,7 @@ int run_lines(int argc, char** argv) {
   const Mesh mesh = load_mesh(mesh_path);
   const Camera camera = camera_from_arguments(args, mesh);
   const Curvature curv = compute_curvature(mesh);
-  const LineSet all = extract_lines(mesh, curv, camera, options);
-  const DepthBuffer depth = rasterize_depth(mesh, camera);
-  const LineSet lines = remove_hidden_lines(all, camera, depth);
+  const LineSet lines = extract_visible_lines(mesh, curv, camera, options);
 
   RasterOptions raster;
   raster.draw_hidden = args.has("--hidden");

@@ -4,7 +4,6 @@
 #include <benchmark/benchmark.h>
 
 #include "core/curvature.hpp"
-#include "core/depth_buffer.hpp"
 #include "core/lines.hpp"
 #include "core/mesh_io.hpp"
 #include "core/raster.hpp"
@@ -22,8 +21,7 @@ cv::Mat bunny_drawing(int size) {
   view.azimuth_deg = 30.0;
   view.elevation_deg = 10.0;
   const Camera cam = orbit_camera(view, m.center, m.radius, m.V, size, size);
-  return render_lines(remove_hidden_lines(extract_lines(m, c, cam), cam, rasterize_depth(m, cam)),
-                      size, size);
+  return render_lines(extract_visible_lines(m, c, cam), size, size);
 }
 
 const std::filesystem::path kModel = std::filesystem::path(SUIBOKU_MODELS_DIR) / "simplifier.onnx";

@@ -14,12 +14,6 @@ using namespace suiboku;
 
 namespace {
 
-LineSet visible_lines(const Mesh& m, const Curvature& c, const Camera& cam,
-                      const LineOptions& opt) {
-  const LineSet all = extract_lines(m, c, cam, opt);
-  return remove_hidden_lines(all, cam, rasterize_depth(m, cam));
-}
-
 LineOptions only(LineType t) {
   LineOptions o;
   o.types = LineTypeSet{}.add(t);
@@ -39,7 +33,7 @@ TEST(Lines, SphereContourIsACircleOfTheExpectedRadiusOrthographic) {
   view.fit_margin = -1.0;
   Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
   cam.focal_px = 450.0;  // pixels per unit: the circle's radius is 450 px
-  const LineSet lines = visible_lines(m, c, cam, only(LineType::Contour));
+  const LineSet lines = extract_visible_lines(m, c, cam, only(LineType::Contour));
   ASSERT_EQ(lines.polylines.size(), 1u);  // one chain, all visible
   const Polyline& oc = lines.polylines[0];
   EXPECT_TRUE(oc.closed);
@@ -71,7 +65,7 @@ TEST(Lines, CubeBackEdgesAreHiddenAndFrontCreasesDrawn) {
   view.azimuth_deg = 35.0;
   view.elevation_deg = 25.0;
   const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
-  const LineSet lines = visible_lines(m, c, cam, only(LineType::Crease));
+  const LineSet lines = extract_visible_lines(m, c, cam, only(LineType::Crease));
 
   // Expected by another route: on a convex solid an edge is seen iff one of its two faces faces
   // the eye. Classify each of the 12 cube edges by its two face normals.
@@ -169,7 +163,7 @@ TEST(Lines, TorusHasSuggestiveContoursOnItsInnerSide) {
   view.azimuth_deg = 10.0;
   view.elevation_deg = 35.0;  // oblique
   const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
-  const LineSet lines = visible_lines(m, c, cam, only(LineType::Suggestive));
+  const LineSet lines = extract_visible_lines(m, c, cam, only(LineType::Suggestive));
   float inner = 0.0f, outer = 0.0f;
   for (const Polyline& p : lines.polylines) {
     if (!p.visible) continue;
@@ -230,7 +224,8 @@ TEST(Lines, BunnyLinesAreStableFromRunToRun) {
   view.azimuth_deg = 30.0;
   view.elevation_deg = 10.0;
   const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
-  const LineSet a = visible_lines(m, c1, cam, {}), b = visible_lines(m, c2, cam, {});
+  const LineSet a = extract_visible_lines(m, c1, cam, {}),
+                b = extract_visible_lines(m, c2, cam, {});
   ASSERT_EQ(a.polylines.size(), b.polylines.size());
   for (std::size_t i = 0; i < a.polylines.size(); ++i) {
     EXPECT_EQ(a.polylines[i].type, b.polylines[i].type);
