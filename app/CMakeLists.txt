@@ -6,6 +6,9 @@ add_executable(suiboku-cli
   cli/command_render.cpp
   cli/command_simplify.cpp
   cli/command_training_pairs.cpp
+  cli/command_vectorize.cpp
+  cli/command_paint.cpp
+  cli/command_info.cpp
 )
 target_link_libraries(suiboku-cli PRIVATE suiboku_core)
 target_compile_definitions(suiboku-cli PRIVATE

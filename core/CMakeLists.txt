@@ -2,8 +2,10 @@ add_library(suiboku_core STATIC
   atomic_file.cpp
   camera.cpp
   camera_io.cpp
+  corners.cpp
   curvature.cpp
   depth_buffer.cpp
+  file_hash.cpp
   image_io.cpp
   line_chaining.cpp
   line_filters.cpp
@@ -12,16 +14,27 @@ add_library(suiboku_core STATIC
   mesh.cpp
   mesh_io.cpp
   mesh_smoothing.cpp
+  paint_pipeline.cpp
+  polyline2d.cpp
+  polylines_io.cpp
+  project.cpp
   raster.cpp
   shading.cpp
+  silhouette.cpp
   simplifier.cpp
+  skeleton_chains.cpp
+  stroke_edits.cpp
+  strokes.cpp
+  thickness.cpp
+  thinning.cpp
   training_pairs.cpp
+  vectorize.cpp
   visibility.cpp
 )
 target_include_directories(suiboku_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(suiboku_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(suiboku_core
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS}
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_compile_options(suiboku_core PRIVATE ${SUIBOKU_WARNINGS})
 set_target_properties(suiboku_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace suiboku {
 
@@ -34,7 +35,7 @@ DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthO
 namespace {
 
 // Scans one triangle (pixel positions a, b, c; nearness w0, w1, w2) into the buffer. Rows are
-// cut to the covered run directly: edge k is crossed at x = A_k + B_k·y, so a row costs three
+// cut to the covered run directly from the three edge crossings, so a row costs three
 // multiply-adds whatever its length, and pixels outside the triangle are never visited.
 void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
                    float w0, float w1, float w2, float area, int f, DepthBuffer& db) {
@@ -55,19 +56,30 @@ void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eig
   const float wc = w2 + lc[0] * (w0 - w2) + lc[1] * (w1 - w2);
   const float wx = lx[0] * (w0 - w2) + lx[1] * (w1 - w2);
   const float wy = ly[0] * (w0 - w2) + ly[1] * (w1 - w2);
-  float A[3] = {0.0f, 0.0f, 0.0f}, B[3] = {0.0f, 0.0f, 0.0f};
-  for (int k = 0; k < 3; ++k)
-    if (lx[k] != 0.0f) A[k] = -lc[k] / lx[k], B[k] = -ly[k] / lx[k];
+  // Edge k (opposite corner k) crossed at x = p.x + (y − p.y)·s, with its end points p, q in a
+  // canonical order: the two triangles that share an edge then compute bit-identical crossings,
+  // and a pixel centre on it belongs to both — never to neither (a pinhole in the surface).
+  const Eigen::Vector2f* corner[3] = {&a, &b, &c};
+  Eigen::Vector2f P[3];
+  float S[3] = {0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector2f* p = corner[(k + 1) % 3];
+    const Eigen::Vector2f* q = corner[(k + 2) % 3];
+    if (std::tie(q->y(), q->x()) < std::tie(p->y(), p->x())) std::swap(p, q);
+    P[k] = *p;
+    if (q->y() != p->y()) S[k] = (q->x() - p->x()) / (q->y() - p->y());
+  }
   for (int y = y0; y <= y1; ++y) {
     const float py = static_cast<float>(y) + 0.5f;
     float lo = static_cast<float>(x0) + 0.5f, hi = static_cast<float>(x1) + 0.5f;  // pixel centres
     for (int k = 0; k < 3; ++k) {
+      // A horizontal edge bounds only the rows, which y0..y1 and the other edges already do.
+      if (lx[k] == 0.0f) continue;
+      const float x = P[k].x() + (py - P[k].y()) * S[k];
       if (lx[k] > 0.0f)
-        lo = std::max(lo, A[k] + B[k] * py);
-      else if (lx[k] < 0.0f)
-        hi = std::min(hi, A[k] + B[k] * py);
-      else if (lc[k] + ly[k] * py < 0.0f)
-        hi = -1.0f;
+        lo = std::max(lo, x);
+      else
+        hi = std::min(hi, x);
     }
     if (lo > hi) continue;
     const int first = static_cast<int>(std::ceil(lo - 0.5f)),

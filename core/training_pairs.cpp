@@ -1,5 +1,7 @@
 #include "core/training_pairs.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/line_filters.hpp"
 #include "core/raster.hpp"
 #include "core/visibility.hpp"
@@ -11,6 +13,26 @@ namespace {
 // ink painter keeps, so the network sees them in both images.
 LineOptions all_lines() {
   return LineOptions{};
+}
+
+// Drops the polylines of `types` with fewer than `fraction` of their points within `max_px` of ink
+// in `support` (white paper, dark lines).
+void remove_unsupported_polylines(LineSet& lines, const cv::Mat& support, float max_px,
+                                  float fraction, LineTypeSet types) {
+  cv::Mat distance;
+  cv::distanceTransform(support >= 128, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const auto supported = [&](const Polyline& line) {
+    if (!types.has(line.type)) return true;
+    std::size_t near = 0;
+    for (const Eigen::Vector2f& p : line.image) {
+      const int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
+      if (x >= 0 && y >= 0 && x < distance.cols && y < distance.rows &&
+          distance.at<float>(y, x) <= max_px)
+        ++near;
+    }
+    return static_cast<float>(near) >= fraction * static_cast<float>(line.image.size());
+  };
+  std::erase_if(lines.polylines, [&](const Polyline& l) { return !supported(l); });
 }
 
 }  // namespace
@@ -36,13 +58,19 @@ TrainingPair TrainingPairRenderer::render(const Camera& camera) const {
   strict.ar_threshold = options_.ar_threshold;
   strict.ar_min_ndotv = options_.ar_min_ndotv;
   strict.fade = false;
-  LineSet clean = extract_visible_lines(smoothed_, smoothed_curv_, camera, strict);
-  remove_hidden_polylines(clean);
   const float scale = static_cast<float>(std::max(camera.width, camera.height)) / 1024.0f;
+  const LineTypeSet smooth_types =
+      LineTypeSet{}.add(LineType::Suggestive).add(LineType::ApparentRidge);
+  LineSet coarse = extract_visible_lines(smoothed_, smoothed_curv_, camera, strict);
+  remove_hidden_polylines(coarse);
+  LineSet clean = extract_visible_lines(mesh_, curv_, camera, strict);
+  remove_hidden_polylines(clean);
+  remove_unsupported_polylines(clean, render_lines(coarse, camera.width, camera.height),
+                               options_.support_px * scale, options_.support_fraction,
+                               smooth_types);
   // Short SC and AR pieces are the clutter; contours, boundaries and creases stay whatever their
   // length (visibility and trimming cut a silhouette into short pieces that all belong to it).
-  remove_short_polylines(clean, options_.min_length_px * scale,
-                         LineTypeSet{}.add(LineType::Suggestive).add(LineType::ApparentRidge));
+  remove_short_polylines(clean, options_.min_length_px * scale, smooth_types);
   make_opaque(clean);
   RasterOptions uniform;
   uniform.width_px.fill(options_.width_px * scale);

@@ -1,11 +1,14 @@
 // Training pairs for the contour simplifier (paper §IV.B; models/simplifier.md): for a mesh and a
 // camera, the ROUGH drawing the pipeline makes (visible OC + SC + AR, boundaries and creases at
 // the default thresholds, faded, clutter included) and the computed TARGET an ink painter would
-// keep:
-//   - the lines of the mesh after Taubin smoothing (small-scale detail gone),
-//   - with stricter SC / AR thresholds, no ARs in the contour band (|n·v| < ar_min_ndotv, where
-//     they only double the outline),
-//   - visible chains only, no SC or AR chain shorter than min_length_px,
+// keep, drawn on the ORIGINAL geometry so that every target line lies exactly on an input line:
+//   - OC, boundaries and creases as in the input;
+//   - SC and AR at stricter thresholds, no ARs in the contour band (|n·v| < ar_min_ndotv, where
+//     they only double the outline);
+//   - of those, only the chains the coarser feature scale also has: at least support_fraction of
+//     a chain's points lie within support_px of a line of the Taubin-smoothed mesh (small-scale
+//     detail has no such support);
+//   - visible chains only, no SC or AR chain shorter than min_length_px;
 //   - opaque, one uniform width.
 // Nothing is drawn by hand.
 #pragma once
@@ -26,6 +29,8 @@ struct TrainingTargetOptions {
   float sc_threshold = 0.04f;  // 4 × the default
   float ar_threshold = 0.4f;   // 4 × the default
   float ar_min_ndotv = 0.3f;
+  float support_px = 6.0f;      // at 1024 px; scales with the image size
+  float support_fraction = 0.5f;
   float min_length_px = 40.0f;  // at 1024 px; scales with the image size
   float width_px = 2.5f;        // at 1024 px; scales with the image size
 };

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git clang-format
-  libeigen3-dev libassimp-dev nlohmann-json3-dev
+  libeigen3-dev libassimp-dev nlohmann-json3-dev libssl-dev
   libopencv-dev libopencv-contrib-dev
   libnlopt-cxx-dev libserialport-dev
   qt6-base-dev libqt6svg6-dev libqt6opengl6-dev

@@ -17,13 +17,19 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_line_chaining.cpp
     core/test_lines.cpp
     core/test_mesh.cpp
+    core/test_project.cpp
     core/test_raster.cpp
     core/test_shading.cpp
+    core/test_silhouette.cpp
     core/test_simplifier.cpp
+    core/test_stroke_edits.cpp
+    core/test_thickness.cpp
     core/test_training_pairs.cpp
+    core/test_vectorize.cpp
     core/test_visibility.cpp
   )
-  target_link_libraries(suiboku_core_tests PRIVATE suiboku_test_support GTest::gtest_main)
+  target_link_libraries(suiboku_core_tests PRIVATE suiboku_test_support GTest::gtest_main
+    nlohmann_json::nlohmann_json)
   target_compile_options(suiboku_core_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 

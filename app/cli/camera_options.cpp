@@ -10,7 +10,7 @@ std::vector<Flag> camera_flags() {
           {"--camera", true},  {"--size", true},      {"--save-camera", true}};
 }
 
-Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {
+CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh) {
   int width = 1024, height = 1024;
   if (const auto size = args.value("--size")) std::tie(width, height) = parse_size(*size, "--size");
 
@@ -46,7 +46,7 @@ Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {
     camera = orbit_camera(view, mesh.center, mesh.radius, mesh.V, width, height);
   }
   if (const auto save = args.value("--save-camera")) save_camera_file(*save, camera, orbit);
-  return camera;
+  return {camera, orbit};
 }
 
 }  // namespace suiboku::cli

@@ -3,6 +3,7 @@
 //   --size W[xH]  --save-camera FILE
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "app/cli/arguments.hpp"
@@ -13,7 +14,15 @@ namespace suiboku::cli {
 
 std::vector<Flag> camera_flags();
 
+struct CameraChoice {
+  Camera camera;
+  std::optional<OrbitView> orbit;  // when the camera came from an orbit view
+};
+
 // Builds the camera the flags ask for around `mesh`, saving it when --save-camera is given.
-Camera camera_from_arguments(const Arguments& args, const Mesh& mesh);
+CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh);
+inline Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {
+  return camera_choice_from_arguments(args, mesh).camera;
+}
 
 }  // namespace suiboku::cli

@@ -8,5 +8,8 @@ int run_lines(int argc, char** argv);           // suiboku-cli lines MESH ... -o
 int run_render(int argc, char** argv);          // suiboku-cli render MESH ... -o OUT.png
 int run_training_pairs(int argc, char** argv);  // suiboku-cli training-pairs MESH ... -o DIR
 int run_simplify(int argc, char** argv);        // suiboku-cli simplify IN.png -o OUT.png
+int run_vectorize(int argc, char** argv);       // suiboku-cli vectorize IN.png -o OUT.json
+int run_paint(int argc, char** argv);           // suiboku-cli paint MESH ... -o OUT.suiboku
+int run_info(int argc, char** argv);            // suiboku-cli info FILE
 
 }  // namespace suiboku::cli

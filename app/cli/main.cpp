@@ -18,6 +18,11 @@ constexpr const char* kUsage =
     "  render MESH [camera] -o OUT.png\n"
     "  simplify IN.png -o OUT.png [--model PATH] [--threshold T] [--compare SIDE_BY_SIDE.png]\n"
     "  training-pairs MESH [--views N] [--seed S] [--size W[xH]] [--prefix NAME] -o DIR\n"
+    "  vectorize IN.png [--mu 160] [--min-length PX] -o POLYLINES.json [--preview OUT.png]\n"
+    "  paint MESH [camera] [--mu 160] [--pick outside|all|none] [--simplifier neural|none]\n"
+    "        [--model PATH] [--threshold T] -o PROJECT.suiboku [--rough PNG] [--simplified PNG]\n"
+    "        [--preview PNG]\n"
+    "  info FILE (a .suiboku project or a mesh)\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
@@ -31,6 +36,9 @@ int main(int argc, char** argv) {
     if (command == "render") return suiboku::cli::run_render(argc, argv);
     if (command == "training-pairs") return suiboku::cli::run_training_pairs(argc, argv);
     if (command == "simplify") return suiboku::cli::run_simplify(argc, argv);
+    if (command == "vectorize") return suiboku::cli::run_vectorize(argc, argv);
+    if (command == "paint") return suiboku::cli::run_paint(argc, argv);
+    if (command == "info") return suiboku::cli::run_info(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

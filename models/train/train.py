@@ -232,18 +232,23 @@ def evaluate(onnx_path, data, mean, std, tolerance=2, threshold=0.5, limit=None)
     net = cv2.dnn.readNetFromONNX(onnx_path)
     totals = np.zeros(4, dtype=np.int64)
     base = np.zeros(4, dtype=np.int64)
+    base_any = np.zeros(4, dtype=np.int64)
     data = spread_sample(data, limit)
     for rough, target, _ in data:
         out = run_opencv(net, (rough * 255.0 + 0.5).astype(np.uint8), mean, std)
         totals += f1_scores(out < threshold, target < 0.5, tolerance)
-        base += f1_scores(rough < 0.5, target < 0.5, tolerance)  # the rough drawing as its own output
+        # Baselines: the rough drawing itself as the output, binarised at half ink and at any ink
+        # (the faint, faded clutter included).
+        base += f1_scores(rough < 0.5, target < 0.5, tolerance)
+        base_any += f1_scores(rough < 0.98, target < 0.5, tolerance)
 
     def f1(t):
         p = t[1] / max(t[0], 1)
         r = t[3] / max(t[2], 1)
         return {"precision": float(p), "recall": float(r), "f1": float(2 * p * r / max(p + r, 1e-12))}
 
-    return {**f1(totals), "images": len(data), "rough_input_as_output": f1(base)}
+    return {**f1(totals), "images": len(data), "rough_input_as_output": f1(base),
+            "rough_any_ink_as_output": f1(base_any)}
 
 
 # ---------------------------------------------------------------------------------------------

@@ -1,0 +1,64 @@
+// suiboku-cli info FILE
+// Validates a project (.suiboku) or a mesh and prints its summary; a project's warnings (a
+// changed or missing mesh) go to stderr. Invalid files exit with status 1.
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/commands.hpp"
+#include "core/file_hash.hpp"
+#include "core/mesh_io.hpp"
+#include "core/project.hpp"
+
+namespace suiboku::cli {
+namespace {
+
+void print_project(const std::string& path) {
+  const LoadedProject loaded = load_project(path);
+  const Project& p = loaded.project;
+  for (const std::string& w : loaded.warnings) std::cerr << "suiboku-cli: warning: " << w << '\n';
+  std::size_t outside = 0, drawn = 0, closed = 0;
+  for (const Stroke& s : p.strokes.strokes) {
+    outside += s.region == Region::Outside;
+    drawn += s.origin == StrokeOrigin::Drawn;
+    closed += s.shape.closed;
+  }
+  std::cout << "project " << path << " (version " << kProjectVersion << ")\n"
+            << "  mesh        " << p.mesh_path.string() << "\n"
+            << "  sha256      " << p.mesh_sha256 << "\n"
+            << "  image       " << p.camera.width << "x" << p.camera.height << ' '
+            << (p.camera.projection == Projection::Perspective ? "perspective" : "orthographic")
+            << "\n"
+            << "  simplifier  " << simplifier_mode_name(p.options.simplifier)
+            << (p.simplifier_model.empty() ? "" : " (" + p.simplifier_model + ")") << "\n"
+            << "  mu          " << p.options.vectorize.mu << "\n"
+            << "  polylines   " << p.polylines.size() << "\n"
+            << "  strokes     " << p.strokes.strokes.size() << " (" << p.strokes.num_picked()
+            << " picked, " << outside << " outside, " << drawn << " drawn, " << closed
+            << " closed)\n";
+}
+
+void print_mesh(const std::string& path) {
+  const Mesh m = load_mesh(path);
+  std::cout << "mesh " << path << "\n"
+            << "  vertices    " << m.num_vertices() << "\n"
+            << "  faces       " << m.num_faces() << "\n"
+            << "  closed      " << (m.closed_outward ? "yes (outward)" : "no") << "\n"
+            << "  radius      " << m.radius << "\n"
+            << "  sha256      " << sha256_file(path) << "\n";
+}
+
+}  // namespace
+
+int run_info(int argc, char** argv) {
+  const Arguments args(argc, argv, 2, {});
+  if (args.positional().size() != 1) throw UsageError("info needs exactly one FILE");
+  const std::string path = args.positional()[0];
+  if (std::filesystem::path(path).extension() == ".suiboku")
+    print_project(path);
+  else
+    print_mesh(path);
+  return 0;
+}
+
+}  // namespace suiboku::cli

@@ -1,0 +1,21 @@
+// Polyline2D: an image-space polyline, the vectorizer's output and the shape of a stroke.
+//
+//   points  k pixel positions (x right, y down; pixel (c, r) has its centre at (c + 0.5, r + 0.5))
+//   closed  the last point joins the first
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace suiboku {
+
+struct Polyline2D {
+  std::vector<Eigen::Vector2f> points;
+  bool closed = false;
+  bool operator==(const Polyline2D&) const = default;
+};
+
+// Length in pixels (the closing segment included for loops).
+float polyline_length(const Polyline2D& line);
+
+}  // namespace suiboku
