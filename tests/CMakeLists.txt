@@ -13,6 +13,7 @@ if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_core_tests
     core/test_atomic_file.cpp
     core/test_camera.cpp
+    core/test_corners.cpp
     core/test_curvature.cpp
     core/test_line_chaining.cpp
     core/test_lines.cpp

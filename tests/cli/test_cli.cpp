@@ -140,6 +140,85 @@ TEST(Cli, SimplifyCleansALineDrawing) {
   EXPECT_GT(cv::countNonZero(b == 0), 100);               // it kept lines
 }
 
+TEST(Cli, VectorizeWritesPolylinesSplitAtCorners) {
+  TempDir dir;
+  // A square outline drawn by hand-written PGM: four sides come back.
+  cv::Mat img(200, 240, CV_8UC1, cv::Scalar(255));
+  for (int i = 40; i <= 200; ++i)
+    for (int w = -1; w <= 1; ++w) {
+      img.at<uchar>(30 + w, i) = img.at<uchar>(170 + w, i) = 0;
+      if (i <= 170 && i >= 30) img.at<uchar>(i, 40 + w) = img.at<uchar>(i, 200 + w) = 0;
+    }
+  const auto in = dir.file("square.png");
+  cv::imwrite(in.string(), img);
+  const auto out = dir.file("square.json"), preview = dir.file("square_preview.png");
+  const CliRun r = cli("vectorize " + in.string() + " --mu 160 -o " + out.string() +
+                       " --preview " + preview.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("4 polylines"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(read_text(out));
+  EXPECT_EQ(j["suiboku_polylines"], 1);
+  EXPECT_EQ(j["width"], 240);
+  EXPECT_EQ(j["polylines"].size(), 4u);
+  EXPECT_EQ(cv::imread(preview.string()).size(), img.size());
+}
+
+TEST(Cli, PaintMakesAProjectThatInfoValidates) {
+  TempDir dir;
+  const auto project = dir.file("bunny.suiboku"), preview = dir.file("preview.png"),
+             simplified = dir.file("simplified.png");
+  const CliRun r = cli("paint " + kBunny + " --size 512 --mu 160 -o " + project.string() +
+                       " --preview " + preview.string() + " --simplified " + simplified.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(read_text(project));
+  EXPECT_EQ(j["suiboku_project"], 1);
+  EXPECT_EQ(j["options"]["vectorize"]["mu"], 160.0);
+  EXPECT_EQ(j["camera"]["width"], 512);
+  EXPECT_GT(j["polylines"].size(), 10u);
+  std::size_t picked = 0, outside = 0;
+  for (const auto& s : j["strokes"]["items"]) {
+    picked += s["picked"].get<bool>();
+    outside += s["region"] == "outside";
+    EXPECT_EQ(s["picked"].get<bool>(), s["region"] == "outside");  // --pick outside, the default
+  }
+  EXPECT_GT(picked, 3u);
+  EXPECT_EQ(picked, outside);
+  const CliRun info = cli("info " + project.string());
+  ASSERT_EQ(info.status, 0) << info.output;
+  EXPECT_NE(info.output.find("strokes     " + std::to_string(j["strokes"]["items"].size()) + " (" +
+                             std::to_string(picked) + " picked"),
+            std::string::npos)
+      << info.output;
+  EXPECT_EQ(info.output.find("warning"), std::string::npos) << info.output;
+  // --pick all and --simplifier none are explicit choices.
+  const auto all = dir.file("all.suiboku");
+  ASSERT_EQ(cli("paint " + kBunny + " --size 384 --pick all --simplifier none -o " + all.string())
+                .status,
+            0);
+  const auto k = nlohmann::json::parse(read_text(all));
+  EXPECT_EQ(k["options"]["simplifier"]["mode"], "none");
+  EXPECT_EQ(k["simplifier_model"], "");
+  for (const auto& s : k["strokes"]["items"]) EXPECT_TRUE(s["picked"].get<bool>());
+  // info on a mesh.
+  const CliRun mesh = cli("info " + kBunny);
+  ASSERT_EQ(mesh.status, 0) << mesh.output;
+  EXPECT_NE(mesh.output.find("faces       75408"), std::string::npos) << mesh.output;
+}
+
+TEST(Cli, InfoWarnsWhenTheMeshChanged) {
+  TempDir dir;
+  const auto mesh = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  const auto project = dir.file("t.suiboku");
+  ASSERT_EQ(cli("paint " + mesh.string() + " --size 128 --simplifier none -o " + project.string())
+                .status,
+            0);
+  dir.write("tri.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  const CliRun r = cli("info " + project.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("has changed"), std::string::npos) << r.output;
+}
+
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("out.png").string();
@@ -189,6 +268,19 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"training-pairs " + kBunny + " -o " + dir.file("nodir").string(), 1,
        "nodir: output directory does not exist"},
       {"training-pairs " + garbage + " -o " + dir.path().string(), 1, "garbage.obj"},
+      {"vectorize -o " + out, 2, "exactly one input image"},
+      {"vectorize " + garbage + " -o " + out, 1, "garbage.obj: not an image"},
+      {"vectorize x.png --mu 0 -o " + out, 2, "--mu"},
+      {"paint " + kBunny + " --pick some -o " + out, 2, "--pick: 'some'"},
+      {"paint " + kBunny + " --simplifier fast -o " + out, 2, "--simplifier: 'fast'"},
+      {"paint " + kBunny + " --simplifier none --model m.onnx -o " + out, 2, "need --simplifier neural"},
+      {"paint " + kBunny + " --model " + dir.file("none.onnx").string() + " -o " + out, 1,
+       "none.onnx: no such file"},
+      {"paint " + garbage + " -o " + out, 1, "garbage.obj"},
+      {"info", 2, "exactly one FILE"},
+      {"info " + garbage, 1, "garbage.obj"},
+      {"info " + dir.write("bad.suiboku", "{\"suiboku_project\": 7}").string(), 1,
+       "suiboku_project: version 7 is newer"},
   };
   for (const Case& c : cases) {
     const CliRun r = cli(c.args);
