@@ -9,6 +9,7 @@ add_executable(suiboku-cli
   cli/command_vectorize.cpp
   cli/command_paint.cpp
   cli/command_info.cpp
+  cli/command_preview.cpp
 )
 target_link_libraries(suiboku-cli PRIVATE suiboku_core)
 target_compile_definitions(suiboku-cli PRIVATE

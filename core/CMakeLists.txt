@@ -1,5 +1,6 @@
 add_library(suiboku_core STATIC
   atomic_file.cpp
+  brush_stroke.cpp
   camera.cpp
   camera_io.cpp
   corners.cpp
@@ -7,6 +8,8 @@ add_library(suiboku_core STATIC
   depth_buffer.cpp
   file_hash.cpp
   image_io.cpp
+  ink_model.cpp
+  ink_painting.cpp
   line_chaining.cpp
   line_filters.cpp
   lines.cpp
@@ -15,6 +18,8 @@ add_library(suiboku_core STATIC
   mesh_io.cpp
   mesh_smoothing.cpp
   paint_pipeline.cpp
+  painting_svg.cpp
+  paper.cpp
   polyline2d.cpp
   polylines_io.cpp
   project.cpp

@@ -198,6 +198,45 @@ PaintOptions read_options(const Fields& f) {
   return o;
 }
 
+json painting_json(const PaintingSettings& p) {
+  const InkOptions& i = p.ink;
+  return {{"paper",
+           {{"width_mm", p.paper.width_mm},
+            {"height_mm", p.paper.height_mm},
+            {"margin_mm", p.paper.margin_mm}}},
+          {"ink",
+           {{"c1", i.c1},
+            {"c2", i.c2},
+            {"c3", i.c3},
+            {"light_tone", i.light_tone},
+            {"thick_tone", i.thick_tone},
+            {"spend_area_mm2", i.spend_area_mm2},
+            {"bristles", i.bristles},
+            {"dry_onset", i.dry_onset}}},
+          {"seed", p.seed}};
+}
+
+PaintingSettings read_painting(const Fields& f) {
+  PaintingSettings p;
+  const Fields paper = f.object("paper");
+  p.paper.width_mm = paper.real("width_mm", 10.0, 5000.0);
+  p.paper.height_mm = paper.real("height_mm", 10.0, 5000.0);
+  p.paper.margin_mm = paper.real("margin_mm", 0.0, 1000.0);
+  if (2.0f * p.paper.margin_mm >= std::min(p.paper.width_mm, p.paper.height_mm))
+    throw paper.error("margin_mm", "leaves no room to paint");
+  const Fields ink = f.object("ink");
+  p.ink.c1 = ink.real("c1", 1e-4, 100.0);
+  p.ink.c2 = ink.real("c2", 0.0, 100.0);
+  p.ink.c3 = ink.real("c3", 1e-4, 100.0);
+  p.ink.light_tone = ink.real("light_tone", 0.0, 1.0);
+  p.ink.thick_tone = ink.real("thick_tone", 0.0, 1.0);
+  p.ink.spend_area_mm2 = ink.real("spend_area_mm2", 1e-3, 1e9);
+  p.ink.bristles = static_cast<int>(ink.integer("bristles", 1, 1000));
+  p.ink.dry_onset = ink.real("dry_onset", 0.0, 100.0);
+  p.seed = static_cast<std::uint64_t>(f.integer("seed", 0, (1LL << 53)));
+  return p;
+}
+
 json polyline_json(const Polyline2D& p) {
   return {{"closed", p.closed}, {"points", points_json(p.points)}};
 }
@@ -221,6 +260,7 @@ std::string project_to_json(const Project& p, const fs::path& project_file) {
   j["camera"] = json::parse(camera_to_json(p.camera, p.orbit));
   j["simplifier_model"] = p.simplifier_model;
   j["options"] = options_json(p.options);
+  j["painting"] = painting_json(p.painting);
   json polylines = json::array();
   for (const Polyline2D& line : p.polylines) polylines.push_back(polyline_json(line));
   j["polylines"] = polylines;
@@ -274,6 +314,7 @@ Project project_from_json(const std::string& text, const fs::path& project_file)
   p.orbit = cam.orbit;
   p.simplifier_model = root.string("simplifier_model");
   p.options = read_options(root.object("options"));
+  p.painting = read_painting(root.object("painting"));
 
   const json& polylines = root.array("polylines");
   for (std::size_t i = 0; i < polylines.size(); ++i) {

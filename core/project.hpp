@@ -4,7 +4,8 @@
 // style), the vectorizer's polylines and the edited strokes.
 //
 //   { "suiboku_project": 1, "mesh": {"path": "bunny.ply", "sha256": "…"}, "camera": {…},
-//     "simplifier_model": "…/simplifier.onnx", "options": {…}, "image": {"width", "height"},
+//     "simplifier_model": "…/simplifier.onnx", "options": {…},
+//     "painting": {"paper": {"width_mm", "height_mm", "margin_mm"}, "ink": {"c1", …}, "seed"},
 //     "polylines": [{"closed": false, "points": [[x, y], …]}, …],
 //     "strokes": {"next_id": 42, "items": [{"id", "points", "closed", "picked", "region",
 //                 "origin", "t_min", "t_max", "style", "dipped_ratio", "dip_time_s"}, …]} }
@@ -22,11 +23,20 @@
 #include <vector>
 
 #include "core/camera.hpp"
+#include "core/ink_model.hpp"
 #include "core/paint_pipeline.hpp"
+#include "core/paper.hpp"
 
 namespace suiboku {
 
 inline constexpr int kProjectVersion = 1;
+
+// How the picked strokes become a painting (core/ink_painting.hpp): the paper and the ink model.
+struct PaintingSettings {
+  PaperLayout paper;
+  InkOptions ink;
+  std::uint64_t seed = 1;  // paper texture and bristles
+};
 
 struct Project {
   std::filesystem::path mesh_path;  // absolute, or relative to the working directory
@@ -35,6 +45,7 @@ struct Project {
   std::optional<OrbitView> orbit;
   std::string simplifier_model;  // the .onnx the simplified drawing came from ("" for none)
   PaintOptions options;
+  PaintingSettings painting;
   std::vector<Polyline2D> polylines;
   StrokeSet strokes;
 };

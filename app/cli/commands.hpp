@@ -11,5 +11,6 @@ int run_simplify(int argc, char** argv);        // suiboku-cli simplify IN.png -
 int run_vectorize(int argc, char** argv);       // suiboku-cli vectorize IN.png -o OUT.json
 int run_paint(int argc, char** argv);           // suiboku-cli paint MESH ... -o OUT.suiboku
 int run_info(int argc, char** argv);            // suiboku-cli info FILE
+int run_preview(int argc, char** argv);         // suiboku-cli preview PROJECT -o OUT.png
 
 }  // namespace suiboku::cli

@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "        [--model PATH] [--threshold T] -o PROJECT.suiboku [--rough PNG] [--simplified PNG]\n"
     "        [--preview PNG]\n"
     "  info FILE (a .suiboku project or a mesh)\n"
+    "  preview PROJECT -o PAINTING.png [--dpi N] [--svg PAINTING.svg]\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (command == "vectorize") return suiboku::cli::run_vectorize(argc, argv);
     if (command == "paint") return suiboku::cli::run_paint(argc, argv);
     if (command == "info") return suiboku::cli::run_info(argc, argv);
+    if (command == "preview") return suiboku::cli::run_preview(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

@@ -1,0 +1,37 @@
+// suiboku-cli preview PROJECT -o painting.png [--dpi N] [--svg painting.svg]
+// Renders the project's picked strokes as an ink painting on its paper (core/ink_painting.hpp)
+// and, optionally, as a millimetre-sized SVG (core/painting_svg.hpp).
+#include <iostream>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/commands.hpp"
+#include "core/image_io.hpp"
+#include "core/ink_painting.hpp"
+#include "core/painting_svg.hpp"
+#include "core/project.hpp"
+
+namespace suiboku::cli {
+
+int run_preview(int argc, char** argv) {
+  const Arguments args(argc, argv, 2, {{"-o", true}, {"--dpi", true}, {"--svg", true}});
+  if (args.positional().size() != 1) throw UsageError("preview needs exactly one PROJECT file");
+  const std::string out = args.required("-o");
+  PaintingOptions options;
+  options.dpi = static_cast<float>(args.number("--dpi", 10.0, 1200.0).value_or(options.dpi));
+  const LoadedProject loaded = load_project(args.positional()[0]);
+  for (const std::string& w : loaded.warnings) std::cerr << "suiboku-cli: warning: " << w << '\n';
+  const Project& p = loaded.project;
+  options.paper = p.painting.paper;
+  options.seed = p.painting.seed;
+  const ImageToPaper to_paper = fit_image_to_paper(p.camera.width, p.camera.height, options.paper);
+  const std::vector<BrushStroke> strokes = brush_strokes(p.strokes, to_paper, {}, p.painting.ink);
+  const cv::Mat painting = InkRenderer(options).render(strokes);
+  write_png(out, painting);
+  if (const auto svg = args.value("--svg")) save_painting_svg(*svg, strokes, options);
+  std::cout << "wrote " << out << ": " << strokes.size() << " strokes on " << options.paper.width_mm
+            << " x " << options.paper.height_mm << " mm paper, " << painting.cols << "x"
+            << painting.rows << " px at " << options.dpi << " dpi\n";
+  return 0;
+}
+
+}  // namespace suiboku::cli

@@ -1,0 +1,38 @@
+// The paper a painting lives on: its size in millimetres, the similarity that places the
+// simulation image (the camera's pixels, where strokes are edited) on it, and a rice-paper
+// texture. Everything is defined in millimetres, so a painting renders the same at any dpi.
+//
+//   ImageToPaper.map(p)  = offset_mm + scale_mm_per_px · p   (image pixels → paper mm, y down)
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <opencv2/core.hpp>
+
+namespace suiboku {
+
+struct PaperLayout {
+  float width_mm = 200.0f;
+  float height_mm = 200.0f;
+  float margin_mm = 10.0f;
+  bool operator==(const PaperLayout&) const = default;
+};
+
+struct ImageToPaper {
+  float scale_mm_per_px = 1.0f;
+  Eigen::Vector2f offset_mm = Eigen::Vector2f::Zero();
+  Eigen::Vector2f map(const Eigen::Vector2f& px) const { return offset_mm + scale_mm_per_px * px; }
+};
+
+// The image of width × height pixels, scaled uniformly to fit inside the margins, centred.
+ImageToPaper fit_image_to_paper(int width_px, int height_px, const PaperLayout& paper);
+
+// Pixels of a rendering of the paper at `dpi`.
+cv::Size paper_pixels(const PaperLayout& paper, float dpi);
+
+// Rice paper at `dpi`: CV_32FC1 brightness factors around 1 — a soft mottling on a 3 mm scale
+// and long thin fibres, all placed in millimetres from `seed`, so the same paper comes out at
+// every dpi.
+cv::Mat rice_paper_texture(const PaperLayout& paper, float dpi, std::uint64_t seed);
+
+}  // namespace suiboku
