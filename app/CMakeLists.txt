@@ -10,6 +10,7 @@ add_executable(suiboku-cli
   cli/command_paint.cpp
   cli/command_info.cpp
   cli/command_preview.cpp
+  cli/command_style_sheet.cpp
 )
 target_link_libraries(suiboku-cli PRIVATE suiboku_core)
 target_compile_definitions(suiboku-cli PRIVATE

@@ -95,9 +95,11 @@ void InkRenderer::paint(const BrushStroke& s, cv::Mat& canvas) const {
         if (cover <= 0.0f) continue;
         float value = cover * (tone[ia] + u * (tone[ib] - tone[ia]));
         if (bristles > 0 && radius > 0.0f) {
-          // Which bristle paints this pixel: the signed offset across the stroke.
-          const float side = ab.x() * aq.y() - ab.y() * aq.x() >= 0.0f ? 1.0f : -1.0f;
-          const float across = std::clamp(side * d / radius, -1.0f, 0.999f);
+          // Which bristle paints this pixel: the signed offset across the stroke, measured
+          // square to the segment (not to its nearest point) so the lanes run on through joints.
+          const float across_px =
+              len2 > 0.0f ? (ab.x() * aq.y() - ab.y() * aq.x()) / std::sqrt(len2) : d;
+          const float across = std::clamp(across_px / radius, -1.0f, 0.999f);
           const int bristle = static_cast<int>((across + 1.0f) * 0.5f * static_cast<float>(bristles));
           const float dryness = dry[ia] + u * (dry[ib] - dry[ia]);
           value *= std::clamp((thresholds[static_cast<std::size_t>(bristle)] - dryness) * 20.0f + 0.5f,

@@ -12,5 +12,6 @@ int run_vectorize(int argc, char** argv);       // suiboku-cli vectorize IN.png 
 int run_paint(int argc, char** argv);           // suiboku-cli paint MESH ... -o OUT.suiboku
 int run_info(int argc, char** argv);            // suiboku-cli info FILE
 int run_preview(int argc, char** argv);         // suiboku-cli preview PROJECT -o OUT.png
+int run_style_sheet(int argc, char** argv);     // suiboku-cli style-sheet -o DIR
 
 }  // namespace suiboku::cli

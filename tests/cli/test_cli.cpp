@@ -219,6 +219,43 @@ TEST(Cli, InfoWarnsWhenTheMeshChanged) {
   EXPECT_NE(r.output.find("has changed"), std::string::npos) << r.output;
 }
 
+TEST(Cli, PreviewPaintsTheProjectAsPngAndMillimetreSvg) {
+  TempDir dir;
+  const auto project = dir.file("bunny.suiboku"), png = dir.file("painting.png"),
+             svg = dir.file("painting.svg");
+  ASSERT_EQ(cli("paint " + kBunny + " --size 512 -o " + project.string()).status, 0);
+  const CliRun r = cli("preview " + project.string() + " -o " + png.string() + " --dpi 100 --svg " +
+                       svg.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_COLOR);
+  EXPECT_EQ(img.cols, 787);  // 200 mm at 100 dpi
+  EXPECT_EQ(img.rows, 787);
+  std::size_t picked = 0;
+  const auto saved = nlohmann::json::parse(read_text(project));
+  for (const auto& s : saved["strokes"]["items"]) picked += s["picked"].get<bool>();
+  // The SVG parses as XML (by Python's parser, another route) and has one path per picked stroke.
+  const CliRun parse = [&] {
+    const std::string script =
+        "import sys, xml.dom.minidom as m; d = m.parse(sys.argv[1]); s = d.documentElement; "
+        "print(s.getAttribute('width'), s.getAttribute('height'), "
+        "len([p for p in d.getElementsByTagName('path') if p.getAttribute('id').startswith('stroke-')]))";
+    const std::string cmd = "/usr/bin/python3 -c \"" + script + "\" " + svg.string() + " 2>&1";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    CliRun out{-1, ""};
+    std::array<char, 4096> buf;
+    std::size_t n;
+    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) out.output.append(buf.data(), n);
+    out.status = WEXITSTATUS(::pclose(pipe));
+    return out;
+  }();
+  ASSERT_EQ(parse.status, 0) << parse.output;
+  EXPECT_EQ(parse.output, "200.000mm 200.000mm " + std::to_string(picked) + "\n");
+  // Same project, same pixels.
+  const auto again = dir.file("again.png");
+  ASSERT_EQ(cli("preview " + project.string() + " -o " + again.string() + " --dpi 100").status, 0);
+  EXPECT_EQ(read_text(again), read_text(png));
+}
+
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("out.png").string();
@@ -279,6 +316,11 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"paint " + garbage + " -o " + out, 1, "garbage.obj"},
       {"info", 2, "exactly one FILE"},
       {"info " + garbage, 1, "garbage.obj"},
+      {"preview -o " + out, 2, "exactly one PROJECT"},
+      {"preview " + dir.file("none.suiboku").string() + " -o " + out, 1, "none.suiboku: no such file"},
+      {"preview " + garbage + " -o " + out, 1, "garbage.obj: not valid JSON"},
+      {"preview x.suiboku --dpi 0 -o " + out, 2, "--dpi"},
+      {"style-sheet -o " + dir.file("nodir").string(), 1, "output directory does not exist"},
       {"info " + dir.write("bad.suiboku", "{\"suiboku_project\": 7}").string(), 1,
        "suiboku_project: version 7 is newer"},
   };
