@@ -38,7 +38,8 @@ Eigen::VectorXf chain_curvature(const std::vector<Eigen::Vector2f>& points, bool
   for (int t = -radius; t <= radius; ++t) {
     const float g = std::exp(-0.5f * static_cast<float>(t * t) / s2);
     d1[static_cast<std::size_t>(t + radius)] = -static_cast<float>(t) / s2 * g;
-    d2[static_cast<std::size_t>(t + radius)] = (static_cast<float>(t * t) / (s2 * s2) - 1.0f / s2) * g;
+    d2[static_cast<std::size_t>(t + radius)] =
+        (static_cast<float>(t * t) / (s2 * s2) - 1.0f / s2) * g;
     m1 += -static_cast<double>(t) * d1[static_cast<std::size_t>(t + radius)];
     sum2 += d2[static_cast<std::size_t>(t + radius)];
   }
@@ -96,7 +97,8 @@ std::vector<CornerCandidate> corner_candidates(const std::vector<Eigen::Vector2f
     // steps is too short to measure an angle on.
     int a_end = std::min(left, i - arm), b_end = std::max(right, i + arm);
     if (!closed) a_end = std::max(a_end, 0), b_end = std::min(b_end, n - 1);
-    const Eigen::Vector2f a = sample(points, closed, a_end) - p, b = sample(points, closed, b_end) - p;
+    const Eigen::Vector2f a = sample(points, closed, a_end) - p,
+                          b = sample(points, closed, b_end) - p;
     const float cosang = a.norm() > 0 && b.norm() > 0 ? a.normalized().dot(b.normalized()) : -1.0f;
     c.angle_deg = std::acos(std::clamp(cosang, -1.0f, 1.0f)) * 180.0f / std::numbers::pi_v<float>;
     // Step 4: a false corner on a nearly straight stretch.

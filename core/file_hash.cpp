@@ -23,8 +23,7 @@ struct Digest {
   std::string hex() {
     std::array<unsigned char, EVP_MAX_MD_SIZE> md{};
     unsigned int len = 0;
-    if (EVP_DigestFinal_ex(ctx.get(), md.data(), &len) != 1)
-      throw Error("SHA-256: digest failed");
+    if (EVP_DigestFinal_ex(ctx.get(), md.data(), &len) != 1) throw Error("SHA-256: digest failed");
     static constexpr char kHex[] = "0123456789abcdef";
     std::string out;
     for (unsigned int i = 0; i < len; ++i) {

@@ -14,9 +14,8 @@ float max_noutan_degree(const InkOptions& o) {
   return noutan_degree(kMaxDippedRatio, kMaxDipTime, o);
 }
 
-std::vector<float> kasure_degree(const std::vector<Eigen::Vector2f>& c,
-                                 const std::vector<float>& t, float dipped_ratio,
-                                 float dip_time_s, const InkOptions& o) {
+std::vector<float> kasure_degree(const std::vector<Eigen::Vector2f>& c, const std::vector<float>& t,
+                                 float dipped_ratio, float dip_time_s, const InkOptions& o) {
   std::vector<float> d(c.size(), 0.0f);
   const float ink = 2.0f * dipped_ratio * (1.0f - std::exp(-o.c3 * dip_time_s));
   double area2 = 0.0;  // Σ (t_i + t_{i+1}) ‖C_i − C_{i+1}‖ = twice the area of the trapezoids
@@ -29,9 +28,8 @@ std::vector<float> kasure_degree(const std::vector<Eigen::Vector2f>& c,
 
 std::vector<float> stroke_tone(const std::vector<Eigen::Vector2f>& c, const std::vector<float>& t,
                                const StrokeStyle& style, const InkOptions& o) {
-  const float mix = std::clamp(noutan_degree(style.dipped_ratio, style.dip_time_s, o) /
-                                   max_noutan_degree(o),
-                               0.0f, 1.0f);
+  const float mix = std::clamp(
+      noutan_degree(style.dipped_ratio, style.dip_time_s, o) / max_noutan_degree(o), 0.0f, 1.0f);
   const float mixed = o.light_tone + (o.thick_tone - o.light_tone) * mix;
   std::vector<float> tone(c.size(), mixed);
   switch (style.ink) {

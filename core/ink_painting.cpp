@@ -13,8 +13,7 @@ InkRenderer::InkRenderer(const PaintingOptions& options)
     for (int x = 0; x < texture.cols; ++x) {
       const float t = texture.at<float>(y, x);
       cv::Vec3b& p = paper_.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c)
-        p[c] = cv::saturate_cast<uchar>(options.paper_bgr[c] * t);
+      for (int c = 0; c < 3; ++c) p[c] = cv::saturate_cast<uchar>(options.paper_bgr[c] * t);
     }
 }
 
@@ -71,7 +70,9 @@ void InkRenderer::paint(const BrushStroke& s, cv::Mat& canvas) const {
   const int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
   ink_.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), 0.0f);
 
-  const std::vector<float> thresholds = kasure ? bristle_thresholds(options_.seed ^ (s.id * 0x9E3779B97F4A7C15ULL)) : std::vector<float>{};
+  const std::vector<float> thresholds =
+      kasure ? bristle_thresholds(options_.seed ^ (s.id * 0x9E3779B97F4A7C15ULL))
+             : std::vector<float>{};
   const int bristles = static_cast<int>(thresholds.size());
   for (std::size_t k = 0; k + 1 < keep.size() || keep.size() == 1; ++k) {
     const std::size_t ia = keep[k], ib = keep.size() == 1 ? keep[k] : keep[k + 1];
@@ -100,10 +101,11 @@ void InkRenderer::paint(const BrushStroke& s, cv::Mat& canvas) const {
           const float across_px =
               len2 > 0.0f ? (ab.x() * aq.y() - ab.y() * aq.x()) / std::sqrt(len2) : d;
           const float across = std::clamp(across_px / radius, -1.0f, 0.999f);
-          const int bristle = static_cast<int>((across + 1.0f) * 0.5f * static_cast<float>(bristles));
+          const int bristle =
+              static_cast<int>((across + 1.0f) * 0.5f * static_cast<float>(bristles));
           const float dryness = dry[ia] + u * (dry[ib] - dry[ia]);
-          value *= std::clamp((thresholds[static_cast<std::size_t>(bristle)] - dryness) * 20.0f + 0.5f,
-                              0.0f, 1.0f);
+          value *= std::clamp(
+              (thresholds[static_cast<std::size_t>(bristle)] - dryness) * 20.0f + 0.5f, 0.0f, 1.0f);
         }
         float& cell = row[x - x0];
         cell = std::max(cell, value);
@@ -113,7 +115,8 @@ void InkRenderer::paint(const BrushStroke& s, cv::Mat& canvas) const {
   }
   // Lay the stroke's ink over the canvas.
   for (int y = y0; y <= y1; ++y) {
-    const float* row = ink_.data() + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(bw);
+    const float* row =
+        ink_.data() + static_cast<std::size_t>(y - y0) * static_cast<std::size_t>(bw);
     cv::Vec3b* out = canvas.ptr<cv::Vec3b>(y);
     for (int x = x0; x <= x1; ++x) {
       const float a = row[x - x0];

@@ -26,10 +26,10 @@ namespace suiboku {
 struct PaintingOptions {
   PaperLayout paper;
   float dpi = 150.0f;
-  std::uint64_t seed = 1;                // paper texture and bristles
-  cv::Vec3f paper_bgr{228, 240, 246};    // warm rice paper
-  cv::Vec3f ink_bgr{28, 22, 20};         // sumi ink
-  float droplet_tail = 0.8f;             // tail length in units of the first width
+  std::uint64_t seed = 1;              // paper texture and bristles
+  cv::Vec3f paper_bgr{228, 240, 246};  // warm rice paper
+  cv::Vec3f ink_bgr{28, 22, 20};       // sumi ink
+  float droplet_tail = 0.8f;           // tail length in units of the first width
 };
 
 class InkRenderer {

@@ -49,8 +49,8 @@ std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const Paint
        "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\""
     << p.width_mm << "mm\" height=\"" << p.height_mm << "mm\" viewBox=\"0 0 " << p.width_mm << ' '
     << p.height_mm << "\">\n"
-    << "<rect id=\"paper\" width=\"" << p.width_mm << "\" height=\"" << p.height_mm
-    << "\" fill=\"" << colour(o, 0.0f) << "\"/>\n<defs>\n";
+    << "<rect id=\"paper\" width=\"" << p.width_mm << "\" height=\"" << p.height_mm << "\" fill=\""
+    << colour(o, 0.0f) << "\"/>\n<defs>\n";
   for (const BrushStroke& b : strokes) {
     if (b.style.ink != InkStyle::NoutanGradient || b.centre_mm.size() < 2) continue;
     s << "<linearGradient id=\"g" << b.id << "\" gradientUnits=\"userSpaceOnUse\" x1=\""
@@ -83,8 +83,8 @@ std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const Paint
         for (float d : b.dryness) wet += std::clamp(1.0f - (d - defaults.dry_onset), 0.0f, 1.0f);
         opacity = wet / static_cast<float>(b.dryness.size());
       }
-      s << "<path id=\"stroke-" << b.id << "\" fill=\"" << fill << "\" fill-opacity=\""
-        << opacity << "\" d=\"";
+      s << "<path id=\"stroke-" << b.id << "\" fill=\"" << fill << "\" fill-opacity=\"" << opacity
+        << "\" d=\"";
       const auto outline = stroke_outline(b, o.droplet_tail);
       for (std::size_t i = 0; i < outline.size(); ++i)
         s << (i ? " L" : "M") << outline[i].x() << ' ' << outline[i].y();

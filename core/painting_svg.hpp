@@ -15,7 +15,8 @@
 
 namespace suiboku {
 
-std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const PaintingOptions& options);
+std::string painting_to_svg(const std::vector<BrushStroke>& strokes,
+                            const PaintingOptions& options);
 void save_painting_svg(const std::filesystem::path& path, const std::vector<BrushStroke>& strokes,
                        const PaintingOptions& options);
 

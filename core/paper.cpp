@@ -11,12 +11,14 @@ namespace suiboku {
 
 ImageToPaper fit_image_to_paper(int width_px, int height_px, const PaperLayout& paper) {
   if (width_px <= 0 || height_px <= 0) throw Error("the image to place on the paper is empty");
-  const float w = paper.width_mm - 2.0f * paper.margin_mm, h = paper.height_mm - 2.0f * paper.margin_mm;
+  const float w = paper.width_mm - 2.0f * paper.margin_mm,
+              h = paper.height_mm - 2.0f * paper.margin_mm;
   if (!(w > 0.0f && h > 0.0f)) throw Error("the paper's margins leave no room to paint");
   ImageToPaper m;
   m.scale_mm_per_px = std::min(w / static_cast<float>(width_px), h / static_cast<float>(height_px));
-  m.offset_mm = Eigen::Vector2f(0.5f * (paper.width_mm - m.scale_mm_per_px * static_cast<float>(width_px)),
-                                0.5f * (paper.height_mm - m.scale_mm_per_px * static_cast<float>(height_px)));
+  m.offset_mm =
+      Eigen::Vector2f(0.5f * (paper.width_mm - m.scale_mm_per_px * static_cast<float>(width_px)),
+                      0.5f * (paper.height_mm - m.scale_mm_per_px * static_cast<float>(height_px)));
   return m;
 }
 

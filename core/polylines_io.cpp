@@ -16,7 +16,10 @@ std::string polylines_to_json(const std::vector<Polyline2D>& polylines, int widt
     for (const auto& q : p.points) pts.push_back({q.x(), q.y()});
     lines.push_back({{"closed", p.closed}, {"points", pts}});
   }
-  nlohmann::json j{{"suiboku_polylines", 1}, {"width", width}, {"height", height}, {"mu", mu},
+  nlohmann::json j{{"suiboku_polylines", 1},
+                   {"width", width},
+                   {"height", height},
+                   {"mu", mu},
                    {"polylines", lines}};
   return j.dump() + "\n";
 }

@@ -22,9 +22,12 @@ class Fields {
  public:
   Fields(const json& j, std::string file, std::string path)
       : j_(j), file_(std::move(file)), path_(std::move(path)) {
-    if (!j_.is_object()) throw field_error(file_, path_.empty() ? "(document)" : path_, "must be an object");
+    if (!j_.is_object())
+      throw field_error(file_, path_.empty() ? "(document)" : path_, "must be an object");
   }
-  std::string where(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string where(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   const json& get(const std::string& key) const {
     const auto it = j_.find(key);
     if (it == j_.end()) throw field_error(file_, where(key), "missing");
@@ -136,7 +139,9 @@ json options_json(const PaintOptions& o) {
       {"silhouette",
        {{"max_distance_px", o.silhouette.max_distance_px},
         {"min_fraction", o.silhouette.min_fraction}}},
-      {"pick", o.pick == DefaultPick::Outside ? "outside" : o.pick == DefaultPick::All ? "all" : "none"},
+      {"pick", o.pick == DefaultPick::Outside ? "outside"
+               : o.pick == DefaultPick::All   ? "all"
+                                              : "none"},
       {"thickness", {{"t_min", o.thickness.t_min}, {"t_max", o.thickness.t_max}}},
       {"style",
        {{"ink", std::string(ink_style_name(o.style.ink))},
@@ -186,7 +191,8 @@ PaintOptions read_options(const Fields& f) {
   o.vectorize.mu = v.real("mu", 1.0, 10000.0);
   o.vectorize.min_length_px = v.real("min_length_px", 0.0, 1e6);
   o.vectorize.corners.max_angle_deg = v.real("max_corner_angle_deg", 0.0, 180.0);
-  o.vectorize.corners.min_spacing_px = static_cast<int>(v.integer("min_corner_spacing_px", 1, 1000));
+  o.vectorize.corners.min_spacing_px =
+      static_cast<int>(v.integer("min_corner_spacing_px", 1, 1000));
   o.vectorize.skeleton.spur_length_px = static_cast<int>(v.integer("spur_length_px", 0, 1000));
 
   const Fields h = f.object("silhouette");
@@ -365,8 +371,8 @@ LoadedProject load_project(const fs::path& path) {
     const std::string now = sha256_file(p.mesh_path);
     if (now != p.mesh_sha256)
       out.warnings.push_back(path.string() + ": mesh.sha256: " + p.mesh_path.string() +
-                             " has changed since the project was saved (recorded " +
-                             p.mesh_sha256 + ", now " + now + ")");
+                             " has changed since the project was saved (recorded " + p.mesh_sha256 +
+                             ", now " + now + ")");
   }
   return out;
 }

@@ -43,7 +43,8 @@ class Grid {
   // touch, and so do two 4-neighbours with a corner between them (N and E, …).
   int neighbour_groups(int i) const {
     std::array<bool, 8> p{};
-    for (int k = 0; k < 8; ++k) p[static_cast<std::size_t>(k)] = on(i + ring_[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < 8; ++k)
+      p[static_cast<std::size_t>(k)] = on(i + ring_[static_cast<std::size_t>(k)]);
     std::array<int, 8> parent{0, 1, 2, 3, 4, 5, 6, 7};
     const auto find = [&](int a) {
       while (parent[static_cast<std::size_t>(a)] != a) a = parent[static_cast<std::size_t>(a)];
@@ -53,7 +54,8 @@ class Grid {
     for (int k = 0; k < 8; ++k) {
       const int k1 = (k + 1) % 8, k2 = (k + 2) % 8;
       if (p[static_cast<std::size_t>(k)] && p[static_cast<std::size_t>(k1)]) join(k, k1);
-      if (k % 2 == 0 && p[static_cast<std::size_t>(k)] && p[static_cast<std::size_t>(k2)]) join(k, k2);
+      if (k % 2 == 0 && p[static_cast<std::size_t>(k)] && p[static_cast<std::size_t>(k2)])
+        join(k, k2);
     }
     int groups = 0;
     for (int k = 0; k < 8; ++k) groups += p[static_cast<std::size_t>(k)] && find(k) == k;

@@ -28,6 +28,7 @@ struct SkeletonOptions {
   int spur_length_px = 6;
 };
 
-std::vector<PixelChain> trace_skeleton(const cv::Mat& skeleton, const SkeletonOptions& options = {});
+std::vector<PixelChain> trace_skeleton(const cv::Mat& skeleton,
+                                       const SkeletonOptions& options = {});
 
 }  // namespace suiboku

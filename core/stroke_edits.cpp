@@ -51,7 +51,8 @@ float distance_to_shape(const Polyline2D& shape, const Eigen::Vector2f& p) {
   const auto& q = shape.points;
   if (q.size() == 1) return (q[0] - p).norm();
   float best = std::numeric_limits<float>::infinity();
-  for (std::size_t i = 1; i < q.size(); ++i) best = std::min(best, segment_distance(p, q[i - 1], q[i]));
+  for (std::size_t i = 1; i < q.size(); ++i)
+    best = std::min(best, segment_distance(p, q[i - 1], q[i]));
   if (shape.closed && q.size() > 2) best = std::min(best, segment_distance(p, q.back(), q.front()));
   return best;
 }
@@ -92,8 +93,7 @@ class StrokeGrid {
           const auto it = cells_.find(pack(cx + dx, cy + dy));
           if (it == cells_.end()) continue;
           for (const auto& [index, q] : it->second)
-            if ((q - p).norm() <= cell_ &&
-                std::find(near.begin(), near.end(), index) == near.end())
+            if ((q - p).norm() <= cell_ && std::find(near.begin(), near.end(), index) == near.end())
               near.push_back(index);
         }
       for (const std::size_t i : near) ++votes[i];
@@ -106,9 +106,12 @@ class StrokeGrid {
 
  private:
   std::pair<long, long> cell_of(const Eigen::Vector2f& p) const {
-    return {static_cast<long>(std::floor(p.x() / cell_)), static_cast<long>(std::floor(p.y() / cell_))};
+    return {static_cast<long>(std::floor(p.x() / cell_)),
+            static_cast<long>(std::floor(p.y() / cell_))};
   }
-  static long long pack(long x, long y) { return (static_cast<long long>(x) << 32) ^ (y & 0xffffffffLL); }
+  static long long pack(long x, long y) {
+    return (static_cast<long long>(x) << 32) ^ (y & 0xffffffffLL);
+  }
   long long key(const Eigen::Vector2f& p) const {
     const auto [x, y] = cell_of(p);
     return pack(x, y);
@@ -184,7 +187,8 @@ StrokeEdit edit_split(const StrokeSet& set, const std::vector<Polyline2D>& polyl
     s.id = next++;
     s.shape = polylines[i];
     s.region = regions[i];
-    s.picked = d.pick == DefaultPick::All || (d.pick == DefaultPick::Outside && s.region == Region::Outside);
+    s.picked = d.pick == DefaultPick::All ||
+               (d.pick == DefaultPick::Outside && s.region == Region::Outside);
     s.thickness = d.thickness;
     s.style = d.style;
     const auto [index, count] = grid.best(s.shape);
@@ -268,8 +272,8 @@ StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a_id, std::uint64_t b_
     merged.shape.points.insert(merged.shape.points.end(), pb.begin() + 1, pb.end());
   }
   merged.picked = a.picked || b.picked;
-  merged.region = a.region == Region::Outside && b.region == Region::Outside ? Region::Outside
-                                                                             : Region::Inside;
+  merged.region =
+      a.region == Region::Outside && b.region == Region::Outside ? Region::Outside : Region::Inside;
   merged.origin = a.origin == StrokeOrigin::Drawn || b.origin == StrokeOrigin::Drawn
                       ? StrokeOrigin::Drawn
                       : StrokeOrigin::Vectorized;

@@ -59,8 +59,8 @@ StrokeEdit edit_delete(const StrokeSet& set, const std::vector<std::uint64_t>& i
 // and is drawn (kept by Split) if either was drawn.
 StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a, std::uint64_t b);
 // Insert a new, picked, inside, drawn stroke (at least two finite points).
-StrokeEdit edit_insert(const StrokeSet& set, const Polyline2D& shape, const Thickness& thickness = {},
-                       const StrokeStyle& style = {});
+StrokeEdit edit_insert(const StrokeSet& set, const Polyline2D& shape,
+                       const Thickness& thickness = {}, const StrokeStyle& style = {});
 // Extend an open stroke with `points` at its end (or its start).
 StrokeEdit edit_extend(const StrokeSet& set, std::uint64_t id,
                        const std::vector<Eigen::Vector2f>& points, bool at_end = true);

@@ -23,9 +23,15 @@ constexpr std::array<std::string_view, 3> kPicks{"outside", "all", "none"};
 
 }  // namespace
 
-std::string_view region_name(Region r) { return kRegions[static_cast<std::size_t>(r)]; }
-std::optional<Region> parse_region(std::string_view n) { return parse_name<Region>(n, kRegions); }
-std::string_view ink_style_name(InkStyle s) { return kInks[static_cast<std::size_t>(s)]; }
+std::string_view region_name(Region r) {
+  return kRegions[static_cast<std::size_t>(r)];
+}
+std::optional<Region> parse_region(std::string_view n) {
+  return parse_name<Region>(n, kRegions);
+}
+std::string_view ink_style_name(InkStyle s) {
+  return kInks[static_cast<std::size_t>(s)];
+}
 std::optional<InkStyle> parse_ink_style(std::string_view n) {
   return parse_name<InkStyle>(n, kInks);
 }
@@ -40,8 +46,8 @@ std::optional<DefaultPick> parse_default_pick(std::string_view n) {
 }
 
 const Stroke* StrokeSet::find(std::uint64_t id) const {
-  const auto it = std::find_if(strokes.begin(), strokes.end(),
-                               [&](const Stroke& s) { return s.id == id; });
+  const auto it =
+      std::find_if(strokes.begin(), strokes.end(), [&](const Stroke& s) { return s.id == id; });
   return it == strokes.end() ? nullptr : &*it;
 }
 
@@ -66,7 +72,8 @@ StrokeSet make_strokes(const std::vector<Polyline2D>& polylines, const std::vect
     s.id = set.next_id++;
     s.shape = polylines[i];
     s.region = regions[i];
-    s.picked = pick == DefaultPick::All || (pick == DefaultPick::Outside && s.region == Region::Outside);
+    s.picked =
+        pick == DefaultPick::All || (pick == DefaultPick::Outside && s.region == Region::Outside);
     s.thickness = thickness;
     s.style = style;
     set.strokes.push_back(std::move(s));

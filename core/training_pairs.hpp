@@ -29,7 +29,7 @@ struct TrainingTargetOptions {
   float sc_threshold = 0.04f;  // 4 × the default
   float ar_threshold = 0.4f;   // 4 × the default
   float ar_min_ndotv = 0.3f;
-  float support_px = 6.0f;      // at 1024 px; scales with the image size
+  float support_px = 6.0f;  // at 1024 px; scales with the image size
   float support_fraction = 0.5f;
   float min_length_px = 40.0f;  // at 1024 px; scales with the image size
   float width_px = 2.5f;        // at 1024 px; scales with the image size

@@ -44,9 +44,11 @@ int run_paint(int argc, char** argv) {
     if (!m) throw UsageError("--simplifier: '" + *mode + "' is not one of neural, none");
     options.simplifier = *m;
   }
-  if (options.simplifier == SimplifierMode::None && (args.has("--model") || args.has("--threshold")))
+  if (options.simplifier == SimplifierMode::None &&
+      (args.has("--model") || args.has("--threshold")))
     throw UsageError("--model and --threshold need --simplifier neural");
-  if (const auto t = args.number("--threshold", 0.0, 1.0)) options.simplifier_threshold = static_cast<float>(*t);
+  if (const auto t = args.number("--threshold", 0.0, 1.0))
+    options.simplifier_threshold = static_cast<float>(*t);
 
   const std::string mesh_path = args.positional()[0];
   const Mesh mesh = load_mesh(mesh_path);
@@ -56,7 +58,8 @@ int run_paint(int argc, char** argv) {
   // Loaded before the long stages, so a bad model fails fast; never replaced by a fallback.
   std::unique_ptr<Simplifier> simplifier;
   const std::string model = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
-  if (options.simplifier == SimplifierMode::Neural) simplifier = std::make_unique<Simplifier>(model);
+  if (options.simplifier == SimplifierMode::Neural)
+    simplifier = std::make_unique<Simplifier>(model);
 
   const PaintResult result = paint(mesh, curv, cam.camera, options, simplifier.get());
   Project project;

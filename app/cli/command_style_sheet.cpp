@@ -39,7 +39,8 @@ Stroke make(const Polyline2D& shape, const StrokeStyle& style, std::uint64_t id)
 }
 
 void label(cv::Mat& img, const std::string& text, float x_mm, float y_mm, float px_per_mm) {
-  cv::putText(img, text, cv::Point(static_cast<int>(x_mm * px_per_mm), static_cast<int>(y_mm * px_per_mm)),
+  cv::putText(img, text,
+              cv::Point(static_cast<int>(x_mm * px_per_mm), static_cast<int>(y_mm * px_per_mm)),
               cv::FONT_HERSHEY_SIMPLEX, 0.11 * px_per_mm, cv::Scalar(60, 60, 60),
               std::max(1, static_cast<int>(0.25f * px_per_mm)), cv::LINE_AA);
 }
@@ -74,15 +75,15 @@ int run_style_sheet(int argc, char** argv) {
     }
     cv::Mat img = renderer.render(strokes);
     for (int row = 0; row < 4; ++row)
-      label(img, std::string(ink_style_name(styles[row])), 4.0f, 6.0f + 70.0f * static_cast<float>(row),
-            renderer.px_per_mm());
+      label(img, std::string(ink_style_name(styles[row])), 4.0f,
+            6.0f + 70.0f * static_cast<float>(row), renderer.px_per_mm());
     write_png(dir / "ink_styles.png", img);
   }
 
   const float lambdas[6] = {2.0f / 12, 3.0f / 12, 4.0f / 12, 5.0f / 12, 6.0f / 12, 7.0f / 12};
   const float times[6] = {0.5f, 1.0f, 1.5f, 2.0f, 2.5f, 3.0f};
-  for (const InkStyle ink : {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight,
-                             InkStyle::Kasure}) {
+  for (const InkStyle ink :
+       {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight, InkStyle::Kasure}) {
     PaintingOptions o;
     o.dpi = dpi;
     const float cw = 62.0f, ch = 30.0f, left = 16.0f, top = 10.0f;
@@ -91,8 +92,9 @@ int run_style_sheet(int argc, char** argv) {
     std::vector<BrushStroke> strokes;
     for (int r = 0; r < 6; ++r)
       for (int c = 0; c < 6; ++c) {
-        const ImageToPaper at{0.17f, {left + cw * static_cast<float>(c) + 8.0f,
-                                      top + ch * static_cast<float>(r) - 3.0f}};
+        const ImageToPaper at{
+            0.17f,
+            {left + cw * static_cast<float>(c) + 8.0f, top + ch * static_cast<float>(r) - 3.0f}};
         Polyline2D one = shapes[0];
         strokes.push_back(make_brush_stroke(
             make(one, {ink, lambdas[c], times[r]}, static_cast<std::uint64_t>(6 * r + c + 1)), at));
@@ -100,7 +102,8 @@ int run_style_sheet(int argc, char** argv) {
     cv::Mat img = renderer.render(strokes);
     const float k = renderer.px_per_mm();
     for (int c = 0; c < 6; ++c)
-      label(img, "l=" + std::to_string(c + 2) + "/12", left + cw * static_cast<float>(c) + 12.0f, 6.0f, k);
+      label(img, "l=" + std::to_string(c + 2) + "/12", left + cw * static_cast<float>(c) + 12.0f,
+            6.0f, k);
     for (int r = 0; r < 6; ++r) {
       char t[16];
       std::snprintf(t, sizeof t, "T=%.1fs", static_cast<double>(times[r]));

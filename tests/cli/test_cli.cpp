@@ -152,8 +152,8 @@ TEST(Cli, VectorizeWritesPolylinesSplitAtCorners) {
   const auto in = dir.file("square.png");
   cv::imwrite(in.string(), img);
   const auto out = dir.file("square.json"), preview = dir.file("square_preview.png");
-  const CliRun r = cli("vectorize " + in.string() + " --mu 160 -o " + out.string() +
-                       " --preview " + preview.string());
+  const CliRun r = cli("vectorize " + in.string() + " --mu 160 -o " + out.string() + " --preview " +
+                       preview.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("4 polylines"), std::string::npos) << r.output;
   const auto j = nlohmann::json::parse(read_text(out));
@@ -192,9 +192,9 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
   EXPECT_EQ(info.output.find("warning"), std::string::npos) << info.output;
   // --pick all and --simplifier none are explicit choices.
   const auto all = dir.file("all.suiboku");
-  ASSERT_EQ(cli("paint " + kBunny + " --size 384 --pick all --simplifier none -o " + all.string())
-                .status,
-            0);
+  ASSERT_EQ(
+      cli("paint " + kBunny + " --size 384 --pick all --simplifier none -o " + all.string()).status,
+      0);
   const auto k = nlohmann::json::parse(read_text(all));
   EXPECT_EQ(k["options"]["simplifier"]["mode"], "none");
   EXPECT_EQ(k["simplifier_model"], "");
@@ -207,11 +207,12 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
 
 TEST(Cli, InfoWarnsWhenTheMeshChanged) {
   TempDir dir;
-  const auto mesh = dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
+  const auto mesh = dir.write(
+      "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
   const auto project = dir.file("t.suiboku");
-  ASSERT_EQ(cli("paint " + mesh.string() + " --size 128 --simplifier none -o " + project.string())
-                .status,
-            0);
+  ASSERT_EQ(
+      cli("paint " + mesh.string() + " --size 128 --simplifier none -o " + project.string()).status,
+      0);
   dir.write("tri.obj", "v 0 0 0\nv 2 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
   const CliRun r = cli("info " + project.string());
   EXPECT_EQ(r.status, 0) << r.output;
@@ -238,7 +239,8 @@ TEST(Cli, PreviewPaintsTheProjectAsPngAndMillimetreSvg) {
     const std::string script =
         "import sys, xml.dom.minidom as m; d = m.parse(sys.argv[1]); s = d.documentElement; "
         "print(s.getAttribute('width'), s.getAttribute('height'), "
-        "len([p for p in d.getElementsByTagName('path') if p.getAttribute('id').startswith('stroke-')]))";
+        "len([p for p in d.getElementsByTagName('path') if "
+        "p.getAttribute('id').startswith('stroke-')]))";
     const std::string cmd = "/usr/bin/python3 -c \"" + script + "\" " + svg.string() + " 2>&1";
     FILE* pipe = ::popen(cmd.c_str(), "r");
     CliRun out{-1, ""};
@@ -310,14 +312,16 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"vectorize x.png --mu 0 -o " + out, 2, "--mu"},
       {"paint " + kBunny + " --pick some -o " + out, 2, "--pick: 'some'"},
       {"paint " + kBunny + " --simplifier fast -o " + out, 2, "--simplifier: 'fast'"},
-      {"paint " + kBunny + " --simplifier none --model m.onnx -o " + out, 2, "need --simplifier neural"},
+      {"paint " + kBunny + " --simplifier none --model m.onnx -o " + out, 2,
+       "need --simplifier neural"},
       {"paint " + kBunny + " --model " + dir.file("none.onnx").string() + " -o " + out, 1,
        "none.onnx: no such file"},
       {"paint " + garbage + " -o " + out, 1, "garbage.obj"},
       {"info", 2, "exactly one FILE"},
       {"info " + garbage, 1, "garbage.obj"},
       {"preview -o " + out, 2, "exactly one PROJECT"},
-      {"preview " + dir.file("none.suiboku").string() + " -o " + out, 1, "none.suiboku: no such file"},
+      {"preview " + dir.file("none.suiboku").string() + " -o " + out, 1,
+       "none.suiboku: no such file"},
       {"preview " + garbage + " -o " + out, 1, "garbage.obj: not valid JSON"},
       {"preview x.suiboku --dpi 0 -o " + out, 2, "--dpi"},
       {"style-sheet -o " + dir.file("nodir").string(), 1, "output directory does not exist"},

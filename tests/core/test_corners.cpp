@@ -55,7 +55,8 @@ TEST(Corners, CandidatesOfAnLShapeAndTheRoleOfMu) {
   for (int i = 0; i <= 150; ++i) bend.emplace_back(static_cast<float>(i), 0.0f);
   const float a = 10.0f * static_cast<float>(M_PI) / 180.0f;
   for (int i = 1; i <= 150; ++i)
-    bend.emplace_back(150.0f + static_cast<float>(i) * std::cos(a), static_cast<float>(i) * std::sin(a));
+    bend.emplace_back(150.0f + static_cast<float>(i) * std::cos(a),
+                      static_cast<float>(i) * std::sin(a));
   EXPECT_TRUE(corner_candidates(bend, false).empty());
 }
 

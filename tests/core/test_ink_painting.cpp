@@ -5,8 +5,8 @@
 #include "core/painting_svg.hpp"
 #include "core/thickness.hpp"
 
-#include <opencv2/imgproc.hpp>
 #include <array>
+#include <opencv2/imgproc.hpp>
 
 using namespace suiboku;
 
@@ -27,7 +27,7 @@ struct PaperSetup {
   PaintingOptions options;
   ImageToPaper to_paper;
   PaperSetup() {
-    options.dpi = 127.0f;  // 5 px per mm
+    options.dpi = 127.0f;                                    // 5 px per mm
     to_paper = fit_image_to_paper(600, 600, options.paper);  // 180 mm over 600 px: 0.3 mm / px
   }
   float px_per_sim_px() const { return to_paper.scale_mm_per_px * options.dpi / 25.4f; }
@@ -49,11 +49,12 @@ cv::Mat darkness(const cv::Mat& painting, const cv::Mat& paper) {
 TEST(InkPainting, WidthAlongTheStrokeFollowsEquation3) {
   const PaperSetup s;
   const InkRenderer renderer(s.options);
-  const BrushStroke b = make_brush_stroke(straight_stroke({InkStyle::NoutanThick, 7.0f / 12.0f, 3.0f}),
-                                          s.to_paper);
+  const BrushStroke b =
+      make_brush_stroke(straight_stroke({InkStyle::NoutanThick, 7.0f / 12.0f, 3.0f}), s.to_paper);
   const cv::Mat paper = renderer.render({});
   const cv::Mat d = darkness(renderer.render({b}), paper);
-  const std::vector<float> eq3 = stroke_thickness(static_cast<int>(b.centre_mm.size()), Thickness{});
+  const std::vector<float> eq3 =
+      stroke_thickness(static_cast<int>(b.centre_mm.size()), Thickness{});
   // Measured width at a sample: the column through it, ink above half the stroke's tone.
   const auto measured = [&](std::size_t i) {
     const Eigen::Vector2f c = b.centre_mm[i] * (s.options.dpi / 25.4f);
@@ -80,7 +81,8 @@ TEST(InkPainting, NoutanDarkensWithDippedRatioAndDipTime) {
     const cv::Mat d = darkness(renderer.render({b}), paper);
     return cv::sum(d)[0];
   };
-  for (const InkStyle ink : {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight}) {
+  for (const InkStyle ink :
+       {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight}) {
     double previous = -1.0;
     for (const float lambda : {2.0f / 12, 3.0f / 12, 4.0f / 12, 5.0f / 12, 6.0f / 12, 7.0f / 12}) {
       const double v = mean_dark(ink, lambda, 1.5f);
@@ -95,7 +97,8 @@ TEST(InkPainting, NoutanDarkensWithDippedRatioAndDipTime) {
     }
   }
   // The gradient spends its thick ink: the start is darker than the end.
-  const BrushStroke g = make_brush_stroke(straight_stroke({InkStyle::NoutanGradient, 0.5f, 2.0f}), s.to_paper);
+  const BrushStroke g =
+      make_brush_stroke(straight_stroke({InkStyle::NoutanGradient, 0.5f, 2.0f}), s.to_paper);
   EXPECT_GT(g.tone.front(), g.tone.back() + 0.2f);
 }
 
@@ -106,11 +109,14 @@ TEST(InkPainting, KasureCoverageFallsAlongTheStrokeAndFasterForSmallerLambda) {
   // Coverage in four quarters of the stroke's length, as the share of its band that is inked.
   const auto quarters = [&](float lambda, float t_dip) {
     const Thickness even{12.0f, 12.0f};  // uniform width: coverage changes only by dryness
-    const BrushStroke b = make_brush_stroke(straight_stroke({InkStyle::Kasure, lambda, t_dip}, even), s.to_paper);
+    const BrushStroke b =
+        make_brush_stroke(straight_stroke({InkStyle::Kasure, lambda, t_dip}, even), s.to_paper);
     const cv::Mat d = darkness(renderer.render({b}), paper);
     const float k = s.options.dpi / 25.4f;
-    const int x0 = static_cast<int>(b.centre_mm.front().x() * k), x1 = static_cast<int>(b.centre_mm.back().x() * k);
-    const int yc = static_cast<int>(b.centre_mm.front().y() * k), half = static_cast<int>(0.4f * 12.0f * s.px_per_sim_px());
+    const int x0 = static_cast<int>(b.centre_mm.front().x() * k),
+              x1 = static_cast<int>(b.centre_mm.back().x() * k);
+    const int yc = static_cast<int>(b.centre_mm.front().y() * k),
+              half = static_cast<int>(0.4f * 12.0f * s.px_per_sim_px());
     std::array<double, 4> q{};
     for (int j = 0; j < 4; ++j) {
       const cv::Rect r(x0 + (x1 - x0) * j / 4, yc - half, (x1 - x0) / 4, 2 * half);
@@ -123,8 +129,8 @@ TEST(InkPainting, KasureCoverageFallsAlongTheStrokeAndFasterForSmallerLambda) {
     EXPECT_LE(dry[j], dry[j - 1] + 1e-9) << "quarter " << j;
     EXPECT_LE(wet[j], wet[j - 1] + 1e-9) << "quarter " << j;
   }
-  EXPECT_LT(dry[3], 0.5 * dry[0]);             // a dry brush breaks up visibly
-  EXPECT_GT(wet[3], dry[3] + 0.2);             // a deep dip keeps painting
+  EXPECT_LT(dry[3], 0.5 * dry[0]);              // a dry brush breaks up visibly
+  EXPECT_GT(wet[3], dry[3] + 0.2);              // a deep dip keeps painting
   EXPECT_GT(dry[0] - dry[3], wet[0] - wet[3]);  // smaller λ: coverage falls faster
   // λ matters more than T_dip (Fig. 17): the whole λ range moves the end coverage more than the
   // whole T_dip range.

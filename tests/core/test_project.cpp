@@ -62,7 +62,8 @@ TEST(Project, SavesAndLoadsEveryField) {
   const LoadedProject loaded = load_project(file);
   EXPECT_TRUE(loaded.warnings.empty());
   const Project& q = loaded.project;
-  EXPECT_EQ(std::filesystem::weakly_canonical(q.mesh_path), std::filesystem::weakly_canonical(p.mesh_path));
+  EXPECT_EQ(std::filesystem::weakly_canonical(q.mesh_path),
+            std::filesystem::weakly_canonical(p.mesh_path));
   EXPECT_EQ(q.mesh_sha256, p.mesh_sha256);
   EXPECT_EQ(q.camera.width, 640);
   EXPECT_EQ(q.camera.focal_px, 900.0);
@@ -132,7 +133,9 @@ TEST(Project, MalformedFilesAreErrorsNamingTheField) {
        "lie in"},
       {with([](json& j) { j["options"]["lines"].erase("sc_threshold"); }),
        "options.lines.sc_threshold", "missing"},
-      {with([](json& j) { j["options"]["lines"]["types"] = {"oc", "hatching"}; }),
+      {with([](json& j) {
+         j["options"]["lines"]["types"] = {"oc", "hatching"};
+       }),
        "options.lines.types", "oc, sc"},
       {with([](json& j) { j["options"]["simplifier"]["mode"] = "magic"; }),
        "options.simplifier.mode", "neural, none"},
@@ -180,7 +183,8 @@ TEST(Project, SaveIsAtomicAndLeavesNoTemporary) {
 
 TEST(FileHash, MatchesTheKnownSha256Vectors) {
   // FIPS 180-2 test vectors.
-  EXPECT_EQ(sha256_bytes("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_bytes("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(sha256_bytes(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   const test::TempDir dir;
   EXPECT_EQ(sha256_file(dir.write("abc", "abc")), sha256_bytes("abc"));

@@ -53,7 +53,8 @@ TEST(Silhouette, MaskAndEdgesOfASphere) {
   Polyline2D ring, inner;
   for (int k = 0; k < 200; ++k) {
     const float a = static_cast<float>(k) * 2.0f * static_cast<float>(CV_PI) / 200.0f;
-    ring.points.emplace_back(128.0f + static_cast<float>(r) * std::cos(a), 128.0f + static_cast<float>(r) * std::sin(a));
+    ring.points.emplace_back(128.0f + static_cast<float>(r) * std::cos(a),
+                             128.0f + static_cast<float>(r) * std::sin(a));
     inner.points.emplace_back(128.0f + 30.0f * std::cos(a), 128.0f + 30.0f * std::sin(a));
   }
   const auto regions = classify_regions({ring, inner}, mask);
@@ -92,14 +93,13 @@ TEST(Silhouette, NoPinholesBetweenTheTrianglesOfAClosedMesh) {
     OrbitView view;
     view.azimuth_deg = azimuth;
     view.elevation_deg = azimuth == 0.0 ? 0.0 : 20.0;
-    const cv::Mat mask = silhouette_mask(bunny, orbit_camera(view, bunny.center, bunny.radius,
-                                                             bunny.V, 1024, 1024));
+    const cv::Mat mask =
+        silhouette_mask(bunny, orbit_camera(view, bunny.center, bunny.radius, bunny.V, 1024, 1024));
     int pinholes = 0;
     for (int y = 1; y + 1 < mask.rows; ++y)
       for (int x = 1; x + 1 < mask.cols; ++x)
-        pinholes += !mask.at<uchar>(y, x) && mask.at<uchar>(y - 1, x) &&
-                    mask.at<uchar>(y + 1, x) && mask.at<uchar>(y, x - 1) &&
-                    mask.at<uchar>(y, x + 1);
+        pinholes += !mask.at<uchar>(y, x) && mask.at<uchar>(y - 1, x) && mask.at<uchar>(y + 1, x) &&
+                    mask.at<uchar>(y, x - 1) && mask.at<uchar>(y, x + 1);
     EXPECT_EQ(pinholes, 0) << "azimuth " << azimuth;
   }
 }

@@ -60,8 +60,10 @@ TEST(Strokes, DefaultPicksFollowTheRegion) {
   EXPECT_EQ(s.num_picked(), 2u);
   EXPECT_EQ(s.next_id, 4u);
   const std::vector<Polyline2D> two{line({0, 0}, {1, 1}), line({2, 2}, {3, 3})};
-  EXPECT_EQ(make_strokes(two, {Region::Inside, Region::Outside}, DefaultPick::All).num_picked(), 2u);
-  EXPECT_EQ(make_strokes(two, {Region::Inside, Region::Outside}, DefaultPick::None).num_picked(), 0u);
+  EXPECT_EQ(make_strokes(two, {Region::Inside, Region::Outside}, DefaultPick::All).num_picked(),
+            2u);
+  EXPECT_EQ(make_strokes(two, {Region::Inside, Region::Outside}, DefaultPick::None).num_picked(),
+            0u);
   // The paper's defaults.
   EXPECT_EQ(s.strokes[0].thickness.t_min, 4.0f);
   EXPECT_EQ(s.strokes[0].thickness.t_max, 25.0f);
@@ -103,13 +105,11 @@ TEST(StrokeEdits, PickUnpickDeleteInsertExtendThicknessStyleAllUndo) {
   // Pick by hit test: the inside stroke at (100, 150), within tolerance.
   EXPECT_EQ(hit_test(before, {100, 152}, 3), std::optional<std::uint64_t>(3));
   EXPECT_FALSE(hit_test(before, {100, 160}, 3).has_value());
-  round_trip(before, edit_pick_at(before, {100, 152}, 3), [](const StrokeSet& s) {
-    EXPECT_TRUE(s.find(3)->picked);
-  });
+  round_trip(before, edit_pick_at(before, {100, 152}, 3),
+             [](const StrokeSet& s) { EXPECT_TRUE(s.find(3)->picked); });
   EXPECT_TRUE(edit_pick_at(before, {400, 400}, 3).empty());
-  round_trip(before, edit_set_picked(before, {1, 2}, false), [](const StrokeSet& s) {
-    EXPECT_EQ(s.num_picked(), 0u);
-  });
+  round_trip(before, edit_set_picked(before, {1, 2}, false),
+             [](const StrokeSet& s) { EXPECT_EQ(s.num_picked(), 0u); });
   round_trip(before, edit_delete(before, {2, 1}), [](const StrokeSet& s) {
     ASSERT_EQ(s.strokes.size(), 1u);
     EXPECT_EQ(s.strokes[0].id, 3u);
@@ -171,12 +171,12 @@ TEST(StrokeEdits, SplitKeepsPicksStylesAndDrawnStrokes) {
   round_trip(before, e, [&](const StrokeSet& s) {
     ASSERT_EQ(s.strokes.size(), 6u);
     EXPECT_EQ(s.strokes[0].origin, StrokeOrigin::Drawn);  // kept, first
-    EXPECT_FALSE(s.strokes[1].picked);                      // halves of the unpicked stroke 1
+    EXPECT_FALSE(s.strokes[1].picked);                    // halves of the unpicked stroke 1
     EXPECT_FALSE(s.strokes[2].picked);
-    EXPECT_TRUE(s.strokes[3].picked);                       // stroke 2, picked by default
-    EXPECT_TRUE(s.strokes[4].picked);                       // stroke 3: the artist's pick …
-    EXPECT_EQ(s.strokes[4].style, light);                   // … and style
-    EXPECT_TRUE(s.strokes[5].picked);                       // new outside piece: default pick
+    EXPECT_TRUE(s.strokes[3].picked);      // stroke 2, picked by default
+    EXPECT_TRUE(s.strokes[4].picked);      // stroke 3: the artist's pick …
+    EXPECT_EQ(s.strokes[4].style, light);  // … and style
+    EXPECT_TRUE(s.strokes[5].picked);      // new outside piece: default pick
     EXPECT_EQ(s.strokes[5].style, StrokeStyle{});
   });
 }

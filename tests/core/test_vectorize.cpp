@@ -48,8 +48,8 @@ TEST(Vectorize, SquareOutlineSplitsAtItsFourCorners) {
   cv::rectangle(img, {100, 120}, {400, 420}, 0, 3);
   const auto lines = vectorize(img);
   ASSERT_EQ(lines.size(), 4u);
-  const std::vector<Eigen::Vector2f> corners{{100.5f, 120.5f}, {400.5f, 120.5f}, {400.5f, 420.5f},
-                                             {100.5f, 420.5f}};
+  const std::vector<Eigen::Vector2f> corners{
+      {100.5f, 120.5f}, {400.5f, 120.5f}, {400.5f, 420.5f}, {100.5f, 420.5f}};
   for (const auto& line : lines) {
     EXPECT_FALSE(line.closed);
     // Each side ends at two corners and is about 300 px long.
@@ -99,8 +99,8 @@ TEST(Vectorize, FewerOrEqualPolylinesAsMuGrows) {
                         static_cast<int>(400 + 9 * t * std::sin(t)));
   cv::polylines(img, wave, false, 0, 3, cv::LINE_AA);
   cv::polylines(img, spiral, false, 0, 3, cv::LINE_AA);
-  const std::vector<cv::Point> polygon{{60, 300}, {200, 260}, {330, 330}, {300, 480}, {250, 420},
-                                       {120, 560}, {40, 450}};
+  const std::vector<cv::Point> polygon{{60, 300},  {200, 260}, {330, 330}, {300, 480},
+                                       {250, 420}, {120, 560}, {40, 450}};
   cv::polylines(img, polygon, true, 0, 3, cv::LINE_AA);
   const Vectorization v(img);
   std::size_t previous = std::numeric_limits<std::size_t>::max();
@@ -131,9 +131,9 @@ TEST(Vectorize, FewerOrEqualPolylinesAsMuGrows) {
 
 TEST(Vectorize, ShortSpecksAreDroppedAndSpursPruned) {
   cv::Mat img = paper();
-  cv::circle(img, {100, 100}, 2, 0, -1);          // a speck
-  cv::line(img, {50, 300}, {450, 300}, 0, 3);      // a line …
-  cv::line(img, {250, 300}, {253, 295}, 0, 2);     // … with a tiny bump on it
+  cv::circle(img, {100, 100}, 2, 0, -1);        // a speck
+  cv::line(img, {50, 300}, {450, 300}, 0, 3);   // a line …
+  cv::line(img, {250, 300}, {253, 295}, 0, 2);  // … with a tiny bump on it
   VectorizeOptions options;
   const auto lines = vectorize(img, options);
   ASSERT_EQ(lines.size(), 1u);
