@@ -6,10 +6,12 @@ add_library(suiboku_core STATIC
   corners.cpp
   curvature.cpp
   depth_buffer.cpp
+  descent_fit.cpp
   file_hash.cpp
   image_io.cpp
   ink_model.cpp
   ink_painting.cpp
+  kinematics.cpp
   line_chaining.cpp
   line_filters.cpp
   lines.cpp

@@ -17,6 +17,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_curvature.cpp
     core/test_line_chaining.cpp
     core/test_ink_painting.cpp
+    core/test_kinematics.cpp
     core/test_lines.cpp
     core/test_mesh.cpp
     core/test_project.cpp
