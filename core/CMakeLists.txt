@@ -1,6 +1,7 @@
 add_library(suiboku_core STATIC
   atomic_file.cpp
   brush_stroke.cpp
+  bspline.cpp
   camera.cpp
   camera_io.cpp
   corners.cpp
@@ -31,6 +32,7 @@ add_library(suiboku_core STATIC
   simplifier.cpp
   skeleton_chains.cpp
   stroke_edits.cpp
+  stroke_fit.cpp
   strokes.cpp
   thickness.cpp
   thinning.cpp
@@ -42,6 +44,6 @@ target_include_directories(suiboku_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(suiboku_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(suiboku_core
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS}
-  PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenSSL::Crypto)
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json OpenSSL::Crypto NLopt::nlopt)
 target_compile_options(suiboku_core PRIVATE ${SUIBOKU_WARNINGS})
 set_target_properties(suiboku_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

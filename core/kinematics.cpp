@@ -18,7 +18,8 @@ std::string outside(const char* name, double v, double lo, double hi) {
 }  // namespace
 
 Eigen::Vector3d forward_kinematics(const Joints& q, const ArmGeometry& arm) {
-  const double rho = arm.rear_arm_mm * std::sin(q.j2 * kDeg) + arm.forearm_mm * std::cos(q.j3 * kDeg);
+  const double rho =
+      arm.rear_arm_mm * std::sin(q.j2 * kDeg) + arm.forearm_mm * std::cos(q.j3 * kDeg);
   const double r = rho + arm.tool_x_mm;
   return {r * std::cos(q.j1 * kDeg), r * std::sin(q.j1 * kDeg),
           arm.rear_arm_mm * std::cos(q.j2 * kDeg) - arm.forearm_mm * std::sin(q.j3 * kDeg) +
@@ -54,7 +55,8 @@ IkResult inverse_kinematics(const Eigen::Vector3d& p, const ArmGeometry& arm,
     out.problem = s.str();
     return out;
   }
-  const double gamma = std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0, 1.0));
+  const double gamma =
+      std::acos(std::clamp((l1 * l1 + l2 * l2 - d * d) / (2 * l1 * l2), -1.0, 1.0));
   const double alpha = std::acos(std::clamp((l1 * l1 + d * d - l2 * l2) / (2 * l1 * d), -1.0, 1.0));
   const double beta = std::atan2(h, rho);
   q.j2 = 90.0 - (beta + alpha) / kDeg;

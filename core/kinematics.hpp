@@ -7,8 +7,8 @@
 //   forward:  ρ = L1 sin J2 + L2 cos J3;  x = (ρ + bx) cos J1;  y = (ρ + bx) sin J1;
 //             z = L1 cos J2 − L2 sin J3 + bz
 //   inverse:  the closed form of §2.4 (elbow-up, the only feasible branch; J3 = 90° + J2 − γ with
-//             γ the interior elbow angle, checked against the reference's real GetPose), then the joint
-//             limits and the J3 − J2 parallelogram coupling
+//             γ the interior elbow angle, checked against the reference's real GetPose), then the
+//             joint limits and the J3 − J2 parallelogram coupling
 #pragma once
 
 #include <Eigen/Core>

@@ -26,6 +26,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_silhouette.cpp
     core/test_simplifier.cpp
     core/test_stroke_edits.cpp
+    core/test_stroke_fit.cpp
     core/test_thickness.cpp
     core/test_training_pairs.cpp
     core/test_vectorize.cpp
