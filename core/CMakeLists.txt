@@ -33,10 +33,12 @@ add_library(suiboku_core STATIC
   skeleton_chains.cpp
   stroke_edits.cpp
   stroke_fit.cpp
+  stroke_order.cpp
   strokes.cpp
   thickness.cpp
   thinning.cpp
   training_pairs.cpp
+  trapezoid.cpp
   vectorize.cpp
   visibility.cpp
 )

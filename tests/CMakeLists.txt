@@ -20,6 +20,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_kinematics.cpp
     core/test_lines.cpp
     core/test_mesh.cpp
+    core/test_planning.cpp
     core/test_project.cpp
     core/test_raster.cpp
     core/test_shading.cpp
