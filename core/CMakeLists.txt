@@ -2,6 +2,7 @@ add_library(suiboku_core STATIC
   atomic_file.cpp
   brush_stroke.cpp
   bspline.cpp
+  calibration.cpp
   camera.cpp
   camera_io.cpp
   corners.cpp
@@ -27,6 +28,7 @@ add_library(suiboku_core STATIC
   polylines_io.cpp
   project.cpp
   raster.cpp
+  robot_program.cpp
   shading.cpp
   silhouette.cpp
   simplifier.cpp

@@ -177,6 +177,7 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
   opt.set_min_objective(nlopt_energy, &pr);
   opt.set_maxeval(o.lbfgs_evaluations);
   opt.set_ftol_rel(1e-10);
+  opt.set_xtol_rel(1e-9);
   std::vector<double> v(static_cast<std::size_t>(2 * m));
   for (int it = 0; it < o.iterations; ++it) {
     // Foot points and the frozen SDM model at each.
@@ -211,11 +212,22 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
       v[static_cast<std::size_t>(2 * j)] = fit.spline.control[static_cast<std::size_t>(j)].x();
       v[static_cast<std::size_t>(2 * j + 1)] = fit.spline.control[static_cast<std::size_t>(j)].y();
     }
-    double f = 0.0;
+    // LBFGS reports a generic failure when its line search can make no progress (typically at
+    // the optimum of this iteration's model); the point it returns is then still the best it
+    // found. Keep it only if it is finite and no worse than where this iteration started.
+    const std::vector<double> start = v;
+    const double f_start = energy(pr, start.data(), nullptr);
+    double f = f_start;
     try {
       opt.optimize(v, f);
     } catch (const nlopt::roundoff_limited&) {
-      f = energy(pr, v.data(), nullptr);  // converged as far as doubles allow
+    } catch (const nlopt::forced_stop&) {
+    } catch (const std::runtime_error&) {  // NLOPT_FAILURE
+    }
+    f = energy(pr, v.data(), nullptr);
+    if (!std::isfinite(f) || f > f_start) {
+      v = start;
+      f = f_start;
     }
     for (int j = 0; j < m; ++j)
       fit.spline.control[static_cast<std::size_t>(j)] = {v[static_cast<std::size_t>(2 * j)],

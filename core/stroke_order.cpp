@@ -65,7 +65,8 @@ std::vector<OrderedStroke> travel_order(const std::vector<StrokeEnds>& s,
         const Eigen::Vector2d before = i == 0 ? home : tail(s, order[i - 1]);
         const double old_in = (head(s, order[i]) - before).norm();
         const double old_out = j + 1 < n ? (head(s, order[j + 1]) - tail(s, order[j])).norm() : 0.0;
-        // After reversing i..j: before → (tail of j, now its head) … (head of i, now its tail) → j+1.
+        // After reversing i..j: before → (tail of j, now its head) … (head of i, now its tail) →
+        // j+1.
         const double new_in = (tail(s, order[j]) - before).norm();
         const double new_out = j + 1 < n ? (head(s, order[j + 1]) - head(s, order[i])).norm() : 0.0;
         if (new_in + new_out < old_in + old_out - 1e-9) {

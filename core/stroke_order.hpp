@@ -23,7 +23,7 @@ std::vector<OrderedStroke> travel_order(const std::vector<StrokeEnds>& strokes,
                                         const Eigen::Vector2d& home, bool keep_direction);
 
 // Pen-up travel of an order: home → first stroke's start, each end → next start.
-double travel_length(const std::vector<StrokeEnds>& strokes, const std::vector<OrderedStroke>& order,
-                     const Eigen::Vector2d& home);
+double travel_length(const std::vector<StrokeEnds>& strokes,
+                     const std::vector<OrderedStroke>& order, const Eigen::Vector2d& home);
 
 }  // namespace suiboku

@@ -12,6 +12,7 @@ target_compile_definitions(suiboku_test_support PUBLIC
 if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_core_tests
     core/test_atomic_file.cpp
+    core/test_calibration.cpp
     core/test_camera.cpp
     core/test_corners.cpp
     core/test_curvature.cpp
@@ -23,6 +24,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_planning.cpp
     core/test_project.cpp
     core/test_raster.cpp
+    core/test_robot_program.cpp
     core/test_shading.cpp
     core/test_silhouette.cpp
     core/test_simplifier.cpp

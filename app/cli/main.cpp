@@ -25,6 +25,8 @@ constexpr const char* kUsage =
     "  info FILE (a .suiboku project or a mesh)\n"
     "  preview PROJECT -o PAINTING.png [--dpi N] [--svg PAINTING.svg]\n"
     "  style-sheet -o DIR [--dpi N]   (ink style swatches and lambda x T_dip grids)\n"
+    "  plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
+    "        -o PROGRAM.json\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "info") return suiboku::cli::run_info(argc, argv);
     if (command == "preview") return suiboku::cli::run_preview(argc, argv);
     if (command == "style-sheet") return suiboku::cli::run_style_sheet(argc, argv);
+    if (command == "plan") return suiboku::cli::run_plan(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

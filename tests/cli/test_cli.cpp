@@ -258,6 +258,34 @@ TEST(Cli, PreviewPaintsTheProjectAsPngAndMillimetreSvg) {
   EXPECT_EQ(read_text(again), read_text(png));
 }
 
+TEST(Cli, PlanWritesAProgramAndRefusesAnUnsafeOne) {
+  TempDir dir;
+  const auto project = dir.file("bunny.suiboku"), program = dir.file("program.json");
+  ASSERT_EQ(cli("paint " + kBunny + " --size 512 -o " + project.string()).status, 0);
+  const CliRun r = cli("plan " + project.string() + " -o " + program.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(read_text(program));
+  EXPECT_EQ(j["suiboku_program"], 1);
+  EXPECT_GT(j["summary"]["strokes"].get<int>(), 3);
+  EXPECT_GT(j["summary"]["estimated_time_s"].get<double>(), 10.0);
+  EXPECT_LE(j["summary"]["pen_up_travel_travel_order_mm"].get<double>(),
+            j["summary"]["pen_up_travel_artist_order_mm"].get<double>());
+  EXPECT_NE(r.output.find("estimated"), std::string::npos);
+  // A calibration with the paper out of reach: refused, nothing written.
+  auto cal = nlohmann::json::parse(
+      read_text(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));
+  cal["paper_rect"] = {330.0, 430.0, -60.0, 60.0};
+  for (auto& p : cal["paper_probes"]) p[0] = p[0].get<double>() + 150.0;
+  const auto bad = dir.write("far.json", cal.dump());
+  const auto refused = dir.file("refused.json");
+  const CliRun f = cli("plan " + project.string() + " --calibration " + bad.string() + " -o " +
+                       refused.string());
+  EXPECT_EQ(f.status, 1) << f.output;
+  EXPECT_NE(f.output.find("unreachable"), std::string::npos) << f.output;
+  EXPECT_NE(f.output.find("stroke"), std::string::npos) << f.output;
+  EXPECT_FALSE(std::filesystem::exists(refused));
+}
+
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("out.png").string();
@@ -325,6 +353,9 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"preview " + garbage + " -o " + out, 1, "garbage.obj: not valid JSON"},
       {"preview x.suiboku --dpi 0 -o " + out, 2, "--dpi"},
       {"style-sheet -o " + dir.file("nodir").string(), 1, "output directory does not exist"},
+      {"plan x.suiboku --order fastest -o " + out, 2, "--order: 'fastest'"},
+      {"plan " + garbage + " -o " + out, 1, "garbage.obj"},
+      {"plan x.suiboku --calibration " + garbage + " -o " + out, 1, "garbage.obj: not valid JSON"},
       {"info " + dir.write("bad.suiboku", "{\"suiboku_project\": 7}").string(), 1,
        "suiboku_project: version 7 is newer"},
   };

@@ -20,8 +20,10 @@ TEST(Trapezoid, TimesMatchTheClosedFormAndAStepIntegration) {
     const double dt = 1e-5;
     while (x < d) {
       const double brake = speed * speed / (2.0 * a);  // distance needed to stop
-      if (d - x <= brake) speed = std::max(speed - a * dt, 1e-9);
-      else speed = std::min(speed + a * dt, v);
+      if (d - x <= brake)
+        speed = std::max(speed - a * dt, 1e-9);
+      else
+        speed = std::min(speed + a * dt, v);
       x += speed * dt;
       t += dt;
     }

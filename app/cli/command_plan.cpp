@@ -1,0 +1,44 @@
+// suiboku-cli plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction]
+//   -o PROGRAM.json
+// Plans the robot program for the project's picked strokes (core/robot_program.hpp) against a
+// calibration (default: resources/calibration.json) and prints its summary. An unsafe program is
+// refused whole, nothing written.
+#include <iostream>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/commands.hpp"
+#include "core/atomic_file.hpp"
+#include "core/project.hpp"
+#include "core/robot_program.hpp"
+
+namespace suiboku::cli {
+
+int run_plan(int argc, char** argv) {
+  const Arguments args(
+      argc, argv, 2,
+      {{"-o", true}, {"--calibration", true}, {"--order", true}, {"--keep-direction", false}});
+  if (args.positional().size() != 1) throw UsageError("plan needs exactly one PROJECT file");
+  const std::string out = args.required("-o");
+  ProgramOptions options;
+  if (const auto order = args.value("--order")) {
+    if (*order != "travel" && *order != "artist")
+      throw UsageError("--order: '" + *order + "' is not one of travel, artist");
+    options.artist_order = *order == "artist";
+  }
+  options.keep_direction = args.has("--keep-direction");
+  const Calibration calibration =
+      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+  const LoadedProject loaded = load_project(args.positional()[0]);
+  for (const std::string& w : loaded.warnings) std::cerr << "suiboku-cli: warning: " << w << '\n';
+  options.ink = loaded.project.painting.ink;
+  const RobotProgram program = plan_program(loaded.project.strokes, calibration, options);
+  write_file_atomically(out, program_to_json(program));
+  const ProgramSummary& s = program.summary;
+  std::cout << "wrote " << out << ": " << s.strokes << " strokes, " << s.dips << " dips, drawn "
+            << s.drawn_mm << " mm, travel " << s.travel_mm << " mm (pen-up: artist order "
+            << s.travel_artist_mm << " mm, travel order " << s.travel_ordered_mm
+            << " mm), estimated " << s.time_s << " s, " << program.motions.size() << " motions\n";
+  return 0;
+}
+
+}  // namespace suiboku::cli

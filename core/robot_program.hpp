@@ -1,0 +1,90 @@
+// The robot program (paper §VI–VII): picked strokes → optimized B-spline samples (core/
+// stroke_fit.hpp) → robot millimetres by the paper's axis-swapped map
+//   x′ = s (y − y_c) + x′_o,   y′ = s (x − x_c) + y′_o
+// (s fitted so the painting fills the calibrated paper inside its margin; (x_c, y_c) the samples'
+// centroid, (x′_o, y′_o) the paper's centre) and descents h − h_tip = w·t + b from each sample's
+// width → ink actions per style → ordered strokes → moves with trapezoidal timing.
+//
+// Actions: A_tran (travel at the safe plane h_0), A_dip (down λ·L_brush into an ink stone, dwell
+// T_dip), A_scrape (drag across the stone's rim while rising, to shed ink). Noutan gradient is
+// Eq. 4 exactly — four cross-wise light-ink dips, each dragged to
+// P_light + ((−1)^n r cos π/4, (−1)^⌊n/2⌋ r sin π/4) and scraped, then a dip in the thick ink —
+// before every stroke; Noutan thick / light dip in one stone when the brush's reservoir is spent
+// (re-dipping inside a long stroke and resuming with a small overlap); Kasure takes one short dry
+// dip before each stroke and never re-dips inside it.
+//
+// Safety: every target is checked before the program is returned — reachable within the joint
+// limits, on the paper (strokes) or inside an ink stone (dips) or at the safe plane (travel), and
+// never below the lowest allowed brush height. A program that fails is refused whole: Error names
+// the stroke and the point.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/calibration.hpp"
+#include "core/ink_model.hpp"
+#include "core/stroke_fit.hpp"
+#include "core/strokes.hpp"
+
+namespace suiboku {
+
+enum class MotionKind : std::uint8_t { Travel, Lower, Draw, Lift, Dip, Scrape, Dwell };
+std::string_view motion_kind_name(MotionKind k);
+
+struct Motion {
+  MotionKind kind = MotionKind::Travel;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double speed_mm_s = 0.0;
+  double duration_s = 0.0;      // trapezoidal estimate (or the dwell)
+  std::uint64_t stroke_id = 0;  // 0: not part of a stroke
+  std::string action;           // "A_noutan", "A_dip", "A_scrape", "stroke", …
+};
+
+struct ProgramOptions {
+  bool artist_order = false;  // as edited; otherwise travel-minimising
+  bool keep_direction = false;
+  StrokeFitOptions fit;
+  double sample_step_mm = 1.0;
+  double reservoir_mm2 = 4000.0;  // area a full brush (λ = 7/12, long dip) paints
+  int resume_overlap_samples = 3;
+  InkOptions ink;
+};
+
+struct ProgramSummary {
+  int strokes = 0, dips = 0;
+  double drawn_mm = 0.0, travel_mm = 0.0;
+  double travel_artist_mm = 0.0, travel_ordered_mm = 0.0;  // pen-up travel of both orders
+  double time_s = 0.0;
+  double scale_mm_per_px = 0.0;
+};
+
+struct RobotProgram {
+  std::vector<Motion> motions;
+  ProgramSummary summary;
+};
+
+// The image → robot map for a set of image points (the paper's axis swap), fitted to the paper.
+struct ImageToRobot {
+  double s = 1.0;
+  Eigen::Vector2d centroid_px = Eigen::Vector2d::Zero(), origin_mm = Eigen::Vector2d::Zero();
+  Eigen::Vector2d map(const Eigen::Vector2d& px) const {
+    return {s * (px.y() - centroid_px.y()) + origin_mm.x(),
+            s * (px.x() - centroid_px.x()) + origin_mm.y()};
+  }
+};
+ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& points_px,
+                                const Calibration& c);
+
+// The Eq. 4 action sequence (without the final stroke) as motions, for tests and the planner.
+std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style);
+
+RobotProgram plan_program(const StrokeSet& strokes, const Calibration& calibration,
+                          const ProgramOptions& options = {});
+
+// Throws Error naming `what` when a target is unsafe.
+void check_motion(const Motion& m, const Calibration& c, const std::string& what);
+
+std::string program_to_json(const RobotProgram& program);
+
+}  // namespace suiboku
