@@ -18,3 +18,8 @@ target_compile_definitions(suiboku-cli PRIVATE
   SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"
   SUIBOKU_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/resources/calibration.json")
 target_compile_options(suiboku-cli PRIVATE ${SUIBOKU_WARNINGS})
+
+# The figures of docs/planning.md (scripts/make_planning_figures.sh).
+add_executable(suiboku-figures figures/main.cpp)
+target_link_libraries(suiboku-figures PRIVATE suiboku_core)
+target_compile_options(suiboku-figures PRIVATE ${SUIBOKU_WARNINGS})

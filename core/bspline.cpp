@@ -102,6 +102,17 @@ Eigen::Vector2d BSpline2::d2(double t) const {
   return c;
 }
 
+void BSpline2::eval(double t, Eigen::Vector2d& c, Eigen::Vector2d& d1, Eigen::Vector2d& d2) const {
+  const BasisAt b = cubic_basis(static_cast<int>(control.size()), t);
+  c = d1 = d2 = Eigen::Vector2d::Zero();
+  for (int j = 0; j < 4; ++j) {
+    const Eigen::Vector2d& p = control[static_cast<std::size_t>(b.first + j)];
+    c += b.n[static_cast<std::size_t>(j)] * p;
+    d1 += b.d1[static_cast<std::size_t>(j)] * p;
+    d2 += b.d2[static_cast<std::size_t>(j)] * p;
+  }
+}
+
 void smoothness_gram(int m, Eigen::MatrixXd& g1, Eigen::MatrixXd& g2) {
   g1 = Eigen::MatrixXd::Zero(m, m);
   g2 = Eigen::MatrixXd::Zero(m, m);

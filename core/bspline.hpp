@@ -24,6 +24,8 @@ struct BSpline2 {
   Eigen::Vector2d at(double t) const;
   Eigen::Vector2d d1(double t) const;
   Eigen::Vector2d d2(double t) const;
+  // C, C′ and C″ at t from one basis evaluation.
+  void eval(double t, Eigen::Vector2d& c, Eigen::Vector2d& d1, Eigen::Vector2d& d2) const;
 };
 
 // ∫₀¹ B_i^(k) B_j^(k) dt for k = 1 and 2 (m × m, dense): the smoothness terms ∫‖C′‖² = Σ P_i·P_j

@@ -232,8 +232,8 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
       for (std::size_t i = before; i < out.size(); ++i) out[i].stroke_id = p.id;
       ++prog.summary.dips;
     };
-    // Noutan gradient and Kasure load for every stroke; the uniform Noutans when spent.
-    if (st.ink == InkStyle::NoutanGradient || st.ink == InkStyle::Kasure || painted >= capacity) {
+    // Kasure loads for every stroke, the Noutans when the reservoir is spent.
+    if (o.dip_every_stroke || st.ink == InkStyle::Kasure || painted >= capacity) {
       load();
       painted = 0.0;
     }

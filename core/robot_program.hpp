@@ -9,9 +9,10 @@
 // T_dip), A_scrape (drag across the stone's rim while rising, to shed ink). Noutan gradient is
 // Eq. 4 exactly — four cross-wise light-ink dips, each dragged to
 // P_light + ((−1)^n r cos π/4, (−1)^⌊n/2⌋ r sin π/4) and scraped, then a dip in the thick ink —
-// before every stroke; Noutan thick / light dip in one stone when the brush's reservoir is spent
-// (re-dipping inside a long stroke and resuming with a small overlap); Kasure takes one short dry
-// dip before each stroke and never re-dips inside it.
+// whenever the brush's reservoir is spent; Noutan thick / light dip in one stone likewise —
+// re-dipping inside a long stroke too, resuming with a small overlap; Kasure takes one short dry
+// dip before each stroke (its dryness must start afresh) and never re-dips inside it. The naive
+// plan (dip_every_stroke) loads the brush before every stroke.
 //
 // Safety: every target is checked before the program is returned — reachable within the joint
 // limits, on the paper (strokes) or inside an ink stone (dips) or at the safe plane (travel), and
@@ -44,6 +45,7 @@ struct Motion {
 struct ProgramOptions {
   bool artist_order = false;  // as edited; otherwise travel-minimising
   bool keep_direction = false;
+  bool dip_every_stroke = false;  // the naive plan: load before every stroke
   StrokeFitOptions fit;
   double sample_step_mm = 1.0;
   double reservoir_mm2 = 4000.0;  // area a full brush (λ = 7/12, long dip) paints

@@ -60,9 +60,9 @@ double energy(const Problem& pr, const double* x, double* grad) {
       }
     }
   }
-  // Smoothness: Σ_ij S_ij P_i·P_j, gradient 2 S P.
+  // Smoothness: Σ_ij S_ij P_i·P_j, gradient 2 S P (S is banded: cubic bases overlap over 4).
   for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j) {
+    for (int j = std::max(0, i - 3); j <= std::min(m - 1, i + 3); ++j) {
       const double s = pr.smooth(i, j);
       if (s == 0.0) continue;
       f += s * (x[2 * i] * x[2 * j] + x[2 * i + 1] * x[2 * j + 1]);
@@ -82,7 +82,9 @@ double nlopt_energy(unsigned n, const double* x, double* grad, void* data) {
 // Foot point of x on the curve near parameter t: a few Newton steps on ‖C(t) − x‖².
 double project(const BSpline2& c, const Eigen::Vector2d& x, double t) {
   for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d r = c.at(t) - x, d1 = c.d1(t), d2 = c.d2(t);
+    Eigen::Vector2d p, d1, d2;
+    c.eval(t, p, d1, d2);
+    const Eigen::Vector2d r = p - x;
     const double g = r.dot(d1), h = d1.squaredNorm() + r.dot(d2);
     if (h <= 1e-12) break;
     t = std::clamp(t - g / h, 0.0, 1.0);
@@ -184,7 +186,8 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
     pr.terms.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
       t[i] = project(fit.spline, x[i], t[i]);
-      const Eigen::Vector2d d1 = fit.spline.d1(t[i]), d2 = fit.spline.d2(t[i]);
+      Eigen::Vector2d foot, d1, d2;
+      fit.spline.eval(t[i], foot, d1, d2);
       const double speed = d1.norm();
       PointTerm term;
       term.basis = cubic_basis(m, t[i]);
@@ -200,7 +203,7 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
         term.normal =
             Eigen::Vector2d(-term.tangent.y(), term.tangent.x()) * (kappa >= 0.0 ? 1.0 : -1.0);
         const double rho = std::abs(kappa) > 1e-12 ? 1.0 / std::abs(kappa) : 1e12;
-        const double d = (x[i] - fit.spline.at(t[i])).dot(term.normal);
+        const double d = (x[i] - foot).dot(term.normal);
         term.wt = d < 0.0 ? d / (d - rho) : 0.0;
         term.wn = 1.0;
       }

@@ -32,7 +32,7 @@ struct StrokeFitOptions {
   double alpha = 0.01;
   double beta = 20.0;
   int iterations = 15;
-  int lbfgs_evaluations = 400;  // per iteration
+  int lbfgs_evaluations = 60;  // per iteration (warm-started from the last)
   double control_spacing_px = 24.0;
   double turn_per_point_rad = 0.5;
   int max_control_points = 200;

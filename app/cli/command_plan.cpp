@@ -33,11 +33,19 @@ int run_plan(int argc, char** argv) {
   options.ink = loaded.project.painting.ink;
   const RobotProgram program = plan_program(loaded.project.strokes, calibration, options);
   write_file_atomically(out, program_to_json(program));
+  // The naive plan for comparison: the artist's order, the brush loaded before every stroke.
+  ProgramOptions naive_options = options;
+  naive_options.artist_order = true;
+  naive_options.dip_every_stroke = true;
+  const ProgramSummary naive = plan_program(loaded.project.strokes, calibration, naive_options).summary;
   const ProgramSummary& s = program.summary;
   std::cout << "wrote " << out << ": " << s.strokes << " strokes, " << s.dips << " dips, drawn "
             << s.drawn_mm << " mm, travel " << s.travel_mm << " mm (pen-up: artist order "
             << s.travel_artist_mm << " mm, travel order " << s.travel_ordered_mm
-            << " mm), estimated " << s.time_s << " s, " << program.motions.size() << " motions\n";
+            << " mm), estimated " << s.time_s << " s, " << program.motions.size() << " motions\n"
+            << "naive plan (artist order, a dip before every stroke): " << naive.dips << " dips, "
+            << "estimated " << naive.time_s << " s; this plan takes " << s.time_s / naive.time_s
+            << " of it\n";
   return 0;
 }
 

@@ -271,6 +271,11 @@ TEST(Cli, PlanWritesAProgramAndRefusesAnUnsafeOne) {
   EXPECT_LE(j["summary"]["pen_up_travel_travel_order_mm"].get<double>(),
             j["summary"]["pen_up_travel_artist_order_mm"].get<double>());
   EXPECT_NE(r.output.find("estimated"), std::string::npos);
+  // The naive plan (artist order, a dip before every stroke) is printed beside it, and this one
+  // takes at most 0.7 of its time.
+  const auto at = r.output.find("this plan takes ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_LE(std::stod(r.output.substr(at + 16)), 0.7) << r.output;
   // A calibration with the paper out of reach: refused, nothing written.
   auto cal = nlohmann::json::parse(
       read_text(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));

@@ -71,9 +71,16 @@ TEST(RobotProgram, PlansEveryStyleSafelyAndSummarises) {
     const RobotProgram p = plan_program(sample_strokes(ink), c);
     EXPECT_EQ(p.summary.strokes, 6);
     EXPECT_GE(p.summary.dips, 1);
-    if (ink == InkStyle::NoutanGradient || ink == InkStyle::Kasure) {
-      EXPECT_EQ(p.summary.dips, 6) << ink_style_name(ink);  // one load per stroke
+    if (ink == InkStyle::Kasure) {
+      EXPECT_EQ(p.summary.dips, 6);  // one dry dip per stroke
     }
+    // The naive plan (artist order, a dip before every stroke) takes longer.
+    ProgramOptions naive;
+    naive.artist_order = true;
+    naive.dip_every_stroke = true;
+    const RobotProgram q = plan_program(sample_strokes(ink), c, naive);
+    EXPECT_EQ(q.summary.dips, 6);
+    EXPECT_LE(p.summary.time_s, q.summary.time_s + 1e-9) << ink_style_name(ink);
     EXPECT_GT(p.summary.drawn_mm, 100.0);
     EXPECT_LE(p.summary.travel_ordered_mm, p.summary.travel_artist_mm + 1e-9);
     double time = 0.0;
@@ -116,6 +123,11 @@ TEST(RobotProgram, UnsafeTargetsAreRefusedWholeWithTheStrokeNamed) {
     EXPECT_NE(std::string(e.what()).find("stroke 3"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("unreachable"), std::string::npos);
   }
+  // A long stroke with a small reservoir re-dips inside it and resumes with an overlap.
+  ProgramOptions small;
+  small.reservoir_mm2 = 150.0;
+  const RobotProgram r = plan_program(sample_strokes(InkStyle::NoutanThick), c, small);
+  EXPECT_GT(r.summary.dips, 6);
   // A paper the arm cannot reach: the whole program is refused, naming a stroke.
   Calibration bad = c;
   bad.paper = {320.0, 420.0, -60.0, 60.0};
