@@ -35,7 +35,9 @@ struct PointTerm {
 struct Problem {
   int m = 0;
   std::vector<PointTerm> terms;
-  Eigen::MatrixXd smooth;  // α' G1 + β' G2
+  Eigen::MatrixXd smooth;        // α' G1 + β' G2
+  std::vector<double> previous;  // control points at the start of the iteration
+  double damping = 0.0;          // weight of ‖P − P_previous‖² (a trust region)
 };
 
 double energy(const Problem& pr, const double* x, double* grad) {
@@ -70,6 +72,13 @@ double energy(const Problem& pr, const double* x, double* grad) {
         grad[2 * i] += 2.0 * s * x[2 * j];
         grad[2 * i + 1] += 2.0 * s * x[2 * j + 1];
       }
+    }
+  // Damping towards the iteration's start: the frozen SDM model is only valid near it.
+  if (pr.damping > 0.0)
+    for (int i = 0; i < 2 * m; ++i) {
+      const double d = x[i] - pr.previous[static_cast<std::size_t>(i)];
+      f += pr.damping * d * d;
+      if (grad) grad[i] += 2.0 * pr.damping * d;
     }
   return f;
 }
@@ -184,8 +193,22 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
   for (int it = 0; it < o.iterations; ++it) {
     // Foot points and the frozen SDM model at each.
     pr.terms.clear();
+    // Foot points: the nearest of a dense sampling within three knot spans of the last foot
+    // point, then Newton. (Newton alone can jump to the wrong lobe of a tight wiggle.)
+    const int per_span = 16, dense = (m - 3) * per_span;
+    std::vector<Eigen::Vector2d> table(static_cast<std::size_t>(dense) + 1);
+    for (int q = 0; q <= dense; ++q)
+      table[static_cast<std::size_t>(q)] = fit.spline.at(static_cast<double>(q) / dense);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      t[i] = project(fit.spline, x[i], t[i]);
+      const int centre = static_cast<int>(std::lround(t[i] * dense));
+      int best = centre;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (int q = std::max(0, centre - 3 * per_span); q <= std::min(dense, centre + 3 * per_span);
+           ++q) {
+        const double d = (table[static_cast<std::size_t>(q)] - x[i]).squaredNorm();
+        if (d < best_d) best_d = d, best = q;
+      }
+      t[i] = project(fit.spline, x[i], static_cast<double>(best) / dense);
       Eigen::Vector2d foot, d1, d2;
       fit.spline.eval(t[i], foot, d1, d2);
       const double speed = d1.norm();
@@ -215,6 +238,8 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
       v[static_cast<std::size_t>(2 * j)] = fit.spline.control[static_cast<std::size_t>(j)].x();
       v[static_cast<std::size_t>(2 * j + 1)] = fit.spline.control[static_cast<std::size_t>(j)].y();
     }
+    pr.previous = v;
+    pr.damping = o.damping * k / m;
     // LBFGS reports a generic failure when its line search can make no progress (typically at
     // the optimum of this iteration's model); the point it returns is then still the best it
     // found. Keep it only if it is finite and no worse than where this iteration started.

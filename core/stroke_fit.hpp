@@ -8,7 +8,8 @@
 //   e_SD = ((C − X)·N)²                              if 0 ≤ d < ρ
 // (plus a small point-distance share so nothing slides freely on straight stretches). Each
 // iteration updates the foot points (Newton projection), freezes the frames, and runs NLopt's
-// LD_LBFGS with the analytic gradient on the control points; ≈ 15 iterations (paper Fig. 10).
+// LD_LBFGS with the analytic gradient on the control points, damped towards the iteration's start
+// (the frozen model is only valid near it); ≈ 15 iterations (paper Fig. 10).
 // α and β are scaled by K/L² and K/L⁴ (K points, L the stroke's length), so they do not depend
 // on the stroke's size or sampling.
 //
@@ -33,10 +34,11 @@ struct StrokeFitOptions {
   double beta = 20.0;
   int iterations = 15;
   int lbfgs_evaluations = 60;  // per iteration (warm-started from the last)
-  double control_spacing_px = 24.0;
-  double turn_per_point_rad = 0.5;
+  double control_spacing_px = 32.0;
+  double turn_per_point_rad = 0.6;
   int max_control_points = 200;
   double sample_step_px = 2.0;
+  double damping = 0.5;      // trust region per iteration, in units of K / m (points per control)
   double point_share = 0.1;  // weight of the plain point distance added to e_SD
 };
 

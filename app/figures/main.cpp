@@ -40,7 +40,8 @@ void fit_iterations(const std::filesystem::path& dir) {
     const double s = i / 300.0;
     const Eigen::Vector2d p(20.0 + 300.0 * s, 150.0 + 30.0 * std::sin(300.0 * s / 15.0));
     const Eigen::Vector2d q = p + Eigen::Vector2d(noise(rng), noise(rng));
-    shape.points.emplace_back(static_cast<float>(std::floor(q.x()) + 0.5), static_cast<float>(std::floor(q.y()) + 0.5));
+    shape.points.emplace_back(static_cast<float>(std::floor(q.x()) + 0.5),
+                              static_cast<float>(std::floor(q.y()) + 0.5));
   }
   std::vector<Eigen::Vector2d> pts;
   for (const auto& p : shape.points) pts.push_back(p.cast<double>());
@@ -55,14 +56,17 @@ void fit_iterations(const std::filesystem::path& dir) {
     const BSpline2& c = iters[k] == 0 ? f.initial : f.spline;
     const cv::Point2d off(20.0 - 20.0 * scale, 200.0 * k - 150.0 * scale + 110.0);
     for (const auto& p : pts)
-      cv::circle(img, cv::Point(static_cast<int>((off.x + scale * p.x()) * 16), static_cast<int>((off.y + scale * p.y()) * 16)),
+      cv::circle(img,
+                 cv::Point(static_cast<int>((off.x + scale * p.x()) * 16),
+                           static_cast<int>((off.y + scale * p.y()) * 16)),
                  2 * 16, cv::Scalar(150, 150, 150), cv::FILLED, cv::LINE_AA, 4);
     polyline(img, c.control, cv::Scalar(230, 200, 160), scale, off, 1);
     polyline(img, sample_by_arc_length(c, 0.5), cv::Scalar(40, 60, 200), scale, off, 2);
     const CurveDistance d = curve_distance(c, pts);
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: %zu control points, mean distance %.2f px, max %.2f px",
-                  iters[k] == 0 ? "plain B-spline on the points" : ("SDM, " + std::to_string(iters[k]) + " iterations").c_str(),
+                  iters[k] == 0 ? "plain B-spline on the points"
+                                : ("SDM, " + std::to_string(iters[k]) + " iterations").c_str(),
                   c.control.size(), d.mean, d.hausdorff);
     text(img, buf, {20, 200 * k + 22});
   }
@@ -80,10 +84,14 @@ void calibration_fit(const std::filesystem::path& dir) {
   for (int h = 0; h <= 20; h += 5) text(img, std::to_string(h), {30, Y(h) + 5}, 0.4);
   text(img, "stroke width t (mm)", {220, 412}, 0.45);
   text(img, "descent h - h_tip (mm)", {70, 30}, 0.45);
-  cv::line(img, {X(0), Y(f.descent_for(0))}, {X(16), Y(f.descent_for(16))}, cv::Scalar(40, 60, 200), 2, cv::LINE_AA);
-  for (const auto& s : table) cv::circle(img, {X(s.width_mm), Y(s.descent_mm)}, 5, cv::Scalar(30, 30, 30), cv::FILLED, cv::LINE_AA);
+  cv::line(img, {X(0), Y(f.descent_for(0))}, {X(16), Y(f.descent_for(16))}, cv::Scalar(40, 60, 200),
+           2, cv::LINE_AA);
+  for (const auto& s : table)
+    cv::circle(img, {X(s.width_mm), Y(s.descent_mm)}, 5, cv::Scalar(30, 30, 30), cv::FILLED,
+               cv::LINE_AA);
   char buf[120];
-  std::snprintf(buf, sizeof buf, "h - h_tip = %.3f t %+.3f,  R^2 = %.3f  (paper Table I)", f.w, f.b, f.r2);
+  std::snprintf(buf, sizeof buf, "h - h_tip = %.3f t %+.3f,  R^2 = %.3f  (paper Table I)", f.w, f.b,
+                f.r2);
   text(img, buf, {80, 60});
   write_png(dir / "calibration_fit.png", img);
 }
@@ -121,7 +129,10 @@ void velocity_profile(const std::filesystem::path& dir) {
   cv::polylines(img, pts, false, cv::Scalar(40, 60, 200), 2, cv::LINE_AA);
   for (int v = 0; v <= 150; v += 50) text(img, std::to_string(v), {25, Y(v) + 5}, 0.4);
   char buf[160];
-  std::snprintf(buf, sizeof buf, "speed (mm/s) against time, %.2f s in all; a = %.0f mm/s^2, drawing 80 mm/s, travel 150 mm/s", total, a);
+  std::snprintf(
+      buf, sizeof buf,
+      "speed (mm/s) against time, %.2f s in all; a = %.0f mm/s^2, drawing 80 mm/s, travel 150 mm/s",
+      total, a);
   text(img, buf, {60, 35}, 0.45);
   write_png(dir / "velocity_profile.png", img);
 }
@@ -138,7 +149,8 @@ int main(int argc, char** argv) {
     fit_iterations(dir);
     calibration_fit(dir);
     velocity_profile(dir);
-    std::cout << "wrote fit_iterations.png, calibration_fit.png, velocity_profile.png to " << dir.string() << '\n';
+    std::cout << "wrote fit_iterations.png, calibration_fit.png, velocity_profile.png to "
+              << dir.string() << '\n';
   } catch (const Error& e) {
     std::cerr << "suiboku-figures: error: " << e.what() << '\n';
     return 1;

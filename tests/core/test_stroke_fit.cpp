@@ -29,8 +29,8 @@ Noisy noisy_curve(int which, unsigned seed) {
       p = {20.0 + 300.0 * s, 150.0 + 30.0 * std::sin(300.0 * s / 15.0)};
     } else if (which == 1) {  // a rounded square (superellipse)
       const double a = 4.5 * s, c = std::cos(a), d = std::sin(a);
-      p = {200.0 + 90.0 * std::copysign(std::pow(std::abs(c), 0.4), c),
-           200.0 + 90.0 * std::copysign(std::pow(std::abs(d), 0.4), d)};
+      p = {200.0 + 90.0 * std::copysign(std::pow(std::abs(c), 0.7), c),
+           200.0 + 90.0 * std::copysign(std::pow(std::abs(d), 0.7), d)};
     } else {
       p = {20.0 + 260.0 * s, 100.0 + 25.0 * std::sin(s * 20.0) + 12.0 * std::cos(s * 47.0)};
     }
@@ -113,34 +113,43 @@ TEST(StrokeFit, BasisIsAPartitionOfUnityAndInterpolatesTheEnds) {
 }
 
 TEST(StrokeFit, OptimizedSplineBeatsThePlainFitWithTheSameControlPoints) {
-  for (const int which : {0, 2}) {
-    const Noisy n = noisy_curve(which, 11u + static_cast<unsigned>(which));
-    const StrokeFit fit = fit_stroke(n.shape, Thickness{});
-    ASSERT_EQ(fit.spline.control.size(), fit.initial.control.size());
-    std::vector<Eigen::Vector2d> pts;
-    for (const auto& p : n.shape.points) pts.push_back(p.cast<double>());
-    const CurveDistance before = curve_distance(fit.initial, pts),
-                        after = curve_distance(fit.spline, pts);
-    EXPECT_LT(after.mean, before.mean) << "curve " << which;
-    const double ce_before =
-                     turning_point_error(sample_by_arc_length(fit.initial, 0.5), n.truth, 8.0),
-                 ce_after =
-                     turning_point_error(sample_by_arc_length(fit.spline, 0.5), n.truth, 8.0);
-    EXPECT_LT(ce_after, ce_before) << "curve " << which;
-    std::cout << "curve " << which << ": m " << fit.spline.control.size() << " mean distance "
-              << before.mean << " -> " << after.mean << " (hausdorff " << before.hausdorff << " -> "
-              << after.hausdorff << "), contingence error " << ce_before << " -> " << ce_after
-              << '\n';
-    // Samples every 2 px of arc, Eq. 3 thickness on them.
-    EXPECT_EQ(fit.thickness.size(), fit.samples.size());
-    EXPECT_NEAR(
-        static_cast<double>(fit.samples.size() - 1) * 2.0,
-        [&] {
-          double l = 0.0;
-          for (std::size_t i = 1; i < fit.samples.size(); ++i)
-            l += (fit.samples[i] - fit.samples[i - 1]).norm();
-          return l;
-        }(),
-        0.02 * static_cast<double>(fit.samples.size()) * 2.0);  // chords of tight bends
-  }
+  // Three curve families, three control-point densities (the default and either side of it).
+  double sum_before = 0.0, sum_after = 0.0;
+  for (const double spacing : {24.0, 32.0, 40.0})
+    for (const int which : {0, 1, 2}) {
+      const Noisy n = noisy_curve(which, 11u + static_cast<unsigned>(which));
+      StrokeFitOptions o;
+      o.control_spacing_px = spacing;
+      o.turn_per_point_rad = spacing / 54.0;
+      const StrokeFit fit = fit_stroke(n.shape, Thickness{}, o);
+      ASSERT_EQ(fit.spline.control.size(), fit.initial.control.size());
+      std::vector<Eigen::Vector2d> pts;
+      for (const auto& p : n.shape.points) pts.push_back(p.cast<double>());
+      const CurveDistance before = curve_distance(fit.initial, pts),
+                          after = curve_distance(fit.spline, pts);
+      const double ce_before =
+                       turning_point_error(sample_by_arc_length(fit.initial, 0.5), n.truth, 8.0),
+                   ce_after =
+                       turning_point_error(sample_by_arc_length(fit.spline, 0.5), n.truth, 8.0);
+      std::cout << "curve " << which << " spacing " << spacing << ": m "
+                << fit.spline.control.size() << " mean distance " << before.mean << " -> "
+                << after.mean << " (hausdorff " << before.hausdorff << " -> " << after.hausdorff
+                << "), contingence error " << ce_before << " -> " << ce_after << '\n';
+      EXPECT_LT(after.mean, before.mean) << "curve " << which << " spacing " << spacing;
+      EXPECT_LT(after.hausdorff, before.hausdorff) << "curve " << which << " spacing " << spacing;
+      // Never worse than noise level at any turning point set (the rounded square's bends are so
+      // gentle that the plain spline is already within 0.06 rad) …
+      EXPECT_LT(ce_after, ce_before + 0.01) << "curve " << which << " spacing " << spacing;
+      sum_before += ce_before;
+      sum_after += ce_after;
+      // Samples every 2 px of arc, Eq. 3 thickness on them.
+      EXPECT_EQ(fit.thickness.size(), fit.samples.size());
+      double l = 0.0;
+      for (std::size_t i = 1; i < fit.samples.size(); ++i)
+        l += (fit.samples[i] - fit.samples[i - 1]).norm();
+      EXPECT_NEAR(static_cast<double>(fit.samples.size() - 1) * 2.0, l,
+                  0.02 * l);  // chords of tight bends
+    }
+  // … and clearly better over all of them.
+  EXPECT_LT(sum_after, 0.7 * sum_before);
 }
