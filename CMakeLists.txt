@@ -23,6 +23,7 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn ximgproc)
 
 add_subdirectory(core)
+add_subdirectory(dobot)
 add_subdirectory(app)
 
 if(SUIBOKU_BUILD_TESTS OR SUIBOKU_BUILD_BENCHMARKS)

@@ -40,12 +40,23 @@ if(SUIBOKU_BUILD_TESTS)
   target_compile_options(suiboku_core_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 
+  add_executable(suiboku_dobot_tests dobot/test_protocol.cpp)
+  target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot GTest::gtest_main)
+  target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
+  gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
+
   add_executable(suiboku_cli_tests cli/test_cli.cpp)
   target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
   add_dependencies(suiboku_cli_tests suiboku-cli)
   gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
 
+
+  # A bounded libFuzzer run of the Dobot frame parser (clang, ASan + UBSan); docs/benchmarks.md
+  # reports a long one.
+  add_test(NAME dobot_parser_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 100000)
+  set_tests_properties(dobot_parser_fuzz PROPERTIES TIMEOUT 300
+    ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
 
   # The training script must not rot: a few iterations on a tiny generated set, in a temp dir.
   add_test(NAME simplifier_training_smoke

@@ -1,0 +1,7 @@
+add_library(suiboku_dobot STATIC
+  protocol.cpp
+)
+target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(suiboku_dobot PUBLIC suiboku_core)
+target_compile_options(suiboku_dobot PRIVATE ${SUIBOKU_WARNINGS})
+set_target_properties(suiboku_dobot PROPERTIES POSITION_INDEPENDENT_CODE ON)
