@@ -1,5 +1,6 @@
 add_library(suiboku_dobot STATIC
   protocol.cpp
+  sim_engine.cpp
 )
 target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_dobot PUBLIC suiboku_core)

@@ -86,7 +86,9 @@ Params& Params::u64(std::uint64_t v) {
   for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   return *this;
 }
-Params& Params::f32(float v) { return u32(std::bit_cast<std::uint32_t>(v)); }
+Params& Params::f32(float v) {
+  return u32(std::bit_cast<std::uint32_t>(v));
+}
 
 std::uint8_t Reader::u8() {
   if (left() < 1) throw std::out_of_range("Dobot reply too short");
@@ -110,27 +112,45 @@ std::uint64_t Reader::u64() {
   for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(bytes_[at_++]) << (8 * i);
   return v;
 }
-float Reader::f32() { return std::bit_cast<float>(u32()); }
+float Reader::f32() {
+  return std::bit_cast<float>(u32());
+}
 
 namespace {
 
-Frame make(std::uint8_t id, std::uint8_t ctrl, Params p = {}) { return {id, ctrl, std::move(p.bytes)}; }
-std::uint8_t set_ctrl(bool queued) { return queued ? kQueuedSet : kSet; }
+Frame make(std::uint8_t id, std::uint8_t ctrl, Params p = {}) {
+  return {id, ctrl, std::move(p.bytes)};
+}
+std::uint8_t set_ctrl(bool queued) {
+  return queued ? kQueuedSet : kSet;
+}
 
 void expect(const Frame& f, std::uint8_t id, const char* what) {
-  if (f.id != id) throw std::invalid_argument(std::string("not a ") + what + " reply (ID " + std::to_string(f.id) + ")");
+  if (f.id != id)
+    throw std::invalid_argument(std::string("not a ") + what + " reply (ID " +
+                                std::to_string(f.id) + ")");
 }
 
 }  // namespace
 
-Frame get_device_version() { return make(id::kDeviceVersion, kGet); }
-Frame get_pose() { return make(id::kPose, kGet); }
-Frame get_alarms() { return make(id::kAlarms, kGet); }
-Frame clear_alarms() { return make(id::kAlarms, kSet); }
+Frame get_device_version() {
+  return make(id::kDeviceVersion, kGet);
+}
+Frame get_pose() {
+  return make(id::kPose, kGet);
+}
+Frame get_alarms() {
+  return make(id::kAlarms, kGet);
+}
+Frame clear_alarms() {
+  return make(id::kAlarms, kSet);
+}
 Frame set_home_params(float x, float y, float z, float r, bool q) {
   return make(id::kHomeParams, set_ctrl(q), Params().f32(x).f32(y).f32(z).f32(r));
 }
-Frame set_home_cmd() { return make(id::kHomeCmd, kQueuedSet, Params().u32(0)); }
+Frame set_home_cmd() {
+  return make(id::kHomeCmd, kQueuedSet, Params().u32(0));
+}
 Frame set_end_effector_params(float x, float y, float z, bool q) {
   return make(id::kEndEffectorParams, set_ctrl(q), Params().f32(x).f32(y).f32(z));
 }
@@ -150,13 +170,16 @@ Frame set_ptp_common_params(float v, float a, bool q) {
   return make(id::kPtpCommonParams, set_ctrl(q), Params().f32(v).f32(a));
 }
 Frame set_ptp_cmd(PtpMode mode, float x, float y, float z, float r) {
-  return make(id::kPtpCmd, kQueuedSet, Params().u8(static_cast<std::uint8_t>(mode)).f32(x).f32(y).f32(z).f32(r));
+  return make(id::kPtpCmd, kQueuedSet,
+              Params().u8(static_cast<std::uint8_t>(mode)).f32(x).f32(y).f32(z).f32(r));
 }
 Frame set_cp_params(float plan_acc, float junction_vel, float acc, bool real_time, bool q) {
-  return make(id::kCpParams, set_ctrl(q), Params().f32(plan_acc).f32(junction_vel).f32(acc).u8(real_time ? 1 : 0));
+  return make(id::kCpParams, set_ctrl(q),
+              Params().f32(plan_acc).f32(junction_vel).f32(acc).u8(real_time ? 1 : 0));
 }
 Frame set_cp_cmd(bool absolute, float x, float y, float z, float velocity) {
-  return make(id::kCpCmd, kQueuedSet, Params().u8(absolute ? 1 : 0).f32(x).f32(y).f32(z).f32(velocity));
+  return make(id::kCpCmd, kQueuedSet,
+              Params().u8(absolute ? 1 : 0).f32(x).f32(y).f32(z).f32(velocity));
 }
 Frame set_arc_params(float xv, float rv, float xa, float ra, bool q) {
   return make(id::kArcParams, set_ctrl(q), Params().f32(xv).f32(rv).f32(xa).f32(ra));
@@ -167,13 +190,27 @@ Frame set_arc_cmd(const float via[4], const float to[4]) {
   for (int i = 0; i < 4; ++i) p.f32(to[i]);
   return make(id::kArcCmd, kQueuedSet, p);
 }
-Frame set_wait_cmd(std::uint32_t ms) { return make(id::kWaitCmd, kQueuedSet, Params().u32(ms)); }
-Frame queue_start() { return make(id::kQueueStart, kSet); }
-Frame queue_stop() { return make(id::kQueueStop, kSet); }
-Frame queue_force_stop() { return make(id::kQueueForceStop, kSet); }
-Frame queue_clear() { return make(id::kQueueClear, kSet); }
-Frame get_queue_current_index() { return make(id::kQueueCurrentIndex, kGet); }
-Frame get_queue_left_space() { return make(id::kQueueLeftSpace, kGet); }
+Frame set_wait_cmd(std::uint32_t ms) {
+  return make(id::kWaitCmd, kQueuedSet, Params().u32(ms));
+}
+Frame queue_start() {
+  return make(id::kQueueStart, kSet);
+}
+Frame queue_stop() {
+  return make(id::kQueueStop, kSet);
+}
+Frame queue_force_stop() {
+  return make(id::kQueueForceStop, kSet);
+}
+Frame queue_clear() {
+  return make(id::kQueueClear, kSet);
+}
+Frame get_queue_current_index() {
+  return make(id::kQueueCurrentIndex, kGet);
+}
+Frame get_queue_left_space() {
+  return make(id::kQueueLeftSpace, kGet);
+}
 
 Pose decode_pose(const Frame& f) {
   expect(f, id::kPose, "GetPose");
@@ -209,35 +246,59 @@ std::vector<int> decode_alarms(const Frame& f) {
 std::vector<std::uint8_t> encode_alarms(const std::vector<int>& codes) {
   std::vector<std::uint8_t> map(16, 0);
   for (const int c : codes)
-    if (c >= 0 && c < 128) map[static_cast<std::size_t>(c / 8)] |= static_cast<std::uint8_t>(1 << (c % 8));
+    if (c >= 0 && c < 128)
+      map[static_cast<std::size_t>(c / 8)] |= static_cast<std::uint8_t>(1 << (c % 8));
   return map;
 }
 
 std::string alarm_name(int code) {
   switch (code) {
-    case 0x00: return "common: resetting";
-    case 0x01: return "common: undefined instruction";
-    case 0x02: return "common: file system";
-    case 0x03: return "common: MCU-FPGA communication";
-    case 0x04: return "common: angle sensor";
-    case 0x10: return "plan: inverse singularity";
-    case 0x11: return "plan: inverse calc (unreachable)";
-    case 0x12: return "plan: inverse limit (joint limit)";
-    case 0x13: return "plan: push data repeat";
-    case 0x14: return "plan: arc input parameter";
-    case 0x15: return "plan: jump parameter";
-    case 0x16: return "plan: line hand";
-    case 0x17: return "plan: line out of space";
-    case 0x18: return "plan: arc out of space";
-    case 0x19: return "plan: motion type";
-    case 0x1A: return "plan: speed input parameter";
-    case 0x1B: return "plan: CP calc";
-    case 0x20: return "move: inverse singularity";
-    case 0x21: return "move: inverse calc";
-    case 0x22: return "move: inverse limit";
-    case 0x48: return "limit: axis 2+3 (parallelogram) +";
-    case 0x49: return "limit: axis 2+3 (parallelogram) -";
-    default: break;
+    case 0x00:
+      return "common: resetting";
+    case 0x01:
+      return "common: undefined instruction";
+    case 0x02:
+      return "common: file system";
+    case 0x03:
+      return "common: MCU-FPGA communication";
+    case 0x04:
+      return "common: angle sensor";
+    case 0x10:
+      return "plan: inverse singularity";
+    case 0x11:
+      return "plan: inverse calc (unreachable)";
+    case 0x12:
+      return "plan: inverse limit (joint limit)";
+    case 0x13:
+      return "plan: push data repeat";
+    case 0x14:
+      return "plan: arc input parameter";
+    case 0x15:
+      return "plan: jump parameter";
+    case 0x16:
+      return "plan: line hand";
+    case 0x17:
+      return "plan: line out of space";
+    case 0x18:
+      return "plan: arc out of space";
+    case 0x19:
+      return "plan: motion type";
+    case 0x1A:
+      return "plan: speed input parameter";
+    case 0x1B:
+      return "plan: CP calc";
+    case 0x20:
+      return "move: inverse singularity";
+    case 0x21:
+      return "move: inverse calc";
+    case 0x22:
+      return "move: inverse limit";
+    case 0x48:
+      return "limit: axis 2+3 (parallelogram) +";
+    case 0x49:
+      return "limit: axis 2+3 (parallelogram) -";
+    default:
+      break;
   }
   std::ostringstream s;
   if (code >= 0x30 && code <= 0x33) return "overspeed: axis " + std::to_string(code - 0x30 + 1);

@@ -81,16 +81,25 @@ class Reader {
 namespace id {
 inline constexpr std::uint8_t kDeviceSN = 0, kDeviceName = 1, kDeviceVersion = 2, kPose = 10,
                               kAlarms = 20, kClearAlarmsDoc = 21, kHomeParams = 30, kHomeCmd = 31,
-                              kEndEffectorParams = 60, kPtpJointParams = 80, kPtpCoordinateParams = 81,
-                              kPtpJumpParams = 82, kPtpCommonParams = 83, kPtpCmd = 84, kCpParams = 90,
-                              kCpCmd = 91, kArcParams = 100, kArcCmd = 101, kWaitCmd = 110,
-                              kQueueStart = 240, kQueueStop = 241, kQueueForceStop = 242,
-                              kQueueClear = 245, kQueueCurrentIndex = 246, kQueueLeftSpace = 247;
+                              kEndEffectorParams = 60, kPtpJointParams = 80,
+                              kPtpCoordinateParams = 81, kPtpJumpParams = 82, kPtpCommonParams = 83,
+                              kPtpCmd = 84, kCpParams = 90, kCpCmd = 91, kArcParams = 100,
+                              kArcCmd = 101, kWaitCmd = 110, kQueueStart = 240, kQueueStop = 241,
+                              kQueueForceStop = 242, kQueueClear = 245, kQueueCurrentIndex = 246,
+                              kQueueLeftSpace = 247;
 }  // namespace id
 
 enum class PtpMode : std::uint8_t {
-  JumpXyz = 0, MovjXyz = 1, MovlXyz = 2, JumpAngle = 3, MovjAngle = 4, MovlAngle = 5,
-  MovjInc = 6, MovlInc = 7, MovjXyzInc = 8, JumpMovlXyz = 9
+  JumpXyz = 0,
+  MovjXyz = 1,
+  MovlXyz = 2,
+  JumpAngle = 3,
+  MovjAngle = 4,
+  MovlAngle = 5,
+  MovjInc = 6,
+  MovlInc = 7,
+  MovjXyzInc = 8,
+  JumpMovlXyz = 9
 };
 
 struct Pose {
@@ -129,7 +138,7 @@ Frame get_queue_left_space();
 Pose decode_pose(const Frame& reply);
 std::uint64_t decode_queued_index(const Frame& reply);  // reply to a queued set, or to 246
 std::uint32_t decode_left_space(const Frame& reply);
-std::vector<int> decode_alarms(const Frame& reply);      // the latched alarm codes, ascending
+std::vector<int> decode_alarms(const Frame& reply);  // the latched alarm codes, ascending
 std::vector<std::uint8_t> encode_alarms(const std::vector<int>& codes);  // 16-byte bitmap
 
 // "plan: inverse calc (unreachable)" for 0x11, …; "alarm 0xNN" for codes without a name here.

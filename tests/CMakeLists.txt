@@ -40,7 +40,7 @@ if(SUIBOKU_BUILD_TESTS)
   target_compile_options(suiboku_core_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(suiboku_dobot_tests dobot/test_protocol.cpp)
+  add_executable(suiboku_dobot_tests dobot/test_protocol.cpp dobot/test_sim_engine.cpp)
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot GTest::gtest_main)
   target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)

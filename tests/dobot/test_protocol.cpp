@@ -40,7 +40,8 @@ TEST(DobotProtocol, GoldenFramesFromTheReference) {
   EXPECT_EQ(encode(clear_alarms()), hex("AA AA 02 14 01 EB"));
   // §1.3 float encodings, through a whole frame: SetPTPCommonParams(100, 100).
   EXPECT_EQ(encode(set_ptp_common_params(100.0f, 100.0f, false)),
-            hex("AA AA 0A 53 01 00 00 C8 42 00 00 C8 42 98"));  // checksum by hand: 0x100 − (0x53 + 0x01 + 2·(0xC8 + 0x42)) mod 256
+            hex("AA AA 0A 53 01 00 00 C8 42 00 00 C8 42 98"));  // checksum by hand: 0x100 − (0x53 +
+                                                                // 0x01 + 2·(0xC8 + 0x42)) mod 256
 }
 
 TEST(DobotProtocol, QueuedReplyCarriesItsIndex) {
@@ -56,7 +57,8 @@ TEST(DobotProtocol, QueuedReplyCarriesItsIndex) {
 
 TEST(DobotProtocol, RepliesDecode) {
   Params pose;
-  for (const float v : {10.184884f, 177.591187f, 4.056442f, 86.717674f, 86.717674f, 14.331169f, 59.563831f, 0.0f})
+  for (const float v :
+       {10.184884f, 177.591187f, 4.056442f, 86.717674f, 86.717674f, 14.331169f, 59.563831f, 0.0f})
     pose.f32(v);
   const Pose p = decode_pose({id::kPose, kGet, pose.bytes});
   EXPECT_FLOAT_EQ(p.y, 177.591187f);

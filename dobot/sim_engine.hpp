@@ -1,0 +1,104 @@
+// The simulated Dobot's engine (no I/O: dobot-sim wraps it in a pseudo-terminal): it behaves like
+// the device, not like Suiboku's client (shared/reference/dobot-magician.md §1.4–1.9):
+//   - every well-formed frame is answered exactly once, echoing ID and Ctrl; bad checksums are
+//     dropped silently (FrameParser);
+//   - queued sets get 64-bit indices (from 1) and go into a finite queue (default 32) that runs
+//     only after StartExec; the reply to a queued set is its index; GetQueuedCmdCurrentIndex
+//     returns the index of the last command finished;
+//   - a full queue takes no more (by default the frame gets no ack and is dropped);
+//   - unreachable targets latch alarm 0x11 and joint-limit violations 0x12 (the target is not
+//     moved to) and stop the queue until ClearAllAlarmsState (ID 20 with rw, or ID 21);
+//   - GetPose reports forward kinematics of the current joints with the tool bias;
+//   - tolerated variants: a 14-byte SetCPCmd, an empty SetHOMECmd, clear alarms as ID 21.
+// Motions run in simulated time (advance()) with the trapezoidal model of core/trapezoid.hpp:
+// PTP moves at the PTP coordinate velocity × common ratio; consecutive CP commands in the queue
+// blend into one run timed as one trapezoid over its length (the controller's look-ahead), at the
+// CP command's velocity field when set, else the CP params' junction velocity.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <span>
+#include <vector>
+
+#include "core/kinematics.hpp"
+#include "dobot/protocol.hpp"
+
+namespace suiboku::dobot {
+
+struct SimOptions {
+  std::size_t queue_capacity = 32;
+  JointLimits limits;
+  Joints start{0.0, 30.0, 30.0};
+};
+
+struct ExecutedCommand {
+  std::uint64_t index = 0;
+  std::uint8_t id = 0;
+  double start_s = 0.0, end_s = 0.0;
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+  bool moved = false;  // a motion that reached its target
+  int alarm = -1;      // the alarm it latched instead, if any
+};
+
+class SimulatedDobot {
+ public:
+  explicit SimulatedDobot(const SimOptions& options = {});
+
+  // Bytes from the client; returns the reply bytes (empty when nothing is to be answered).
+  std::vector<std::uint8_t> receive(std::span<const std::uint8_t> bytes);
+  // Runs the queue for `seconds` of simulated time.
+  void advance(double seconds);
+  // Runs until the queue is empty or stopped (at most `limit_s`); returns the time taken.
+  double run_until_idle(double limit_s = 1e6);
+
+  double time() const { return now_; }
+  std::uint64_t executed_index() const { return executed_; }
+  std::size_t queued() const { return queue_.size(); }
+  bool executing() const { return executing_; }
+  const std::vector<int>& alarms() const { return alarms_; }
+  const std::vector<ExecutedCommand>& trace() const { return trace_; }
+  Eigen::Vector3d position() const;  // tool position (firmware frame, tool bias included)
+  const ArmGeometry& arm() const { return arm_; }
+
+ private:
+  struct Queued {
+    std::uint64_t index;
+    Frame frame;
+  };
+  std::vector<std::uint8_t> answer(const Frame& f);
+  void start_next();
+  void finish_current();
+  bool target_of(const Frame& f, Eigen::Vector3d& target) const;
+
+  SimOptions options_;
+  FrameParser parser_;
+  ArmGeometry arm_;
+  Joints joints_;
+  std::deque<Queued> queue_;
+  std::uint64_t next_index_ = 1, executed_ = 0;
+  bool executing_ = false;
+  std::vector<int> alarms_;
+  double now_ = 0.0;
+  // PTP and CP parameters as the client set them.
+  float ptp_velocity_ = 100.0f, ptp_acceleration_ = 100.0f, ptp_velocity_ratio_ = 100.0f,
+        ptp_acceleration_ratio_ = 100.0f;
+  float cp_plan_acc_ = 100.0f, cp_junction_vel_ = 50.0f;
+  float home_[4] = {200.0f, 0.0f, 0.0f, 0.0f};
+  // The motion in progress: a straight move, or one CP segment of a blended run.
+  struct Current {
+    bool active = false;
+    Queued command;
+    Eigen::Vector3d from, to;
+    double start_s = 0.0, end_s = 0.0;
+  } current_;
+  // The blended CP run the current segment belongs to.
+  struct Run {
+    double start_s = 0.0, length = 0.0, done = 0.0, speed = 0.0, accel = 0.0;
+    int left = 0;  // segments still to start
+  } run_;
+  std::vector<ExecutedCommand> trace_;
+};
+
+}  // namespace suiboku::dobot
