@@ -79,27 +79,21 @@ BasisAt cubic_basis(int m, double t) {
 }
 
 Eigen::Vector2d BSpline2::at(double t) const {
-  const BasisAt b = cubic_basis(static_cast<int>(control.size()), t);
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (int j = 0; j < 4; ++j)
-    c += b.n[static_cast<std::size_t>(j)] * control[static_cast<std::size_t>(b.first + j)];
+  Eigen::Vector2d c, d1, d2;
+  eval(t, c, d1, d2);
   return c;
 }
 
 Eigen::Vector2d BSpline2::d1(double t) const {
-  const BasisAt b = cubic_basis(static_cast<int>(control.size()), t);
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (int j = 0; j < 4; ++j)
-    c += b.d1[static_cast<std::size_t>(j)] * control[static_cast<std::size_t>(b.first + j)];
-  return c;
+  Eigen::Vector2d c, d1, d2;
+  eval(t, c, d1, d2);
+  return d1;
 }
 
 Eigen::Vector2d BSpline2::d2(double t) const {
-  const BasisAt b = cubic_basis(static_cast<int>(control.size()), t);
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (int j = 0; j < 4; ++j)
-    c += b.d2[static_cast<std::size_t>(j)] * control[static_cast<std::size_t>(b.first + j)];
-  return c;
+  Eigen::Vector2d c, d1, d2;
+  eval(t, c, d1, d2);
+  return d2;
 }
 
 void BSpline2::eval(double t, Eigen::Vector2d& c, Eigen::Vector2d& d1, Eigen::Vector2d& d2) const {

@@ -137,32 +137,34 @@ void check_style(const StrokeStyle& s, const std::string& what) {
                 std::to_string(s.dip_time_s) + ")");
 }
 
-void apply(StrokeSet& set, const StrokeEdit& e) {
-  if (set.next_id != e.next_id_before) throw Error(e.name + ": the strokes have changed since");
-  for (auto it = e.removed.rbegin(); it != e.removed.rend(); ++it) {
-    if (it->first >= set.strokes.size() || set.strokes[it->first].id != it->second.id)
-      throw Error(e.name + ": the strokes have changed since");
+namespace {
+
+// Takes `out` (positions in the set as it is) out and puts `in` (positions in the result) in:
+// apply and revert are this with the lists swapped.
+void exchange(StrokeSet& set, const std::vector<std::pair<std::size_t, Stroke>>& out,
+              const std::vector<std::pair<std::size_t, Stroke>>& in, std::uint64_t id_from,
+              std::uint64_t id_to, const std::string& name) {
+  const Error changed(name + ": the strokes have changed since");
+  if (set.next_id != id_from) throw changed;
+  for (auto it = out.rbegin(); it != out.rend(); ++it) {
+    if (it->first >= set.strokes.size() || set.strokes[it->first].id != it->second.id) throw changed;
     set.strokes.erase(set.strokes.begin() + static_cast<std::ptrdiff_t>(it->first));
   }
-  for (const auto& [pos, stroke] : e.inserted) {
-    if (pos > set.strokes.size()) throw Error(e.name + ": the strokes have changed since");
+  for (const auto& [pos, stroke] : in) {
+    if (pos > set.strokes.size()) throw changed;
     set.strokes.insert(set.strokes.begin() + static_cast<std::ptrdiff_t>(pos), stroke);
   }
-  set.next_id = e.next_id_after;
+  set.next_id = id_to;
+}
+
+}  // namespace
+
+void apply(StrokeSet& set, const StrokeEdit& e) {
+  exchange(set, e.removed, e.inserted, e.next_id_before, e.next_id_after, e.name);
 }
 
 void revert(StrokeSet& set, const StrokeEdit& e) {
-  if (set.next_id != e.next_id_after) throw Error(e.name + ": the strokes have changed since");
-  for (auto it = e.inserted.rbegin(); it != e.inserted.rend(); ++it) {
-    if (it->first >= set.strokes.size() || set.strokes[it->first].id != it->second.id)
-      throw Error(e.name + ": the strokes have changed since");
-    set.strokes.erase(set.strokes.begin() + static_cast<std::ptrdiff_t>(it->first));
-  }
-  for (const auto& [pos, stroke] : e.removed) {
-    if (pos > set.strokes.size()) throw Error(e.name + ": the strokes have changed since");
-    set.strokes.insert(set.strokes.begin() + static_cast<std::ptrdiff_t>(pos), stroke);
-  }
-  set.next_id = e.next_id_before;
+  exchange(set, e.inserted, e.removed, e.next_id_after, e.next_id_before, e.name);
 }
 
 StrokeEdit edit_split(const StrokeSet& set, const std::vector<Polyline2D>& polylines,
