@@ -278,10 +278,13 @@ void SimulatedDobot::start_next() {
           at = next;
           ++run_.left;
         }
+        run_.end = at;
         float v = 0.0f;
         if (f.params.size() >= 17) v = Reader(std::span(f.params).subspan(13)).f32();
         run_.speed = v > 0.0f ? v : cp_junction_vel_;
         run_.accel = cp_plan_acc_;
+      } else {
+        extend_run();
       }
       const TrapezoidProfile p = trapezoid(run_.length, run_.speed, run_.accel);
       const double t0 = time_at(p, run_.done), t1 = time_at(p, run_.done + dist);
@@ -295,6 +298,23 @@ void SimulatedDobot::start_next() {
                  a = ptp_acceleration_ * ptp_acceleration_ratio_ / 100.0;
     current_ = {true, q, rec.from, target, now_, now_ + trapezoid(dist, v, a).duration()};
     return;
+  }
+}
+
+void SimulatedDobot::extend_run() {
+  const TrapezoidProfile p = trapezoid(run_.length, run_.speed, run_.accel);
+  const double peak = p.peak_speed();
+  // Only while the run has not begun to slow down: up to there a longer run's profile is the same.
+  if (run_.done > run_.length - peak * peak / (2.0 * run_.accel) + 1e-9) return;
+  // The popped segment is counted in run_.left; the next left − 1 queued commands are too.
+  std::size_t skip = static_cast<std::size_t>(std::max(run_.left - 1, 0));
+  Eigen::Vector3d next;
+  for (std::size_t i = skip; i < queue_.size(); ++i) {
+    const Frame& f = queue_[i].frame;
+    if (!is_cp(f) || !target_of(f, next)) break;
+    run_.length += (next - run_.end).norm();
+    run_.end = next;
+    ++run_.left;
   }
 }
 

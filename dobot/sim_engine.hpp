@@ -13,7 +13,10 @@
 // Motions run in simulated time (advance()) with the trapezoidal model of core/trapezoid.hpp:
 // PTP moves at the PTP coordinate velocity × common ratio; consecutive CP commands in the queue
 // blend into one run timed as one trapezoid over its length (the controller's look-ahead), at the
-// CP command's velocity field when set, else the CP params' junction velocity.
+// CP command's velocity field when set, else the CP params' junction velocity. CP commands that
+// arrive while a run is still before its deceleration join it (the profile up to there is the
+// same for the longer run); a client that falls behind makes the arm slow down and stop, as a
+// starved controller does.
 #pragma once
 
 #include <Eigen/Core>
@@ -96,8 +99,10 @@ class SimulatedDobot {
   // The blended CP run the current segment belongs to.
   struct Run {
     double start_s = 0.0, length = 0.0, done = 0.0, speed = 0.0, accel = 0.0;
-    int left = 0;  // segments still to start
+    int left = 0;                                   // segments still to start
+    Eigen::Vector3d end = Eigen::Vector3d::Zero();  // target of the last segment counted
   } run_;
+  void extend_run();
   std::vector<ExecutedCommand> trace_;
 };
 

@@ -133,3 +133,32 @@ TEST(SimulatedDobot, BlendedCpRunIsOneTrapezoidAndToleratedVariantsWork) {
   EXPECT_TRUE(sim.trace().back().moved);
   EXPECT_NEAR(sim.trace()[sim.trace().size() - 2].to.y(), 10.0, 1e-3);
 }
+
+TEST(SimulatedDobot, CpCommandsArrivingBeforeTheRunSlowsDownJoinIt) {
+  // A client keeping only eight CP commands (16 mm) ahead — more than the 8 mm the arm needs to
+  // stop from 80 mm/s at 400 mm/s² — gets the whole stroke as one trapezoid.
+  SimulatedDobot sim;
+  one(sim, set_end_effector_params(59.7f, 0, 0, false));
+  one(sim, set_cp_params(400, 80, 400, false, false));
+  one(sim, set_ptp_cmd(PtpMode::MovlXyz, 200, 0, -20, 0));
+  one(sim, queue_start());
+  sim.run_until_idle();
+  const double t0 = sim.time();
+  int sent = 0;
+  for (; sent < 8; ++sent) one(sim, set_cp_cmd(true, 200.0f + 2.0f * (sent + 1), 0, -20, 80));
+  while (sent < 50) {
+    sim.advance(0.01);  // 10 ms of arm time between client polls
+    while (sim.queued() < 8 && sent < 50) {
+      ++sent;
+      one(sim, set_cp_cmd(true, 200.0f + 2.0f * sent, 0, -20, 80));
+    }
+  }
+  sim.run_until_idle();
+  EXPECT_NEAR(sim.time() - t0, trapezoid(100.0, 80.0, 400.0).duration(), 1e-6);
+  EXPECT_NEAR(sim.position().x(), 300.0, 1e-3);
+  // A client that stops sending: the arm finishes what it has, and stops there.
+  const double t1 = sim.time();
+  for (int k = 1; k <= 3; ++k) one(sim, set_cp_cmd(true, 300.0f - 2.0f * k, 0, -20, 80));
+  sim.run_until_idle();
+  EXPECT_NEAR(sim.time() - t1, trapezoid(6.0, 80.0, 400.0).duration(), 1e-6);
+}
