@@ -23,3 +23,8 @@ target_compile_options(suiboku-cli PRIVATE ${SUIBOKU_WARNINGS})
 add_executable(suiboku-figures figures/main.cpp)
 target_link_libraries(suiboku-figures PRIVATE suiboku_core)
 target_compile_options(suiboku-figures PRIVATE ${SUIBOKU_WARNINGS})
+
+# The simulated Dobot Magician on a pseudo-terminal.
+add_executable(dobot-sim dobot_sim/main.cpp)
+target_link_libraries(dobot-sim PRIVATE suiboku_dobot nlohmann_json::nlohmann_json)
+target_compile_options(dobot-sim PRIVATE ${SUIBOKU_WARNINGS})

@@ -1,5 +1,6 @@
 add_library(suiboku_dobot STATIC
   protocol.cpp
+  pty.cpp
   sim_engine.cpp
 )
 target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})

@@ -40,8 +40,12 @@ if(SUIBOKU_BUILD_TESTS)
   target_compile_options(suiboku_core_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(suiboku_dobot_tests dobot/test_protocol.cpp dobot/test_sim_engine.cpp)
-  target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot GTest::gtest_main)
+  add_executable(suiboku_dobot_tests dobot/test_protocol.cpp dobot/test_sim_engine.cpp
+    dobot/test_dobot_sim_pty.cpp)
+  target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
+    GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(suiboku_dobot_tests PRIVATE SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
+  add_dependencies(suiboku_dobot_tests dobot-sim)
   target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
 

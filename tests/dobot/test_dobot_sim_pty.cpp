@@ -1,0 +1,142 @@
+// dobot-sim end to end over its pseudo-terminal: a client opens the printed port like a serial
+// device, speaks the protocol, and the trace written at SIGTERM holds what was executed.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "dobot/protocol.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace suiboku::dobot;
+
+namespace {
+
+struct Sim {
+  pid_t pid = -1;
+  std::string port;
+};
+
+Sim start_sim(const std::vector<std::string>& args) {
+  int out[2];
+  if (pipe(out) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(out[1], STDOUT_FILENO);
+    close(out[0]);
+    std::vector<char*> argv{const_cast<char*>(SUIBOKU_DOBOT_SIM)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SUIBOKU_DOBOT_SIM, argv.data());
+    _exit(127);
+  }
+  close(out[1]);
+  std::string line;
+  char c;
+  while (read(out[0], &c, 1) == 1 && c != '\n') line.push_back(c);
+  close(out[0]);
+  return {pid, line};
+}
+
+class Port {
+ public:
+  explicit Port(const std::string& path) : fd_(open(path.c_str(), O_RDWR | O_NOCTTY)) {
+    termios t{};
+    tcgetattr(fd_, &t);
+    cfmakeraw(&t);
+    tcsetattr(fd_, TCSANOW, &t);
+  }
+  ~Port() { close(fd_); }
+  bool ok() const { return fd_ >= 0; }
+  // Sends a frame and waits up to a second for one reply.
+  std::optional<Frame> request(const Frame& f) {
+    const auto b = encode(f);
+    if (write(fd_, b.data(), b.size()) != static_cast<ssize_t>(b.size())) return std::nullopt;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (auto r = parser_.next()) return r;
+      pollfd p{fd_, POLLIN, 0};
+      if (poll(&p, 1, 20) > 0) {
+        std::uint8_t buf[512];
+        const ssize_t n = read(fd_, buf, sizeof buf);
+        if (n > 0) parser_.feed(std::span(buf, static_cast<std::size_t>(n)));
+      }
+    }
+    return parser_.next();
+  }
+
+ private:
+  int fd_;
+  FrameParser parser_;
+};
+
+}  // namespace
+
+TEST(DobotSim, SpeaksTheProtocolOverAPtyAndTracesWhatItExecuted) {
+  suiboku::test::TempDir dir;
+  const auto trace = dir.file("trace.json");
+  const Sim sim = start_sim({"--time-scale", "50", "--trace", trace.string()});
+  ASSERT_GT(sim.pid, 0);
+  ASSERT_EQ(sim.port.rfind("/dev/pts/", 0), 0u) << sim.port;
+  {
+    Port port(sim.port);
+    ASSERT_TRUE(port.ok());
+    const auto version = port.request(get_device_version());
+    ASSERT_TRUE(version);
+    EXPECT_EQ(version->params.size(), 3u);
+    ASSERT_TRUE(port.request(set_end_effector_params(59.7f, 0, 0, false)));
+    ASSERT_TRUE(port.request(queue_clear()));
+    std::uint64_t last = 0;
+    for (int k = 0; k < 6; ++k) {
+      const auto r = port.request(
+          set_ptp_cmd(PtpMode::MovlXyz, 220.0f + 5.0f * static_cast<float>(k), 10, -10, 0));
+      ASSERT_TRUE(r);
+      last = decode_queued_index(*r);
+    }
+    EXPECT_EQ(last, 6u);
+    ASSERT_TRUE(port.request(queue_start()));
+    std::uint64_t executed = 0;
+    for (int tries = 0; tries < 200 && executed < last; ++tries) {
+      const auto r = port.request(get_queue_current_index());
+      ASSERT_TRUE(r);
+      executed = decode_queued_index(*r);
+      usleep(10000);
+    }
+    EXPECT_EQ(executed, last);
+    const auto pose = port.request(get_pose());
+    ASSERT_TRUE(pose);
+    EXPECT_NEAR(decode_pose(*pose).x, 245.0f, 1e-2);
+  }
+  kill(sim.pid, SIGTERM);
+  int status = 0;
+  waitpid(sim.pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const auto j = nlohmann::json::parse(suiboku::test::read_text(trace));
+  ASSERT_EQ(j["commands"].size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(j["commands"][k]["index"], k + 1);
+    EXPECT_TRUE(j["commands"][k]["moved"].get<bool>());
+    EXPECT_NEAR(j["commands"][k]["to"][0].get<double>(), 220.0 + 5.0 * static_cast<double>(k),
+                1e-3);
+  }
+}
+
+TEST(DobotSim, BadOptionsExitWithStatusTwo) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDERR_FILENO);
+    execl(SUIBOKU_DOBOT_SIM, SUIBOKU_DOBOT_SIM, "--time-scale", "fast", nullptr);
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
