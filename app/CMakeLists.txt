@@ -12,8 +12,9 @@ add_executable(suiboku-cli
   cli/command_preview.cpp
   cli/command_style_sheet.cpp
   cli/command_plan.cpp
+  cli/command_draw.cpp
 )
-target_link_libraries(suiboku-cli PRIVATE suiboku_core)
+target_link_libraries(suiboku-cli PRIVATE suiboku_core suiboku_dobot)
 target_compile_definitions(suiboku-cli PRIVATE
   SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"
   SUIBOKU_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/resources/calibration.json")

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/stroke_order.hpp"
+#include "core/thickness.hpp"
 #include "core/trapezoid.hpp"
 
 namespace suiboku {
@@ -169,6 +170,14 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
     all.insert(all.end(), items.back().fit.samples.begin(), items.back().fit.samples.end());
   }
   const ImageToRobot map = fit_image_to_robot(all, c);
+  // Robot samples every sample_step_mm along each fitted curve: dense enough to follow it, sparse
+  // enough that the controller's queue (which bounds its CP look-ahead) holds more than the
+  // distance the arm needs to stop, so runs blend instead of stuttering.
+  for (Item& it : items) {
+    it.fit.samples = sample_by_arc_length(it.fit.spline, o.sample_step_mm / map.s);
+    it.fit.thickness =
+        stroke_thickness(static_cast<int>(it.fit.samples.size()), it.stroke->thickness);
+  }
   struct Path {
     std::uint64_t id;
     StrokeStyle style;

@@ -2,8 +2,10 @@ add_library(suiboku_dobot STATIC
   protocol.cpp
   pty.cpp
   sim_engine.cpp
+  transport.cpp
+  client.cpp
 )
 target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(suiboku_dobot PUBLIC suiboku_core)
+target_link_libraries(suiboku_dobot PUBLIC suiboku_core PRIVATE PkgConfig::SERIALPORT)
 target_compile_options(suiboku_dobot PRIVATE ${SUIBOKU_WARNINGS})
 set_target_properties(suiboku_dobot PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,13 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(suiboku_test_support STATIC support/shapes.cpp support/temp_dir.cpp)
+add_library(suiboku_test_support STATIC support/shapes.cpp support/temp_dir.cpp
+  support/sim_process.cpp)
 target_include_directories(suiboku_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest)
 target_compile_options(suiboku_test_support PRIVATE ${SUIBOKU_WARNINGS})
 target_compile_definitions(suiboku_test_support PUBLIC
   SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
-  SUIBOKU_CLI="$<TARGET_FILE:suiboku-cli>")
+  SUIBOKU_CLI="$<TARGET_FILE:suiboku-cli>"
+  SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
 
 if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_core_tests
@@ -44,7 +46,6 @@ if(SUIBOKU_BUILD_TESTS)
     dobot/test_dobot_sim_pty.cpp)
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
     GTest::gtest_main nlohmann_json::nlohmann_json)
-  target_compile_definitions(suiboku_dobot_tests PRIVATE SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
   add_dependencies(suiboku_dobot_tests dobot-sim)
   target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
@@ -52,7 +53,7 @@ if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_cli_tests cli/test_cli.cpp)
   target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
-  add_dependencies(suiboku_cli_tests suiboku-cli)
+  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim)
   gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
 
 

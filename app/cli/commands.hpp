@@ -14,5 +14,6 @@ int run_info(int argc, char** argv);            // suiboku-cli info FILE
 int run_preview(int argc, char** argv);         // suiboku-cli preview PROJECT -o OUT.png
 int run_style_sheet(int argc, char** argv);     // suiboku-cli style-sheet -o DIR
 int run_plan(int argc, char** argv);            // suiboku-cli plan PROJECT -o PROGRAM.json
+int run_draw(int argc, char** argv);            // suiboku-cli draw PROJECT --port PATH
 
 }  // namespace suiboku::cli

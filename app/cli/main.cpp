@@ -27,6 +27,8 @@ constexpr const char* kUsage =
     "  style-sheet -o DIR [--dpi N]   (ink style swatches and lambda x T_dip grids)\n"
     "  plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
     "        -o PROGRAM.json\n"
+    "  draw PROJECT --port PATH [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
+    "        [--in-flight N]   (a Dobot's serial port, or dobot-sim's pseudo-terminal)\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
     if (command == "preview") return suiboku::cli::run_preview(argc, argv);
     if (command == "style-sheet") return suiboku::cli::run_style_sheet(argc, argv);
     if (command == "plan") return suiboku::cli::run_plan(argc, argv);
+    if (command == "draw") return suiboku::cli::run_draw(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/camera_io.hpp"
+#include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using suiboku::test::read_text;
@@ -291,6 +292,42 @@ TEST(Cli, PlanWritesAProgramAndRefusesAnUnsafeOne) {
   EXPECT_FALSE(std::filesystem::exists(refused));
 }
 
+TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
+  TempDir dir;
+  const auto project = dir.file("bunny.suiboku"), program = dir.file("program.json"),
+             trace = dir.file("trace.json");
+  ASSERT_EQ(cli("paint " + kBunny + " --size 512 --simplifier none -o " + project.string()).status,
+            0);
+  ASSERT_EQ(cli("plan " + project.string() + " -o " + program.string()).status, 0);
+  const auto planned = nlohmann::json::parse(read_text(program));
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                {"--time-scale", "10", "--trace", trace.string()});
+  ASSERT_FALSE(sim.port().empty());
+  const CliRun r = cli("draw " + project.string() + " --port " + sim.port());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("drew "), std::string::npos) << r.output;
+  ASSERT_EQ(sim.stop(), 0);
+  // Every planned motion was executed once, in order, at the planned target; and the simulated
+  // arm's time agrees with the planner's estimate.
+  const auto executed = nlohmann::json::parse(read_text(trace))["commands"];
+  std::vector<nlohmann::json> moves;
+  for (const auto& c : executed) {
+    EXPECT_EQ(c["alarm"], -1);
+    if (c["moved"].get<bool>() || c["id"] == 110) moves.push_back(c);
+  }
+  const auto& motions = planned["motions"];
+  ASSERT_EQ(moves.size(), motions.size());
+  for (std::size_t k = 0; k < moves.size(); ++k)
+    for (int a = 0; a < 3; ++a)
+      ASSERT_NEAR(moves[k]["to"][a].get<double>(), motions[k]["target"][a].get<double>(), 1e-3)
+          << k;
+  const double run =
+      executed.back()["end_s"].get<double>() - executed.front()["start_s"].get<double>();
+  const double estimate = planned["summary"]["estimated_time_s"].get<double>();
+  std::cout << "simulated drawing " << run << " s, estimated " << estimate << " s\n";
+  EXPECT_NEAR(run, estimate, 0.05 * estimate);
+}
+
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   TempDir dir;
   const std::string out = dir.file("out.png").string();
@@ -359,6 +396,9 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"preview x.suiboku --dpi 0 -o " + out, 2, "--dpi"},
       {"style-sheet -o " + dir.file("nodir").string(), 1, "output directory does not exist"},
       {"plan x.suiboku --order fastest -o " + out, 2, "--order: 'fastest'"},
+      {"draw x.suiboku", 2, "--port is required"},
+      {"draw " + dir.file("none.suiboku").string() + " --port /dev/null", 1,
+       "none.suiboku: no such file"},
       {"plan " + garbage + " -o " + out, 1, "garbage.obj"},
       {"plan x.suiboku --calibration " + garbage + " -o " + out, 1, "garbage.obj: not valid JSON"},
       {"info " + dir.write("bad.suiboku", "{\"suiboku_project\": 7}").string(), 1,

@@ -12,37 +12,12 @@
 #include <nlohmann/json.hpp>
 
 #include "dobot/protocol.hpp"
+#include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku::dobot;
 
 namespace {
-
-struct Sim {
-  pid_t pid = -1;
-  std::string port;
-};
-
-Sim start_sim(const std::vector<std::string>& args) {
-  int out[2];
-  if (pipe(out) != 0) return {};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    close(out[0]);
-    std::vector<char*> argv{const_cast<char*>(SUIBOKU_DOBOT_SIM)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(SUIBOKU_DOBOT_SIM, argv.data());
-    _exit(127);
-  }
-  close(out[1]);
-  std::string line;
-  char c;
-  while (read(out[0], &c, 1) == 1 && c != '\n') line.push_back(c);
-  close(out[0]);
-  return {pid, line};
-}
 
 class Port {
  public:
@@ -81,11 +56,11 @@ class Port {
 TEST(DobotSim, SpeaksTheProtocolOverAPtyAndTracesWhatItExecuted) {
   suiboku::test::TempDir dir;
   const auto trace = dir.file("trace.json");
-  const Sim sim = start_sim({"--time-scale", "50", "--trace", trace.string()});
-  ASSERT_GT(sim.pid, 0);
-  ASSERT_EQ(sim.port.rfind("/dev/pts/", 0), 0u) << sim.port;
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                {"--time-scale", "50", "--trace", trace.string()});
+  ASSERT_EQ(sim.port().rfind("/dev/pts/", 0), 0u) << sim.port();
   {
-    Port port(sim.port);
+    Port port(sim.port());
     ASSERT_TRUE(port.ok());
     const auto version = port.request(get_device_version());
     ASSERT_TRUE(version);
@@ -113,10 +88,7 @@ TEST(DobotSim, SpeaksTheProtocolOverAPtyAndTracesWhatItExecuted) {
     ASSERT_TRUE(pose);
     EXPECT_NEAR(decode_pose(*pose).x, 245.0f, 1e-2);
   }
-  kill(sim.pid, SIGTERM);
-  int status = 0;
-  waitpid(sim.pid, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(sim.stop(), 0);
   const auto j = nlohmann::json::parse(suiboku::test::read_text(trace));
   ASSERT_EQ(j["commands"].size(), 6u);
   for (std::size_t k = 0; k < 6; ++k) {
