@@ -13,6 +13,7 @@ add_executable(suiboku-cli
   cli/command_style_sheet.cpp
   cli/command_plan.cpp
   cli/command_draw.cpp
+  cli/command_ports.cpp
 )
 target_link_libraries(suiboku-cli PRIVATE suiboku_core suiboku_dobot)
 target_compile_definitions(suiboku-cli PRIVATE

@@ -15,5 +15,6 @@ int run_preview(int argc, char** argv);         // suiboku-cli preview PROJECT -
 int run_style_sheet(int argc, char** argv);     // suiboku-cli style-sheet -o DIR
 int run_plan(int argc, char** argv);            // suiboku-cli plan PROJECT -o PROGRAM.json
 int run_draw(int argc, char** argv);            // suiboku-cli draw PROJECT --port PATH
+int run_ports(int argc, char** argv);           // suiboku-cli ports
 
 }  // namespace suiboku::cli

@@ -29,6 +29,7 @@ constexpr const char* kUsage =
     "        -o PROGRAM.json\n"
     "  draw PROJECT --port PATH [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
     "        [--in-flight N]   (a Dobot's serial port, or dobot-sim's pseudo-terminal)\n"
+    "  ports   (serial ports; likely Dobot Magicians flagged)\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     if (command == "style-sheet") return suiboku::cli::run_style_sheet(argc, argv);
     if (command == "plan") return suiboku::cli::run_plan(argc, argv);
     if (command == "draw") return suiboku::cli::run_draw(argc, argv);
+    if (command == "ports") return suiboku::cli::run_ports(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

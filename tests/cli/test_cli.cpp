@@ -397,6 +397,7 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"style-sheet -o " + dir.file("nodir").string(), 1, "output directory does not exist"},
       {"plan x.suiboku --order fastest -o " + out, 2, "--order: 'fastest'"},
       {"draw x.suiboku", 2, "--port is required"},
+      {"ports extra", 2, "ports takes no arguments"},
       {"draw " + dir.file("none.suiboku").string() + " --port /dev/null", 1,
        "none.suiboku: no such file"},
       {"plan " + garbage + " -o " + out, 1, "garbage.obj"},
