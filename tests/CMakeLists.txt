@@ -43,7 +43,7 @@ if(SUIBOKU_BUILD_TESTS)
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(suiboku_dobot_tests dobot/test_protocol.cpp dobot/test_sim_engine.cpp
-    dobot/test_dobot_sim_pty.cpp)
+    dobot/test_dobot_sim_pty.cpp dobot/test_client.cpp)
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
     GTest::gtest_main nlohmann_json::nlohmann_json)
   add_dependencies(suiboku_dobot_tests dobot-sim)

@@ -326,6 +326,21 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
   const double estimate = planned["summary"]["estimated_time_s"].get<double>();
   std::cout << "simulated drawing " << run << " s, estimated " << estimate << " s\n";
   EXPECT_NEAR(run, estimate, 0.05 * estimate);
+  // An unsafe program (the paper out of reach) is refused before the port is opened: the arm
+  // executes nothing.
+  auto cal = nlohmann::json::parse(
+      read_text(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));
+  cal["paper_rect"] = {330.0, 430.0, -60.0, 60.0};
+  for (auto& p : cal["paper_probes"]) p[0] = p[0].get<double>() + 150.0;
+  const auto far = dir.write("far.json", cal.dump());
+  const auto trace2 = dir.file("trace2.json");
+  suiboku::test::SimProcess sim2(SUIBOKU_DOBOT_SIM, {"--trace", trace2.string()});
+  const CliRun refused =
+      cli("draw " + project.string() + " --calibration " + far.string() + " --port " + sim2.port());
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find("unreachable"), std::string::npos) << refused.output;
+  ASSERT_EQ(sim2.stop(), 0);
+  EXPECT_TRUE(nlohmann::json::parse(read_text(trace2))["commands"].empty());
 }
 
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
