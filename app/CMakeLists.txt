@@ -12,6 +12,7 @@ add_executable(suiboku-cli
   cli/command_preview.cpp
   cli/command_style_sheet.cpp
   cli/command_plan.cpp
+  cli/plan_options.cpp
   cli/command_draw.cpp
   cli/command_ports.cpp
 )

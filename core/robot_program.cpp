@@ -96,8 +96,10 @@ ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& pts, const C
   return m;
 }
 
-std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style) {
-  const PaperPlane plane = fit_paper_plane(c.paper_probes);
+namespace {
+
+std::vector<Motion> noutan_motions(const Calibration& c, const PaperPlane& plane,
+                                   const StrokeStyle& style) {
   std::vector<Motion> out;
   const double r = c.light.radius_mm, k = std::numbers::pi / 4.0;
   for (int n = 1; n <= 4; ++n) {
@@ -115,23 +117,24 @@ std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& styl
   return out;
 }
 
-void check_motion(const Motion& m, const Calibration& c, const std::string& what) {
-  const PaperPlane plane = fit_paper_plane(c.paper_probes);
+// What is unsafe about a motion ("" when nothing), its position included; the caller names it.
+std::string motion_problem(const Motion& m, const Calibration& c, const PaperPlane& plane) {
   const Eigen::Vector2d xy = m.target.head<2>();
-  std::ostringstream where;
-  where << what << " at (" << m.target.x() << ", " << m.target.y() << ", " << m.target.z() << ")";
-  if (!m.target.allFinite()) throw Error(where.str() + ": not a finite position");
+  std::ostringstream at;
+  at << " at (" << m.target.x() << ", " << m.target.y() << ", " << m.target.z() << ")";
+  const auto problem = [&](const std::string& what) { return at.str() + ": " + what; };
+  if (!m.target.allFinite()) return problem("not a finite position");
   const IkResult ik = inverse_kinematics(m.target, c.arm, c.limits);
-  if (!ik.joints) throw Error(where.str() + ": unreachable (" + ik.problem + ")");
+  if (!ik.joints) return problem("unreachable (" + ik.problem + ")");
   const auto in_stone = [&](const InkStone& s) {
     return (xy - s.centre).norm() <= s.radius_mm + 1e-6;
   };
   switch (m.kind) {
     case MotionKind::Draw:
     case MotionKind::Lower:
-      if (!c.paper.contains(xy)) throw Error(where.str() + ": outside the paper");
+      if (!c.paper.contains(xy)) return problem("outside the paper");
       if (m.target.z() < plane.z(xy) - c.max_descent_mm - 1e-6)
-        throw Error(where.str() + ": below the lowest allowed brush height");
+        return problem("below the lowest allowed brush height");
       break;
     case MotionKind::Dip:
     case MotionKind::Scrape:
@@ -139,19 +142,31 @@ void check_motion(const Motion& m, const Calibration& c, const std::string& what
       const InkStone* s = in_stone(c.light) ? &c.light : in_stone(c.thick) ? &c.thick : nullptr;
       if (!s) {
         if (m.kind == MotionKind::Dwell && c.paper.contains(xy)) break;
-        throw Error(where.str() + ": outside the ink stones");
+        return problem("outside the ink stones");
       }
       if (m.target.z() < s->surface_z_mm - c.brush_length_mm * kMaxDippedRatio - 1e-6)
-        throw Error(where.str() + ": below the deepest allowed dip");
+        return problem("below the deepest allowed dip");
       break;
     }
     case MotionKind::Travel:
     case MotionKind::Lift:
       if (m.target.z() < safe_z(c, plane, xy) - 1e-6 && !c.paper.contains(xy))
-        throw Error(where.str() + ": travel below the safe plane outside the paper");
-      if (m.target.z() < plane.z(xy) - 1e-6) throw Error(where.str() + ": travel below the paper");
+        return problem("travel below the safe plane outside the paper");
+      if (m.target.z() < plane.z(xy) - 1e-6) return problem("travel below the paper");
       break;
   }
+  return "";
+}
+
+}  // namespace
+
+std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style) {
+  return noutan_motions(c, fit_paper_plane(c.paper_probes), style);
+}
+
+void check_motion(const Motion& m, const Calibration& c, const std::string& what) {
+  const std::string problem = motion_problem(m, c, fit_paper_plane(c.paper_probes));
+  if (!problem.empty()) throw Error(what + problem);
 }
 
 RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const ProgramOptions& o) {
@@ -223,7 +238,7 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
     const auto load = [&] {
       const std::size_t before = out.size();
       if (st.ink == InkStyle::NoutanGradient) {
-        for (Motion m : noutan_actions(c, st)) {
+        for (Motion m : noutan_motions(c, plane, st)) {
           m.duration_s =
               m.kind == MotionKind::Dwell
                   ? m.duration_s
@@ -288,11 +303,13 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
   }
   // Safety: all or nothing.
   for (std::size_t k = 0; k < out.size(); ++k) {
+    const std::string problem = motion_problem(out[k], c, plane);
+    if (problem.empty()) continue;
     std::ostringstream what;
     what << "motion " << k << " (" << motion_kind_name(out[k].kind);
     if (out[k].stroke_id) what << ", stroke " << out[k].stroke_id;
     what << ")";
-    check_motion(out[k], c, what.str());
+    throw Error(what.str() + problem);
   }
   for (std::size_t k = 1; k < out.size(); ++k)
     if (out[k].kind == MotionKind::Travel)

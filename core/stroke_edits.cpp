@@ -15,13 +15,8 @@ const Stroke& stroke_or_throw(const StrokeSet& set, std::uint64_t id) {
   return *s;
 }
 
-// An edit that replaces the given strokes in place by changed copies.
-template <typename Change>
-StrokeEdit modify(const StrokeSet& set, const std::vector<std::uint64_t>& ids, std::string name,
-                  Change change) {
-  StrokeEdit e;
-  e.name = std::move(name);
-  e.next_id_before = e.next_id_after = set.next_id;
+// The positions of the strokes with these ids, ascending, each once; throws on an unknown id.
+std::vector<std::size_t> positions_of(const StrokeSet& set, const std::vector<std::uint64_t>& ids) {
   std::vector<std::size_t> positions;
   for (const std::uint64_t id : ids) {
     stroke_or_throw(set, id);
@@ -29,6 +24,17 @@ StrokeEdit modify(const StrokeSet& set, const std::vector<std::uint64_t>& ids, s
   }
   std::sort(positions.begin(), positions.end());
   positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  return positions;
+}
+
+// An edit that replaces the given strokes in place by changed copies.
+template <typename Change>
+StrokeEdit modify(const StrokeSet& set, const std::vector<std::uint64_t>& ids, std::string name,
+                  Change change) {
+  StrokeEdit e;
+  e.name = std::move(name);
+  e.next_id_before = e.next_id_after = set.next_id;
+  const std::vector<std::size_t> positions = positions_of(set, ids);
   for (const std::size_t p : positions) {
     Stroke after = set.strokes[p];
     change(after);
@@ -147,7 +153,8 @@ void exchange(StrokeSet& set, const std::vector<std::pair<std::size_t, Stroke>>&
   const Error changed(name + ": the strokes have changed since");
   if (set.next_id != id_from) throw changed;
   for (auto it = out.rbegin(); it != out.rend(); ++it) {
-    if (it->first >= set.strokes.size() || set.strokes[it->first].id != it->second.id) throw changed;
+    if (it->first >= set.strokes.size() || set.strokes[it->first].id != it->second.id)
+      throw changed;
     set.strokes.erase(set.strokes.begin() + static_cast<std::ptrdiff_t>(it->first));
   }
   for (const auto& [pos, stroke] : in) {
@@ -241,13 +248,7 @@ StrokeEdit edit_delete(const StrokeSet& set, const std::vector<std::uint64_t>& i
   StrokeEdit e;
   e.name = "Delete";
   e.next_id_before = e.next_id_after = set.next_id;
-  std::vector<std::size_t> positions;
-  for (const std::uint64_t id : ids) {
-    stroke_or_throw(set, id);
-    positions.push_back(*set.index_of(id));
-  }
-  std::sort(positions.begin(), positions.end());
-  positions.erase(std::unique(positions.begin(), positions.end()), positions.end());
+  const std::vector<std::size_t> positions = positions_of(set, ids);
   for (const std::size_t p : positions) e.removed.emplace_back(p, set.strokes[p]);
   return e;
 }

@@ -1,6 +1,5 @@
 #include "core/stroke_fit.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
@@ -133,34 +132,6 @@ BSpline2 control_polygon_bspline(const std::vector<Eigen::Vector2d>& p, int m) {
       s.control.push_back(p[i - 1] + u * (p[i] - p[i - 1]));
     }
   }
-  return s;
-}
-
-BSpline2 least_squares_bspline(const std::vector<Eigen::Vector2d>& p, int m) {
-  if (p.size() < 2) throw Error("a B-spline fit needs at least two points");
-  const std::vector<double> t = chord_parameters(p);
-  const Eigen::Index k = static_cast<Eigen::Index>(p.size());
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(k, m);
-  Eigen::MatrixXd b(k, 2);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    const BasisAt basis = cubic_basis(m, t[static_cast<std::size_t>(i)]);
-    for (int j = 0; j < 4; ++j) a(i, basis.first + j) = basis.n[static_cast<std::size_t>(j)];
-    b.row(i) = p[static_cast<std::size_t>(i)].transpose();
-  }
-  // A whisper of ridge (towards the chord-length polygon) keeps sparse data well posed.
-  Eigen::MatrixXd ata = a.transpose() * a;
-  Eigen::MatrixXd atb = a.transpose() * b;
-  const double ridge = 1e-9 * ata.trace() / m;
-  for (int j = 0; j < m; ++j) {
-    const double tj = static_cast<double>(j) / (m - 1);
-    const std::size_t near =
-        static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), tj) - t.begin());
-    ata(j, j) += ridge;
-    atb.row(j) += ridge * p[std::min(near, p.size() - 1)].transpose();
-  }
-  const Eigen::MatrixXd c = ata.ldlt().solve(atb);
-  BSpline2 s;
-  for (int j = 0; j < m; ++j) s.control.emplace_back(c(j, 0), c(j, 1));
   return s;
 }
 

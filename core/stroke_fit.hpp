@@ -54,8 +54,6 @@ int control_point_count(const std::vector<Eigen::Vector2d>& points, const Stroke
 
 // m control points taken evenly by chord length along the points.
 BSpline2 control_polygon_bspline(const std::vector<Eigen::Vector2d>& points, int m);
-// The least-squares B-spline on chord-length parameters.
-BSpline2 least_squares_bspline(const std::vector<Eigen::Vector2d>& points, int m);
 
 StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
                      const StrokeFitOptions& options = {});

@@ -32,7 +32,6 @@ class Vectorization {
  public:
   explicit Vectorization(const cv::Mat& drawing, const VectorizeOptions& options = {});
   std::vector<Polyline2D> split(float mu) const;
-  std::size_t num_chains() const { return chains_.size(); }
 
  private:
   struct Chain {

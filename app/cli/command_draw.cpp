@@ -8,38 +8,24 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/project.hpp"
-#include "core/robot_program.hpp"
+#include "app/cli/plan_options.hpp"
 #include "dobot/client.hpp"
 
 namespace suiboku::cli {
 
 int run_draw(int argc, char** argv) {
-  const Arguments args(argc, argv, 2,
-                       {{"--port", true},
-                        {"--calibration", true},
-                        {"--order", true},
-                        {"--keep-direction", false},
-                        {"--in-flight", true}});
+  std::vector<Flag> flags = plan_flags();
+  flags.insert(flags.end(), {{"--port", true}, {"--in-flight", true}});
+  const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("draw needs exactly one PROJECT file");
   const std::string port = args.required("--port");
-  ProgramOptions options;
-  if (const auto order = args.value("--order")) {
-    if (*order != "travel" && *order != "artist")
-      throw UsageError("--order: '" + *order + "' is not one of travel, artist");
-    options.artist_order = *order == "artist";
-  }
-  options.keep_direction = args.has("--keep-direction");
   dobot::ClientOptions client_options;
   client_options.max_in_flight =
       static_cast<int>(args.number("--in-flight", 1, 32).value_or(client_options.max_in_flight));
-  const Calibration calibration =
-      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
-  const LoadedProject loaded = load_project(args.positional()[0]);
-  for (const std::string& w : loaded.warnings) std::cerr << "suiboku-cli: warning: " << w << '\n';
-  options.ink = loaded.project.painting.ink;
+  const PlanInputs in = plan_inputs_from_arguments(args);
+  const Calibration& calibration = in.calibration;
   // Planned and checked in full before the port is even opened: no byte for an unsafe program.
-  const RobotProgram program = plan_program(loaded.project.strokes, calibration, options);
+  const RobotProgram program = plan_program(in.project.project.strokes, calibration, in.options);
   const auto link = dobot::open_link(port);
   dobot::DobotClient client(*link, client_options);
   client.connect(calibration);

@@ -7,37 +7,29 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/plan_options.hpp"
 #include "core/atomic_file.hpp"
-#include "core/project.hpp"
-#include "core/robot_program.hpp"
 
 namespace suiboku::cli {
 
 int run_plan(int argc, char** argv) {
-  const Arguments args(
-      argc, argv, 2,
-      {{"-o", true}, {"--calibration", true}, {"--order", true}, {"--keep-direction", false}});
+  std::vector<Flag> flags = plan_flags();
+  flags.push_back({"-o", true});
+  const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("plan needs exactly one PROJECT file");
   const std::string out = args.required("-o");
-  ProgramOptions options;
-  if (const auto order = args.value("--order")) {
-    if (*order != "travel" && *order != "artist")
-      throw UsageError("--order: '" + *order + "' is not one of travel, artist");
-    options.artist_order = *order == "artist";
-  }
-  options.keep_direction = args.has("--keep-direction");
-  const Calibration calibration =
-      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
-  const LoadedProject loaded = load_project(args.positional()[0]);
-  for (const std::string& w : loaded.warnings) std::cerr << "suiboku-cli: warning: " << w << '\n';
-  options.ink = loaded.project.painting.ink;
+  const PlanInputs in = plan_inputs_from_arguments(args);
+  const Calibration& calibration = in.calibration;
+  const ProgramOptions& options = in.options;
+  const LoadedProject& loaded = in.project;
   const RobotProgram program = plan_program(loaded.project.strokes, calibration, options);
   write_file_atomically(out, program_to_json(program));
   // The naive plan for comparison: the artist's order, the brush loaded before every stroke.
   ProgramOptions naive_options = options;
   naive_options.artist_order = true;
   naive_options.dip_every_stroke = true;
-  const ProgramSummary naive = plan_program(loaded.project.strokes, calibration, naive_options).summary;
+  const ProgramSummary naive =
+      plan_program(loaded.project.strokes, calibration, naive_options).summary;
   const ProgramSummary& s = program.summary;
   std::cout << "wrote " << out << ": " << s.strokes << " strokes, " << s.dips << " dips, drawn "
             << s.drawn_mm << " mm, travel " << s.travel_mm << " mm (pen-up: artist order "

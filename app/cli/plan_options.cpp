@@ -1,0 +1,28 @@
+#include "app/cli/plan_options.hpp"
+
+#include <iostream>
+
+namespace suiboku::cli {
+
+std::vector<Flag> plan_flags() {
+  return {{"--calibration", true}, {"--order", true}, {"--keep-direction", false}};
+}
+
+PlanInputs plan_inputs_from_arguments(const Arguments& args) {
+  PlanInputs in;
+  if (const auto order = args.value("--order")) {
+    if (*order != "travel" && *order != "artist")
+      throw UsageError("--order: '" + *order + "' is not one of travel, artist");
+    in.options.artist_order = *order == "artist";
+  }
+  in.options.keep_direction = args.has("--keep-direction");
+  in.calibration =
+      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+  in.project = load_project(args.positional()[0]);
+  for (const std::string& w : in.project.warnings)
+    std::cerr << "suiboku-cli: warning: " << w << '\n';
+  in.options.ink = in.project.project.painting.ink;
+  return in;
+}
+
+}  // namespace suiboku::cli

@@ -1,0 +1,25 @@
+// What `plan` and `draw` share: the planning flags (--calibration FILE, --order travel|artist,
+// --keep-direction) and loading the calibration and the project they plan from.
+#pragma once
+
+#include <vector>
+
+#include "app/cli/arguments.hpp"
+#include "core/calibration.hpp"
+#include "core/project.hpp"
+#include "core/robot_program.hpp"
+
+namespace suiboku::cli {
+
+std::vector<Flag> plan_flags();
+
+struct PlanInputs {
+  Calibration calibration;
+  LoadedProject project;
+  ProgramOptions options;
+};
+
+// The project is the one positional argument; its warnings go to stderr.
+PlanInputs plan_inputs_from_arguments(const Arguments& args);
+
+}  // namespace suiboku::cli
