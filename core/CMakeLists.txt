@@ -1,5 +1,6 @@
 add_library(suiboku_core STATIC
   atomic_file.cpp
+  brush_model.cpp
   brush_stroke.cpp
   bspline.cpp
   calibration.cpp
@@ -24,10 +25,12 @@ add_library(suiboku_core STATIC
   paint_pipeline.cpp
   painting_svg.cpp
   paper.cpp
+  program_io.cpp
   polyline2d.cpp
   polylines_io.cpp
   project.cpp
   raster.cpp
+  robot_paper.cpp
   robot_program.cpp
   shading.cpp
   silhouette.cpp

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/brush_model.hpp"
 #include "core/error.hpp"
 #include "core/stroke_order.hpp"
 #include "core/thickness.hpp"
@@ -158,6 +159,26 @@ std::string motion_problem(const Motion& m, const Calibration& c, const PaperPla
   return "";
 }
 
+// The area a load lets the brush paint before its first bristle would run dry: the load's motions
+// replayed on the brush model (dwells only; the moves in and out add a little ink).
+double load_capacity(const StrokeStyle& st, const ProgramOptions& o) {
+  const BrushModel model(o.ink, o.scrape_keep);
+  BrushState b;
+  const double lambda = st.dipped_ratio, t = st.dip_time_s;
+  if (st.ink == InkStyle::NoutanGradient) {
+    for (int n = 0; n < 4; ++n) {
+      model.soak(b, InkStoneKind::Light, lambda, t);
+      model.scrape(b);
+    }
+    model.soak(b, InkStoneKind::Thick, lambda, t);
+  } else {
+    model.soak(b, st.ink == InkStyle::NoutanLight ? InkStoneKind::Light : InkStoneKind::Thick,
+               lambda, t);
+    model.scrape(b);
+  }
+  return o.capacity_share * model.area_before_dry(b);
+}
+
 }  // namespace
 
 std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style) {
@@ -217,6 +238,7 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
   const auto artist = artist_order(paths.size());
   const auto ordered = travel_order(ends, home, o.keep_direction);
   RobotProgram prog;
+  prog.image_map = map;
   prog.summary.scale_mm_per_px = map.s;
   prog.summary.travel_artist_mm = travel_length(ends, artist, home);
   prog.summary.travel_ordered_mm = travel_length(ends, ordered, home);
@@ -232,9 +254,9 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
       std::reverse(p.points.begin(), p.points.end()),
           std::reverse(p.width_mm.begin(), p.width_mm.end());
     const StrokeStyle& st = p.style;
-    const double uptake = st.dipped_ratio * (1.0 - std::exp(-o.ink.c3 * st.dip_time_s));
-    const double capacity =
-        o.reservoir_mm2 * uptake / (kMaxDippedRatio * (1.0 - std::exp(-o.ink.c3 * kMaxDipTime)));
+    // What a load leaves in the brush (core/brush_model.hpp, as the simulated arm computes it):
+    // the brush is re-loaded before its first bristle would run dry.
+    const double capacity = load_capacity(st, o);
     const auto load = [&] {
       const std::size_t before = out.size();
       if (st.ink == InkStyle::NoutanGradient) {
@@ -247,10 +269,7 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
         }
       } else {
         const InkStone& stone = st.ink == InkStyle::NoutanLight ? c.light : c.thick;
-        const double seconds = st.ink == InkStyle::Kasure
-                                   ? std::min(static_cast<double>(st.dip_time_s), 0.5)
-                                   : st.dip_time_s;
-        dip(out, c, plane, stone, stone.centre, st.dipped_ratio, seconds);
+        dip(out, c, plane, stone, stone.centre, st.dipped_ratio, st.dip_time_s);
         scrape(out, c, stone, stone.centre + Eigen::Vector2d(0.0, -stone.radius_mm * 0.9));
       }
       for (std::size_t i = before; i < out.size(); ++i) out[i].stroke_id = p.id;
@@ -280,8 +299,7 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
         m.stroke_id = p.id;
         m.action = "stroke";
         out.push_back(m);
-        if (st.ink != InkStyle::Kasure && st.ink != InkStyle::NoutanGradient &&
-            painted >= capacity && j + 1 < p.points.size())
+        if (st.ink != InkStyle::Kasure && painted >= capacity && j + 1 < p.points.size())
           break;  // the brush is spent: re-dip and resume
       }
       // The blended CP run: one trapezoid over its length.
@@ -316,30 +334,6 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
       prog.summary.travel_mm += (out[k].target - out[k - 1].target).norm();
   for (const Motion& m : out) prog.summary.time_s += m.duration_s;
   return prog;
-}
-
-std::string program_to_json(const RobotProgram& p) {
-  nlohmann::json motions = nlohmann::json::array();
-  for (const Motion& m : p.motions)
-    motions.push_back({{"kind", std::string(motion_kind_name(m.kind))},
-                       {"target", {m.target.x(), m.target.y(), m.target.z()}},
-                       {"speed_mm_s", m.speed_mm_s},
-                       {"duration_s", m.duration_s},
-                       {"stroke", m.stroke_id},
-                       {"action", m.action}});
-  const ProgramSummary& s = p.summary;
-  nlohmann::json j{{"suiboku_program", 1},
-                   {"summary",
-                    {{"strokes", s.strokes},
-                     {"dips", s.dips},
-                     {"drawn_mm", s.drawn_mm},
-                     {"travel_mm", s.travel_mm},
-                     {"pen_up_travel_artist_order_mm", s.travel_artist_mm},
-                     {"pen_up_travel_travel_order_mm", s.travel_ordered_mm},
-                     {"estimated_time_s", s.time_s},
-                     {"scale_mm_per_px", s.scale_mm_per_px}}},
-                   {"motions", motions}};
-  return j.dump(1) + "\n";
 }
 
 }  // namespace suiboku

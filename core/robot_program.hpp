@@ -48,7 +48,8 @@ struct ProgramOptions {
   bool dip_every_stroke = false;  // the naive plan: load before every stroke
   StrokeFitOptions fit;
   double sample_step_mm = 1.0;
-  double reservoir_mm2 = 4000.0;  // area a full brush (λ = 7/12, long dip) paints
+  double capacity_share = 0.9;  // re-dip after this share of the area a load paints before drying
+  double scrape_keep = 0.85;    // share of the ink a scrape leaves (core/brush_model.hpp)
   int resume_overlap_samples = 3;
   InkOptions ink;
 };
@@ -61,11 +62,6 @@ struct ProgramSummary {
   double scale_mm_per_px = 0.0;
 };
 
-struct RobotProgram {
-  std::vector<Motion> motions;
-  ProgramSummary summary;
-};
-
 // The image → robot map for a set of image points (the paper's axis swap), fitted to the paper.
 struct ImageToRobot {
   double s = 1.0;
@@ -75,6 +71,12 @@ struct ImageToRobot {
             s * (px.x() - centroid_px.x()) + origin_mm.y()};
   }
 };
+struct RobotProgram {
+  std::vector<Motion> motions;
+  ProgramSummary summary;
+  ImageToRobot image_map;  // where the strokes' image pixels went
+};
+
 ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& points_px,
                                 const Calibration& c);
 
@@ -88,5 +90,7 @@ RobotProgram plan_program(const StrokeSet& strokes, const Calibration& calibrati
 void check_motion(const Motion& m, const Calibration& c, const std::string& what);
 
 std::string program_to_json(const RobotProgram& program);
+// Reads what program_to_json wrote; throws Error naming `source` and the field.
+RobotProgram parse_program(const std::string& text, const std::string& source);
 
 }  // namespace suiboku

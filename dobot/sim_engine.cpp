@@ -58,7 +58,10 @@ std::vector<std::uint8_t> SimulatedDobot::receive(std::span<const std::uint8_t> 
 
 std::vector<std::uint8_t> SimulatedDobot::answer(const Frame& f) {
   if (f.rw() && f.queued()) {
-    if (queue_.size() >= options_.queue_capacity) return {};  // full: no ack, dropped
+    if (queued_or_running() >= options_.queue_capacity) {
+      if (options_.when_full == QueueFullMode::NoAck) return {};
+      return encode(reply(f, Params().u64(next_index_)));  // acked, yet dropped
+    }
     const std::uint64_t index = next_index_++;
     queue_.push_back({index, f});
     return encode(reply(f, Params().u64(index)));
@@ -86,6 +89,15 @@ std::vector<std::uint8_t> SimulatedDobot::answer(const Frame& f) {
           const Eigen::Vector3d at = current_.from + u * (current_.to - current_.from);
           if (const auto ik = inverse_kinematics(at, arm_, options_.limits); ik.joints)
             joints_ = *ik.joints;
+          ExecutedCommand rec;
+          rec.index = current_.command.index;
+          rec.id = current_.command.frame.id;
+          rec.start_s = current_.start_s;
+          rec.end_s = now_;
+          rec.from = current_.from;
+          rec.to = at;
+          rec.interrupted = true;
+          trace_.push_back(rec);
           current_.active = false;
           run_ = {};
         }
@@ -162,8 +174,8 @@ std::vector<std::uint8_t> SimulatedDobot::answer(const Frame& f) {
     case id::kQueueCurrentIndex:
       return encode(reply(f, Params().u64(executed_)));
     case id::kQueueLeftSpace:
-      return encode(reply(
-          f, Params().u32(static_cast<std::uint32_t>(options_.queue_capacity - queue_.size()))));
+      return encode(reply(f, Params().u32(static_cast<std::uint32_t>(options_.queue_capacity -
+                                                                     queued_or_running()))));
     case id::kEndEffectorParams:
       return encode(reply(f, Params()
                                  .f32(static_cast<float>(arm_.tool_x_mm))
@@ -248,6 +260,7 @@ void SimulatedDobot::start_next() {
       rec.end_s = now_;
       rec.to = rec.from;
       trace_.push_back(rec);
+      maybe_inject_alarm();
       continue;
     }
     const IkResult ik = inverse_kinematics(target, arm_, options_.limits);
@@ -333,6 +346,15 @@ void SimulatedDobot::finish_current() {
   executed_ = rec.index;
   trace_.push_back(rec);
   current_.active = false;
+  maybe_inject_alarm();
+}
+
+void SimulatedDobot::maybe_inject_alarm() {
+  if (!options_.inject_alarm_after || injected_ || executed_ < options_.inject_alarm_after) return;
+  injected_ = true;
+  alarms_.push_back(options_.inject_alarm_code);
+  executing_ = false;
+  run_ = {};
 }
 
 void SimulatedDobot::advance(double seconds) {

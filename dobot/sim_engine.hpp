@@ -5,7 +5,10 @@
 //   - queued sets get 64-bit indices (from 1) and go into a finite queue (default 32) that runs
 //     only after StartExec; the reply to a queued set is its index; GetQueuedCmdCurrentIndex
 //     returns the index of the last command finished;
-//   - a full queue takes no more (by default the frame gets no ack and is dropped);
+//   - a full queue takes no more: the frame gets no ack and is dropped (the default), or is acked
+//     (with the index it would have had) and dropped;
+//   - GetQueuedCmdLeftSpace counts the command in progress as occupying its slot, so
+//     executed index + (capacity − left space) is the last index taken, at any instant;
 //   - unreachable targets latch alarm 0x11 and joint-limit violations 0x12 (the target is not
 //     moved to) and stop the queue until ClearAllAlarmsState (ID 20 with rw, or ID 21);
 //   - GetPose reports forward kinematics of the current joints with the tool bias;
@@ -30,8 +33,14 @@
 
 namespace suiboku::dobot {
 
+enum class QueueFullMode : std::uint8_t { NoAck, AckAndDrop };
+
 struct SimOptions {
   std::size_t queue_capacity = 32;
+  QueueFullMode when_full = QueueFullMode::NoAck;
+  // A fault to inject: once this many queued commands have finished, latch `inject_alarm_code`.
+  std::uint64_t inject_alarm_after = 0;  // 0: never
+  int inject_alarm_code = 0x50;          // lost step on joint 1
   JointLimits limits;
   Joints start{0.0, 30.0, 30.0};
 };
@@ -41,8 +50,9 @@ struct ExecutedCommand {
   std::uint8_t id = 0;
   double start_s = 0.0, end_s = 0.0;
   Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
-  bool moved = false;  // a motion that reached its target
-  int alarm = -1;      // the alarm it latched instead, if any
+  bool moved = false;        // a motion that reached its target
+  bool interrupted = false;  // a motion force-stopped on the way (`to` is where it stopped)
+  int alarm = -1;            // the alarm it latched instead, if any
 };
 
 class SimulatedDobot {
@@ -58,6 +68,7 @@ class SimulatedDobot {
 
   double time() const { return now_; }
   std::uint64_t executed_index() const { return executed_; }
+  std::uint64_t taken_index() const { return next_index_ - 1; }  // last index given out
   std::size_t queued() const { return queue_.size(); }
   bool executing() const { return executing_; }
   const std::vector<int>& alarms() const { return alarms_; }
@@ -73,6 +84,8 @@ class SimulatedDobot {
   std::vector<std::uint8_t> answer(const Frame& f);
   void start_next();
   void finish_current();
+  void maybe_inject_alarm();
+  std::size_t queued_or_running() const { return queue_.size() + (current_.active ? 1 : 0); }
   bool target_of(const Frame& f, Eigen::Vector3d& target) const;
 
   SimOptions options_;
@@ -81,7 +94,7 @@ class SimulatedDobot {
   Joints joints_;
   std::deque<Queued> queue_;
   std::uint64_t next_index_ = 1, executed_ = 0;
-  bool executing_ = false;
+  bool executing_ = false, injected_ = false;
   std::vector<int> alarms_;
   double now_ = 0.0;
   // PTP and CP parameters as the client set them.

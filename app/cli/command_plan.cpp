@@ -1,20 +1,26 @@
 // suiboku-cli plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction]
-//   -o PROGRAM.json
+//   -o PROGRAM.json [--preview OUT.png [--dpi D]]
 // Plans the robot program for the project's picked strokes (core/robot_program.hpp) against a
 // calibration (default: resources/calibration.json) and prints its summary. An unsafe program is
-// refused whole, nothing written.
+// refused whole, nothing written. --preview renders the digital painting where the program puts
+// it on the calibrated sheet (core/robot_paper.hpp): the picture dobot-sim's --paper is compared
+// with.
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
 #include "core/atomic_file.hpp"
+#include "core/brush_stroke.hpp"
+#include "core/image_io.hpp"
+#include "core/ink_painting.hpp"
+#include "core/robot_paper.hpp"
 
 namespace suiboku::cli {
 
 int run_plan(int argc, char** argv) {
   std::vector<Flag> flags = plan_flags();
-  flags.push_back({"-o", true});
+  flags.insert(flags.end(), {{"-o", true}, {"--preview", true}, {"--dpi", true}});
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("plan needs exactly one PROJECT file");
   const std::string out = args.required("-o");
@@ -24,6 +30,19 @@ int run_plan(int argc, char** argv) {
   const LoadedProject& loaded = in.project;
   const RobotProgram program = plan_program(loaded.project.strokes, calibration, options);
   write_file_atomically(out, program_to_json(program));
+  if (const auto preview = args.value("--preview")) {
+    PaintingOptions po;
+    po.paper = robot_paper_layout(calibration);
+    po.dpi = static_cast<float>(args.number("--dpi", 10, 1200).value_or(150.0));
+    po.seed = loaded.project.painting.seed;
+    const auto strokes =
+        brush_strokes(loaded.project.strokes, image_to_robot_paper(program.image_map, calibration),
+                      {}, loaded.project.painting.ink);
+    write_png(*preview, render_painting(strokes, po));
+    std::cout << "wrote " << *preview << ": the digital painting on the calibrated sheet\n";
+  } else if (args.has("--dpi")) {
+    throw UsageError("--dpi goes with --preview");
+  }
   // The naive plan for comparison: the artist's order, the brush loaded before every stroke.
   ProgramOptions naive_options = options;
   naive_options.artist_order = true;

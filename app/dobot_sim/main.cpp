@@ -1,36 +1,42 @@
-// dobot-sim [--link PATH] [--time-scale X] [--queue N] [--trace OUT.json] [--tool-x MM]
-// The simulated Dobot Magician on a pseudo-terminal (dobot/sim_engine.hpp): prints the port's path,
-// answers the Dobot protocol like the device, runs its queue in simulated time (--time-scale > 1
-// runs faster than real time), and on exit (SIGINT / SIGTERM) writes a JSON trace of every
-// executed command.
-#include <chrono>
+// dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D] [--trace OUT.json]
+//   [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop] [--drop-rate P]
+//   [--corrupt-rate P] [--reply-delay MIN_MS[:MAX_MS]] [--disconnect-after N]
+//   [--alarm-after N] [--alarm-code C] [--seed S]
+// The simulated Dobot Magician on a pseudo-terminal (dobot/sim_session.hpp): prints the port's
+// path, answers the Dobot protocol like the device, runs its queue in simulated time, paints the
+// calibrated paper with the brush, and on SIGINT / SIGTERM writes the paper and the trace.
+#include <atomic>
 #include <csignal>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/atomic_file.hpp"
+#include "core/calibration.hpp"
 #include "core/error.hpp"
-#include "dobot/pty.hpp"
-#include "dobot/sim_engine.hpp"
+#include "dobot/sim_session.hpp"
 
 namespace {
 
-volatile std::sig_atomic_t stop = 0;
+std::atomic<bool> stop{false};
 void on_signal(int) {
-  stop = 1;
+  stop = true;
 }
 
-double number(const char* flag, const char* text, double lo, double hi) {
+[[noreturn]] void usage_error(const std::string& message) {
+  std::cerr << "dobot-sim: " << message
+            << "\nusage: dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D]"
+               " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
+               " [--drop-rate P] [--corrupt-rate P] [--reply-delay MIN_MS[:MAX_MS]]"
+               " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
+  std::exit(2);
+}
+
+double number(const std::string& flag, const std::string& text, double lo, double hi) {
   char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (!end || *end || !(v >= lo && v <= hi)) {
-    std::cerr << "dobot-sim: " << flag << ": '" << text << "' must be a number in [" << lo << ", "
-              << hi << "]\n";
-    std::exit(2);
-  }
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || !end || *end || !(v >= lo && v <= hi))
+    usage_error(flag + ": '" + text + "' must be a number in [" + std::to_string(lo) + ", " +
+                std::to_string(hi) + "]");
   return v;
 }
 
@@ -38,71 +44,66 @@ double number(const char* flag, const char* text, double lo, double hi) {
 
 int main(int argc, char** argv) {
   using namespace suiboku;
-  std::string link, trace_path;
-  double time_scale = 1.0;
-  dobot::SimOptions options;
+  dobot::SimSessionOptions o;
+  std::string calibration;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const auto value = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::cerr << "dobot-sim: " << a << " needs a value\n";
-        std::exit(2);
-      }
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(a + " needs a value");
       return argv[++i];
     };
+    const auto count = [&] { return static_cast<std::uint64_t>(number(a, value(), 1, 1e15)); };
     if (a == "--link")
-      link = value();
+      o.link = value();
+    else if (a == "--calibration")
+      calibration = value();
+    else if (a == "--paper")
+      o.paper_png = value();
+    else if (a == "--dpi")
+      o.dpi = static_cast<float>(number(a, value(), 10, 1200));
     else if (a == "--trace")
-      trace_path = value();
+      o.trace_json = value();
     else if (a == "--time-scale")
-      time_scale = number("--time-scale", value(), 0.01, 10000.0);
+      o.time_scale = number(a, value(), 0.01, 10000.0);
     else if (a == "--queue")
-      options.queue_capacity = static_cast<std::size_t>(number("--queue", value(), 1, 1024));
-    else {
-      std::cerr
-          << "dobot-sim: unknown option " << a
-          << "\nusage: dobot-sim [--link PATH] [--time-scale X] [--queue N] [--trace OUT.json]\n";
-      return 2;
-    }
+      o.device.queue_capacity = static_cast<std::size_t>(number(a, value(), 1, 1024));
+    else if (a == "--queue-full") {
+      const std::string m = value();
+      if (m == "no-ack")
+        o.device.when_full = dobot::QueueFullMode::NoAck;
+      else if (m == "ack-drop")
+        o.device.when_full = dobot::QueueFullMode::AckAndDrop;
+      else
+        usage_error("--queue-full: '" + m + "' must be no-ack or ack-drop");
+    } else if (a == "--drop-rate")
+      o.wire.drop_rate = number(a, value(), 0.0, 0.5);
+    else if (a == "--corrupt-rate")
+      o.wire.corrupt_rate = number(a, value(), 0.0, 0.5);
+    else if (a == "--reply-delay") {
+      const std::string v = value();
+      const auto colon = v.find(':');
+      o.wire.reply_delay_min_ms = number(a, v.substr(0, colon), 0.0, 60000.0);
+      o.wire.reply_delay_max_ms = colon == std::string::npos
+                                      ? o.wire.reply_delay_min_ms
+                                      : number(a, v.substr(colon + 1), 0.0, 60000.0);
+      if (o.wire.reply_delay_max_ms < o.wire.reply_delay_min_ms)
+        usage_error("--reply-delay: MAX_MS must not be below MIN_MS");
+    } else if (a == "--disconnect-after")
+      o.disconnect_after = count();
+    else if (a == "--alarm-after")
+      o.device.inject_alarm_after = count();
+    else if (a == "--alarm-code")
+      o.device.inject_alarm_code = static_cast<int>(number(a, value(), 0, 255));
+    else if (a == "--seed")
+      o.wire.seed = o.seed = static_cast<std::uint64_t>(number(a, value(), 0, 1e15));
+    else
+      usage_error("unknown option " + a);
   }
   try {
-    dobot::PseudoTerminal pty;
-    dobot::SimulatedDobot sim(options);
-    if (!link.empty()) {
-      std::error_code ec;
-      std::filesystem::remove(link, ec);
-      std::filesystem::create_symlink(pty.slave_path(), link, ec);
-      if (ec) throw file_error(link, "cannot make the link: " + ec.message());
-    }
+    if (!calibration.empty()) o.calibration = load_calibration(calibration);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    std::cout << (link.empty() ? pty.slave_path() : link) << std::endl;
-    auto last = std::chrono::steady_clock::now();
-    while (!stop) {
-      const auto bytes = pty.read(2);
-      const auto now = std::chrono::steady_clock::now();
-      sim.advance(std::chrono::duration<double>(now - last).count() * time_scale);
-      last = now;
-      if (!bytes.empty()) {
-        const auto reply = sim.receive(bytes);
-        if (!reply.empty()) pty.write(reply);
-      }
-    }
-    if (!trace_path.empty()) {
-      nlohmann::json t = nlohmann::json::array();
-      for (const auto& e : sim.trace())
-        t.push_back({{"index", e.index},
-                     {"id", e.id},
-                     {"start_s", e.start_s},
-                     {"end_s", e.end_s},
-                     {"from", {e.from.x(), e.from.y(), e.from.z()}},
-                     {"to", {e.to.x(), e.to.y(), e.to.z()}},
-                     {"moved", e.moved},
-                     {"alarm", e.alarm}});
-      write_file_atomically(trace_path,
-                            nlohmann::json{{"dobot_sim_trace", 1}, {"commands", t}}.dump(1) + "\n");
-    }
-    if (!link.empty()) std::filesystem::remove(link);
+    dobot::run_sim_session(o, stop, std::cout);
   } catch (const Error& e) {
     std::cerr << "dobot-sim: error: " << e.what() << '\n';
     return 1;

@@ -125,7 +125,7 @@ TEST(RobotProgram, UnsafeTargetsAreRefusedWholeWithTheStrokeNamed) {
   }
   // A long stroke with a small reservoir re-dips inside it and resumes with an overlap.
   ProgramOptions small;
-  small.reservoir_mm2 = 150.0;
+  small.capacity_share = 0.05;
   const RobotProgram r = plan_program(sample_strokes(InkStyle::NoutanThick), c, small);
   EXPECT_GT(r.summary.dips, 6);
   // A paper the arm cannot reach: the whole program is refused, naming a stroke.

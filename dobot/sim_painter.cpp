@@ -1,0 +1,84 @@
+#include "dobot/sim_painter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/robot_paper.hpp"
+
+namespace suiboku::dobot {
+
+SimPainter::SimPainter(const Calibration& c, const SimPainterOptions& o)
+    : c_(c),
+      o_(o),
+      plane_(fit_paper_plane(c.paper_probes)),
+      fit_(fit_descent(c.descent_table)),
+      model_(o.ink, o.scrape_keep) {}
+
+void SimPainter::move(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double t0,
+                      double t1) {
+  const double length = (to - from).norm(), duration = std::max(t1 - t0, 0.0);
+  const int n =
+      std::max(1, static_cast<int>(std::ceil(std::max(length / o_.step_mm, duration / o_.step_s))));
+  for (int i = 1; i <= n; ++i) {
+    const double u = static_cast<double>(i) / n;
+    step(from + u * (to - from), duration / n);
+  }
+}
+
+void SimPainter::step(const Eigen::Vector3d& p, double dt) {
+  const Eigen::Vector2d xy = p.head<2>();
+  // Ink stones.
+  bool in_ink = false;
+  for (const auto& [stone, kind] :
+       {std::pair{&c_.light, InkStoneKind::Light}, std::pair{&c_.thick, InkStoneKind::Thick}}) {
+    if ((xy - stone->centre).norm() > stone->radius_mm || p.z() >= stone->surface_z_mm) continue;
+    in_ink = true;
+    const double lambda = std::min((stone->surface_z_mm - p.z()) / c_.brush_length_mm, 1.0);
+    model_.soak(brush_, kind, lambda, dt);
+    ink_exit_centre_ = stone->centre;
+    ink_radius_ = stone->radius_mm;
+  }
+  if (in_ink_ && !in_ink && (xy - ink_exit_centre_).norm() >= 0.8 * ink_radius_) {
+    model_.scrape(brush_);
+    ++scrapes_;
+  }
+  in_ink_ = in_ink;
+  // Paper.
+  const double descent = plane_.z(xy) - p.z();
+  if (descent < -1e-6 || !c_.paper.contains(xy)) {
+    end_stroke();
+    return;
+  }
+  const double width = std::max((std::max(descent, 0.0) - fit_.b) / fit_.w, 0.0);
+  const Eigen::Vector2f at = robot_to_paper_mm(xy, c_);
+  if (!current_.centre_mm.empty()) {
+    const float seg = (at - current_.centre_mm.back()).norm();
+    model_.paint(brush_, 0.5 * (width + current_.width_mm.back()) * seg);
+    if (seg < 1e-4f) {  // the brush pressing or lifting on one spot: keep the widest
+      current_.width_mm.back() = std::max(current_.width_mm.back(), static_cast<float>(width));
+      return;
+    }
+  }
+  current_.centre_mm.push_back(at);
+  current_.width_mm.push_back(static_cast<float>(width));
+  current_.tone.push_back(model_.tone(brush_));
+  current_.dryness.push_back(model_.dryness(brush_));
+}
+
+void SimPainter::end_stroke() {
+  if (current_.centre_mm.empty()) return;
+  current_.id = next_id_++;
+  done_.push_back(std::move(current_));
+  current_ = {};
+}
+
+std::vector<BrushStroke> SimPainter::strokes() const {
+  std::vector<BrushStroke> out = done_;
+  if (!current_.centre_mm.empty()) {
+    out.push_back(current_);
+    out.back().id = next_id_;
+  }
+  return out;
+}
+
+}  // namespace suiboku::dobot
