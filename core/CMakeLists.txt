@@ -10,6 +10,7 @@ add_library(suiboku_core STATIC
   curvature.cpp
   depth_buffer.cpp
   descent_fit.cpp
+  draw_journal.cpp
   file_hash.cpp
   image_io.cpp
   ink_model.cpp
@@ -32,6 +33,7 @@ add_library(suiboku_core STATIC
   raster.cpp
   robot_paper.cpp
   robot_program.cpp
+  resume.cpp
   shading.cpp
   silhouette.cpp
   simplifier.cpp
@@ -41,6 +43,7 @@ add_library(suiboku_core STATIC
   stroke_order.cpp
   strokes.cpp
   thickness.cpp
+  text_file.cpp
   thinning.cpp
   training_pairs.cpp
   trapezoid.cpp

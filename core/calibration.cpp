@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace suiboku {
 namespace {
@@ -124,13 +125,7 @@ Calibration parse_calibration(const std::string& text, const std::string& src) {
 }
 
 Calibration load_calibration(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw file_error(path.string(), "no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw file_error(path.string(), "cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_calibration(s.str(), path.string());
+  return parse_calibration(read_text_file(path), path.string());
 }
 
 std::string calibration_to_json(const Calibration& c) {

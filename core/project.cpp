@@ -11,6 +11,7 @@
 #include "core/file_hash.hpp"
 #include "core/json_fields.hpp"
 #include "core/stroke_edits.hpp"
+#include "core/text_file.hpp"
 
 namespace suiboku {
 namespace {
@@ -287,11 +288,7 @@ LoadedProject load_project(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw file_error(path.string(), "no such file");
   if (fs::is_directory(path, ec)) throw file_error(path.string(), "is a directory, not a project");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw file_error(path.string(), "cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  LoadedProject out{project_from_json(text.str(), path), {}};
+  LoadedProject out{project_from_json(read_text_file(path), path), {}};
   const Project& p = out.project;
   if (!fs::exists(p.mesh_path, ec)) {
     out.warnings.push_back(path.string() + ": mesh.path: " + p.mesh_path.string() +

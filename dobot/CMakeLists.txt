@@ -7,6 +7,7 @@ add_library(suiboku_dobot STATIC
   sim_session.cpp
   transport.cpp
   client.cpp
+  program_frames.cpp
 )
 target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_dobot PUBLIC suiboku_core PRIVATE PkgConfig::SERIALPORT

@@ -32,6 +32,12 @@ void FrameParser::feed(std::span<const std::uint8_t> bytes) {
   buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
 }
 
+void FrameParser::drop_partial() {
+  if (buffer_.empty()) return;
+  buffer_.pop_front();
+  ++dropped_;
+}
+
 std::optional<Frame> FrameParser::next() {
   while (!buffer_.empty()) {
     if (buffer_[0] != kSync) {

@@ -44,6 +44,10 @@ class FrameParser {
   std::size_t dropped_bytes() const { return dropped_; }
   std::size_t bad_checksums() const { return bad_checksums_; }
   std::size_t buffered() const { return buffer_.size(); }
+  // Gives up on the frame at the head (a corrupted Len can make it wait for bytes that never
+  // come): drops its first byte so next() looks for the next sync. For a reader that has waited
+  // longer than any frame takes to arrive.
+  void drop_partial();
 
  private:
   std::deque<std::uint8_t> buffer_;

@@ -6,7 +6,8 @@ namespace suiboku::dobot {
 
 FaultyWire::FaultyWire(const WireFaults& f) : f_(f), rng_(f.seed) {}
 
-std::vector<std::uint8_t> FaultyWire::damage(std::span<const std::uint8_t> bytes) {
+std::vector<std::uint8_t> FaultyWire::damage(std::span<const std::uint8_t> bytes,
+                                             std::size_t& clean) {
   std::vector<std::uint8_t> out;
   out.reserve(bytes.size());
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -16,9 +17,12 @@ std::vector<std::uint8_t> FaultyWire::damage(std::span<const std::uint8_t> bytes
       ++dropped_;
       continue;
     }
-    if (f_.corrupt_rate > 0.0 && u(rng_) < f_.corrupt_rate) {
+    if (f_.corrupt_rate > 0.0 && u(rng_) < f_.corrupt_rate && clean >= f_.corrupt_min_gap) {
       b = static_cast<std::uint8_t>(b ^ (1u << bit(rng_)));
       ++corrupted_;
+      clean = 0;
+    } else {
+      ++clean;
     }
     out.push_back(b);
   }
@@ -26,7 +30,7 @@ std::vector<std::uint8_t> FaultyWire::damage(std::span<const std::uint8_t> bytes
 }
 
 std::vector<std::uint8_t> FaultyWire::to_device(std::span<const std::uint8_t> bytes) {
-  return damage(bytes);
+  return damage(bytes, clean_in_);
 }
 
 void FaultyWire::from_device(std::span<const std::uint8_t> reply, double now_s) {
@@ -35,7 +39,7 @@ void FaultyWire::from_device(std::span<const std::uint8_t> reply, double now_s) 
       f_.reply_delay_min_ms, std::max(f_.reply_delay_min_ms, f_.reply_delay_max_ms));
   double at = now_s + delay(rng_) / 1000.0;
   if (!pending_.empty()) at = std::max(at, pending_.back().at_s);  // in order
-  pending_.push_back({at, damage(reply)});
+  pending_.push_back({at, damage(reply, clean_out_)});
 }
 
 std::vector<std::uint8_t> FaultyWire::due(double now_s) {

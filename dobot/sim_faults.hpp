@@ -2,8 +2,8 @@
 // controller do (shared/reference/dobot-magician.md §4): bytes dropped or corrupted in either
 // direction at given rates, replies delayed by a random time in [min, max] — still in order, as
 // the controller answers frames one after the other — so a reply can come after the client has
-// given up on it. Disconnects and alarms are the simulator's (app/dobot_sim, SimOptions).
-// Deterministic for a seed.
+// given up on it. Bit errors are isolated (corrupt_min_gap), as on a noisy line. Disconnects and
+// alarms are the simulator's (app/dobot_sim, SimOptions). Deterministic for a seed.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,11 @@ namespace suiboku::dobot {
 struct WireFaults {
   double drop_rate = 0.0;     // per byte, each direction
   double corrupt_rate = 0.0;  // per byte, each direction: one bit flipped
+  // Bit errors are isolated: at least this many clean bytes between two in one direction. Two
+  // flips of one bit position in opposite senses within a frame leave the protocol's 8-bit
+  // additive checksum unchanged — a corruption no client can detect — so the default keeps
+  // errors further apart than the longest frame the project sends (23 bytes). 0: independent.
+  std::size_t corrupt_min_gap = 32;
   double reply_delay_min_ms = 0.0, reply_delay_max_ms = 0.0;
   std::uint64_t seed = 1;
   bool any() const { return drop_rate > 0.0 || corrupt_rate > 0.0 || reply_delay_max_ms > 0.0; }
@@ -36,7 +41,7 @@ class FaultyWire {
   std::uint64_t corrupted() const { return corrupted_; }
 
  private:
-  std::vector<std::uint8_t> damage(std::span<const std::uint8_t> bytes);
+  std::vector<std::uint8_t> damage(std::span<const std::uint8_t> bytes, std::size_t& clean);
   WireFaults f_;
   std::mt19937_64 rng_;
   struct Pending {
@@ -45,6 +50,7 @@ class FaultyWire {
   };
   std::deque<Pending> pending_;
   std::uint64_t dropped_ = 0, corrupted_ = 0;
+  std::size_t clean_in_ = 1u << 20, clean_out_ = 1u << 20;  // bytes since the last bit error
 };
 
 }  // namespace suiboku::dobot

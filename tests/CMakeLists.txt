@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(suiboku_test_support STATIC support/shapes.cpp support/temp_dir.cpp
+add_library(suiboku_test_support STATIC support/shapes.cpp support/strokes.cpp support/temp_dir.cpp
   support/sim_process.cpp)
 target_include_directories(suiboku_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest)
@@ -14,6 +14,8 @@ target_compile_definitions(suiboku_test_support PUBLIC
 if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_core_tests
     core/test_atomic_file.cpp
+    core/test_brush_model.cpp
+    core/test_draw_journal.cpp
     core/test_calibration.cpp
     core/test_camera.cpp
     core/test_corners.cpp
@@ -26,6 +28,7 @@ if(SUIBOKU_BUILD_TESTS)
     core/test_planning.cpp
     core/test_project.cpp
     core/test_raster.cpp
+    core/test_resume.cpp
     core/test_robot_program.cpp
     core/test_shading.cpp
     core/test_silhouette.cpp
@@ -43,7 +46,8 @@ if(SUIBOKU_BUILD_TESTS)
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(suiboku_dobot_tests dobot/test_protocol.cpp dobot/test_sim_engine.cpp
-    dobot/test_dobot_sim_pty.cpp dobot/test_client.cpp)
+    dobot/test_dobot_sim_pty.cpp dobot/test_client.cpp dobot/test_sim_faults.cpp
+    dobot/test_sim_painter.cpp)
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
     GTest::gtest_main nlohmann_json::nlohmann_json)
   add_dependencies(suiboku_dobot_tests dobot-sim)

@@ -1,6 +1,6 @@
 // dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D] [--trace OUT.json]
 //   [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop] [--drop-rate P]
-//   [--corrupt-rate P] [--reply-delay MIN_MS[:MAX_MS]] [--disconnect-after N]
+//   [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]] [--disconnect-after N]
 //   [--alarm-after N] [--alarm-code C] [--seed S]
 // The simulated Dobot Magician on a pseudo-terminal (dobot/sim_session.hpp): prints the port's
 // path, answers the Dobot protocol like the device, runs its queue in simulated time, paints the
@@ -23,11 +23,12 @@ void on_signal(int) {
 }
 
 [[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "dobot-sim: " << message
-            << "\nusage: dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D]"
-               " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
-               " [--drop-rate P] [--corrupt-rate P] [--reply-delay MIN_MS[:MAX_MS]]"
-               " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
+  std::cerr
+      << "dobot-sim: " << message
+      << "\nusage: dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D]"
+         " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
+         " [--drop-rate P] [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]]"
+         " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
   std::exit(2);
 }
 
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
       o.wire.drop_rate = number(a, value(), 0.0, 0.5);
     else if (a == "--corrupt-rate")
       o.wire.corrupt_rate = number(a, value(), 0.0, 0.5);
+    else if (a == "--corrupt-gap")
+      o.wire.corrupt_min_gap = static_cast<std::size_t>(number(a, value(), 0, 1e6));
     else if (a == "--reply-delay") {
       const std::string v = value();
       const auto colon = v.find(':');

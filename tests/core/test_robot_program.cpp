@@ -6,28 +6,11 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "tests/support/strokes.hpp"
 
 using namespace suiboku;
 
-namespace {
-
-StrokeSet sample_strokes(InkStyle ink) {
-  StrokeSet set;
-  for (int k = 0; k < 6; ++k) {
-    Stroke s;
-    s.id = static_cast<std::uint64_t>(k + 1);
-    s.picked = true;
-    s.style.ink = ink;
-    for (int i = 0; i <= 100; ++i)
-      s.shape.points.emplace_back(
-          100.0f + 3.0f * static_cast<float>(i),
-          80.0f + 120.0f * static_cast<float>(k) + 30.0f * std::sin(static_cast<float>(i) / 15.0f));
-    set.strokes.push_back(s);
-  }
-  return set;
-}
-
-}  // namespace
+using test::wavy_strokes;
 
 TEST(RobotProgram, NoutanHasExactlyTheStructureOfEquation4) {
   const Calibration c;
@@ -68,7 +51,7 @@ TEST(RobotProgram, PlansEveryStyleSafelyAndSummarises) {
   const Calibration c;
   for (const InkStyle ink :
        {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight, InkStyle::Kasure}) {
-    const RobotProgram p = plan_program(sample_strokes(ink), c);
+    const RobotProgram p = plan_program(wavy_strokes(ink), c);
     EXPECT_EQ(p.summary.strokes, 6);
     EXPECT_GE(p.summary.dips, 1);
     if (ink == InkStyle::Kasure) {
@@ -78,7 +61,7 @@ TEST(RobotProgram, PlansEveryStyleSafelyAndSummarises) {
     ProgramOptions naive;
     naive.artist_order = true;
     naive.dip_every_stroke = true;
-    const RobotProgram q = plan_program(sample_strokes(ink), c, naive);
+    const RobotProgram q = plan_program(wavy_strokes(ink), c, naive);
     EXPECT_EQ(q.summary.dips, 6);
     EXPECT_LE(p.summary.time_s, q.summary.time_s + 1e-9) << ink_style_name(ink);
     EXPECT_GT(p.summary.drawn_mm, 100.0);
@@ -126,14 +109,14 @@ TEST(RobotProgram, UnsafeTargetsAreRefusedWholeWithTheStrokeNamed) {
   // A long stroke with a small reservoir re-dips inside it and resumes with an overlap.
   ProgramOptions small;
   small.capacity_share = 0.05;
-  const RobotProgram r = plan_program(sample_strokes(InkStyle::NoutanThick), c, small);
+  const RobotProgram r = plan_program(wavy_strokes(InkStyle::NoutanThick), c, small);
   EXPECT_GT(r.summary.dips, 6);
   // A paper the arm cannot reach: the whole program is refused, naming a stroke.
   Calibration bad = c;
   bad.paper = {320.0, 420.0, -60.0, 60.0};
   for (auto& p : bad.paper_probes) p.x() += 140.0;
   try {
-    plan_program(sample_strokes(InkStyle::NoutanThick), bad);
+    plan_program(wavy_strokes(InkStyle::NoutanThick), bad);
     FAIL() << "planned a program off the reachable workspace";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("stroke"), std::string::npos) << e.what();
