@@ -60,7 +60,7 @@ std::optional<Frame> DobotClient::exchange(const Frame& f,
   const auto take = [&]() -> std::optional<Frame> {
     while (auto r = parser_.next()) {
       if (plausible(f, *r) && (!ok || ok(*r))) return r;
-      if (r->id == f.id) ++stats_.stale_replies;  // a late reply to an earlier request
+      ++stats_.stale_replies;  // a late reply to an earlier request (or a marker)
     }
     return std::nullopt;
   };

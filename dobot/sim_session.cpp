@@ -78,8 +78,11 @@ void run_sim_session(const SimSessionOptions& o, const std::atomic<bool>& stop, 
     if (!due.empty()) pty->write(due);
     if (o.disconnect_after && !disconnected && sim.taken_index() >= o.disconnect_after) {
       disconnected = true;  // the cable is pulled and plugged back in
-      pty = std::make_unique<PseudoTerminal>();
-      point_link_at(o.link, pty->slave_path());
+      // The link points at the new port before the old one closes, so a client that sees its
+      // port hang up and reopens the link at once finds the new one.
+      auto plugged = std::make_unique<PseudoTerminal>();
+      point_link_at(o.link, plugged->slave_path());
+      pty = std::move(plugged);
       out << (o.link.empty() ? pty->slave_path() : o.link) << std::endl;
     }
   }

@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     if (!calibration.empty()) o.calibration = load_calibration(calibration);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
+    std::signal(SIGPIPE, SIG_IGN);  // a reader that stopped listening to the printed paths
     dobot::run_sim_session(o, stop, std::cout);
   } catch (const Error& e) {
     std::cerr << "dobot-sim: error: " << e.what() << '\n';

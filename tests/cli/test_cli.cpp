@@ -298,10 +298,15 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
              trace = dir.file("trace.json");
   ASSERT_EQ(cli("paint " + kBunny + " --size 512 --simplifier none -o " + project.string()).status,
             0);
-  ASSERT_EQ(cli("plan " + project.string() + " -o " + program.string()).status, 0);
+  const auto preview = dir.file("preview.png"), paper = dir.file("paper.png");
+  ASSERT_EQ(cli("plan " + project.string() + " -o " + program.string() + " --preview " +
+                preview.string() + " --dpi 150")
+                .status,
+            0);
   const auto planned = nlohmann::json::parse(read_text(program));
-  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
-                                {"--time-scale", "10", "--trace", trace.string()});
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "10", "--trace",
+                                                    trace.string(), "--paper", paper.string(),
+                                                    "--dpi", "150"});
   ASSERT_FALSE(sim.port().empty());
   const CliRun r = cli("draw " + project.string() + " --port " + sim.port());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -326,6 +331,20 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
   const double estimate = planned["summary"]["estimated_time_s"].get<double>();
   std::cout << "simulated drawing " << run << " s, estimated " << estimate << " s\n";
   EXPECT_NEAR(run, estimate, 0.05 * estimate);
+  // The paper the simulated arm painted matches the digital preview on the same sheet at the same
+  // dpi: ink masks (darker than 85 % of the paper's median) overlap with IoU ≥ 0.85.
+  const cv::Mat sim_paper = cv::imread(paper.string(), cv::IMREAD_GRAYSCALE),
+                digital = cv::imread(preview.string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(sim_paper.empty());
+  ASSERT_EQ(sim_paper.size(), digital.size());
+  std::vector<std::uint8_t> values(digital.begin<std::uint8_t>(), digital.end<std::uint8_t>());
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  const double threshold = 0.85 * values[values.size() / 2];
+  const cv::Mat a = sim_paper < threshold, b = digital < threshold;
+  const double inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
+  ASSERT_GT(uni, 1000.0);
+  std::cout << "simulated paper vs digital preview: ink IoU " << inter / uni << "\n";
+  EXPECT_GE(inter / uni, 0.85);
   // An unsafe program (the paper out of reach) is refused before the port is opened: the arm
   // executes nothing.
   auto cal = nlohmann::json::parse(
@@ -341,6 +360,61 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
   EXPECT_NE(refused.output.find("unreachable"), std::string::npos) << refused.output;
   ASSERT_EQ(sim2.stop(), 0);
   EXPECT_TRUE(nlohmann::json::parse(read_text(trace2))["commands"].empty());
+}
+
+// The CP targets dobot-sim executed, in order, as it wrote them.
+std::vector<std::string> executed_draws(const std::filesystem::path& trace) {
+  const auto doc = nlohmann::json::parse(read_text(trace));  // kept: the loop refers into it
+  std::vector<std::string> out;
+  for (const auto& c : doc["commands"])
+    if (c["id"] == 91 && c["moved"].get<bool>()) out.push_back(c["to"].dump());
+  return out;
+}
+
+TEST(Cli, FaultsAndAResumeNeitherLoseNorRepeatADrawingMove) {
+  TempDir dir;
+  const auto project = dir.file("bunny.suiboku");
+  ASSERT_EQ(cli("paint " + kBunny + " --size 512 --simplifier none -o " + project.string()).status,
+            0);
+  // The fault-free run.
+  const auto clean_trace = dir.file("clean.json");
+  {
+    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                  {"--time-scale", "20", "--trace", clean_trace.string()});
+    const CliRun r = cli("draw " + project.string() + " --port " + sim.port() + " --journal " +
+                         dir.file("clean.journal").string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_EQ(sim.stop(), 0);
+  }
+  // 1 % of the bytes corrupted both ways, replies delayed 0–25 ms (some after the client's 20 ms
+  // timeout), and the cable pulled once: the first draw fails, --resume finishes it.
+  const auto trace = dir.file("faulty.json"), journal = dir.file("faulty.journal"),
+             link = dir.file("port");
+  suiboku::test::SimProcess sim(
+      SUIBOKU_DOBOT_SIM, {"--time-scale", "20", "--trace", trace.string(), "--link", link.string(),
+                          "--corrupt-rate", "0.01", "--reply-delay", "0:25", "--disconnect-after",
+                          "150", "--seed", "3"});
+  const std::string draw = "draw " + project.string() + " --port " + link.string() +
+                           " --journal " + journal.string() + " --reply-timeout-ms 20";
+  const CliRun first = cli(draw);
+  EXPECT_EQ(first.status, 1) << first.output;
+  EXPECT_NE(first.output.find("the port went away"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("--resume"), std::string::npos) << first.output;
+  const CliRun resumed = cli(draw + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming after"), std::string::npos) << resumed.output;
+  std::cout << resumed.output.substr(resumed.output.rfind("drew ")) << "\n";
+  ASSERT_EQ(sim.stop(), 0);
+  EXPECT_TRUE(nlohmann::json::parse(read_text(journal))["complete"].get<bool>());
+  const auto clean = executed_draws(clean_trace), faulty = executed_draws(trace);
+  ASSERT_GT(clean.size(), 100u);
+  EXPECT_EQ(faulty, clean);  // exactly: no stroke lost, none drawn twice
+  // Once complete, --resume has nothing left to do.
+  suiboku::test::SimProcess idle(SUIBOKU_DOBOT_SIM, {});
+  const CliRun again = cli("draw " + project.string() + " --port " + idle.port() + " --journal " +
+                           journal.string() + " --resume");
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("already complete"), std::string::npos) << again.output;
 }
 
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {

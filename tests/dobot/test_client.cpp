@@ -6,8 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/resume.hpp"
 #include "dobot/pty.hpp"
 #include "tests/support/sim_process.hpp"
+#include "tests/support/strokes.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku;
@@ -106,4 +108,99 @@ TEST(DobotClient, ASilentDeviceIsATimeoutNotAHang) {
   EXPECT_NE(sent[1].id, sent[2].id);
   test::TempDir dir;
   EXPECT_THROW(open_link(dir.file("no-such-port").string()), Error);
+}
+
+namespace {
+
+// The CP targets the simulated arm executed, in order.
+std::vector<Eigen::Vector3d> executed_draws(const std::filesystem::path& trace) {
+  std::vector<Eigen::Vector3d> out;
+  const auto doc = nlohmann::json::parse(test::read_text(trace));  // kept: the loop refers into it
+  for (const auto& t : doc["commands"])
+    if (t["id"] == id::kCpCmd && t["moved"].get<bool>())
+      out.emplace_back(t["to"][0].get<double>(), t["to"][1].get<double>(),
+                       t["to"][2].get<double>());
+  return out;
+}
+
+std::vector<Eigen::Vector3d> planned_draws(const RobotProgram& p) {
+  std::vector<Eigen::Vector3d> out;
+  for (const Motion& m : p.motions)
+    if (m.kind == MotionKind::Draw) out.push_back(m.target);
+  return out;
+}
+
+void expect_same_path(const std::vector<Eigen::Vector3d>& executed,
+                      const std::vector<Eigen::Vector3d>& planned) {
+  ASSERT_EQ(executed.size(), planned.size());
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    ASSERT_LT((executed[i] - planned[i]).norm(), 1e-3) << i;  // float32 on the wire
+}
+
+}  // namespace
+
+TEST(DobotClient, LostAndLateAcksAreReconciledNeverBlindlyResent) {
+  test::TempDir dir;
+  const Calibration c;
+  const RobotProgram p = plan_program(test::wavy_strokes(InkStyle::NoutanThick, 2), c);
+  test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                       {"--time-scale", "50", "--corrupt-rate", "0.01", "--reply-delay", "0:25",
+                        "--seed", "11", "--trace", dir.file("trace.json").string()});
+  auto link = open_link(sim.port());
+  ClientOptions o;
+  o.reply_timeout_ms = 20;
+  DobotClient client(*link, o);
+  client.connect(c);
+  EXPECT_EQ(client.draw(p, c), DrawOutcome::Finished);
+  const LinkStats s = client.stats();
+  std::cout << "timeouts " << s.timeouts << ", lost acks " << s.lost_acks << ", resent "
+            << s.resent << ", late replies " << s.stale_replies << "\n";
+  EXPECT_GT(s.lost_acks, 0u);  // taken, ack lost: counted, not sent again
+  EXPECT_GT(s.resent, 0u);     // never taken: sent again
+  link.reset();
+  ASSERT_EQ(sim.stop(), 0);
+  expect_same_path(executed_draws(dir.file("trace.json")), planned_draws(p));
+}
+
+TEST(DobotClient, PauseStopsAtAStrokeEndEmergencyStopAtOnce) {
+  test::TempDir dir;
+  const Calibration c;
+  const RobotProgram p = plan_program(test::wavy_strokes(InkStyle::NoutanThick, 3), c);
+  test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                       {"--time-scale", "20", "--trace", dir.file("trace.json").string()});
+  auto link = open_link(sim.port());
+  DobotClient client(*link);
+  client.connect(c);
+  std::size_t done = 0;
+  DrawListener pause_after_first;
+  pause_after_first.stroke_finished = [&](std::size_t d) {
+    if (!done) client.request_pause();
+    done = d;
+  };
+  ASSERT_EQ(client.draw(p, c, pause_after_first), DrawOutcome::Paused);
+  // Everything sent was executed, and it ended at a stroke's end: the brush is up.
+  EXPECT_EQ(client.executed_index(), client.taken_index());
+  ASSERT_GT(done, 0u);
+  EXPECT_EQ(p.motions[done - 1].kind, MotionKind::Lift);
+  EXPECT_LT(done, p.motions.size());
+  // Resumed from there, the whole path is drawn once.
+  const ResumedProgram rest = resume_program(p, done, client.position(), c);
+  client.connect(c);
+  ASSERT_EQ(client.draw(rest.program, c), DrawOutcome::Finished);
+  // Emergency stop: the queue is force-stopped and cleared at once.
+  DrawListener stop_soon;
+  stop_soon.progress = [&](const DrawProgress& g) {
+    if (g.motions_done >= 30) client.emergency_stop();
+  };
+  client.connect(c);
+  ASSERT_EQ(client.draw(p, c, stop_soon), DrawOutcome::Stopped);
+  EXPECT_EQ(client.taken_index(), client.executed_index());  // nothing left queued
+  link.reset();
+  ASSERT_EQ(sim.stop(), 0);
+  const auto executed = executed_draws(dir.file("trace.json"));
+  const auto planned = planned_draws(p);
+  ASSERT_GE(executed.size(), planned.size());
+  expect_same_path({executed.begin(), executed.begin() + static_cast<long>(planned.size())},
+                   planned);
+  EXPECT_LT(executed.size(), 2 * planned.size());  // the stopped run did not finish
 }
