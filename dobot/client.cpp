@@ -123,8 +123,49 @@ void DobotClient::connect(const Calibration& c) {
               a = static_cast<float>(c.acceleration_mm_s2);
   request(set_ptp_coordinate_params(v, v, a, a, false));
   request(set_cp_params(a, static_cast<float>(c.drawing_speed_mm_s), a, false, false));
-  executed_ = last_index_ = executed_index();
   request(queue_start());
+  sync_index();
+}
+
+void DobotClient::sync_index() {
+  // A cleared queue's indices are gone, not reused: the next command gets the index after the
+  // last one ever taken, which only its ack tells. So a no-op (WAIT 0) is queued first and its
+  // index learned — from its ack, or, if the ack is lost, from the executed index once it ran
+  // (it is alone in the queue).
+  const std::uint64_t before = executed_index();
+  for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
+    if (auto r = exchange(set_wait_cmd(0), {})) {
+      last_index_ = decode_queued_index(*r);
+    } else {
+      ++stats_.timeouts;
+      resync();
+      const auto start = Clock::now();
+      while (executed_index() == before &&
+             decode_left_space(request(get_queue_left_space())) < capacity_ &&
+             Clock::now() - start < std::chrono::seconds(5))
+        std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_ms));
+      if (executed_ == before) continue;  // never taken: queue it again
+      last_index_ = executed_;
+    }
+    while (executed_index() < last_index_)
+      std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_ms));
+    return;
+  }
+  throw Error("the Dobot would not take a first queued command");
+}
+
+void DobotClient::home(const Eigen::Vector3d& at) {
+  request(set_home_params(static_cast<float>(at.x()), static_cast<float>(at.y()),
+                          static_cast<float>(at.z()), 0.0f, false));
+  const std::uint64_t index = send_queued(set_home_cmd());
+  const auto start = Clock::now();
+  while (executed_index() < index) {
+    if (!alarms().empty()) throw_if_alarm("while homing");
+    if (std::chrono::duration<double>(Clock::now() - start).count() > options_.stall_s)
+      throw Error("the Dobot did not finish homing within " +
+                  std::to_string(static_cast<int>(options_.stall_s)) + " s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 * options_.poll_ms));
+  }
 }
 
 std::uint64_t DobotClient::executed_index() {

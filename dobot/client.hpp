@@ -1,9 +1,9 @@
 // The Dobot client (no Qt): requests matched to replies by ID with a per-request timeout; the
 // connect sequence (the device answers, alarms cleared, queue force-stopped and cleared, its
-// capacity read, tool offset and speeds set, queue started); and streaming of a RobotProgram as
-// queued frames (dobot/program_frames.hpp) with flow control — at most max_in_flight commands
-// taken and not yet executed (last taken index − GetQueuedCmdCurrentIndex, polled every poll_ms),
-// never above the queue's capacity.
+// capacity read, tool offset and speeds set, queue started), optional homing; and streaming of a
+// RobotProgram as queued frames (dobot/program_frames.hpp) with flow control — at most
+// max_in_flight commands taken and not yet executed (last taken index − GetQueuedCmdCurrentIndex,
+// polled every poll_ms), never above the queue's capacity.
 //
 // No loss, no duplicates (shared/reference/dobot-magician.md §4): the link may drop, corrupt or
 // delay bytes, so
@@ -68,6 +68,9 @@ class DobotClient {
   Frame request(const Frame& frame);
   // Fresh start: alarms cleared, queue stopped and cleared, parameters set, queue started.
   void connect(const Calibration& calibration);
+  // Optional homing after connect: the home position set to `at` (the program's first point, at
+  // the safe plane), SetHOMECmd queued, and waits until the arm is there.
+  void home(const Eigen::Vector3d& at);
   // Waits until the device has executed everything it took (or an alarm stopped it), for a
   // resume; throws Error after `max_s` without progress.
   void wait_until_idle(double max_s);
@@ -88,6 +91,7 @@ class DobotClient {
  private:
   std::optional<Frame> exchange(const Frame& frame, const std::function<bool(const Frame&)>& ok);
   void resync();
+  void sync_index();
   std::uint64_t send_queued(const Frame& frame);
   void poll(const std::function<void()>& on_progress);
   void throw_if_alarm(const std::string& when);

@@ -1,5 +1,6 @@
-// suiboku-cli draw PROJECT|PROGRAM.json --port PATH [--resume] [--journal FILE] [--in-flight N]
-//   [--reply-timeout-ms MS] [--calibration FILE] [--order travel|artist] [--keep-direction]
+// suiboku-cli draw PROJECT|PROGRAM.json --port PATH [--resume] [--journal FILE] [--home]
+//   [--in-flight N] [--reply-timeout-ms MS] [--calibration FILE] [--order travel|artist]
+//   [--keep-direction]
 // Draws on a Dobot Magician — a real one on its serial port, or dobot-sim's pseudo-terminal — a
 // project's program (planned as `plan` does) or a program `plan` wrote, after checking every
 // target: an unsafe program sends no byte. Progress and ETA go to stderr. The journal (default
@@ -77,6 +78,7 @@ int run_draw(int argc, char** argv) {
                              {"--in-flight", true},
                              {"--resume", false},
                              {"--journal", true},
+                             {"--home", false},
                              {"--reply-timeout-ms", true}});
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1)
@@ -135,6 +137,7 @@ int run_draw(int argc, char** argv) {
   }
   const auto save = [&] { write_file_atomically(journal_path, journal_to_json(journal)); };
   client.connect(calibration);
+  if (args.has("--home")) client.home(to_draw.motions.front().target);
   dobot::DrawListener listener;
   listener.started = [&](std::uint64_t base, const std::vector<std::uint64_t>& last_frame) {
     journal.session = {base, client.capacity(), origin, last_frame};
@@ -153,8 +156,9 @@ int run_draw(int argc, char** argv) {
         static_cast<int>(100 * p.motions_done / std::max<std::size_t>(p.motions, 1));
     if (percent == last_percent) return;
     last_percent = percent;
-    std::cerr << "\rdrawing " << percent << " %, stroke " << journal.finished_strokes << " of "
-              << journal.strokes << " done, about "
+    const std::string bar(static_cast<std::size_t>(percent / 4), '#');
+    std::cerr << "\r[" << bar << std::string(25 - bar.size(), '.') << "] " << percent << " %, "
+              << journal.finished_strokes << " of " << journal.strokes << " strokes, about "
               << static_cast<int>(std::ceil(p.estimated_left_s)) << " s left   " << std::flush;
   };
   active_client = &client;

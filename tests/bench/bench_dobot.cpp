@@ -29,9 +29,13 @@ void BM_QueuedCommandsThroughPty(benchmark::State& state) {
   }
   for (auto _ : state) client.draw(p, c);
   state.SetItemsProcessed(state.iterations() * 256);
-  state.counters["commands_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * 256, benchmark::Counter::kIsRate);
+  state.counters["commands_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * 256, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_QueuedCommandsThroughPty)->Arg(16)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_QueuedCommandsThroughPty)
+    ->Arg(16)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

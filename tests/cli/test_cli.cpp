@@ -304,9 +304,8 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
                 .status,
             0);
   const auto planned = nlohmann::json::parse(read_text(program));
-  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "10", "--trace",
-                                                    trace.string(), "--paper", paper.string(),
-                                                    "--dpi", "150"});
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "10", "--trace", trace.string(),
+                                                    "--paper", paper.string(), "--dpi", "150"});
   ASSERT_FALSE(sim.port().empty());
   const CliRun r = cli("draw " + project.string() + " --port " + sim.port());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -318,7 +317,10 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
   std::vector<nlohmann::json> moves;
   for (const auto& c : executed) {
     EXPECT_EQ(c["alarm"], -1);
-    if (c["moved"].get<bool>() || c["id"] == 110) moves.push_back(c);
+    // Moves and dwells; the connect sequence's WAIT 0 (which learns the next queue index) is
+    // neither.
+    const bool dwell = c["id"] == 110 && c["end_s"].get<double>() > c["start_s"].get<double>();
+    if (c["moved"].get<bool>() || dwell) moves.push_back(c);
   }
   const auto& motions = planned["motions"];
   ASSERT_EQ(moves.size(), motions.size());
@@ -391,11 +393,11 @@ TEST(Cli, FaultsAndAResumeNeitherLoseNorRepeatADrawingMove) {
   const auto trace = dir.file("faulty.json"), journal = dir.file("faulty.journal"),
              link = dir.file("port");
   suiboku::test::SimProcess sim(
-      SUIBOKU_DOBOT_SIM, {"--time-scale", "20", "--trace", trace.string(), "--link", link.string(),
-                          "--corrupt-rate", "0.01", "--reply-delay", "0:25", "--disconnect-after",
-                          "150", "--seed", "3"});
-  const std::string draw = "draw " + project.string() + " --port " + link.string() +
-                           " --journal " + journal.string() + " --reply-timeout-ms 20";
+      SUIBOKU_DOBOT_SIM,
+      {"--time-scale", "20", "--trace", trace.string(), "--link", link.string(), "--corrupt-rate",
+       "0.01", "--reply-delay", "0:25", "--disconnect-after", "150", "--seed", "3"});
+  const std::string draw = "draw " + project.string() + " --port " + link.string() + " --journal " +
+                           journal.string() + " --reply-timeout-ms 20";
   const CliRun first = cli(draw);
   EXPECT_EQ(first.status, 1) << first.output;
   EXPECT_NE(first.output.find("the port went away"), std::string::npos) << first.output;
@@ -415,6 +417,42 @@ TEST(Cli, FaultsAndAResumeNeitherLoseNorRepeatADrawingMove) {
                            journal.string() + " --resume");
   EXPECT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("already complete"), std::string::npos) << again.output;
+}
+
+TEST(Cli, AnInjectedAlarmStopsTheDrawingByNameAndResumeFinishesIt) {
+  TempDir dir;
+  const auto project = dir.file("bunny.suiboku"), program = dir.file("program.json"),
+             trace = dir.file("trace.json"), journal = dir.file("journal");
+  ASSERT_EQ(cli("paint " + kBunny + " --size 512 --simplifier none -o " + project.string()).status,
+            0);
+  ASSERT_EQ(cli("plan " + project.string() + " -o " + program.string()).status, 0);
+  suiboku::test::SimProcess sim(
+      SUIBOKU_DOBOT_SIM, {"--time-scale", "20", "--trace", trace.string(), "--alarm-after", "120",
+                          "--alarm-code", "0x50"});
+  // The program file, drawn after homing: a lost step on joint 1 latches mid-drawing.
+  const std::string draw = "draw " + program.string() + " --port " + sim.port() + " --journal " +
+                           journal.string() + " --home";
+  const CliRun first = cli(draw);
+  EXPECT_EQ(first.status, 1) << first.output;
+  EXPECT_NE(first.output.find("lose step: axis 1"), std::string::npos) << first.output;
+  const CliRun resumed = cli(draw + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("lose step: axis 1 latched; clearing it"), std::string::npos)
+      << resumed.output;
+  ASSERT_EQ(sim.stop(), 0);
+  // Every planned CP target drawn once, in order (float32 on the wire).
+  const auto planned = nlohmann::json::parse(read_text(program));
+  std::vector<std::array<double, 3>> want;
+  for (const auto& m : planned["motions"])
+    if (m["kind"] == "draw")
+      want.push_back({m["target"][0].get<double>(), m["target"][1].get<double>(),
+                      m["target"][2].get<double>()});
+  const auto got = executed_draws(trace);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    const auto xyz = nlohmann::json::parse(got[i]);
+    for (int a = 0; a < 3; ++a) ASSERT_NEAR(xyz[a].get<double>(), want[i][a], 1e-3) << i;
+  }
 }
 
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {

@@ -153,8 +153,8 @@ TEST(DobotClient, LostAndLateAcksAreReconciledNeverBlindlyResent) {
   client.connect(c);
   EXPECT_EQ(client.draw(p, c), DrawOutcome::Finished);
   const LinkStats s = client.stats();
-  std::cout << "timeouts " << s.timeouts << ", lost acks " << s.lost_acks << ", resent "
-            << s.resent << ", late replies " << s.stale_replies << "\n";
+  std::cout << "timeouts " << s.timeouts << ", lost acks " << s.lost_acks << ", resent " << s.resent
+            << ", late replies " << s.stale_replies << "\n";
   EXPECT_GT(s.lost_acks, 0u);  // taken, ack lost: counted, not sent again
   EXPECT_GT(s.resent, 0u);     // never taken: sent again
   link.reset();
