@@ -23,9 +23,11 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn ximgproc)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test)
 
 add_subdirectory(core)
 add_subdirectory(dobot)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(SUIBOKU_BUILD_TESTS OR SUIBOKU_BUILD_BENCHMARKS)

@@ -31,3 +31,8 @@ target_compile_options(suiboku-figures PRIVATE ${SUIBOKU_WARNINGS})
 add_executable(dobot-sim dobot_sim/main.cpp)
 target_link_libraries(dobot-sim PRIVATE suiboku_dobot nlohmann_json::nlohmann_json)
 target_compile_options(dobot-sim PRIVATE ${SUIBOKU_WARNINGS})
+
+# The desktop application.
+add_executable(suiboku suiboku/main.cpp)
+target_link_libraries(suiboku PRIVATE suiboku_ui)
+target_compile_options(suiboku PRIVATE ${SUIBOKU_WARNINGS})

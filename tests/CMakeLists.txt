@@ -76,3 +76,14 @@ endif()
 if(SUIBOKU_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+if(SUIBOKU_BUILD_TESTS)
+  # The desktop application's widgets, driven on the offscreen platform.
+  add_executable(suiboku_ui_tests ui/test_main_window.cpp)
+  set_target_properties(suiboku_ui_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(suiboku_ui_tests PRIVATE suiboku_ui suiboku_test_support Qt6::Test)
+  target_compile_options(suiboku_ui_tests PRIVATE ${SUIBOKU_WARNINGS})
+  add_test(NAME suiboku_ui_tests COMMAND suiboku_ui_tests)
+  set_tests_properties(suiboku_ui_tests PROPERTIES TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+endif()

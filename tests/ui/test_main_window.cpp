@@ -1,0 +1,233 @@
+// The real widgets on the offscreen platform (QtTest): open the bunny, extract, edit with
+// synthesized mouse events, sliders, undo / redo back to the exact states, save and reopen,
+// export, autosave and recovery.
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include "core/project.hpp"
+#include "ui/main_window.hpp"
+
+using namespace suiboku;
+using namespace suiboku::ui;
+
+namespace {
+
+const Stroke* find(const StrokeSet& s, std::uint64_t id) {
+  for (const Stroke& k : s.strokes)
+    if (k.id == id) return &k;
+  return nullptr;
+}
+
+// A point well inside a stroke, where no other stroke passes within `clear` px.
+std::optional<Eigen::Vector2f> clear_point(const StrokeSet& set, const Stroke& s, float clear) {
+  for (std::size_t i = s.shape.points.size() / 4; i < 3 * s.shape.points.size() / 4; ++i) {
+    const Eigen::Vector2f p = s.shape.points[i];
+    bool alone = true;
+    for (const Stroke& o : set.strokes)
+      if (o.id != s.id)
+        for (const auto& q : o.shape.points) alone &= (q - p).norm() > clear;
+    if (alone) return p;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> w_;
+
+  void click(const Eigen::Vector2f& image_px) {
+    QTest::mouseClick(w_->canvas(), Qt::LeftButton, {},
+                      w_->canvas()->to_widget(image_px).toPoint());
+  }
+  void use(Tool t) { w_->tool_action(t)->trigger(); }
+  const StrokeSet& strokes() { return w_->document().strokes(); }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("SuibokuTest");
+    QCoreApplication::setApplicationName("suiboku-test");
+    w_ = std::make_unique<MainWindow>();
+    w_->resize(1500, 900);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+  }
+
+  void extractsTheBunnyInTheBackground() {
+    QSignalSpy done(w_->extract_job(), &ExtractJob::done);
+    QSignalSpy progress(w_->extract_job(), &ExtractJob::progress);
+    QVERIFY(w_->open_path(SUIBOKU_MODELS_DIR "/bunny.ply", true));
+    QVERIFY(w_->extract_job()->running());
+    QVERIFY(done.wait(180000));
+    QVERIFY(progress.count() >= 5);  // stage by stage
+    QVERIFY(strokes().strokes.size() > 20);
+    QVERIFY(strokes().num_picked() > 10);
+    QVERIFY(!w_->document().layers().shaded.empty());
+    QVERIFY(w_->document().can_split());
+    QVERIFY(!w_->preview()->image().isNull());
+  }
+
+  void editsWithTheMouseAndUndoesBackToEveryState() {
+    std::vector<StrokeSet> states{strokes()};
+    QUndoStack* undo = w_->document().undo_stack();
+    const int steps0 = undo->count();
+    // Pick an unpicked stroke.
+    use(Tool::Pick);
+    const Stroke* unpicked = nullptr;
+    std::optional<Eigen::Vector2f> at;
+    for (const Stroke& s : strokes().strokes)
+      if (!s.picked && s.shape.points.size() > 20 && (at = clear_point(strokes(), s, 8)))
+        if ((unpicked = &s)) break;
+    QVERIFY(unpicked);
+    const std::uint64_t picked_id = unpicked->id;
+    click(*at);
+    QVERIFY(find(strokes(), picked_id)->picked);
+    states.push_back(strokes());
+    // Delete it.
+    use(Tool::Delete);
+    click(*at);
+    QVERIFY(!find(strokes(), picked_id));
+    states.push_back(strokes());
+    // Merge two open strokes that meet at a corner.
+    use(Tool::Merge);
+    std::uint64_t a = 0, b = 0;
+    std::optional<Eigen::Vector2f> pa, pb;
+    for (const Stroke& s : strokes().strokes) {
+      for (const Stroke& t : strokes().strokes) {
+        if (s.id >= t.id || s.shape.closed || t.shape.closed) continue;
+        if ((s.shape.points.back() - t.shape.points.front()).norm() > 2.0f) continue;
+        if ((pa = clear_point(strokes(), s, 8)) && (pb = clear_point(strokes(), t, 8))) {
+          a = s.id, b = t.id;
+          break;
+        }
+      }
+      if (a) break;
+    }
+    QVERIFY(a && b);
+    const std::size_t before = strokes().strokes.size();
+    click(*pa);
+    click(*pb);
+    QCOMPARE(strokes().strokes.size(), before - 1);
+    QVERIFY(!find(strokes(), a) && !find(strokes(), b));
+    states.push_back(strokes());
+    // Insert a stroke by three clicks and Enter, in the empty top-left corner.
+    use(Tool::Insert);
+    const std::size_t n = strokes().strokes.size();
+    for (const Eigen::Vector2f& p :
+         {Eigen::Vector2f(30, 30), Eigen::Vector2f(80, 40), Eigen::Vector2f(130, 30)})
+      click(p);
+    QTest::keyClick(w_->canvas(), Qt::Key_Return);
+    QCOMPARE(strokes().strokes.size(), n + 1);
+    const Stroke& inserted = strokes().strokes.back();
+    QCOMPARE(inserted.origin, StrokeOrigin::Drawn);
+    QVERIFY(inserted.picked);
+    QVERIFY((inserted.shape.points.front() - Eigen::Vector2f(30, 30)).norm() < 1.0f);
+    const std::uint64_t inserted_id = inserted.id;
+    states.push_back(strokes());
+    // Extend it at its end with one more point.
+    use(Tool::Extend);
+    click(Eigen::Vector2f(128, 31));
+    click(Eigen::Vector2f(180, 60));
+    QTest::keyClick(w_->canvas(), Qt::Key_Return);
+    const Stroke* grown = nullptr;
+    for (const Stroke& s : strokes().strokes)
+      if (s.origin == StrokeOrigin::Drawn &&
+          (s.shape.points.back() - Eigen::Vector2f(180, 60)).norm() < 1.0f)
+        grown = &s;
+    QVERIFY(grown);
+    (void)inserted_id;
+    states.push_back(strokes());
+    QCOMPARE(undo->count(), steps0 + 5);
+    // Undo back through every state exactly, then redo forward.
+    for (std::size_t k = states.size() - 1; k-- > 0;) {
+      undo->undo();
+      QVERIFY(strokes() == states[k]);
+    }
+    for (std::size_t k = 1; k < states.size(); ++k) {
+      undo->redo();
+      QVERIFY(strokes() == states[k]);
+    }
+  }
+
+  void slidersAreOneUndoStepPerDragAndThePreviewFollows() {
+    StylePanel* panel = w_->style_panel();
+    QUndoStack* undo = w_->document().undo_stack();
+    const StrokeSet before = strokes();
+    const std::size_t polylines = w_->document().project().polylines.size();
+    const int steps = undo->count();
+    QSlider* mu = panel->mu_slider();
+    emit mu->sliderPressed();
+    for (int v : {200, 260, 320}) mu->setValue(v);
+    emit mu->sliderReleased();
+    QCOMPARE(undo->count(), steps + 1);                              // one drag, one step
+    QVERIFY(w_->document().project().polylines.size() < polylines);  // fewer splits at larger μ
+    QCOMPARE(w_->document().project().options.vectorize.mu, 320.0f);
+    undo->undo();
+    QVERIFY(strokes() == before);
+    QCOMPARE(w_->document().project().polylines.size(), polylines);
+    // The width: all picked strokes, one step, the preview re-rendered.
+    const QImage image = w_->preview()->image();
+    QSlider* t_max = panel->t_max_slider();
+    emit t_max->sliderPressed();
+    for (int v : {30, 35, 40}) t_max->setValue(v);
+    emit t_max->sliderReleased();
+    QCOMPARE(undo->count(), steps + 1);
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked) QCOMPARE(s.thickness.t_max, 40.0f);
+    QVERIFY(w_->preview()->image() != image);
+    undo->undo();
+    QVERIFY(strokes() == before);
+    undo->redo();
+  }
+
+  void savesReopensExportsAndRecovers() {
+    const QString file = dir_.filePath("bunny.suiboku");
+    QVERIFY(w_->save_to(file));
+    QVERIFY(!w_->document().modified());
+    MainWindow other;
+    QVERIFY(other.open_path(file, true));
+    QVERIFY(other.document().strokes() == strokes());
+    // Export.
+    const QString png = dir_.filePath("painting.png"), svg = dir_.filePath("painting.svg");
+    QVERIFY(w_->export_png(png));
+    QVERIFY(w_->export_svg(svg));
+    QImage exported(png);
+    QVERIFY(!exported.isNull());
+    QVERIFY(exported.width() > 500);
+    QFile f(svg);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QCOMPARE(static_cast<std::size_t>(text.count("<path")), strokes().num_picked());
+    // An edit, autosaved, "crash", recovered.
+    w_->canvas()->set_tool(Tool::Pick);
+    use(Tool::Delete);
+    const Stroke& victim = *std::find_if(strokes().strokes.begin(), strokes().strokes.end(),
+                                         [](const Stroke& s) { return s.picked; });
+    const auto at = clear_point(strokes(), victim, 8);
+    QVERIFY(at);
+    click(*at);
+    QVERIFY(w_->document().modified());
+    w_->autosave_now();
+    const QString left = MainWindow::pending_recovery();
+    QCOMPARE(left, file + ".autosave");
+    MainWindow after_crash;
+    QVERIFY(after_crash.recover(left));
+    QVERIFY(after_crash.document().strokes() == strokes());
+  }
+
+  void cleanupTestCase() {
+    w_->document().undo_stack()->setClean();
+    w_.reset();
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "test_main_window.moc"

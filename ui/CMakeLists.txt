@@ -1,0 +1,19 @@
+# The desktop application's widgets (Qt 6): models and widgets over core/ and dobot/, no algorithm.
+add_library(suiboku_ui STATIC
+  document.cpp
+  image_convert.cpp
+  ink_preview.cpp
+  main_window.cpp
+  stroke_canvas.cpp
+  stroke_edit_command.cpp
+  style_panel.cpp
+  extract_job.cpp
+)
+set_target_properties(suiboku_ui PROPERTIES AUTOMOC ON)
+target_include_directories(suiboku_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(suiboku_ui PUBLIC suiboku_core suiboku_dobot Qt6::Widgets Qt6::Concurrent)
+target_compile_definitions(suiboku_ui PUBLIC
+  SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"
+  SUIBOKU_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/resources/calibration.json"
+  SUIBOKU_VERSION="${PROJECT_VERSION}")
+target_compile_options(suiboku_ui PRIVATE ${SUIBOKU_WARNINGS})

@@ -1,0 +1,87 @@
+#include "ui/document.hpp"
+
+#include "core/silhouette.hpp"
+#include "ui/stroke_edit_command.hpp"
+
+namespace suiboku::ui {
+
+Document::Document(QObject* parent) : QObject(parent) {
+  connect(&undo_, &QUndoStack::cleanChanged, this, &Document::file_changed);
+}
+
+void Document::open_project(const std::filesystem::path& path) {
+  LoadedProject loaded = load_project(path);  // throws before anything changes
+  project_ = std::move(loaded.project);
+  layers_ = {};
+  vectorization_.reset();
+  file_ = path;
+  unsaved_ = false;
+  undo_.clear();
+  undo_.setClean();
+  emit layers_changed();
+  emit strokes_changed();
+  emit file_changed();
+}
+
+void Document::save(const std::filesystem::path& path, bool as_autosave) {
+  save_project(path, project_);
+  if (as_autosave) return;
+  file_ = path;
+  unsaved_ = false;
+  undo_.setClean();
+  emit file_changed();
+}
+
+void Document::mark_recovered(const std::filesystem::path& original) {
+  file_ = original;
+  unsaved_ = true;
+  emit file_changed();
+}
+
+void Document::set_extraction(Extraction e) {
+  project_ = std::move(e.project);
+  layers_ = std::move(e.layers);
+  vectorization_ = std::move(e.vectorization);
+  file_.clear();
+  unsaved_ = true;
+  undo_.clear();
+  emit layers_changed();
+  emit strokes_changed();
+  emit file_changed();
+}
+
+void Document::push_edit(StrokeEdit edit, int drag) {
+  if (edit.empty()) return;
+  undo_.push(new StrokeEditCommand(*this, std::move(edit), drag));
+}
+
+void Document::set_mu(float mu, int drag) {
+  if (!vectorization_ || layers_.mask.empty()) return;
+  std::vector<Polyline2D> polylines = vectorization_->split(mu);
+  const std::vector<Region> regions =
+      classify_regions(polylines, layers_.mask, project_.options.silhouette);
+  SplitDefaults defaults;
+  defaults.pick = project_.options.pick;
+  defaults.thickness = project_.options.thickness;
+  defaults.style = project_.options.style;
+  StrokeEdit edit = edit_split(project_.strokes, polylines, regions, defaults);
+  undo_.push(new SplitCommand(*this, project_.options.vectorize.mu, project_.polylines, mu,
+                              std::move(polylines), std::move(edit), drag));
+}
+
+void Document::apply_edit(const StrokeEdit& edit, bool forward) {
+  if (forward)
+    apply(project_.strokes, edit);
+  else
+    revert(project_.strokes, edit);
+  emit strokes_changed();
+}
+
+void Document::apply_split(float mu, const std::vector<Polyline2D>& polylines,
+                           const StrokeEdit& edit, bool forward) {
+  project_.options.vectorize.mu = mu;
+  project_.polylines = polylines;
+  apply_edit(edit, forward);
+}
+
+}  // namespace suiboku::ui

@@ -1,0 +1,80 @@
+// The open painting: a core Project (core/project.hpp) with what the editor shows beside it — the
+// layers of the last extraction (shaded model, rough and simplified drawings, silhouette mask) and
+// its Vectorization, so the splitting ratio μ moves without re-extracting — and the QUndoStack
+// every edit goes through (ui/stroke_edit_command.hpp). No algorithm here: edits are core's
+// (core/stroke_edits.hpp); this class applies them and tells the views.
+#pragma once
+
+#include <QObject>
+#include <QUndoStack>
+#include <filesystem>
+#include <memory>
+
+#include "core/project.hpp"
+#include "core/stroke_edits.hpp"
+#include "core/vectorize.hpp"
+
+namespace suiboku::ui {
+
+struct Layers {
+  cv::Mat shaded, rough, simplified, mask;  // the camera's size; empty when not extracted
+};
+
+// What Extract produced (ui/extract_job.hpp).
+struct Extraction {
+  Project project;  // mesh, camera, options, polylines, strokes
+  Layers layers;
+  std::shared_ptr<const Vectorization> vectorization;
+};
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QObject* parent = nullptr);
+
+  const Project& project() const { return project_; }
+  const StrokeSet& strokes() const { return project_.strokes; }
+  const Layers& layers() const { return layers_; }
+  const std::filesystem::path& file() const { return file_; }
+  QUndoStack* undo_stack() { return &undo_; }
+  bool can_split() const { return vectorization_ != nullptr; }
+  bool modified() const { return !undo_.isClean() || unsaved_; }
+
+  // Throws Error (naming the file and field). Clears the undo history.
+  void open_project(const std::filesystem::path& path);
+  // Atomic; the document is clean afterwards. `as_autosave` leaves the file name and state alone.
+  void save(const std::filesystem::path& path, bool as_autosave = false);
+  // After opening an autosave: the painting is the file's it was saved for, and unsaved.
+  void mark_recovered(const std::filesystem::path& original);
+  // A new extraction replaces the painting (a fresh undo history).
+  void set_extraction(Extraction e);
+
+  // An edit of the strokes, as one undo step; drags (`drag` > 0, the same for one slider drag)
+  // merge into one.
+  void push_edit(StrokeEdit edit, int drag = 0);
+  // The splitting ratio μ: the polylines split anew and the vectorized strokes replaced.
+  void set_mu(float mu, int drag = 0);
+  int begin_drag() { return ++drag_; }
+
+  // Called by the undo commands only.
+  void apply_edit(const StrokeEdit& edit, bool forward);
+  void apply_split(float mu, const std::vector<Polyline2D>& polylines, const StrokeEdit& edit,
+                   bool forward);
+
+ signals:
+  void strokes_changed();
+  void layers_changed();
+  void file_changed();
+
+ private:
+  Project project_;
+  Layers layers_;
+  std::shared_ptr<const Vectorization> vectorization_;
+  std::filesystem::path file_;
+  QUndoStack undo_;
+  bool unsaved_ = false;  // a new extraction that was never saved
+  int drag_ = 0;
+};
+
+}  // namespace suiboku::ui

@@ -1,0 +1,374 @@
+#include "ui/main_window.hpp"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "core/brush_stroke.hpp"
+#include "core/error.hpp"
+#include "core/image_io.hpp"
+#include "core/ink_painting.hpp"
+#include "core/painting_svg.hpp"
+
+namespace suiboku::ui {
+namespace {
+
+bool is_project(const QString& path) {
+  return path.endsWith(".suiboku", Qt::CaseInsensitive) ||
+         path.endsWith(".suiboku.autosave", Qt::CaseInsensitive);
+}
+
+QString untitled_autosave() {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  return dir + "/untitled.suiboku.autosave";
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("main_window");
+  setAcceptDrops(true);
+  canvas_ = new StrokeCanvas(doc_);
+  canvas_->setObjectName("canvas");
+  preview_ = new InkPreview(doc_);
+  preview_->setObjectName("preview");
+  auto* split = new QSplitter;
+  split->addWidget(canvas_);
+  split->addWidget(preview_);
+  setCentralWidget(split);
+
+  panel_ = new StylePanel(doc_, [this] { return canvas_->selection(); });
+  auto* dock = new QDockWidget("Strokes", this);
+  dock->setObjectName("strokes_dock");
+  dock->setWidget(panel_);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  connect(canvas_, &StrokeCanvas::selection_changed, panel_, &StylePanel::refresh);
+
+  history_ = new QUndoView(doc_.undo_stack());
+  history_->setObjectName("history");
+  auto* hdock = new QDockWidget("History", this);
+  hdock->setObjectName("history_dock");
+  hdock->setWidget(history_);
+  addDockWidget(Qt::RightDockWidgetArea, hdock);
+
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 100);
+  progress_->setVisible(false);
+  cancel_ = new QPushButton("Cancel");
+  cancel_->setVisible(false);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  connect(cancel_, &QPushButton::clicked, &job_, &ExtractJob::cancel);
+  connect(&job_, &ExtractJob::progress, this, [this](int v, const QString& stage) {
+    progress_->setValue(v);
+    statusBar()->showMessage("Extracting: " + stage);
+  });
+  const auto job_over = [this] {
+    progress_->setVisible(false);
+    cancel_->setVisible(false);
+  };
+  connect(&job_, &ExtractJob::done, this, [this, job_over](const std::shared_ptr<Extraction>& e) {
+    job_over();
+    doc_.set_extraction(std::move(*e));
+    statusBar()->showMessage(QString("Extracted %1 polylines, %2 strokes picked")
+                                 .arg(doc_.project().polylines.size())
+                                 .arg(doc_.strokes().num_picked()),
+                             5000);
+  });
+  connect(&job_, &ExtractJob::failed, this, [this, job_over](const QString& m) {
+    job_over();
+    statusBar()->showMessage("Extract failed: " + m);
+  });
+  connect(&job_, &ExtractJob::cancelled, this, [this, job_over] {
+    job_over();
+    statusBar()->showMessage("Extract cancelled", 5000);
+  });
+  connect(canvas_, &StrokeCanvas::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+  connect(&doc_, &Document::file_changed, this, &MainWindow::update_title);
+
+  build_actions();
+  autosave_timer_.setInterval(30000);
+  connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::autosave_now);
+  autosave_timer_.start();
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  update_title();
+}
+
+QAction* MainWindow::tool_action(Tool t) {
+  for (QAction* a : tools_->actions())
+    if (a->data().toInt() == static_cast<int>(t)) return a;
+  return nullptr;
+}
+
+void MainWindow::build_actions() {
+  QMenu* file = menuBar()->addMenu("&File");
+  QAction* open_mesh = file->addAction("Open &mesh…", this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Open mesh", {},
+                                                   "Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)");
+    if (!p.isEmpty()) open_path(p);
+  });
+  open_mesh->setShortcut(QKeySequence("Ctrl+Shift+O"));
+  file->addAction("&Open project…", QKeySequence::Open, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Open project", {}, "Suiboku (*.suiboku)");
+    if (!p.isEmpty()) open_path(p);
+  });
+  recent_menu_ = file->addMenu("Open &recent");
+  rebuild_recent_menu();
+  file->addAction("&Save", QKeySequence::Save, this, [this] {
+    if (doc_.file().empty()) {
+      const QString p =
+          QFileDialog::getSaveFileName(this, "Save project", {}, "Suiboku (*.suiboku)");
+      if (!p.isEmpty()) save_to(p);
+    } else {
+      save_to(QString::fromStdString(doc_.file().string()));
+    }
+  });
+  file->addAction("Save &as…", QKeySequence::SaveAs, this, [this] {
+    const QString p =
+        QFileDialog::getSaveFileName(this, "Save project as", {}, "Suiboku (*.suiboku)");
+    if (!p.isEmpty()) save_to(p);
+  });
+  file->addAction("Export &PNG…", this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Export PNG", {}, "PNG (*.png)");
+    if (!p.isEmpty()) export_png(p);
+  });
+  file->addAction("Export &SVG…", this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, "Export SVG", {}, "SVG (*.svg)");
+    if (!p.isEmpty()) export_svg(p);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = doc_.undo_stack()->createUndoAction(this);
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName("undo");
+  QAction* redo = doc_.undo_stack()->createRedoAction(this);
+  redo->setShortcut(QKeySequence::Redo);
+  redo->setObjectName("redo");
+  edit->addAction(undo);
+  edit->addAction(redo);
+  QAction* extract_action =
+      edit->addAction("E&xtract", QKeySequence("Ctrl+E"), this, &MainWindow::extract);
+  extract_action->setObjectName("extract");
+
+  QToolBar* bar = addToolBar("Tools");
+  bar->setObjectName("tools");
+  tools_ = new QActionGroup(this);
+  const struct {
+    Tool tool;
+    const char* name;
+    const char* key;
+  } tools[] = {{Tool::Select, "Select", "S"}, {Tool::Pick, "Pick", "P"},
+               {Tool::Delete, "Delete", "D"}, {Tool::Merge, "Merge", "M"},
+               {Tool::Insert, "Insert", "I"}, {Tool::Extend, "Extend", "E"}};
+  QMenu* tool_menu = menuBar()->addMenu("&Tools");
+  for (const auto& t : tools) {
+    QAction* a = tools_->addAction(t.name);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(t.key));
+    a->setData(static_cast<int>(t.tool));
+    a->setObjectName(QString("tool_") + t.name);
+    connect(a, &QAction::triggered, this, [this, tool = t.tool] { canvas_->set_tool(tool); });
+    bar->addAction(a);
+    tool_menu->addAction(a);
+  }
+  tool_action(Tool::Pick)->setChecked(true);
+  canvas_->set_tool(Tool::Pick);
+  bar->addSeparator();
+  bar->addAction(undo);
+  bar->addAction(redo);
+  bar->addAction(extract_action);
+  layer_ = new QComboBox;
+  layer_->setObjectName("layer");
+  layer_->addItems({"No layer", "Shaded model", "Rough contours", "Simplified contours"});
+  layer_->setCurrentIndex(1);
+  connect(layer_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { canvas_->set_layer(static_cast<Layer>(i)); });
+  bar->addWidget(layer_);
+}
+
+void MainWindow::update_title() {
+  const QString name = doc_.file().empty()
+                           ? QString("untitled")
+                           : QFileInfo(QString::fromStdString(doc_.file().string())).fileName();
+  setWindowTitle(name + (doc_.modified() ? " *" : "") + " — Suiboku");
+}
+
+bool MainWindow::open_path(const QString& path, bool quiet) {
+  try {
+    if (is_project(path)) {
+      doc_.open_project(path.toStdString());
+      mesh_path_ = QString::fromStdString(doc_.project().mesh_path.string());
+      if (doc_.project().orbit) view_ = *doc_.project().orbit;
+    } else {
+      mesh_path_ = path;
+      view_ = {};
+      extract();
+    }
+    add_recent(path);
+    return true;
+  } catch (const std::exception& e) {
+    if (!quiet) QMessageBox::warning(this, "Cannot open", QString::fromStdString(e.what()));
+    statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::extract() {
+  if (mesh_path_.isEmpty() || job_.running()) return;
+  ExtractRequest r;
+  r.mesh_path = mesh_path_.toStdString();
+  r.view = view_;
+  r.model_path = SUIBOKU_DEFAULT_MODEL;
+  if (!doc_.file().empty() || !doc_.strokes().strokes.empty()) {
+    r.options = doc_.project().options;
+    r.painting = doc_.project().painting;
+    r.width = doc_.project().camera.width;
+    r.height = doc_.project().camera.height;
+  }
+  progress_->setValue(0);
+  progress_->setVisible(true);
+  cancel_->setVisible(true);
+  job_.start(r);
+}
+
+bool MainWindow::save_to(const QString& path) {
+  try {
+    doc_.save(path.toStdString());
+    QFile::remove(autosave_path());
+    QFile::remove(untitled_autosave());
+    add_recent(path);
+    statusBar()->showMessage("Saved " + path, 3000);
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, "Cannot save", QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::export_png(const QString& path) {
+  try {
+    const Project& p = doc_.project();
+    PaintingOptions o;
+    o.paper = p.painting.paper;
+    o.seed = p.painting.seed;
+    const auto strokes = brush_strokes(
+        p.strokes, fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper), {},
+        p.painting.ink);
+    write_png(path.toStdString(), render_painting(strokes, o));
+    return true;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::export_svg(const QString& path) {
+  try {
+    const Project& p = doc_.project();
+    const auto strokes = brush_strokes(
+        p.strokes, fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper), {},
+        p.painting.ink);
+    PaintingOptions o;
+    o.paper = p.painting.paper;
+    o.seed = p.painting.seed;
+    save_painting_svg(path.toStdString(), strokes, o);
+    return true;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+QString MainWindow::autosave_path() const {
+  return doc_.file().empty() ? untitled_autosave()
+                             : QString::fromStdString(doc_.file().string()) + ".autosave";
+}
+
+void MainWindow::autosave_now() {
+  if (!doc_.modified() || doc_.strokes().strokes.empty()) return;
+  const QString path = autosave_path();
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  try {
+    doc_.save(path.toStdString(), true);
+    QSettings().setValue("autosave/pending", path);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(QString("Autosave failed: ") + e.what());
+  }
+}
+
+QString MainWindow::pending_recovery() {
+  const QString p = QSettings().value("autosave/pending").toString();
+  return !p.isEmpty() && QFileInfo::exists(p) ? p : QString();
+}
+
+bool MainWindow::recover(const QString& autosave) {
+  if (!open_path(autosave, true)) return false;
+  // The painting belongs to the file it was autosaved for (none for an untitled one), unsaved.
+  QString original = autosave;
+  original.chop(QString(".autosave").size());
+  doc_.mark_recovered(autosave == untitled_autosave()
+                          ? std::filesystem::path()
+                          : std::filesystem::path(original.toStdString()));
+  QSettings().remove("autosave/pending");
+  statusBar()->showMessage("Recovered " + autosave + "; save it under a name to keep it");
+  return true;
+}
+
+void MainWindow::add_recent(const QString& path) {
+  QSettings s;
+  QStringList recent = s.value("files/recent").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > 8) recent.removeLast();
+  s.setValue("files/recent", recent);
+  rebuild_recent_menu();
+}
+
+void MainWindow::rebuild_recent_menu() {
+  recent_menu_->clear();
+  for (const QString& p : QSettings().value("files/recent").toStringList())
+    recent_menu_->addAction(p, this, [this, p] { open_path(p); });
+}
+
+bool MainWindow::confirm_discard() {
+  if (!doc_.modified()) return true;
+  return QMessageBox::question(this, "Unsaved changes", "Discard the unsaved changes?") ==
+         QMessageBox::Yes;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!confirm_discard()) {
+    e->ignore();
+    return;
+  }
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.remove("autosave/pending");  // a clean exit leaves nothing to recover
+  QFile::remove(autosave_path());
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const auto urls = e->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) open_path(urls.front().toLocalFile());
+}
+
+}  // namespace suiboku::ui

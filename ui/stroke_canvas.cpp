@@ -1,0 +1,256 @@
+#include "ui/stroke_canvas.hpp"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "ui/image_convert.hpp"
+
+namespace suiboku::ui {
+namespace {
+
+constexpr float kHitPx = 6.0f;
+
+QColor stroke_colour(const Stroke& s) {
+  if (!s.picked)
+    return s.region == Region::Inside ? QColor(70, 120, 230, 150) : QColor(150, 150, 150, 150);
+  return QColor::fromHsv(static_cast<int>((s.id * 67) % 360), 200, 200);
+}
+
+}  // namespace
+
+StrokeCanvas::StrokeCanvas(Document& doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setMinimumSize(240, 240);
+  connect(&doc_, &Document::strokes_changed, this, [this] {
+    std::erase_if(selection_, [this](std::uint64_t id) {
+      return std::none_of(doc_.strokes().strokes.begin(), doc_.strokes().strokes.end(),
+                          [id](const Stroke& s) { return s.id == id; });
+    });
+    update();
+  });
+  connect(&doc_, &Document::layers_changed, this, [this] { set_layer(layer_); });
+}
+
+void StrokeCanvas::set_tool(Tool t) {
+  tool_ = t;
+  reset_gesture();
+  update();
+}
+
+void StrokeCanvas::set_layer(Layer l) {
+  layer_ = l;
+  const Layers& ls = doc_.layers();
+  const cv::Mat& m = l == Layer::Shaded       ? ls.shaded
+                     : l == Layer::Rough      ? ls.rough
+                     : l == Layer::Simplified ? ls.simplified
+                                              : cv::Mat();
+  layer_image_ = to_qimage(m);
+  update();
+}
+
+void StrokeCanvas::clear_selection() {
+  selection_.clear();
+  emit selection_changed();
+  update();
+}
+
+QSizeF StrokeCanvas::image_size() const {
+  const Camera& c = doc_.project().camera;
+  return {static_cast<double>(std::max(c.width, 1)), static_cast<double>(std::max(c.height, 1))};
+}
+
+double StrokeCanvas::scale() const {
+  const QSizeF s = image_size();
+  return zoom_ * std::min(width() / s.width(), height() / s.height());
+}
+
+QPointF StrokeCanvas::origin() const {
+  const QSizeF s = image_size() * scale();
+  return QPointF((width() - s.width()) / 2.0, (height() - s.height()) / 2.0) + pan_;
+}
+
+QPointF StrokeCanvas::to_widget(const Eigen::Vector2f& p) const {
+  return origin() + QPointF(p.x(), p.y()) * scale();
+}
+
+Eigen::Vector2f StrokeCanvas::to_image(const QPointF& w) const {
+  const QPointF p = (w - origin()) / scale();
+  return {static_cast<float>(p.x()), static_cast<float>(p.y())};
+}
+
+std::optional<std::uint64_t> StrokeCanvas::hit(const QPointF& w) const {
+  return hit_test(doc_.strokes(), to_image(w), kHitPx / static_cast<float>(scale()));
+}
+
+Eigen::Vector2f StrokeCanvas::snapped(const Eigen::Vector2f& p) const {
+  // Snap to the model's lines (the vectorizer's polylines) when close.
+  float best = kHitPx / static_cast<float>(scale());
+  Eigen::Vector2f out = p;
+  for (const Polyline2D& l : doc_.project().polylines)
+    for (const auto& q : l.points)
+      if (const float d = (q - p).norm(); d < best) best = d, out = q;
+  return out;
+}
+
+void StrokeCanvas::reset_gesture() {
+  first_.reset();
+  points_.clear();
+}
+
+void StrokeCanvas::finish_points() {
+  try {
+    if (tool_ == Tool::Insert && points_.size() >= 2) {
+      Polyline2D shape{points_, false};
+      doc_.push_edit(edit_insert(doc_.strokes(), shape, doc_.project().options.thickness,
+                                 doc_.project().options.style));
+    } else if (tool_ == Tool::Extend && first_ && !points_.empty()) {
+      doc_.push_edit(edit_extend(doc_.strokes(), *first_, points_, extend_at_end_));
+    }
+  } catch (const Error& e) {
+    emit message(QString::fromStdString(e.what()));
+  }
+  reset_gesture();
+  update();
+}
+
+void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::MiddleButton) {
+    pan_from_ = e->position() - pan_;
+    return;
+  }
+  if (e->button() != Qt::LeftButton) return;
+  const QPointF at = e->position();
+  const auto id = hit(at);
+  try {
+    switch (tool_) {
+      case Tool::Select:
+        if (!(e->modifiers() & Qt::ShiftModifier)) selection_.clear();
+        if (id && !selection_.erase(*id)) selection_.insert(*id);
+        emit selection_changed();
+        break;
+      case Tool::Pick:
+        if (id) {
+          const auto& all = doc_.strokes().strokes;
+          const auto it =
+              std::find_if(all.begin(), all.end(), [&](const Stroke& s) { return s.id == *id; });
+          doc_.push_edit(edit_set_picked(doc_.strokes(), {*id}, !it->picked));
+        }
+        break;
+      case Tool::Delete:
+        if (id) doc_.push_edit(edit_delete(doc_.strokes(), {*id}));
+        break;
+      case Tool::Merge:
+        if (!id) break;
+        if (!first_) {
+          first_ = id;
+          emit message("Merge: now click the stroke to join to it");
+        } else if (*first_ != *id) {
+          doc_.push_edit(edit_merge(doc_.strokes(), *first_, *id));
+          first_.reset();
+        }
+        break;
+      case Tool::Insert:
+        points_.push_back(snapped(to_image(at)));
+        break;
+      case Tool::Extend:
+        if (!first_) {
+          if (!id) break;
+          first_ = id;
+          const auto& all = doc_.strokes().strokes;
+          const Stroke& s =
+              *std::find_if(all.begin(), all.end(), [&](const Stroke& k) { return k.id == *id; });
+          const Eigen::Vector2f p = to_image(at);
+          extend_at_end_ =
+              (s.shape.points.back() - p).norm() <= (s.shape.points.front() - p).norm();
+          emit message("Extend: click the new points, Enter to finish");
+        } else {
+          points_.push_back(snapped(to_image(at)));
+        }
+        break;
+    }
+  } catch (const Error& err) {
+    emit message(QString::fromStdString(err.what()));
+    first_.reset();
+  }
+  update();
+}
+
+void StrokeCanvas::mouseMoveEvent(QMouseEvent* e) {
+  if (pan_from_) {
+    pan_ = e->position() - *pan_from_;
+    update();
+  }
+}
+
+void StrokeCanvas::mouseReleaseEvent(QMouseEvent* e) {
+  if (e->button() == Qt::MiddleButton) pan_from_.reset();
+}
+
+void StrokeCanvas::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (tool_ == Tool::Insert || tool_ == Tool::Extend) {
+    mousePressEvent(e);  // the double-click's point counts
+    finish_points();
+  }
+}
+
+void StrokeCanvas::keyPressEvent(QKeyEvent* e) {
+  if (e->key() == Qt::Key_Return || e->key() == Qt::Key_Enter) {
+    finish_points();
+  } else if (e->key() == Qt::Key_Escape) {
+    reset_gesture();
+    update();
+  } else {
+    QWidget::keyPressEvent(e);
+  }
+}
+
+void StrokeCanvas::wheelEvent(QWheelEvent* e) {
+  const Eigen::Vector2f under = to_image(e->position());
+  zoom_ = std::clamp(zoom_ * std::pow(1.0015, e->angleDelta().y()), 0.2, 40.0);
+  pan_ += e->position() - to_widget(under);  // keep the point under the cursor
+  update();
+}
+
+void StrokeCanvas::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), QColor(250, 250, 248));
+  const double s = scale();
+  const QRectF image(origin(), image_size() * s);
+  p.fillRect(image, Qt::white);
+  if (!layer_image_.isNull()) {
+    p.setOpacity(0.45);
+    p.drawImage(image, layer_image_);
+    p.setOpacity(1.0);
+  }
+  p.setRenderHint(QPainter::Antialiasing);
+  const auto path_of = [&](const std::vector<Eigen::Vector2f>& pts, bool closed) {
+    QPainterPath path;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      i ? path.lineTo(to_widget(pts[i])) : path.moveTo(to_widget(pts[i]));
+    if (closed) path.closeSubpath();
+    return path;
+  };
+  for (const Stroke& k : doc_.strokes().strokes) {
+    const QPainterPath path = path_of(k.shape.points, k.shape.closed);
+    if (selection_.count(k.id) || (first_ && *first_ == k.id)) {
+      p.setPen(QPen(QColor(255, 200, 0), 7.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+      p.drawPath(path);
+    }
+    p.setPen(
+        QPen(stroke_colour(k), k.picked ? 2.5 : 1.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.drawPath(path);
+  }
+  if (!points_.empty()) {
+    p.setPen(QPen(QColor(220, 40, 40), 2.0, Qt::DashLine));
+    p.drawPath(path_of(points_, false));
+    for (const auto& q : points_) p.drawEllipse(to_widget(q), 3.0, 3.0);
+  }
+}
+
+}  // namespace suiboku::ui

@@ -1,0 +1,73 @@
+#include "ui/stroke_edit_command.hpp"
+
+#include "ui/document.hpp"
+
+namespace suiboku::ui {
+
+bool edits_chain(const StrokeEdit& a, const StrokeEdit& b) {
+  if (a.inserted.size() != b.removed.size() || a.next_id_after != b.next_id_before) return false;
+  for (std::size_t i = 0; i < a.inserted.size(); ++i)
+    if (a.inserted[i].first != b.removed[i].first || !(a.inserted[i].second == b.removed[i].second))
+      return false;
+  return true;
+}
+
+StrokeEdit chain_edits(const StrokeEdit& a, const StrokeEdit& b) {
+  StrokeEdit e = a;
+  e.inserted = b.inserted;
+  e.next_id_after = b.next_id_after;
+  return e;
+}
+
+StrokeEditCommand::StrokeEditCommand(Document& doc, StrokeEdit edit, int drag)
+    : doc_(doc), edit_(std::move(edit)), drag_(drag) {
+  setText(QString::fromStdString(edit_.name));
+}
+
+void StrokeEditCommand::redo() {
+  doc_.apply_edit(edit_, true);
+}
+
+void StrokeEditCommand::undo() {
+  doc_.apply_edit(edit_, false);
+}
+
+bool StrokeEditCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = dynamic_cast<const StrokeEditCommand*>(other);
+  if (!o || o->drag_ != drag_ || o->edit_.name != edit_.name || !edits_chain(edit_, o->edit_))
+    return false;
+  edit_ = chain_edits(edit_, o->edit_);
+  return true;
+}
+
+SplitCommand::SplitCommand(Document& doc, float mu_before, std::vector<Polyline2D> before,
+                           float mu_after, std::vector<Polyline2D> after, StrokeEdit edit, int drag)
+    : doc_(doc),
+      mu_before_(mu_before),
+      mu_after_(mu_after),
+      before_(std::move(before)),
+      after_(std::move(after)),
+      edit_(std::move(edit)),
+      drag_(drag) {
+  setText(QString("Split (μ %1)").arg(static_cast<double>(mu_after_)));
+}
+
+void SplitCommand::redo() {
+  doc_.apply_split(mu_after_, after_, edit_, true);
+}
+
+void SplitCommand::undo() {
+  doc_.apply_split(mu_before_, before_, edit_, false);
+}
+
+bool SplitCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = dynamic_cast<const SplitCommand*>(other);
+  if (!o || o->drag_ != drag_ || !edits_chain(edit_, o->edit_)) return false;
+  edit_ = chain_edits(edit_, o->edit_);
+  mu_after_ = o->mu_after_;
+  after_ = o->after_;
+  setText(QString("Split (μ %1)").arg(static_cast<double>(mu_after_)));
+  return true;
+}
+
+}  // namespace suiboku::ui

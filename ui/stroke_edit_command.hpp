@@ -1,0 +1,53 @@
+// One QUndoCommand per kind of edit (Qt's undo-framework example):
+//   StrokeEditCommand  a core StrokeEdit (pick, delete, merge, insert, extend, width, style) —
+//                      exact to apply and revert (core/stroke_edits.hpp);
+//   SplitCommand       a new splitting ratio μ: the polylines and the vectorized strokes.
+// Consecutive commands of one slider drag merge into one step: the merged edit removes what the
+// first removed and inserts what the last inserted, which is exact because each step's removals
+// are the previous step's insertions (checked; otherwise they do not merge).
+#pragma once
+
+#include <QUndoCommand>
+
+#include "core/stroke_edits.hpp"
+
+namespace suiboku::ui {
+
+class Document;
+
+class StrokeEditCommand : public QUndoCommand {
+ public:
+  StrokeEditCommand(Document& doc, StrokeEdit edit, int drag);
+  void redo() override;
+  void undo() override;
+  int id() const override { return drag_ ? 1 : -1; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  Document& doc_;
+  StrokeEdit edit_;
+  int drag_;
+};
+
+class SplitCommand : public QUndoCommand {
+ public:
+  SplitCommand(Document& doc, float mu_before, std::vector<Polyline2D> before, float mu_after,
+               std::vector<Polyline2D> after, StrokeEdit edit, int drag);
+  void redo() override;
+  void undo() override;
+  int id() const override { return drag_ ? 2 : -1; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  Document& doc_;
+  float mu_before_, mu_after_;
+  std::vector<Polyline2D> before_, after_;
+  StrokeEdit edit_;
+  int drag_;
+};
+
+// Whether `second` applied after `first` equals one edit (first.removed, second.inserted).
+bool edits_chain(const StrokeEdit& first, const StrokeEdit& second);
+StrokeEdit chain_edits(const StrokeEdit& first, const StrokeEdit& second);
+
+}  // namespace suiboku::ui

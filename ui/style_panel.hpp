@@ -1,0 +1,48 @@
+// The stroke panel: the splitting ratio μ (default 160), the maximum and minimum widths t_max and
+// t_min (25 and 4 px, Eq. 3), and the style of the selected strokes — Noutan gradient / thick /
+// light or Kasure, λ = L_dip / L_brush (1/12 … 7/12) and T_dip (0.5 … 3 s). Widths and style act
+// on the selection, or on every picked stroke when nothing is selected. Each slider drag is one
+// undo step; the preview follows while it moves.
+#pragma once
+
+#include <QComboBox>
+#include <QLabel>
+#include <QSlider>
+#include <QWidget>
+#include <functional>
+#include <set>
+
+#include "ui/document.hpp"
+
+namespace suiboku::ui {
+
+class StylePanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> selection,
+             QWidget* parent = nullptr);
+  QSlider* mu_slider() { return mu_; }
+  QSlider* t_max_slider() { return t_max_; }
+  QSlider* t_min_slider() { return t_min_; }
+  QSlider* dipped_ratio_slider() { return lambda_; }
+  QSlider* dip_time_slider() { return t_dip_; }
+  QComboBox* ink_combo() { return ink_; }
+  // Shows the values of the strokes the panel acts on.
+  void refresh();
+
+ private:
+  std::vector<std::uint64_t> targets() const;
+  QSlider* slider(int lo, int hi, int value);
+  void apply_thickness();
+  void apply_style();
+  Document& doc_;
+  std::function<std::set<std::uint64_t>()> selection_;
+  QSlider *mu_, *t_max_, *t_min_, *lambda_, *t_dip_;
+  QLabel *mu_label_, *t_label_, *style_label_;
+  QComboBox* ink_;
+  int drag_ = 0;
+  bool refreshing_ = false;
+};
+
+}  // namespace suiboku::ui
