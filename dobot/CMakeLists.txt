@@ -7,6 +7,7 @@ add_library(suiboku_dobot STATIC
   sim_session.cpp
   transport.cpp
   client.cpp
+  draw_session.cpp
   program_frames.cpp
 )
 target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@ add_library(suiboku_ui STATIC
   image_convert.cpp
   ink_preview.cpp
   main_window.cpp
+  robot_panel.cpp
   stroke_canvas.cpp
   stroke_edit_command.cpp
   style_panel.cpp
@@ -15,5 +16,7 @@ target_link_libraries(suiboku_ui PUBLIC suiboku_core suiboku_dobot Qt6::Widgets 
 target_compile_definitions(suiboku_ui PUBLIC
   SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"
   SUIBOKU_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/resources/calibration.json"
-  SUIBOKU_VERSION="${PROJECT_VERSION}")
+  SUIBOKU_VERSION="${PROJECT_VERSION}"
+  SUIBOKU_DOBOT_SIM_PATH="$<TARGET_FILE:dobot-sim>")
+add_dependencies(suiboku_ui dobot-sim)
 target_compile_options(suiboku_ui PRIVATE ${SUIBOKU_WARNINGS})

@@ -23,6 +23,7 @@ class InkPreview : public QWidget {
   double last_render_ms() const { return render_ms_; }
   // The brush over the paper (mm), or nothing.
   void set_arm(std::optional<QPointF> paper_mm);
+  const std::optional<QPointF>& arm() const { return arm_mm_; }
   QSize sizeHint() const override { return {640, 640}; }
 
  signals:

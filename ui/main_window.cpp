@@ -54,6 +54,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, dock);
   connect(canvas_, &StrokeCanvas::selection_changed, panel_, &StylePanel::refresh);
 
+  robot_ = new RobotPanel(doc_, *preview_);
+  robot_->setObjectName("robot_panel");
+  auto* rdock = new QDockWidget("Robot", this);
+  rdock->setObjectName("robot_dock");
+  rdock->setWidget(robot_);
+  addDockWidget(Qt::RightDockWidgetArea, rdock);
+
   history_ = new QUndoView(doc_.undo_stack());
   history_->setObjectName("history");
   auto* hdock = new QDockWidget("History", this);

@@ -17,6 +17,7 @@
 #include "ui/document.hpp"
 #include "ui/extract_job.hpp"
 #include "ui/ink_preview.hpp"
+#include "ui/robot_panel.hpp"
 #include "ui/stroke_canvas.hpp"
 #include "ui/style_panel.hpp"
 
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   StrokeCanvas* canvas() { return canvas_; }
   InkPreview* preview() { return preview_; }
   StylePanel* style_panel() { return panel_; }
+  RobotPanel* robot_panel() { return robot_; }
   ExtractJob* extract_job() { return &job_; }
   QAction* tool_action(Tool t);
 
@@ -63,6 +65,7 @@ class MainWindow : public QMainWindow {
   StrokeCanvas* canvas_;
   InkPreview* preview_;
   StylePanel* panel_;
+  RobotPanel* robot_;
   QUndoView* history_;
   ExtractJob job_;
   QProgressBar* progress_;

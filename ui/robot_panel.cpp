@@ -1,0 +1,267 @@
+#include "ui/robot_panel.hpp"
+
+#include <QCoreApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QStandardPaths>
+#include <QtConcurrent>
+
+#include "core/error.hpp"
+#include "dobot/transport.hpp"
+
+namespace suiboku::ui {
+namespace {
+
+constexpr const char* kSim = "sim";
+
+QString dobot_sim_binary() {
+  const QString beside = QCoreApplication::applicationDirPath() + "/dobot-sim";
+  return QFileInfo::exists(beside) ? beside : QString(SUIBOKU_DOBOT_SIM_PATH);
+}
+
+}  // namespace
+
+RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
+    : QWidget(parent), doc_(doc), preview_(preview) {
+  auto* form = new QFormLayout(this);
+  ports_ = new QComboBox;
+  ports_->setObjectName("ports");
+  auto* refresh = new QPushButton("Refresh");
+  auto* port_row = new QHBoxLayout;
+  port_row->addWidget(ports_, 1);
+  port_row->addWidget(refresh);
+  form->addRow("Port", port_row);
+  calibration_ = new QLineEdit(SUIBOKU_DEFAULT_CALIBRATION);
+  calibration_->setObjectName("calibration");
+  auto* browse = new QPushButton("…");
+  auto* cal_row = new QHBoxLayout;
+  cal_row->addWidget(calibration_, 1);
+  cal_row->addWidget(browse);
+  form->addRow("Calibration", cal_row);
+  order_ = new QComboBox;
+  order_->addItems({"Travel order", "Artist order"});
+  form->addRow("Order", order_);
+  plan_ = new QPushButton("Plan");
+  form->addRow(plan_);
+  summary_ = new QLabel("Not planned");
+  summary_->setWordWrap(true);
+  form->addRow(summary_);
+  draw_ = new QPushButton("Draw");
+  draw_->setObjectName("draw");
+  pause_ = new QPushButton("Pause");
+  resume_ = new QPushButton("Resume");
+  resume_->setObjectName("resume");
+  stop_ = new QPushButton("Stop");
+  auto* buttons = new QHBoxLayout;
+  for (QPushButton* b : {draw_, pause_, resume_, stop_}) buttons->addWidget(b);
+  form->addRow(buttons);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  form->addRow(progress_);
+  status_ = new QLabel;
+  status_->setObjectName("robot_status");
+  status_->setWordWrap(true);
+  form->addRow(status_);
+  paper_view_ = new QLabel;
+  paper_view_->setMinimumHeight(160);
+  paper_view_->setAlignment(Qt::AlignCenter);
+  form->addRow(paper_view_);
+
+  connect(refresh, &QPushButton::clicked, this, &RobotPanel::refresh_ports);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, "Calibration", {}, "JSON (*.json)");
+    if (!p.isEmpty()) calibration_->setText(p);
+  });
+  connect(plan_, &QPushButton::clicked, this, [this] { plan(); });
+  connect(draw_, &QPushButton::clicked, this, [this] { draw(false); });
+  connect(resume_, &QPushButton::clicked, this, [this] { draw(true); });
+  connect(pause_, &QPushButton::clicked, this, &RobotPanel::pause);
+  connect(stop_, &QPushButton::clicked, this, &RobotPanel::stop);
+  connect(&doc_, &Document::strokes_changed, this, [this] {
+    program_.reset();  // the plan is of strokes that changed
+    summary_->setText("Not planned");
+    update_buttons();
+  });
+  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
+    const QString how = watcher_.result();
+    status_->setText(how);
+    preview_.set_arm(std::nullopt);
+    if (!how.startsWith("paused")) stop_sim();
+    update_buttons();
+    emit drawing_ended(how);
+  });
+  refresh_ports();
+  update_buttons();
+}
+
+RobotPanel::~RobotPanel() {
+  if (auto* c = client_.load()) c->emergency_stop();
+  watcher_.waitForFinished();
+  stop_sim();
+}
+
+void RobotPanel::refresh_ports() {
+  ports_->clear();
+  ports_->addItem("Simulated Dobot", kSim);
+  try {
+    for (const dobot::PortInfo& p : dobot::list_ports())
+      ports_->addItem(
+          QString::fromStdString(p.name + (p.likely_magician ? "  (Dobot Magician?)" : "") +
+                                 (p.description.empty() ? "" : " — " + p.description)),
+          QString::fromStdString(p.name));
+  } catch (const Error& e) {
+    status_->setText(QString::fromStdString(e.what()));
+  }
+}
+
+std::filesystem::path RobotPanel::journal_path() const {
+  if (!doc_.file().empty()) return doc_.file().string() + ".journal";
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  QDir().mkpath(dir);
+  return (dir + "/untitled.journal").toStdString();
+}
+
+bool RobotPanel::plan() {
+  try {
+    calibration_data_ = load_calibration(calibration_->text().toStdString());
+    ProgramOptions o;
+    o.artist_order = order_->currentIndex() == 1;
+    o.ink = doc_.project().painting.ink;
+    program_ = plan_program(doc_.strokes(), calibration_data_, o);
+    const ProgramSummary& s = program_->summary;
+    summary_->setText(QString("%1 strokes, %2 dips, drawn %3 mm, travel %4 mm, about %5 s")
+                          .arg(s.strokes)
+                          .arg(s.dips)
+                          .arg(s.drawn_mm, 0, 'f', 0)
+                          .arg(s.travel_mm, 0, 'f', 0)
+                          .arg(s.time_s, 0, 'f', 0));
+    if (const auto r = dobot::resumable_drawing(journal_path(), *program_))
+      status_->setText(QString("An unfinished drawing of this plan: %1 of %2 strokes done — Resume "
+                               "continues it")
+                           .arg(r->strokes_done)
+                           .arg(r->strokes));
+  } catch (const std::exception& e) {
+    program_.reset();
+    summary_->setText(QString("Refused: ") + e.what());
+  }
+  update_buttons();
+  return program_.has_value();
+}
+
+bool RobotPanel::start_sim(QString& port) {
+  if (sim_ && sim_->state() == QProcess::Running) {
+    port = sim_dir_->filePath("port");
+    return true;
+  }
+  sim_dir_ = std::make_unique<QTemporaryDir>();
+  sim_ = std::make_unique<QProcess>();
+  sim_->start(
+      dobot_sim_binary(),
+      {"--link", sim_dir_->filePath("port"), "--paper", sim_dir_->filePath("paper.png"),
+       "--time-scale", QString::number(sim_time_scale_), "--calibration", calibration_->text()});
+  if (!sim_->waitForStarted(5000) || !sim_->waitForReadyRead(5000)) {
+    status_->setText("dobot-sim did not start: " + sim_->errorString());
+    sim_.reset();
+    return false;
+  }
+  port = sim_dir_->filePath("port");
+  return true;
+}
+
+void RobotPanel::stop_sim() {
+  if (!sim_) return;
+  sim_->terminate();  // SIGTERM: it writes the paper
+  sim_->waitForFinished(10000);
+  sim_paper_ = QImage(sim_dir_->filePath("paper.png"));
+  if (!sim_paper_.isNull())
+    paper_view_->setPixmap(QPixmap::fromImage(sim_paper_)
+                               .scaled(320, 320, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+  sim_.reset();
+}
+
+void RobotPanel::draw(bool resume) {
+  if (drawing()) return;
+  if (!program_ && !plan()) return;
+  QString port = ports_->currentData().toString();
+  if (port == kSim && !start_sim(port)) return;
+  dobot::DrawSessionOptions o;
+  o.journal = journal_path();
+  o.resume = resume;
+  const RobotProgram program = *program_;
+  const Calibration c = calibration_data_;
+  status_->setText(resume ? "Resuming…" : "Drawing…");
+  progress_->setValue(0);
+  watcher_.setFuture(QtConcurrent::run([this, port, o, program, c]() -> QString {
+    dobot::DrawSessionEvents ev;
+    ev.client_ready = [this](dobot::DobotClient& cl) { client_ = &cl; };
+    ev.note = [this](const std::string& n) {
+      QMetaObject::invokeMethod(
+          this, [this, n] { status_->setText(QString::fromStdString(n)); }, Qt::QueuedConnection);
+    };
+    ev.progress = [this](const dobot::DrawProgress& p, int done, int strokes,
+                         const Eigen::Vector3d& arm) {
+      QMetaObject::invokeMethod(
+          this, [=, this] { show_progress(p, done, strokes, arm); }, Qt::QueuedConnection);
+    };
+    try {
+      const auto link = dobot::open_link(port.toStdString());
+      const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, o, ev);
+      client_ = nullptr;
+      if (r.already_complete) return "already complete";
+      switch (r.outcome) {
+        case dobot::DrawOutcome::Finished:
+          return QString("finished: %1 strokes drawn").arg(r.strokes);
+        case dobot::DrawOutcome::Paused:
+          return QString("paused after %1 of %2 strokes").arg(r.strokes_done).arg(r.strokes);
+        case dobot::DrawOutcome::Stopped:
+          return QString("stopped after %1 of %2 strokes").arg(r.strokes_done).arg(r.strokes);
+      }
+      return "ended";
+    } catch (const std::exception& e) {
+      client_ = nullptr;
+      return QString("failed: ") + e.what();
+    }
+  }));
+  update_buttons();
+}
+
+void RobotPanel::pause() {
+  if (auto* c = client_.load()) c->request_pause();
+}
+
+void RobotPanel::stop() {
+  if (auto* c = client_.load()) c->emergency_stop();
+}
+
+void RobotPanel::show_progress(const dobot::DrawProgress& p, int done, int strokes,
+                               const Eigen::Vector3d& arm) {
+  progress_->setValue(
+      static_cast<int>(1000 * p.motions_done / std::max<std::size_t>(p.motions, 1)));
+  status_->setText(QString("%1 of %2 strokes, about %3 s left")
+                       .arg(done)
+                       .arg(strokes)
+                       .arg(static_cast<int>(std::ceil(p.estimated_left_s))));
+  if (!program_) return;
+  // The arm over the preview: robot → image pixels (the plan's map, inverted) → the paper.
+  const ImageToRobot& m = program_->image_map;
+  const Eigen::Vector2f px(
+      static_cast<float>((arm.y() - m.origin_mm.y()) / m.s + m.centroid_px.x()),
+      static_cast<float>((arm.x() - m.origin_mm.x()) / m.s + m.centroid_px.y()));
+  const Project& pr = doc_.project();
+  const Eigen::Vector2f mm =
+      fit_image_to_paper(pr.camera.width, pr.camera.height, pr.painting.paper).map(px);
+  preview_.set_arm(QPointF(mm.x(), mm.y()));
+}
+
+void RobotPanel::update_buttons() {
+  const bool busy = drawing();
+  plan_->setEnabled(!busy);
+  draw_->setEnabled(!busy && !doc_.strokes().strokes.empty());
+  pause_->setEnabled(busy);
+  stop_->setEnabled(busy);
+  resume_->setEnabled(!busy && program_ && dobot::resumable_drawing(journal_path(), *program_));
+}
+
+}  // namespace suiboku::ui
