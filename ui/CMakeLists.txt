@@ -4,6 +4,7 @@ add_library(suiboku_ui STATIC
   image_convert.cpp
   ink_preview.cpp
   main_window.cpp
+  model_view.cpp
   robot_panel.cpp
   stroke_canvas.cpp
   stroke_edit_command.cpp

@@ -18,6 +18,7 @@ namespace suiboku::ui {
 
 struct Layers {
   cv::Mat shaded, rough, simplified, mask;  // the camera's size; empty when not extracted
+  std::shared_ptr<const Mesh> mesh;         // the extracted mesh (the model view's)
 };
 
 // What Extract produced (ui/extract_job.hpp).

@@ -9,6 +9,7 @@
 #include "core/mesh_io.hpp"
 #include "core/shading.hpp"
 #include "core/silhouette.hpp"
+#include "ui/model_view.hpp"
 
 namespace suiboku::ui {
 
@@ -23,11 +24,13 @@ std::optional<Extraction> run_extraction(const ExtractRequest& r,
   if (r.options.simplifier == SimplifierMode::Neural)
     simplifier = std::make_unique<Simplifier>(r.model_path);  // fails fast, never a fallback
   if (!stage(2, "loading the mesh")) return std::nullopt;
-  const Mesh mesh = load_mesh(r.mesh_path);
+  auto shared_mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path));
+  const Mesh& mesh = *shared_mesh;
   if (!stage(10, "curvature")) return std::nullopt;
   const Curvature curv = compute_curvature(mesh);
-  const Camera camera = orbit_camera(r.view, mesh.center, mesh.radius, mesh.V, r.width, r.height);
+  const Camera camera = view_camera(mesh, r.view, r.pan, r.zoom, r.width, r.height);
   Extraction e;
+  e.layers.mesh = shared_mesh;
   if (!stage(30, "shading")) return std::nullopt;
   e.layers.shaded = render_shaded(mesh, camera);
   if (!stage(40, "lines")) return std::nullopt;

@@ -18,6 +18,8 @@ namespace suiboku::ui {
 struct ExtractRequest {
   std::filesystem::path mesh_path;
   OrbitView view;
+  Eigen::Vector2d pan = Eigen::Vector2d::Zero();  // ui/model_view.hpp
+  double zoom = 1.0;
   int width = 1024, height = 1024;
   PaintOptions options;
   std::filesystem::path model_path;  // the simplifier (.onnx); unused for SimplifierMode::None

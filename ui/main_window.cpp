@@ -54,6 +54,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, dock);
   connect(canvas_, &StrokeCanvas::selection_changed, panel_, &StylePanel::refresh);
 
+  model_ = new ModelView;
+  model_->setObjectName("model_view");
+  auto* mdock = new QDockWidget("Model", this);
+  mdock->setObjectName("model_dock");
+  mdock->setWidget(model_);
+  addDockWidget(Qt::LeftDockWidgetArea, mdock);
+  connect(&doc_, &Document::layers_changed, this, [this] {
+    if (doc_.layers().mesh && doc_.layers().mesh.get() != model_->mesh_ptr()) {
+      model_->set_mesh(doc_.layers().mesh);
+    }
+  });
+  connect(model_, &ModelView::view_changed, this,
+          [this] { statusBar()->showMessage("New viewpoint: Extract (Ctrl+E) draws it", 3000); });
+
   robot_ = new RobotPanel(doc_, *preview_);
   robot_->setObjectName("robot_panel");
   auto* rdock = new QDockWidget("Robot", this);
@@ -219,10 +233,10 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
     if (is_project(path)) {
       doc_.open_project(path.toStdString());
       mesh_path_ = QString::fromStdString(doc_.project().mesh_path.string());
-      if (doc_.project().orbit) view_ = *doc_.project().orbit;
+      if (doc_.project().orbit) model_->set_view(*doc_.project().orbit);
     } else {
       mesh_path_ = path;
-      view_ = {};
+      model_->set_view({});
       extract();
     }
     add_recent(path);
@@ -238,7 +252,9 @@ void MainWindow::extract() {
   if (mesh_path_.isEmpty() || job_.running()) return;
   ExtractRequest r;
   r.mesh_path = mesh_path_.toStdString();
-  r.view = view_;
+  r.view = model_->view();
+  r.pan = model_->pan();
+  r.zoom = model_->zoom();
   r.model_path = SUIBOKU_DEFAULT_MODEL;
   if (!doc_.file().empty() || !doc_.strokes().strokes.empty()) {
     r.options = doc_.project().options;

@@ -17,6 +17,7 @@
 #include "ui/document.hpp"
 #include "ui/extract_job.hpp"
 #include "ui/ink_preview.hpp"
+#include "ui/model_view.hpp"
 #include "ui/robot_panel.hpp"
 #include "ui/stroke_canvas.hpp"
 #include "ui/style_panel.hpp"
@@ -47,6 +48,7 @@ class MainWindow : public QMainWindow {
   InkPreview* preview() { return preview_; }
   StylePanel* style_panel() { return panel_; }
   RobotPanel* robot_panel() { return robot_; }
+  ModelView* model_view() { return model_; }
   ExtractJob* extract_job() { return &job_; }
   QAction* tool_action(Tool t);
 
@@ -66,6 +68,7 @@ class MainWindow : public QMainWindow {
   InkPreview* preview_;
   StylePanel* panel_;
   RobotPanel* robot_;
+  ModelView* model_;
   QUndoView* history_;
   ExtractJob job_;
   QProgressBar* progress_;
@@ -75,7 +78,6 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_;
   QTimer autosave_timer_;
   QString mesh_path_;
-  OrbitView view_;
 };
 
 }  // namespace suiboku::ui

@@ -35,6 +35,23 @@ std::optional<Eigen::Vector2f> clear_point(const StrokeSet& set, const Stroke& s
   return std::nullopt;
 }
 
+// The top-left corner of a 160 × 80 px box no line of the painting comes within 12 px of.
+Eigen::Vector2f empty_box(const Project& p) {
+  for (float y = 12; y + 92 < p.camera.height; y += 16)
+    for (float x = 12; x + 172 < p.camera.width; x += 16) {
+      bool empty = true;
+      const auto check = [&](const Eigen::Vector2f& q) {
+        empty &= !(q.x() > x - 12 && q.x() < x + 172 && q.y() > y - 12 && q.y() < y + 92);
+      };
+      for (const Polyline2D& l : p.polylines)
+        for (const auto& q : l.points) check(q);
+      for (const Stroke& k : p.strokes.strokes)
+        for (const auto& q : k.shape.points) check(q);
+      if (empty) return {x, y};
+    }
+  return {0, 0};
+}
+
 }  // namespace
 
 class MainWindowTest : public QObject {
@@ -73,6 +90,26 @@ class MainWindowTest : public QObject {
     QVERIFY(!w_->document().layers().shaded.empty());
     QVERIFY(w_->document().can_split());
     QVERIFY(!w_->preview()->image().isNull());
+  }
+
+  void orbitsTheModelAndExtractsTheNewView() {
+    ModelView* m = w_->model_view();
+    QVERIFY(m->has_mesh());
+    const double az = m->view().azimuth_deg;
+    const QPoint c = m->rect().center();
+    QTest::mousePress(m, Qt::LeftButton, {}, c);
+    QTest::mouseMove(m, c + QPoint(40, 0));
+    QTest::mouseMove(m, c + QPoint(80, 10));
+    QTest::mouseRelease(m, Qt::LeftButton, {}, c + QPoint(80, 10));
+    QVERIFY(std::abs(m->view().azimuth_deg - az) > 10.0);
+    const double orbit_ms = m->last_render_ms();
+    qInfo("model view re-render %.1f ms", orbit_ms);
+    QSignalSpy done(w_->extract_job(), &ExtractJob::done);
+    w_->extract();
+    QVERIFY(done.wait(180000));
+    QVERIFY(w_->document().project().orbit);
+    QCOMPARE(w_->document().project().orbit->azimuth_deg, m->view().azimuth_deg);
+    QVERIFY(strokes().strokes.size() > 10);
   }
 
   void editsWithTheMouseAndUndoesBackToEveryState() {
@@ -118,29 +155,32 @@ class MainWindowTest : public QObject {
     QCOMPARE(strokes().strokes.size(), before - 1);
     QVERIFY(!find(strokes(), a) && !find(strokes(), b));
     states.push_back(strokes());
-    // Insert a stroke by three clicks and Enter, in the empty top-left corner.
+    // Insert a stroke by three clicks and Enter, where the paper is empty.
     use(Tool::Insert);
     const std::size_t n = strokes().strokes.size();
+    const Eigen::Vector2f o = empty_box(w_->document().project());
+    QVERIFY(o.x() > 0);
     for (const Eigen::Vector2f& p :
-         {Eigen::Vector2f(30, 30), Eigen::Vector2f(80, 40), Eigen::Vector2f(130, 30)})
+         {Eigen::Vector2f(o), Eigen::Vector2f(o + Eigen::Vector2f(50, 10)),
+          Eigen::Vector2f(o + Eigen::Vector2f(100, 0))})
       click(p);
     QTest::keyClick(w_->canvas(), Qt::Key_Return);
     QCOMPARE(strokes().strokes.size(), n + 1);
     const Stroke& inserted = strokes().strokes.back();
     QCOMPARE(inserted.origin, StrokeOrigin::Drawn);
     QVERIFY(inserted.picked);
-    QVERIFY((inserted.shape.points.front() - Eigen::Vector2f(30, 30)).norm() < 1.0f);
+    QVERIFY((inserted.shape.points.front() - o).norm() < 2.0f);  // widget pixels are whole
     const std::uint64_t inserted_id = inserted.id;
     states.push_back(strokes());
     // Extend it at its end with one more point.
     use(Tool::Extend);
-    click(Eigen::Vector2f(128, 31));
-    click(Eigen::Vector2f(180, 60));
+    click(o + Eigen::Vector2f(98, 1));
+    click(o + Eigen::Vector2f(150, 30));
     QTest::keyClick(w_->canvas(), Qt::Key_Return);
     const Stroke* grown = nullptr;
     for (const Stroke& s : strokes().strokes)
       if (s.origin == StrokeOrigin::Drawn &&
-          (s.shape.points.back() - Eigen::Vector2f(180, 60)).norm() < 1.0f)
+          (s.shape.points.back() - (o + Eigen::Vector2f(150, 30))).norm() < 2.0f)
         grown = &s;
     QVERIFY(grown);
     (void)inserted_id;
@@ -209,9 +249,9 @@ class MainWindowTest : public QObject {
     // An edit, autosaved, "crash", recovered.
     w_->canvas()->set_tool(Tool::Pick);
     use(Tool::Delete);
-    const Stroke& victim = *std::find_if(strokes().strokes.begin(), strokes().strokes.end(),
-                                         [](const Stroke& s) { return s.picked; });
-    const auto at = clear_point(strokes(), victim, 8);
+    std::optional<Eigen::Vector2f> at;
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked && (at = clear_point(strokes(), s, 8))) break;
     QVERIFY(at);
     click(*at);
     QVERIFY(w_->document().modified());
@@ -234,7 +274,7 @@ class MainWindowTest : public QObject {
     r->draw();
     QVERIFY(r->drawing());
     bool saw_arm = false;
-    while (r->drawing()) {
+    for (int waited = 0; ended.count() == 0 && waited < 120000; waited += 20) {
       QTest::qWait(20);
       if (w_->preview()->arm()) {
         saw_arm = true;

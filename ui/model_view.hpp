@@ -1,0 +1,58 @@
+// The 3D model view: the mesh shaded on the CPU (core/shading.hpp — so it works under Xvfb and
+// the offscreen platform), orbited with the left button (azimuth, elevation), zoomed with the
+// wheel, panned with the right or middle button. The viewpoint it shows is what Extract uses.
+//   view()  the orbit; pan() the image-plane shift (a fraction of the image size); zoom() the
+//           focal length over the framed one
+#pragma once
+
+#include <QWidget>
+#include <memory>
+#include <optional>
+
+#include "core/camera.hpp"
+#include "core/mesh.hpp"
+
+namespace suiboku::ui {
+
+class ModelView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ModelView(QWidget* parent = nullptr);
+  void set_mesh(std::shared_ptr<const Mesh> mesh);
+  void set_view(const OrbitView& view, const Eigen::Vector2d& pan = Eigen::Vector2d::Zero(),
+                double zoom = 1.0);
+  const OrbitView& view() const { return view_; }
+  const Eigen::Vector2d& pan() const { return pan_; }
+  double zoom() const { return zoom_; }
+  bool has_mesh() const { return mesh_ != nullptr; }
+  const Mesh* mesh_ptr() const { return mesh_.get(); }
+  double last_render_ms() const { return render_ms_; }
+  QSize sizeHint() const override { return {384, 384}; }
+
+ signals:
+  void view_changed();
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+  void resizeEvent(QResizeEvent*) override;
+
+ private:
+  void render();
+  std::shared_ptr<const Mesh> mesh_;
+  OrbitView view_;
+  Eigen::Vector2d pan_ = Eigen::Vector2d::Zero();
+  double zoom_ = 1.0;
+  QImage image_;
+  QPointF last_;
+  double render_ms_ = 0.0;
+};
+
+// The camera Extract uses for a view, pan and zoom at the given size.
+Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2d& pan, double zoom,
+                   int width, int height);
+
+}  // namespace suiboku::ui
