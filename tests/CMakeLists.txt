@@ -86,4 +86,13 @@ if(SUIBOKU_BUILD_TESTS)
   add_test(NAME suiboku_ui_tests COMMAND suiboku_ui_tests)
   set_tests_properties(suiboku_ui_tests PROPERTIES TIMEOUT 600
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+  # --help and --version print and exit without a display (and without opening a window).
+  add_test(NAME suiboku_gui_version COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
+    $<TARGET_FILE:suiboku> --version)
+  set_tests_properties(suiboku_gui_version PROPERTIES
+    PASS_REGULAR_EXPRESSION "^suiboku ${PROJECT_VERSION}\n$" TIMEOUT 30)
+  add_test(NAME suiboku_gui_help COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
+    $<TARGET_FILE:suiboku> --help)
+  set_tests_properties(suiboku_gui_help PROPERTIES
+    PASS_REGULAR_EXPRESSION "Usage: .*suiboku \\[options\\] \\[FILE\\]" TIMEOUT 30)
 endif()

@@ -390,8 +390,13 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 }
 
 void MainWindow::dropEvent(QDropEvent* e) {
-  const auto urls = e->mimeData()->urls();
-  if (!urls.isEmpty() && urls.front().isLocalFile()) open_path(urls.front().toLocalFile());
+  if (open_dropped(*e->mimeData())) e->acceptProposedAction();
+}
+
+bool MainWindow::open_dropped(const QMimeData& data) {
+  for (const QUrl& u : data.urls())
+    if (u.isLocalFile()) return open_path(u.toLocalFile());
+  return false;
 }
 
 }  // namespace suiboku::ui

@@ -9,6 +9,7 @@
 #include <QActionGroup>
 #include <QComboBox>
 #include <QMainWindow>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTimer>
@@ -42,6 +43,8 @@ class MainWindow : public QMainWindow {
   // A leftover autosave from a session that did not end cleanly, if any.
   static QString pending_recovery();
   bool recover(const QString& autosave);
+  // What a drop on the window opens: the first local file among the dropped URLs.
+  bool open_dropped(const QMimeData& data);
 
   Document& document() { return doc_; }
   StrokeCanvas* canvas() { return canvas_; }

@@ -4,3 +4,11 @@ add_executable(suiboku_bench bench_lines.cpp bench_simplifier.cpp bench_vectoriz
 target_link_libraries(suiboku_bench PRIVATE suiboku_test_support suiboku_dobot benchmark::benchmark)
 add_dependencies(suiboku_bench dobot-sim)
 target_compile_options(suiboku_bench PRIVATE ${SUIBOKU_WARNINGS})
+
+# The desktop application's responsiveness (its own main: a QApplication on the offscreen
+# platform).
+add_executable(suiboku_ui_bench bench_ui.cpp)
+set_target_properties(suiboku_ui_bench PROPERTIES AUTOMOC ON)
+target_link_libraries(suiboku_ui_bench PRIVATE suiboku_ui suiboku_test_support Qt6::Test
+  benchmark::benchmark)
+target_compile_options(suiboku_ui_bench PRIVATE ${SUIBOKU_WARNINGS})

@@ -1,6 +1,9 @@
 // The real widgets on the offscreen platform (QtTest): open the bunny, extract, edit with
 // synthesized mouse events, sliders, undo / redo back to the exact states, save and reopen,
 // export, autosave and recovery.
+#include <QComboBox>
+#include <QDropEvent>
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -90,6 +93,16 @@ class MainWindowTest : public QObject {
     QVERIFY(!w_->document().layers().shaded.empty());
     QVERIFY(w_->document().can_split());
     QVERIFY(!w_->preview()->image().isNull());
+  }
+
+  void extractCanBeCancelled() {
+    QSignalSpy cancelled(w_->extract_job(), &ExtractJob::cancelled);
+    const StrokeSet before = strokes();
+    w_->extract();
+    QVERIFY(w_->extract_job()->running());
+    w_->extract_job()->cancel();
+    QVERIFY(cancelled.wait(60000));
+    QVERIFY(strokes() == before);  // the painting is untouched
   }
 
   void orbitsTheModelAndExtractsTheNewView() {
@@ -226,6 +239,42 @@ class MainWindowTest : public QObject {
     undo->undo();
     QVERIFY(strokes() == before);
     undo->redo();
+  }
+
+  void theStylePanelRestylesTheSelectionInOneStep() {
+    use(Tool::Select);
+    std::optional<Eigen::Vector2f> at;
+    std::uint64_t id = 0;
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked && (at = clear_point(strokes(), s, 8))) {
+        id = s.id;
+        break;
+      }
+    QVERIFY(at);
+    click(*at);
+    QCOMPARE(w_->canvas()->selection().size(), std::size_t{1});
+    QUndoStack* undo = w_->document().undo_stack();
+    const int steps = undo->count();
+    const StrokeSet before = strokes();
+    QComboBox* ink = w_->style_panel()->ink_combo();
+    ink->setCurrentIndex(ink->findData(static_cast<int>(InkStyle::Kasure)));
+    QCOMPARE(undo->count(), steps + 1);
+    for (const Stroke& s : strokes().strokes)  // only the selected stroke changed
+      QCOMPARE(s.style.ink == InkStyle::Kasure, s.id == id);
+    undo->undo();
+    QVERIFY(strokes() == before);
+    w_->canvas()->clear_selection();
+  }
+
+  void opensAProjectDroppedOnTheWindow() {
+    const QString file = dir_.filePath("dropped.suiboku");
+    QVERIFY(w_->save_to(file));
+    MainWindow other;
+    QMimeData data;
+    data.setUrls({QUrl::fromLocalFile(file)});
+    QVERIFY(other.open_dropped(data));
+    QCOMPARE(other.document().file(), std::filesystem::path(file.toStdString()));
+    QVERIFY(other.document().strokes() == strokes());
   }
 
   void savesReopensExportsAndRecovers() {
