@@ -11,4 +11,14 @@ float polyline_length(const Polyline2D& line) {
   return length;
 }
 
+Eigen::Vector2f snap_to_points(const std::vector<Polyline2D>& lines, const Eigen::Vector2f& p,
+                               float tolerance) {
+  float best = tolerance;
+  Eigen::Vector2f out = p;
+  for (const Polyline2D& l : lines)
+    for (const auto& q : l.points)
+      if (const float d = (q - p).norm(); d < best) best = d, out = q;
+  return out;
+}
+
 }  // namespace suiboku

@@ -18,4 +18,9 @@ struct Polyline2D {
 // Length in pixels (the closing segment included for loops).
 float polyline_length(const Polyline2D& line);
 
+// The polylines' point nearest to `p` if one lies within `tolerance`, else `p` (snapping a click
+// to the model's lines).
+Eigen::Vector2f snap_to_points(const std::vector<Polyline2D>& lines, const Eigen::Vector2f& p,
+                               float tolerance);
+
 }  // namespace suiboku

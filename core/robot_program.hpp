@@ -72,6 +72,10 @@ struct ImageToRobot {
     return {s * (px.y() - centroid_px.y()) + origin_mm.x(),
             s * (px.x() - centroid_px.x()) + origin_mm.y()};
   }
+  Eigen::Vector2d unmap(const Eigen::Vector2d& robot_xy) const {  // map's inverse
+    return {(robot_xy.y() - origin_mm.y()) / s + centroid_px.x(),
+            (robot_xy.x() - origin_mm.x()) / s + centroid_px.y()};
+  }
 };
 struct RobotProgram {
   std::vector<Motion> motions;

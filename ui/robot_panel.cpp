@@ -245,10 +245,7 @@ void RobotPanel::show_progress(const dobot::DrawProgress& p, int done, int strok
                        .arg(static_cast<int>(std::ceil(p.estimated_left_s))));
   if (!program_) return;
   // The arm over the preview: robot → image pixels (the plan's map, inverted) → the paper.
-  const ImageToRobot& m = program_->image_map;
-  const Eigen::Vector2f px(
-      static_cast<float>((arm.y() - m.origin_mm.y()) / m.s + m.centroid_px.x()),
-      static_cast<float>((arm.x() - m.origin_mm.x()) / m.s + m.centroid_px.y()));
+  const Eigen::Vector2f px = program_->image_map.unmap(arm.head<2>()).cast<float>();
   const Project& pr = doc_.project();
   const Eigen::Vector2f mm =
       fit_image_to_paper(pr.camera.width, pr.camera.height, pr.painting.paper).map(px);

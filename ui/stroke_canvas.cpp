@@ -89,13 +89,7 @@ std::optional<std::uint64_t> StrokeCanvas::hit(const QPointF& w) const {
 }
 
 Eigen::Vector2f StrokeCanvas::snapped(const Eigen::Vector2f& p) const {
-  // Snap to the model's lines (the vectorizer's polylines) when close.
-  float best = kHitPx / static_cast<float>(scale());
-  Eigen::Vector2f out = p;
-  for (const Polyline2D& l : doc_.project().polylines)
-    for (const auto& q : l.points)
-      if (const float d = (q - p).norm(); d < best) best = d, out = q;
-  return out;
+  return snap_to_points(doc_.project().polylines, p, kHitPx / static_cast<float>(scale()));
 }
 
 void StrokeCanvas::reset_gesture() {

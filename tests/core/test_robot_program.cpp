@@ -123,3 +123,10 @@ TEST(RobotProgram, UnsafeTargetsAreRefusedWholeWithTheStrokeNamed) {
     EXPECT_NE(std::string(e.what()).find("unreachable"), std::string::npos) << e.what();
   }
 }
+
+TEST(ImageToRobot, UnmapInvertsMap) {
+  const RobotProgram p = plan_program(wavy_strokes(InkStyle::NoutanThick, 2), Calibration{});
+  for (const Eigen::Vector2d& px :
+       {Eigen::Vector2d(0, 0), Eigen::Vector2d(100, 80), Eigen::Vector2d(412.5, -3.25)})
+    EXPECT_LT((p.image_map.unmap(p.image_map.map(px)) - px).norm(), 1e-9);
+}

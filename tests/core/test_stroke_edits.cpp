@@ -180,3 +180,10 @@ TEST(StrokeEdits, SplitKeepsPicksStylesAndDrawnStrokes) {
     EXPECT_EQ(s.strokes[5].style, StrokeStyle{});
   });
 }
+
+TEST(Polyline2D, SnapsToTheNearestPointWithinTheTolerance) {
+  const std::vector<Polyline2D> lines{{{{0, 0}, {10, 0}}, false}, {{{10, 3}, {20, 3}}, false}};
+  EXPECT_EQ(snap_to_points(lines, {9.0f, 1.0f}, 3.0f), Eigen::Vector2f(10, 0));
+  EXPECT_EQ(snap_to_points(lines, {10.0f, 2.2f}, 3.0f), Eigen::Vector2f(10, 3));
+  EXPECT_EQ(snap_to_points(lines, {5.0f, 5.0f}, 3.0f), Eigen::Vector2f(5, 5));  // none close
+}
