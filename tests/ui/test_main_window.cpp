@@ -7,6 +7,8 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -241,6 +243,30 @@ class MainWindowTest : public QObject {
     undo->redo();
   }
 
+  void aMouseDragOnTheMuSliderIsOneStep() {
+    QSlider* mu = w_->style_panel()->mu_slider();
+    QUndoStack* undo = w_->document().undo_stack();
+    const int steps = undo->index();
+    const StrokeSet before = strokes();
+    QStyleOptionSlider opt;
+    opt.initFrom(mu);
+    opt.orientation = mu->orientation();
+    opt.minimum = mu->minimum();
+    opt.maximum = mu->maximum();
+    opt.sliderPosition = mu->sliderPosition();
+    opt.sliderValue = mu->value();
+    const QPoint handle =
+        mu->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, mu).center();
+    QTest::mousePress(mu, Qt::LeftButton, {}, handle);
+    for (int dx = 10; dx <= 60; dx += 10) QTest::mouseMove(mu, handle + QPoint(dx, 0));
+    QTest::mouseRelease(mu, Qt::LeftButton, {}, handle + QPoint(60, 0));
+    QVERIFY(mu->value() > 160);
+    QCOMPARE(w_->document().project().options.vectorize.mu, static_cast<float>(mu->value()));
+    QCOMPARE(undo->index(), steps + 1);  // the whole drag: one step
+    undo->undo();
+    QVERIFY(strokes() == before);
+  }
+
   void theStylePanelRestylesTheSelectionInOneStep() {
     use(Tool::Select);
     std::optional<Eigen::Vector2f> at;
@@ -254,11 +280,11 @@ class MainWindowTest : public QObject {
     click(*at);
     QCOMPARE(w_->canvas()->selection().size(), std::size_t{1});
     QUndoStack* undo = w_->document().undo_stack();
-    const int steps = undo->count();
+    const int steps = undo->index();
     const StrokeSet before = strokes();
     QComboBox* ink = w_->style_panel()->ink_combo();
     ink->setCurrentIndex(ink->findData(static_cast<int>(InkStyle::Kasure)));
-    QCOMPARE(undo->count(), steps + 1);
+    QCOMPARE(undo->index(), steps + 1);
     for (const Stroke& s : strokes().strokes)  // only the selected stroke changed
       QCOMPARE(s.style.ink == InkStyle::Kasure, s.id == id);
     undo->undo();
