@@ -74,6 +74,12 @@ ExtractJob::ExtractJob(QObject* parent) : QObject(parent) {
   });
 }
 
+ExtractJob::~ExtractJob() {
+  watcher_.disconnect(this);
+  watcher_.cancel();
+  watcher_.waitForFinished();
+}
+
 void ExtractJob::start(const ExtractRequest& request) {
   error_.clear();
   watcher_.setFuture(QtConcurrent::run([this, request](QPromise<std::shared_ptr<Extraction>>& p) {

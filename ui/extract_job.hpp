@@ -37,6 +37,7 @@ class ExtractJob : public QObject {
 
  public:
   explicit ExtractJob(QObject* parent = nullptr);
+  ~ExtractJob() override;  // cancels and waits: the worker refers to this object
   void start(const ExtractRequest& request);
   void cancel();
   bool running() const { return watcher_.isRunning(); }

@@ -127,6 +127,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   update_title();
 }
 
+MainWindow::~MainWindow() {
+  job_.cancel();
+  qDeleteAll(findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly));
+  delete takeCentralWidget();
+}
+
 QAction* MainWindow::tool_action(Tool t) {
   for (QAction* a : tools_->actions())
     if (a->data().toInt() == static_cast<int>(t)) return a;

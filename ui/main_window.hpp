@@ -30,6 +30,8 @@ class MainWindow : public QMainWindow {
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  // The widgets go first: they refer to the document, a member that outlives them otherwise not.
+  ~MainWindow() override;
   // A mesh (.ply, .obj, … — extracted at once) or a project (.suiboku). False, with a message
   // box unless `quiet`, when it cannot be opened.
   bool open_path(const QString& path, bool quiet = false);
