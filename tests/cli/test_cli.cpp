@@ -531,6 +531,23 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
       {"plan x.suiboku --calibration " + garbage + " -o " + out, 1, "garbage.obj: not valid JSON"},
       {"info " + dir.write("bad.suiboku", "{\"suiboku_project\": 7}").string(), 1,
        "suiboku_project: version 7 is newer"},
+      {"draw " + dir.write("newer.json", "{\"suiboku_program\": 2}").string() + " --port /dev/null",
+       1, "newer.json: suiboku_program: version 2 is newer"},
+      {"draw " +
+           dir.write("badmotion.json",
+                     R"({"suiboku_program": 1, "summary": {"strokes": 0, "dips": 0,)"
+                     R"( "drawn_mm": 0, "travel_mm": 0, "pen_up_travel_artist_order_mm": 0,)"
+                     R"( "pen_up_travel_travel_order_mm": 0, "estimated_time_s": 0,)"
+                     R"( "scale_mm_per_px": 1}, "image_map": {"scale_mm_per_px": 1,)"
+                     R"( "centroid_px": [0, 0], "origin_mm": [0, 0]}, "motions": [{"kind":)"
+                     R"( "travel", "target": [400, 0, 30], "speed_mm_s": 100, "duration_s": 1,)"
+                     R"( "stroke": 0, "action": "A_tran"}]})")
+               .string() +
+           " --port /dev/null",
+       1, "badmotion.json: motion 0 (travel) at (400, 0, 30): unreachable"},
+      {"draw " + dir.write("ok.suiboku.json", "{\"suiboku_program\": 1}").string() +
+           " --port /dev/null",
+       1, "ok.suiboku.json: summary: missing"},
   };
   for (const Case& c : cases) {
     const CliRun r = cli(c.args);
