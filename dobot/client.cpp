@@ -147,8 +147,14 @@ void DobotClient::sync_index() {
       if (executed_ == before) continue;  // never taken: queue it again
       last_index_ = executed_;
     }
-    while (executed_index() < last_index_)
+    const auto start = Clock::now();
+    while (executed_index() < last_index_) {
+      if (std::chrono::duration<double>(Clock::now() - start).count() > options_.stall_s) {
+        throw_if_alarm("after connecting");
+        throw Error("the Dobot does not execute its queue (a WAIT of 0 ms did not finish)");
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_ms));
+    }
     return;
   }
   throw Error("the Dobot would not take a first queued command");
