@@ -30,6 +30,7 @@ add_library(suiboku_core STATIC
   polyline2d.cpp
   polylines_io.cpp
   project.cpp
+  project_painting.cpp
   raster.cpp
   robot_paper.cpp
   robot_program.cpp

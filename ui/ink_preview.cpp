@@ -2,7 +2,7 @@
 
 #include <QPainter>
 
-#include "core/brush_stroke.hpp"
+#include "core/project_painting.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {
@@ -22,17 +22,12 @@ void InkPreview::render() {
   QElapsedTimer t;
   t.start();
   const Project& p = doc_.project();
-  PaintingOptions o;
-  o.paper = p.painting.paper;
-  o.seed = p.painting.seed;
-  o.dpi = 100.0f;  // 787 px across the default 200 mm sheet
+  const PaintingOptions o = painting_options(p, 100.0f);  // 787 px across the default 200 mm sheet
   if (!renderer_ || !(o.paper == options_.paper) || o.seed != options_.seed) {
     renderer_ = std::make_unique<InkRenderer>(o);
     options_ = o;
   }
-  const int w = std::max(p.camera.width, 1), h = std::max(p.camera.height, 1);
-  const auto strokes =
-      brush_strokes(p.strokes, fit_image_to_paper(w, h, p.painting.paper), {}, p.painting.ink);
+  const auto strokes = painting_strokes(p);
   image_ = to_qimage(renderer_->render(strokes));
   render_ms_ = static_cast<double>(t.nsecsElapsed()) / 1e6;
   update();

@@ -14,11 +14,11 @@
 #include <QStatusBar>
 #include <QToolBar>
 
-#include "core/brush_stroke.hpp"
 #include "core/error.hpp"
 #include "core/image_io.hpp"
 #include "core/ink_painting.hpp"
 #include "core/painting_svg.hpp"
+#include "core/project_painting.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -291,13 +291,7 @@ bool MainWindow::save_to(const QString& path) {
 bool MainWindow::export_png(const QString& path) {
   try {
     const Project& p = doc_.project();
-    PaintingOptions o;
-    o.paper = p.painting.paper;
-    o.seed = p.painting.seed;
-    const auto strokes = brush_strokes(
-        p.strokes, fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper), {},
-        p.painting.ink);
-    write_png(path.toStdString(), render_painting(strokes, o));
+    write_png(path.toStdString(), render_painting(painting_strokes(p), painting_options(p)));
     return true;
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString::fromStdString(e.what()));
@@ -308,13 +302,7 @@ bool MainWindow::export_png(const QString& path) {
 bool MainWindow::export_svg(const QString& path) {
   try {
     const Project& p = doc_.project();
-    const auto strokes = brush_strokes(
-        p.strokes, fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper), {},
-        p.painting.ink);
-    PaintingOptions o;
-    o.paper = p.painting.paper;
-    o.seed = p.painting.seed;
-    save_painting_svg(path.toStdString(), strokes, o);
+    save_painting_svg(path.toStdString(), painting_strokes(p), painting_options(p));
     return true;
   } catch (const std::exception& e) {
     statusBar()->showMessage(QString::fromStdString(e.what()));

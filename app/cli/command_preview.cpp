@@ -9,6 +9,7 @@
 #include "core/ink_painting.hpp"
 #include "core/painting_svg.hpp"
 #include "core/project.hpp"
+#include "core/project_painting.hpp"
 
 namespace suiboku::cli {
 
@@ -16,15 +17,11 @@ int run_preview(int argc, char** argv) {
   const Arguments args(argc, argv, 2, {{"-o", true}, {"--dpi", true}, {"--svg", true}});
   if (args.positional().size() != 1) throw UsageError("preview needs exactly one PROJECT file");
   const std::string out = args.required("-o");
-  PaintingOptions options;
-  options.dpi = static_cast<float>(args.number("--dpi", 10.0, 1200.0).value_or(options.dpi));
+  const double dpi = args.number("--dpi", 10.0, 1200.0).value_or(PaintingOptions{}.dpi);
   const LoadedProject loaded = load_project(args.positional()[0]);
   for (const std::string& w : loaded.warnings) std::cerr << "suiboku-cli: warning: " << w << '\n';
-  const Project& p = loaded.project;
-  options.paper = p.painting.paper;
-  options.seed = p.painting.seed;
-  const ImageToPaper to_paper = fit_image_to_paper(p.camera.width, p.camera.height, options.paper);
-  const std::vector<BrushStroke> strokes = brush_strokes(p.strokes, to_paper, {}, p.painting.ink);
+  const PaintingOptions options = painting_options(loaded.project, static_cast<float>(dpi));
+  const std::vector<BrushStroke> strokes = painting_strokes(loaded.project);
   const cv::Mat painting = InkRenderer(options).render(strokes);
   write_png(out, painting);
   if (const auto svg = args.value("--svg")) save_painting_svg(*svg, strokes, options);
