@@ -99,16 +99,33 @@ TEST(DobotSim, SpeaksTheProtocolOverAPtyAndTracesWhatItExecuted) {
   }
 }
 
-TEST(DobotSim, BadOptionsExitWithStatusTwo) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDERR_FILENO);
-    execl(SUIBOKU_DOBOT_SIM, SUIBOKU_DOBOT_SIM, "--time-scale", "fast", nullptr);
-    _exit(127);
+TEST(DobotSim, BadOptionsAreClearErrorsNamingTheFlagOrFile) {
+  suiboku::test::TempDir dir;
+  const std::string bad_cal = dir.write("cal.json", R"({"suiboku_calibration": 1})").string();
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"--time-scale fast", 2, "--time-scale: 'fast' must be a number in"},
+      {"--corrupt-rate 2", 2, "--corrupt-rate: '2' must be a number in"},
+      {"--reply-delay 5:1", 2, "--reply-delay: MAX_MS must not be below MIN_MS"},
+      {"--queue-full maybe", 2, "--queue-full: 'maybe' must be no-ack or ack-drop"},
+      {"--time-scale", 2, "--time-scale needs a value"},
+      {"--teleport", 2, "unknown option --teleport"},
+      {"--calibration " + dir.file("none.json").string(), 1, "none.json: no such file"},
+      {"--calibration " + bad_cal, 1, "cal.json"},
+  };
+  for (const Case& c : cases) {
+    const std::string cmd = std::string(SUIBOKU_DOBOT_SIM) + " " + c.args + " 2>&1";
+    FILE* pipe = ::popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buf[512];
+    while (const std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    const int st = ::pclose(pipe);
+    EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, c.status) << c.args << "\n" << out;
+    EXPECT_NE(out.find(c.message), std::string::npos) << c.args << "\n" << out;
   }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  EXPECT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
 }
