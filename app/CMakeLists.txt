@@ -1,21 +1,5 @@
-add_executable(suiboku-cli
-  cli/main.cpp
-  cli/arguments.cpp
-  cli/camera_options.cpp
-  cli/command_lines.cpp
-  cli/command_render.cpp
-  cli/command_simplify.cpp
-  cli/command_training_pairs.cpp
-  cli/command_vectorize.cpp
-  cli/command_paint.cpp
-  cli/command_info.cpp
-  cli/command_preview.cpp
-  cli/command_style_sheet.cpp
-  cli/command_plan.cpp
-  cli/plan_options.cpp
-  cli/command_draw.cpp
-  cli/command_ports.cpp
-)
+file(GLOB SUIBOKU_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(suiboku-cli ${SUIBOKU_CLI_SOURCES})
 target_link_libraries(suiboku-cli PRIVATE suiboku_core suiboku_dobot)
 target_compile_definitions(suiboku-cli PRIVATE
   SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"

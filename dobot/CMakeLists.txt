@@ -1,15 +1,5 @@
-add_library(suiboku_dobot STATIC
-  protocol.cpp
-  pty.cpp
-  sim_engine.cpp
-  sim_faults.cpp
-  sim_painter.cpp
-  sim_session.cpp
-  transport.cpp
-  client.cpp
-  draw_session.cpp
-  program_frames.cpp
-)
+file(GLOB SUIBOKU_DOBOT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(suiboku_dobot STATIC ${SUIBOKU_DOBOT_SOURCES})
 target_include_directories(suiboku_dobot PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_dobot PUBLIC suiboku_core PRIVATE PkgConfig::SERIALPORT
   nlohmann_json::nlohmann_json)

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <thread>
 
-#include "core/error.hpp"
-#include "core/resume.hpp"
+#include "core/base/error.hpp"
+#include "core/robot/resume.hpp"
 
 namespace suiboku::dobot {
 namespace {

@@ -5,7 +5,7 @@
 // max_in_flight commands taken and not yet executed (last taken index − GetQueuedCmdCurrentIndex,
 // polled every poll_ms), never above the queue's capacity.
 //
-// No loss, no duplicates (shared/reference/dobot-magician.md §4): the link may drop, corrupt or
+// No loss, no duplicates (docs/dobot-magician.md): the link may drop, corrupt or
 // delay bytes, so
 //   - after a timeout the client resynchronises: it sends a marker request (cycling through four
 //     harmless gets with distinct IDs) and discards everything until the marker's reply — the
@@ -23,8 +23,8 @@
 #include <functional>
 #include <string>
 
-#include "core/calibration.hpp"
-#include "core/robot_program.hpp"
+#include "core/robot/calibration.hpp"
+#include "core/robot/robot_program.hpp"
 #include "dobot/program_frames.hpp"
 #include "dobot/protocol.hpp"
 #include "dobot/transport.hpp"

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "core/atomic_file.hpp"
-#include "core/draw_journal.hpp"
-#include "core/error.hpp"
-#include "core/file_hash.hpp"
-#include "core/resume.hpp"
-#include "core/text_file.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/robot/draw_journal.hpp"
+#include "core/base/error.hpp"
+#include "core/io/file_hash.hpp"
+#include "core/robot/resume.hpp"
+#include "core/io/text_file.hpp"
 
 namespace suiboku::dobot {
 namespace {

@@ -1,16 +1,16 @@
 // One drawing, journalled and resumable (what `suiboku-cli draw` and the GUI's robot panel both
 // run): a RobotProgram drawn through DobotClient (dobot/client.hpp) with the journal
-// (core/draw_journal.hpp) written atomically at the start, after each finished stroke and at the
+// (core/robot/draw_journal.hpp) written atomically at the start, after each finished stroke and at the
 // end; with `resume`, the journal's program continued after waiting for the arm and reading how
-// far it got (core/resume.hpp).
+// far it got (core/robot/resume.hpp).
 #pragma once
 
 #include <filesystem>
 #include <functional>
 #include <string>
 
-#include "core/calibration.hpp"
-#include "core/robot_program.hpp"
+#include "core/robot/calibration.hpp"
+#include "core/robot/robot_program.hpp"
 #include "dobot/client.hpp"
 
 namespace suiboku::dobot {

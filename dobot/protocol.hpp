@@ -1,4 +1,4 @@
-// The Dobot Magician serial protocol (shared/reference/dobot-magician.md §1): frames
+// The Dobot Magician serial protocol (docs/dobot-magician.md): frames
 //   AA AA | Len | ID | Ctrl | Params (Len − 2 bytes) | Checksum
 // with Ctrl bit 0 = rw (1 write) and bit 1 = isQueued, little-endian packed params, and the
 // checksum the two's complement of the 8-bit sum of ID, Ctrl and the params. Len < 0xAA.

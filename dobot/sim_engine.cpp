@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/trapezoid.hpp"
+#include "core/robot/trapezoid.hpp"
 
 namespace suiboku::dobot {
 namespace {

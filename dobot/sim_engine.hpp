@@ -1,5 +1,5 @@
 // The simulated Dobot's engine (no I/O: dobot-sim wraps it in a pseudo-terminal): it behaves like
-// the device, not like Suiboku's client (shared/reference/dobot-magician.md §1.4–1.9):
+// the device, not like Suiboku's client (docs/dobot-magician.md):
 //   - every well-formed frame is answered exactly once, echoing ID and Ctrl; bad checksums are
 //     dropped silently (FrameParser);
 //   - queued sets get 64-bit indices (from 1) and go into a finite queue (default 32) that runs
@@ -13,7 +13,7 @@
 //     moved to) and stop the queue until ClearAllAlarmsState (ID 20 with rw, or ID 21);
 //   - GetPose reports forward kinematics of the current joints with the tool bias;
 //   - tolerated variants: a 14-byte SetCPCmd, an empty SetHOMECmd, clear alarms as ID 21.
-// Motions run in simulated time (advance()) with the trapezoidal model of core/trapezoid.hpp:
+// Motions run in simulated time (advance()) with the trapezoidal model of core/robot/trapezoid.hpp:
 // PTP moves at the PTP coordinate velocity × common ratio; consecutive CP commands in the queue
 // blend into one run timed as one trapezoid over its length (the controller's look-ahead), at the
 // CP command's velocity field when set, else the CP params' junction velocity. CP commands that
@@ -28,7 +28,7 @@
 #include <span>
 #include <vector>
 
-#include "core/kinematics.hpp"
+#include "core/robot/kinematics.hpp"
 #include "dobot/protocol.hpp"
 
 namespace suiboku::dobot {

@@ -1,5 +1,5 @@
 // Faults between the simulated Dobot and its link, to test clients against what a real cable and
-// controller do (shared/reference/dobot-magician.md §4): bytes dropped or corrupted in either
+// controller do (docs/dobot-magician.md): bytes dropped or corrupted in either
 // direction at given rates, replies delayed by a random time in [min, max] — still in order, as
 // the controller answers frames one after the other — so a reply can come after the client has
 // given up on it. Bit errors are isolated (corrupt_min_gap), as on a noisy line. Disconnects and

@@ -1,7 +1,7 @@
 // The simulated arm's brush and paper: the tip's path as the simulated Dobot executed it
 // (dobot/sim_engine.hpp's trace: each command's start and end position and time) turned into ink
-// on the calibrated sheet with the same brush model as the planner (core/brush_model.hpp) and the
-// same renderer as the digital preview (core/ink_painting.hpp).
+// on the calibrated sheet with the same brush model as the planner (core/ink/brush_model.hpp) and the
+// same renderer as the digital preview (core/ink/ink_painting.hpp).
 //
 //   - in an ink stone (tip below its surface, within its radius) the brush soaks ink at the depth
 //     ratio λ = depth / L_brush for the time it stays;
@@ -12,16 +12,16 @@
 // The path is followed in steps of at most step_mm and step_s, straight between a command's end
 // points and at uniform speed within it (the trapezoid changes when, not where).
 //
-//   paper: robot_paper_layout(calibration) (core/robot_paper.hpp), strokes in its millimetres
+//   paper: robot_paper_layout(calibration) (core/robot/robot_paper.hpp), strokes in its millimetres
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
-#include "core/brush_model.hpp"
-#include "core/brush_stroke.hpp"
-#include "core/calibration.hpp"
-#include "core/descent_fit.hpp"
+#include "core/ink/brush_model.hpp"
+#include "core/ink/brush_stroke.hpp"
+#include "core/robot/calibration.hpp"
+#include "core/robot/descent_fit.hpp"
 
 namespace suiboku::dobot {
 

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "core/atomic_file.hpp"
-#include "core/error.hpp"
-#include "core/image_io.hpp"
-#include "core/ink_painting.hpp"
-#include "core/robot_paper.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/base/error.hpp"
+#include "core/io/image_io.hpp"
+#include "core/ink/ink_painting.hpp"
+#include "core/robot/robot_paper.hpp"
 #include "dobot/pty.hpp"
 
 namespace suiboku::dobot {

@@ -15,7 +15,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/calibration.hpp"
+#include "core/robot/calibration.hpp"
 #include "dobot/sim_engine.hpp"
 #include "dobot/sim_faults.hpp"
 #include "dobot/sim_painter.hpp"
@@ -42,7 +42,7 @@ void run_sim_session(const SimSessionOptions& options, const std::atomic<bool>& 
 // The trace as JSON ("dobot_sim_trace": 1).
 std::string trace_to_json(const std::vector<ExecutedCommand>& trace);
 // The brush strokes the executed commands painted, in paper millimetres
-// (core/robot_paper.hpp).
+// (core/robot/robot_paper.hpp).
 std::vector<BrushStroke> paint_trace(const std::vector<ExecutedCommand>& trace,
                                      const Calibration& calibration,
                                      const SimPainterOptions& options = {});

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git clang-format clang libclang-rt-14-dev
+  build-essential cmake ninja-build pkg-config git ccache clang-format clang libclang-rt-14-dev
   libeigen3-dev libassimp-dev nlohmann-json3-dev libssl-dev
   libopencv-dev libopencv-contrib-dev
   libnlopt-dev libnlopt-cxx-dev libserialport-dev

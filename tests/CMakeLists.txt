@@ -12,42 +12,17 @@ target_compile_definitions(suiboku_test_support PUBLIC
   SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
 
 if(SUIBOKU_BUILD_TESTS)
-  add_executable(suiboku_core_tests
-    core/test_atomic_file.cpp
-    core/test_brush_model.cpp
-    core/test_draw_journal.cpp
-    core/test_calibration.cpp
-    core/test_camera.cpp
-    core/test_corners.cpp
-    core/test_curvature.cpp
-    core/test_line_chaining.cpp
-    core/test_ink_painting.cpp
-    core/test_kinematics.cpp
-    core/test_lines.cpp
-    core/test_mesh.cpp
-    core/test_planning.cpp
-    core/test_project.cpp
-    core/test_raster.cpp
-    core/test_resume.cpp
-    core/test_robot_program.cpp
-    core/test_shading.cpp
-    core/test_silhouette.cpp
-    core/test_simplifier.cpp
-    core/test_stroke_edits.cpp
-    core/test_stroke_fit.cpp
-    core/test_thickness.cpp
-    core/test_training_pairs.cpp
-    core/test_vectorize.cpp
-    core/test_visibility.cpp
-  )
+  # Mirrors core/: tests/core/STAGE/test_MODULE.cpp for core/STAGE/MODULE.hpp.
+  file(GLOB_RECURSE SUIBOKU_CORE_TEST_SOURCES CONFIGURE_DEPENDS
+    ${CMAKE_CURRENT_SOURCE_DIR}/core/*/test_*.cpp)
+  add_executable(suiboku_core_tests ${SUIBOKU_CORE_TEST_SOURCES})
   target_link_libraries(suiboku_core_tests PRIVATE suiboku_test_support GTest::gtest_main
     nlohmann_json::nlohmann_json)
   target_compile_options(suiboku_core_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_core_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(suiboku_dobot_tests dobot/test_protocol.cpp dobot/test_sim_engine.cpp
-    dobot/test_dobot_sim_pty.cpp dobot/test_client.cpp dobot/test_sim_faults.cpp
-    dobot/test_sim_painter.cpp)
+  file(GLOB SUIBOKU_DOBOT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dobot/test_*.cpp)
+  add_executable(suiboku_dobot_tests ${SUIBOKU_DOBOT_TEST_SOURCES})
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
     GTest::gtest_main nlohmann_json::nlohmann_json)
   add_dependencies(suiboku_dobot_tests dobot-sim)
@@ -78,14 +53,20 @@ if(SUIBOKU_BUILD_BENCHMARKS)
 endif()
 
 if(SUIBOKU_BUILD_TESTS)
-  # The desktop application's widgets, driven on the offscreen platform.
-  add_executable(suiboku_ui_tests ui/test_main_window.cpp)
-  set_target_properties(suiboku_ui_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(suiboku_ui_tests PRIVATE suiboku_ui suiboku_test_support Qt6::Test)
-  target_compile_options(suiboku_ui_tests PRIVATE ${SUIBOKU_WARNINGS})
-  add_test(NAME suiboku_ui_tests COMMAND suiboku_ui_tests)
-  set_tests_properties(suiboku_ui_tests PROPERTIES TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+  # The desktop application's widgets, driven on the offscreen platform: one QtTest executable
+  # (and one ctest entry) per tests/ui/test_MODULE.cpp, mirroring ui/MODULE.hpp.
+  file(GLOB SUIBOKU_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
+  foreach(source ${SUIBOKU_UI_TEST_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    set(target suiboku_ui_${name})
+    add_executable(${target} ${source})
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${target} PRIVATE suiboku_ui suiboku_test_support Qt6::Test)
+    target_compile_options(${target} PRIVATE ${SUIBOKU_WARNINGS})
+    add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+  endforeach()
   # --help and --version print and exit without a display (and without opening a window).
   add_test(NAME suiboku_gui_version COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
     $<TARGET_FILE:suiboku> --version)

@@ -1,16 +1,6 @@
 # The desktop application's widgets (Qt 6): models and widgets over core/ and dobot/, no algorithm.
-add_library(suiboku_ui STATIC
-  document.cpp
-  image_convert.cpp
-  ink_preview.cpp
-  main_window.cpp
-  model_view.cpp
-  robot_panel.cpp
-  stroke_canvas.cpp
-  stroke_edit_command.cpp
-  style_panel.cpp
-  extract_job.cpp
-)
+file(GLOB SUIBOKU_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(suiboku_ui STATIC ${SUIBOKU_UI_SOURCES})
 set_target_properties(suiboku_ui PROPERTIES AUTOMOC ON)
 target_include_directories(suiboku_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_ui PUBLIC suiboku_core suiboku_dobot Qt6::Widgets Qt6::Concurrent)

@@ -1,6 +1,6 @@
 #include "ui/document.hpp"
 
-#include "core/silhouette.hpp"
+#include "core/view/silhouette.hpp"
 #include "ui/stroke_edit_command.hpp"
 
 namespace suiboku::ui {

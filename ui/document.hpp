@@ -1,8 +1,8 @@
-// The open painting: a core Project (core/project.hpp) with what the editor shows beside it — the
+// The open painting: a core Project (core/pipeline/project.hpp) with what the editor shows beside it — the
 // layers of the last extraction (shaded model, rough and simplified drawings, silhouette mask) and
 // its Vectorization, so the splitting ratio μ moves without re-extracting — and the QUndoStack
 // every edit goes through (ui/stroke_edit_command.hpp). No algorithm here: edits are core's
-// (core/stroke_edits.hpp); this class applies them and tells the views.
+// (core/strokes/stroke_edits.hpp); this class applies them and tells the views.
 #pragma once
 
 #include <QObject>
@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "core/project.hpp"
-#include "core/stroke_edits.hpp"
-#include "core/vectorize.hpp"
+#include "core/pipeline/project.hpp"
+#include "core/strokes/stroke_edits.hpp"
+#include "core/vectorize/vectorize.hpp"
 
 namespace suiboku::ui {
 

@@ -3,12 +3,12 @@
 #include <QPromise>
 #include <QtConcurrent>
 
-#include "core/curvature.hpp"
-#include "core/error.hpp"
-#include "core/file_hash.hpp"
-#include "core/mesh_io.hpp"
-#include "core/shading.hpp"
-#include "core/silhouette.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/base/error.hpp"
+#include "core/io/file_hash.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/shading.hpp"
+#include "core/view/silhouette.hpp"
 #include "ui/model_view.hpp"
 
 namespace suiboku::ui {

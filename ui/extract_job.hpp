@@ -1,6 +1,6 @@
 // Extract, in the background (QtConcurrent with a QPromise): mesh → curvature → shaded view →
 // rough lines → simplifier → silhouette → vectorization → strokes with the default picks, as
-// core/paint_pipeline.hpp's stages; progress per stage, cancel between stages. The UI thread only
+// core/pipeline/paint_pipeline.hpp's stages; progress per stage, cancel between stages. The UI thread only
 // starts it and receives the Extraction (ui/document.hpp).
 #pragma once
 
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/camera.hpp"
-#include "core/paint_pipeline.hpp"
+#include "core/view/camera.hpp"
+#include "core/pipeline/paint_pipeline.hpp"
 #include "ui/document.hpp"
 
 namespace suiboku::ui {

@@ -2,7 +2,7 @@
 
 #include <QPainter>
 
-#include "core/project_painting.hpp"
+#include "core/pipeline/project_painting.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {

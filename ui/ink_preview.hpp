@@ -1,5 +1,5 @@
 // The live ink preview (paper §V.B, the editor's right half): the picked strokes painted with the
-// ink model on the project's paper (core/ink_painting.hpp), re-rendered whenever the strokes
+// ink model on the project's paper (core/ink/ink_painting.hpp), re-rendered whenever the strokes
 // change — a few milliseconds, so on the UI thread. While the arm paints, its position (paper
 // millimetres) is drawn over it.
 #pragma once
@@ -9,7 +9,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/ink_painting.hpp"
+#include "core/ink/ink_painting.hpp"
 #include "ui/document.hpp"
 
 namespace suiboku::ui {

@@ -14,11 +14,11 @@
 #include <QStatusBar>
 #include <QToolBar>
 
-#include "core/error.hpp"
-#include "core/image_io.hpp"
-#include "core/ink_painting.hpp"
-#include "core/painting_svg.hpp"
-#include "core/project_painting.hpp"
+#include "core/base/error.hpp"
+#include "core/io/image_io.hpp"
+#include "core/ink/ink_painting.hpp"
+#include "core/ink/painting_svg.hpp"
+#include "core/pipeline/project_painting.hpp"
 
 namespace suiboku::ui {
 namespace {

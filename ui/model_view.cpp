@@ -6,7 +6,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 
-#include "core/shading.hpp"
+#include "core/view/shading.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {

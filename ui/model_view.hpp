@@ -1,4 +1,4 @@
-// The 3D model view: the mesh shaded on the CPU (core/shading.hpp — so it works under Xvfb and
+// The 3D model view: the mesh shaded on the CPU (core/view/shading.hpp — so it works under Xvfb and
 // the offscreen platform), orbited with the left button (azimuth, elevation), zoomed with the
 // wheel, panned with the right or middle button. The viewpoint it shows is what Extract uses.
 //   view()  the orbit; pan() the image-plane shift (a fraction of the image size); zoom() the
@@ -9,8 +9,8 @@
 #include <memory>
 #include <optional>
 
-#include "core/camera.hpp"
-#include "core/mesh.hpp"
+#include "core/view/camera.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace suiboku::ui {
 

@@ -8,7 +8,7 @@
 #include <QStandardPaths>
 #include <QtConcurrent>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 #include "dobot/transport.hpp"
 
 namespace suiboku::ui {

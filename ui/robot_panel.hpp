@@ -19,7 +19,7 @@
 #include <atomic>
 #include <memory>
 
-#include "core/robot_program.hpp"
+#include "core/robot/robot_program.hpp"
 #include "dobot/draw_session.hpp"
 #include "ui/document.hpp"
 #include "ui/ink_preview.hpp"

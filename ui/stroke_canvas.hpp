@@ -1,7 +1,7 @@
 // The stroke editor's canvas (paper §V.A, Fig. 8): a layer of the extraction (shaded model, rough
 // or simplified drawing) under the strokes — picked ones in colour, unpicked outside ones grey,
 // inside ones blue — with the tools as mouse gestures that push core edits
-// (core/stroke_edits.hpp) through the Document:
+// (core/strokes/stroke_edits.hpp) through the Document:
 //   Select  click a stroke (Shift: add / remove)      Pick    click: pick / unpick
 //   Delete  click a stroke                            Merge   click two strokes
 //   Insert  click points (snapped to the model's lines within 6 px), Enter or double-click ends

@@ -1,6 +1,6 @@
 // One QUndoCommand per kind of edit (Qt's undo-framework example):
 //   StrokeEditCommand  a core StrokeEdit (pick, delete, merge, insert, extend, width, style) —
-//                      exact to apply and revert (core/stroke_edits.hpp);
+//                      exact to apply and revert (core/strokes/stroke_edits.hpp);
 //   SplitCommand       a new splitting ratio μ: the polylines and the vectorized strokes.
 // Consecutive commands of one slider drag merge into one step: the merged edit removes what the
 // first removed and inserts what the last inserted, which is exact because each step's removals
@@ -9,7 +9,7 @@
 
 #include <QUndoCommand>
 
-#include "core/stroke_edits.hpp"
+#include "core/strokes/stroke_edits.hpp"
 
 namespace suiboku::ui {
 

@@ -3,7 +3,7 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
 namespace suiboku::ui {
 

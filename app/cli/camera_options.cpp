@@ -1,6 +1,6 @@
 #include "app/cli/camera_options.hpp"
 
-#include "core/camera_io.hpp"
+#include "core/view/camera_io.hpp"
 
 namespace suiboku::cli {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "app/cli/arguments.hpp"
-#include "core/camera.hpp"
-#include "core/mesh.hpp"
+#include "core/view/camera.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace suiboku::cli {
 

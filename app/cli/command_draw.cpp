@@ -4,9 +4,9 @@
 // Draws on a Dobot Magician — a real one on its serial port, or dobot-sim's pseudo-terminal — a
 // project's program (planned as `plan` does) or a program `plan` wrote, after checking every
 // target: an unsafe program sends no byte. Progress and ETA go to stderr. The journal (default
-// INPUT.journal, core/draw_journal.hpp) is written when the drawing starts and after each
+// INPUT.journal, core/robot/draw_journal.hpp) is written when the drawing starts and after each
 // finished stroke; after any interruption `--resume` continues from the first unfinished stroke
-// (core/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm at once.
+// (core/robot/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm at once.
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -15,8 +15,8 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
-#include "core/error.hpp"
-#include "core/text_file.hpp"
+#include "core/base/error.hpp"
+#include "core/io/text_file.hpp"
 #include "dobot/draw_session.hpp"
 
 namespace suiboku::cli {

@@ -6,9 +6,9 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/file_hash.hpp"
-#include "core/mesh_io.hpp"
-#include "core/project.hpp"
+#include "core/io/file_hash.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/pipeline/project.hpp"
 
 namespace suiboku::cli {
 namespace {

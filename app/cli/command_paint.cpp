@@ -2,17 +2,17 @@
 //   [--simplifier neural|none] [--model PATH] [--threshold T] -o PROJECT.suiboku
 //   [--rough OUT.png] [--simplified OUT.png] [--preview OUT.png]
 // The headless Extract: lines → simplifier → vectorize → inside / outside → default picks, saved
-// as a project (core/paint_pipeline.hpp, core/project.hpp).
+// as a project (core/pipeline/paint_pipeline.hpp, core/pipeline/project.hpp).
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
 #include "app/cli/commands.hpp"
-#include "core/file_hash.hpp"
-#include "core/image_io.hpp"
-#include "core/mesh_io.hpp"
-#include "core/paint_pipeline.hpp"
-#include "core/polylines_io.hpp"
-#include "core/project.hpp"
+#include "core/io/file_hash.hpp"
+#include "core/io/image_io.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/pipeline/paint_pipeline.hpp"
+#include "core/vectorize/polylines_io.hpp"
+#include "core/pipeline/project.hpp"
 
 namespace suiboku::cli {
 

@@ -1,15 +1,15 @@
 // suiboku-cli preview PROJECT -o painting.png [--dpi N] [--svg painting.svg]
-// Renders the project's picked strokes as an ink painting on its paper (core/ink_painting.hpp)
-// and, optionally, as a millimetre-sized SVG (core/painting_svg.hpp).
+// Renders the project's picked strokes as an ink painting on its paper (core/ink/ink_painting.hpp)
+// and, optionally, as a millimetre-sized SVG (core/ink/painting_svg.hpp).
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/image_io.hpp"
-#include "core/ink_painting.hpp"
-#include "core/painting_svg.hpp"
-#include "core/project.hpp"
-#include "core/project_painting.hpp"
+#include "core/io/image_io.hpp"
+#include "core/ink/ink_painting.hpp"
+#include "core/ink/painting_svg.hpp"
+#include "core/pipeline/project.hpp"
+#include "core/pipeline/project_painting.hpp"
 
 namespace suiboku::cli {
 

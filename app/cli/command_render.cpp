@@ -3,9 +3,9 @@
 
 #include "app/cli/camera_options.hpp"
 #include "app/cli/commands.hpp"
-#include "core/image_io.hpp"
-#include "core/mesh_io.hpp"
-#include "core/shading.hpp"
+#include "core/io/image_io.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/shading.hpp"
 
 namespace suiboku::cli {
 

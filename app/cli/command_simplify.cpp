@@ -1,12 +1,12 @@
 // suiboku-cli simplify IN.png -o OUT.png [--model PATH] [--threshold T] [--compare SIDE.png]
-// Runs the contour simplifier (core/simplifier.hpp) on a line drawing and writes the binary
+// Runs the contour simplifier (core/simplify/simplifier.hpp) on a line drawing and writes the binary
 // result (black ink on white) for the vectorizer.
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/image_io.hpp"
-#include "core/simplifier.hpp"
+#include "core/io/image_io.hpp"
+#include "core/simplify/simplifier.hpp"
 
 namespace suiboku::cli {
 

@@ -1,5 +1,5 @@
 // suiboku-cli style-sheet -o DIR [--dpi N]
-// Swatches of the ink model (core/ink_painting.hpp), like the paper's Figs. 12, 16 and 17:
+// Swatches of the ink model (core/ink/ink_painting.hpp), like the paper's Figs. 12, 16 and 17:
 //   DIR/ink_styles.png          the same three strokes in Noutan gradient, thick, light, Kasure
 //   DIR/ink_grid_<style>.png    one stroke per cell, dipped ratio λ = 2/12 … 7/12 across,
 //                               dipping time T_dip = 0.5 … 3 s down
@@ -9,9 +9,9 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/error.hpp"
-#include "core/image_io.hpp"
-#include "core/ink_painting.hpp"
+#include "core/base/error.hpp"
+#include "core/io/image_io.hpp"
+#include "core/ink/ink_painting.hpp"
 
 namespace suiboku::cli {
 namespace {

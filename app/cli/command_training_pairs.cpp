@@ -1,15 +1,15 @@
 // suiboku-cli training-pairs MESH --views N [--seed S] [--size PX] [--prefix NAME] -o DIR
 // Writes DIR/NAME_VVV_input.png (rough drawing) and DIR/NAME_VVV_target.png (computed clean
-// drawing) for N random views: the simplifier's training data (core/training_pairs.hpp).
+// drawing) for N random views: the simplifier's training data (core/simplify/training_pairs.hpp).
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/error.hpp"
-#include "core/image_io.hpp"
-#include "core/mesh_io.hpp"
-#include "core/training_pairs.hpp"
+#include "core/base/error.hpp"
+#include "core/io/image_io.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/simplify/training_pairs.hpp"
 
 namespace suiboku::cli {
 

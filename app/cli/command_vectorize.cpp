@@ -1,13 +1,13 @@
 // suiboku-cli vectorize IN.png [--mu 160] [--min-length PX] -o POLYLINES.json [--preview OUT.png]
 // Vectorizes a binary contour drawing (the simplifier's output; ink below 128) into polylines
-// split at He–Yung corners (core/vectorize.hpp).
+// split at He–Yung corners (core/vectorize/vectorize.hpp).
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/image_io.hpp"
-#include "core/polylines_io.hpp"
-#include "core/vectorize.hpp"
+#include "core/io/image_io.hpp"
+#include "core/vectorize/polylines_io.hpp"
+#include "core/vectorize/vectorize.hpp"
 
 namespace suiboku::cli {
 

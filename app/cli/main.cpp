@@ -5,7 +5,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/error.hpp"
+#include "core/base/error.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "app/cli/arguments.hpp"
-#include "core/calibration.hpp"
-#include "core/project.hpp"
-#include "core/robot_program.hpp"
+#include "core/robot/calibration.hpp"
+#include "core/pipeline/project.hpp"
+#include "core/robot/robot_program.hpp"
 
 namespace suiboku::cli {
 

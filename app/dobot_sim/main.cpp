@@ -11,8 +11,8 @@
 #include <iostream>
 #include <string>
 
-#include "core/calibration.hpp"
-#include "core/error.hpp"
+#include "core/robot/calibration.hpp"
+#include "core/base/error.hpp"
 #include "dobot/sim_session.hpp"
 
 namespace {

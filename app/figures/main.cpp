@@ -9,11 +9,11 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "core/descent_fit.hpp"
-#include "core/error.hpp"
-#include "core/image_io.hpp"
-#include "core/stroke_fit.hpp"
-#include "core/trapezoid.hpp"
+#include "core/robot/descent_fit.hpp"
+#include "core/base/error.hpp"
+#include "core/io/image_io.hpp"
+#include "core/robot/stroke_fit.hpp"
+#include "core/robot/trapezoid.hpp"
 
 using namespace suiboku;
 

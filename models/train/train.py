@@ -37,7 +37,7 @@ CGAL_DATA = "/usr/share/doc/libcgal-dev/data.tar.gz"
 RESERVED = {"armadillo", "ChineseDragon-10kv", "mannequin-devil", "lion-head", "homer", "man"}
 
 # ---------------------------------------------------------------------------------------------
-# The network: Simo-Serra et al.'s layer table (shared/reference/simplifier.md §1), channels ÷ 8.
+# The network: Simo-Serra et al.'s layer table (Simo-Serra et al. 2016), channels ÷ 8.
 
 
 def layer_table(div):

@@ -3,7 +3,7 @@
 // processes, not the simulated arm, set the pace. One iteration streams 256 commands.
 #include <benchmark/benchmark.h>
 
-#include "core/calibration.hpp"
+#include "core/robot/calibration.hpp"
 #include "dobot/client.hpp"
 #include "tests/support/sim_process.hpp"
 

@@ -3,9 +3,9 @@
 // default-view vectorization, all picked, the first 50, in every style in turn.
 #include <benchmark/benchmark.h>
 
-#include "core/ink_painting.hpp"
-#include "core/mesh_io.hpp"
-#include "core/paint_pipeline.hpp"
+#include "core/ink/ink_painting.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/pipeline/paint_pipeline.hpp"
 
 using namespace suiboku;
 

@@ -3,9 +3,9 @@
 // the picked strokes (so the median is per stroke), and the whole robot program.
 #include <benchmark/benchmark.h>
 
-#include "core/mesh_io.hpp"
-#include "core/paint_pipeline.hpp"
-#include "core/robot_program.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/pipeline/paint_pipeline.hpp"
+#include "core/robot/robot_program.hpp"
 
 using namespace suiboku;
 

@@ -3,12 +3,12 @@
 // "Steady" every later one. OpenCV uses all cores (2 here).
 #include <benchmark/benchmark.h>
 
-#include "core/curvature.hpp"
-#include "core/lines.hpp"
-#include "core/mesh_io.hpp"
-#include "core/raster.hpp"
-#include "core/simplifier.hpp"
-#include "core/visibility.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/lines/lines.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/lines/raster.hpp"
+#include "core/simplify/simplifier.hpp"
+#include "core/lines/visibility.hpp"
 
 using namespace suiboku;
 

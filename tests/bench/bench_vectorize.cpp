@@ -1,14 +1,14 @@
 // Vectorization of the bunny's simplified 1024² drawing (default view, shipped model): the whole
 // of vectorize(), its parts, and what moving the μ slider costs once a Vectorization exists.
-// OpenCV's own ximgproc::thinning is timed beside ours for the record (core/thinning.hpp).
+// OpenCV's own ximgproc::thinning is timed beside ours for the record (core/vectorize/thinning.hpp).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/ximgproc.hpp>
 
-#include "core/mesh_io.hpp"
-#include "core/paint_pipeline.hpp"
-#include "core/thinning.hpp"
-#include "core/vectorize.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/pipeline/paint_pipeline.hpp"
+#include "core/vectorize/thinning.hpp"
+#include "core/vectorize/vectorize.hpp"
 
 using namespace suiboku;
 

@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
-#include "core/camera_io.hpp"
+#include "core/view/camera_io.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
-#include "core/resume.hpp"
+#include "core/base/error.hpp"
+#include "core/robot/resume.hpp"
 #include "dobot/pty.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/strokes.hpp"

@@ -27,7 +27,7 @@ std::vector<Frame> parse_all(FrameParser& p) {
 }  // namespace
 
 TEST(DobotProtocol, GoldenFramesFromTheReference) {
-  // shared/reference/dobot-magician.md §1.2, byte for byte.
+  // docs/dobot-magician.md, byte for byte.
   EXPECT_EQ(encode(get_pose()), hex("AA AA 02 0A 00 F6"));
   EXPECT_EQ(encode(set_ptp_cmd(PtpMode::MovlXyz, 250, 0, 0, 0)),
             hex("AA AA 13 54 03 02 00 00 7A 43 00 00 00 00 00 00 00 00 00 00 00 00 EA"));

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/trapezoid.hpp"
+#include "core/robot/trapezoid.hpp"
 
 using namespace suiboku;
 using namespace suiboku::dobot;

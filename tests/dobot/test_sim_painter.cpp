@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/robot_paper.hpp"
+#include "core/robot/robot_paper.hpp"
 
 using namespace suiboku;
 using namespace suiboku::dobot;

@@ -1,7 +1,7 @@
 // Procedural test meshes with known geometry.
 #pragma once
 
-#include "core/mesh.hpp"
+#include "core/mesh/mesh.hpp"
 
 namespace suiboku::test {
 

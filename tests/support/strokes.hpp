@@ -1,7 +1,7 @@
 // Picked test strokes with known shapes, for planning and drawing tests.
 #pragma once
 
-#include "core/strokes.hpp"
+#include "core/strokes/strokes.hpp"
 
 namespace suiboku::test {
 

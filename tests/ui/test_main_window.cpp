@@ -13,7 +13,7 @@
 #include <QTest>
 #include <QUndoStack>
 
-#include "core/project.hpp"
+#include "core/pipeline/project.hpp"
 #include "ui/main_window.hpp"
 
 using namespace suiboku;

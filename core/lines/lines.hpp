@@ -1,0 +1,81 @@
+// Line extraction for one view (paper §IV.A): occluding contours, suggestive contours (DeCarlo et
+// al. 2003/2004), apparent ridges (Judd, Durand, Adelson 2007), mesh boundaries and sharp creases,
+// as chained world-space polylines with their image positions. Visibility is a separate stage
+// (visibility.hpp). Behaviour and thresholds follow docs/line-drawings.md
+//
+//   OC: zero set of the interpolated n·v, where the radial curvature κr > 0 (trim_contours)
+//   SC: zero set of κr where tanθ·D_wκr > sc_threshold / fs², faded by x / (x + sc_fade / fs²)
+//   AR: maxima of the view-dependent curvature q1 along t1 where q1 > ar_threshold / fs²,
+//       faded by k / (k + ar_threshold / fs²) (q1 is a squared curvature, hence fs²)
+//   boundary: edges with one face;  crease: edges whose faces' normals differ by more than
+//   crease_angle_deg. OC, SC and AR are not extracted on faces that touch a crease at a vertex
+//   whose normal is more than 40° off the face's: the surface is not smooth
+//   there (a cube's averaged corner normals would give false contours) and the crease is the line.
+// View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "core/view/camera.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/lines/line_chaining.hpp"
+#include "core/lines/line_types.hpp"
+#include "core/mesh/mesh.hpp"
+
+namespace suiboku {
+
+struct LineOptions {
+  LineTypeSet types = LineTypeSet::all();
+  float sc_threshold = 0.01f;  // rtsc sug_thresh
+  float sc_fade = 0.03f;       // rtsc fade; used when `fade`
+  float ar_threshold = 0.1f;   // rtsc ar_thresh
+  bool fade = true;            // SC and AR strengths fade in from their thresholds
+  bool trim_contours = true;  // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
+  float crease_angle_deg = 60.0f;
+  // ARs are dropped on faces with a vertex where |n·v| is below this: there q1 → ∞ and the AR
+  // only doubles the occluding contour. 0 keeps them all, as rtsc does.
+  float ar_min_ndotv = 0.0f;
+};
+
+// Per-vertex view-dependent quantities (rtsc's compute_perview), exposed for tests.
+struct ViewFields {
+  std::vector<float> ndotv;         // cos θ
+  std::vector<float> kr;            // κr·sin²θ = k1 u² + k2 u'²
+  std::vector<float> sc_num;        // tanθ·D_wκr − threshold, times cosθ
+  std::vector<float> q1;            // squared maximum view-dependent curvature
+  std::vector<Eigen::Vector3f> t1;  // its direction, world space
+  std::vector<float> dt1q1;         // derivative of q1 along t1 in screen-foreshortened distance
+                                    // (0 at vertices of faces wholly below the AR threshold)
+  std::vector<char> needed;         // scratch: vertices where dt1q1 is computed
+};
+ViewFields compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                               const LineOptions& options);
+void compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                         const LineOptions& options, ViewFields& out);
+
+// Scratch memory for extract_lines, kept between views of ONE mesh (the GUI re-extracts as the
+// view turns) so that large buffers are not allocated and page-faulted in anew each time, and
+// the view-independent creases are found once per crease angle. Use a new one for another mesh.
+struct LineWorkspace {
+  ViewFields fields;
+  std::vector<int> keys;
+  std::array<std::vector<LineSegment>, 3> segments;  // OC, SC, AR
+  float crease_angle_deg = -1.0f;                    // the angle `creases` was computed for
+  std::vector<int> creases;
+  std::vector<char> vertex_marks, near_crease;
+};
+
+// All requested line types, chained, with image positions; nothing is hidden yet.
+LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                      const LineOptions& options = {});
+LineSet extract_lines(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                      const LineOptions& options, LineWorkspace& workspace);
+
+// Edges whose two faces' normals differ by more than the angle.
+std::vector<int> crease_edges(const Mesh& mesh, float crease_angle_deg);
+
+// Fills each polyline's image positions from its points.
+void project_lines(LineSet& lines, const Camera& camera);
+
+}  // namespace suiboku

@@ -1,0 +1,57 @@
+// The painting pipeline as stages over one camera, shared by the CLI's `paint` and the GUI's
+// Extract (docs/design.md, "One run of the pipeline"): rough line drawing → simplified drawing →
+// polylines (a Vectorization, so μ moves cheaply) → inside / outside → strokes with the default
+// picks. Each stage is a function, so a caller re-runs only what is downstream of a change.
+//
+// The simplifier is explicit: SimplifierMode::Neural needs a loaded Simplifier (no silent
+// fallback when it is missing); SimplifierMode::None vectorizes the rough drawing itself,
+// binarised at half ink.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "core/mesh/curvature.hpp"
+#include "core/lines/lines.hpp"
+#include "core/mesh/mesh.hpp"
+#include "core/view/silhouette.hpp"
+#include "core/simplify/simplifier.hpp"
+#include "core/strokes/strokes.hpp"
+#include "core/vectorize/vectorize.hpp"
+
+namespace suiboku {
+
+enum class SimplifierMode : std::uint8_t { Neural, None };
+std::string_view simplifier_mode_name(SimplifierMode m);  // "neural", "none"
+std::optional<SimplifierMode> parse_simplifier_mode(std::string_view name);
+
+struct PaintOptions {
+  LineOptions lines;
+  SimplifierMode simplifier = SimplifierMode::Neural;
+  std::optional<float> simplifier_threshold;  // the model's own when unset
+  VectorizeOptions vectorize;
+  SilhouetteOptions silhouette;
+  DefaultPick pick = DefaultPick::Outside;
+  Thickness thickness;
+  StrokeStyle style;
+};
+
+// Visible lines drawn as the simplifier's input (faded SCs and ARs, the default widths).
+cv::Mat rough_drawing(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                      const LineOptions& options);
+// Binary drawing for the vectorizer (0 ink, 255 paper). Throws Error when the mode is Neural and
+// no simplifier is given.
+cv::Mat simplified_drawing(const cv::Mat& rough, const PaintOptions& options,
+                           const Simplifier* simplifier);
+
+struct PaintResult {
+  cv::Mat rough, simplified, mask;  // CV_8UC1 each, the camera's size
+  std::vector<Polyline2D> polylines;
+  std::vector<Region> regions;
+  StrokeSet strokes;
+};
+
+PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                  const PaintOptions& options, const Simplifier* simplifier);
+
+}  // namespace suiboku

@@ -1,0 +1,306 @@
+#include "core/pipeline/project.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/io/atomic_file.hpp"
+#include "core/view/camera_io.hpp"
+#include "core/base/error.hpp"
+#include "core/io/file_hash.hpp"
+#include "core/io/json_fields.hpp"
+#include "core/strokes/stroke_edits.hpp"
+#include "core/io/text_file.hpp"
+
+namespace suiboku {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json points_json(const std::vector<Eigen::Vector2f>& points) {
+  json a = json::array();
+  for (const auto& p : points) a.push_back({p.x(), p.y()});
+  return a;
+}
+
+std::vector<Eigen::Vector2f> read_points(const Fields& f, const std::string& key) {
+  const json& a = f.array(key);
+  std::vector<Eigen::Vector2f> out;
+  out.reserve(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const json& p = a[i];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw f.error(key + "[" + std::to_string(i) + "]", "must be a pair of numbers [x, y]");
+    const double x = p[0].get<double>(), y = p[1].get<double>();
+    if (!std::isfinite(x) || !std::isfinite(y))
+      throw f.error(key + "[" + std::to_string(i) + "]", "must be finite");
+    out.emplace_back(static_cast<float>(x), static_cast<float>(y));
+  }
+  if (out.empty()) throw f.error(key, "must hold at least one point");
+  return out;
+}
+
+json options_json(const PaintOptions& o) {
+  json types = json::array();
+  for (int t = 0; t < kLineTypeCount; ++t)
+    if (o.lines.types.has(static_cast<LineType>(t)))
+      types.push_back(std::string(line_type_name(static_cast<LineType>(t))));
+  return {
+      {"lines",
+       {{"types", types},
+        {"sc_threshold", o.lines.sc_threshold},
+        {"sc_fade", o.lines.sc_fade},
+        {"ar_threshold", o.lines.ar_threshold},
+        {"fade", o.lines.fade},
+        {"trim_contours", o.lines.trim_contours},
+        {"crease_angle_deg", o.lines.crease_angle_deg},
+        {"ar_min_ndotv", o.lines.ar_min_ndotv}}},
+      {"simplifier",
+       {{"mode", std::string(simplifier_mode_name(o.simplifier))},
+        {"threshold", o.simplifier_threshold ? json(*o.simplifier_threshold) : json(nullptr)}}},
+      {"vectorize",
+       {{"mu", o.vectorize.mu},
+        {"min_length_px", o.vectorize.min_length_px},
+        {"max_corner_angle_deg", o.vectorize.corners.max_angle_deg},
+        {"min_corner_spacing_px", o.vectorize.corners.min_spacing_px},
+        {"spur_length_px", o.vectorize.skeleton.spur_length_px}}},
+      {"silhouette",
+       {{"max_distance_px", o.silhouette.max_distance_px},
+        {"min_fraction", o.silhouette.min_fraction}}},
+      {"pick", o.pick == DefaultPick::Outside ? "outside"
+               : o.pick == DefaultPick::All   ? "all"
+                                              : "none"},
+      {"thickness", {{"t_min", o.thickness.t_min}, {"t_max", o.thickness.t_max}}},
+      {"style",
+       {{"ink", std::string(ink_style_name(o.style.ink))},
+        {"dipped_ratio", o.style.dipped_ratio},
+        {"dip_time_s", o.style.dip_time_s}}},
+  };
+}
+
+StrokeStyle read_style(const Fields& f, const std::string& ink_key) {
+  StrokeStyle s;
+  s.ink = f.name<InkStyle>(ink_key, parse_ink_style,
+                           "noutan-gradient, noutan-thick, noutan-light, kasure");
+  s.dipped_ratio = f.real("dipped_ratio", kMinDippedRatio - 1e-6, kMaxDippedRatio + 1e-6);
+  s.dip_time_s = f.real("dip_time_s", kMinDipTime, kMaxDipTime);
+  return s;
+}
+
+Thickness read_thickness(const Fields& f) {
+  Thickness t{f.real("t_min", 0.01, 1000.0), f.real("t_max", 0.01, 1000.0)};
+  if (t.t_min > t.t_max) throw f.error("t_min", "must not exceed t_max");
+  return t;
+}
+
+PaintOptions read_options(const Fields& f) {
+  PaintOptions o;
+  const Fields l = f.object("lines");
+  o.lines.types = {};
+  const json& types = l.array("types");
+  for (const json& t : types) {
+    const auto type = t.is_string() ? parse_line_type(t.get<std::string>()) : std::nullopt;
+    if (!type) throw l.error("types", "entries must be oc, sc, ar, boundary or crease");
+    o.lines.types.add(*type);
+  }
+  o.lines.sc_threshold = l.real("sc_threshold", 0.0, 10.0);
+  o.lines.sc_fade = l.real("sc_fade", 0.0, 10.0);
+  o.lines.ar_threshold = l.real("ar_threshold", 0.0, 100.0);
+  o.lines.fade = l.boolean("fade");
+  o.lines.trim_contours = l.boolean("trim_contours");
+  o.lines.crease_angle_deg = l.real("crease_angle_deg", 0.0, 180.0);
+  o.lines.ar_min_ndotv = l.real("ar_min_ndotv", 0.0, 1.0);
+
+  const Fields s = f.object("simplifier");
+  o.simplifier = s.name<SimplifierMode>("mode", parse_simplifier_mode, "neural, none");
+  if (!s.get("threshold").is_null()) o.simplifier_threshold = s.real("threshold", 0.0, 1.0);
+
+  const Fields v = f.object("vectorize");
+  o.vectorize.mu = v.real("mu", 1.0, 10000.0);
+  o.vectorize.min_length_px = v.real("min_length_px", 0.0, 1e6);
+  o.vectorize.corners.max_angle_deg = v.real("max_corner_angle_deg", 0.0, 180.0);
+  o.vectorize.corners.min_spacing_px =
+      static_cast<int>(v.integer("min_corner_spacing_px", 1, 1000));
+  o.vectorize.skeleton.spur_length_px = static_cast<int>(v.integer("spur_length_px", 0, 1000));
+
+  const Fields h = f.object("silhouette");
+  o.silhouette.max_distance_px = h.real("max_distance_px", 0.0, 1000.0);
+  o.silhouette.min_fraction = h.real("min_fraction", 0.0, 1.0);
+  o.pick = f.name<DefaultPick>("pick", parse_default_pick, "outside, all, none");
+  o.thickness = read_thickness(f.object("thickness"));
+  o.style = read_style(f.object("style"), "ink");
+  return o;
+}
+
+json painting_json(const PaintingSettings& p) {
+  const InkOptions& i = p.ink;
+  return {{"paper",
+           {{"width_mm", p.paper.width_mm},
+            {"height_mm", p.paper.height_mm},
+            {"margin_mm", p.paper.margin_mm}}},
+          {"ink",
+           {{"c1", i.c1},
+            {"c2", i.c2},
+            {"c3", i.c3},
+            {"light_tone", i.light_tone},
+            {"thick_tone", i.thick_tone},
+            {"spend_area_mm2", i.spend_area_mm2},
+            {"bristles", i.bristles},
+            {"dry_onset", i.dry_onset}}},
+          {"seed", p.seed}};
+}
+
+PaintingSettings read_painting(const Fields& f) {
+  PaintingSettings p;
+  const Fields paper = f.object("paper");
+  p.paper.width_mm = paper.real("width_mm", 10.0, 5000.0);
+  p.paper.height_mm = paper.real("height_mm", 10.0, 5000.0);
+  p.paper.margin_mm = paper.real("margin_mm", 0.0, 1000.0);
+  if (2.0f * p.paper.margin_mm >= std::min(p.paper.width_mm, p.paper.height_mm))
+    throw paper.error("margin_mm", "leaves no room to paint");
+  const Fields ink = f.object("ink");
+  p.ink.c1 = ink.real("c1", 1e-4, 100.0);
+  p.ink.c2 = ink.real("c2", 0.0, 100.0);
+  p.ink.c3 = ink.real("c3", 1e-4, 100.0);
+  p.ink.light_tone = ink.real("light_tone", 0.0, 1.0);
+  p.ink.thick_tone = ink.real("thick_tone", 0.0, 1.0);
+  p.ink.spend_area_mm2 = ink.real("spend_area_mm2", 1e-3, 1e9);
+  p.ink.bristles = static_cast<int>(ink.integer("bristles", 1, 1000));
+  p.ink.dry_onset = ink.real("dry_onset", 0.0, 100.0);
+  p.seed = static_cast<std::uint64_t>(f.integer("seed", 0, (1LL << 53)));
+  return p;
+}
+
+json polyline_json(const Polyline2D& p) {
+  return {{"closed", p.closed}, {"points", points_json(p.points)}};
+}
+
+// The stored form of the mesh path: relative to the project's folder when it lies below it.
+std::string stored_mesh_path(const fs::path& mesh, const fs::path& project_file) {
+  std::error_code ec;
+  const fs::path base = fs::weakly_canonical(fs::absolute(project_file, ec).parent_path(), ec);
+  const fs::path abs = fs::weakly_canonical(fs::absolute(mesh, ec), ec);
+  const fs::path rel = abs.lexically_relative(base);
+  if (!rel.empty() && *rel.begin() != "..") return rel.generic_string();
+  return abs.generic_string();
+}
+
+}  // namespace
+
+std::string project_to_json(const Project& p, const fs::path& project_file) {
+  json j;
+  j["suiboku_project"] = kProjectVersion;
+  j["mesh"] = {{"path", stored_mesh_path(p.mesh_path, project_file)}, {"sha256", p.mesh_sha256}};
+  j["camera"] = json::parse(camera_to_json(p.camera, p.orbit));
+  j["simplifier_model"] = p.simplifier_model;
+  j["options"] = options_json(p.options);
+  j["painting"] = painting_json(p.painting);
+  json polylines = json::array();
+  for (const Polyline2D& line : p.polylines) polylines.push_back(polyline_json(line));
+  j["polylines"] = polylines;
+  json items = json::array();
+  for (const Stroke& s : p.strokes.strokes)
+    items.push_back({{"id", s.id},
+                     {"closed", s.shape.closed},
+                     {"points", points_json(s.shape.points)},
+                     {"picked", s.picked},
+                     {"region", std::string(region_name(s.region))},
+                     {"origin", std::string(stroke_origin_name(s.origin))},
+                     {"t_min", s.thickness.t_min},
+                     {"t_max", s.thickness.t_max},
+                     {"style", std::string(ink_style_name(s.style.ink))},
+                     {"dipped_ratio", s.style.dipped_ratio},
+                     {"dip_time_s", s.style.dip_time_s}});
+  j["strokes"] = {{"next_id", p.strokes.next_id}, {"items", items}};
+  return j.dump(1) + "\n";
+}
+
+Project project_from_json(const std::string& text, const fs::path& project_file) {
+  const std::string file = project_file.string();
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw file_error(file, std::string("not valid JSON (") + e.what() + ")");
+  }
+  const Fields root(j, file, "");
+  const json& version = root.get("suiboku_project");
+  if (!version.is_number_integer()) throw root.error("suiboku_project", "must be an integer");
+  if (version.get<long long>() > kProjectVersion)
+    throw root.error("suiboku_project", "version " + std::to_string(version.get<long long>()) +
+                                            " is newer than this Suiboku reads (" +
+                                            std::to_string(kProjectVersion) + "): update Suiboku");
+  if (version.get<long long>() < 1) throw root.error("suiboku_project", "must be at least 1");
+
+  Project p;
+  const Fields mesh = root.object("mesh");
+  const fs::path stored = mesh.string("path");
+  if (stored.empty()) throw mesh.error("path", "must not be empty");
+  p.mesh_path = stored.is_absolute() ? stored : fs::absolute(project_file).parent_path() / stored;
+  p.mesh_sha256 = mesh.string("sha256");
+  if (p.mesh_sha256.size() != 64 ||
+      p.mesh_sha256.find_first_not_of("0123456789abcdef") != std::string::npos)
+    throw mesh.error("sha256", "must be 64 lowercase hex digits");
+
+  const CameraFile cam = parse_camera_json(root.get("camera").dump(), file + ": camera");
+  if (!cam.camera) throw root.error("camera", "must hold an explicit camera (world_to_camera, …)");
+  p.camera = *cam.camera;
+  p.orbit = cam.orbit;
+  p.simplifier_model = root.string("simplifier_model");
+  p.options = read_options(root.object("options"));
+  p.painting = read_painting(root.object("painting"));
+
+  const json& polylines = root.array("polylines");
+  for (std::size_t i = 0; i < polylines.size(); ++i) {
+    const Fields f(polylines[i], file, "polylines[" + std::to_string(i) + "]");
+    p.polylines.push_back({read_points(f, "points"), f.boolean("closed")});
+  }
+
+  const Fields strokes = root.object("strokes");
+  const json& items = strokes.array("items");
+  std::uint64_t max_id = 0;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const Fields f(items[i], file, "strokes.items[" + std::to_string(i) + "]");
+    Stroke s;
+    s.id = static_cast<std::uint64_t>(f.integer("id", 1, (1LL << 53)));
+    if (p.strokes.find(s.id)) throw f.error("id", "is used by another stroke");
+    max_id = std::max(max_id, s.id);
+    s.shape = {read_points(f, "points"), f.boolean("closed")};
+    s.picked = f.boolean("picked");
+    s.region = f.name<Region>("region", parse_region, "outside, inside");
+    s.origin = f.name<StrokeOrigin>("origin", parse_stroke_origin, "vectorized, drawn");
+    s.thickness = read_thickness(f);
+    s.style = read_style(f, "style");
+    p.strokes.strokes.push_back(std::move(s));
+  }
+  p.strokes.next_id = static_cast<std::uint64_t>(strokes.integer("next_id", 1, (1LL << 53)));
+  if (p.strokes.next_id <= max_id) throw strokes.error("next_id", "must exceed every stroke id");
+  return p;
+}
+
+void save_project(const fs::path& path, const Project& project) {
+  write_file_atomically(path, project_to_json(project, path));
+}
+
+LoadedProject load_project(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw file_error(path.string(), "no such file");
+  if (fs::is_directory(path, ec)) throw file_error(path.string(), "is a directory, not a project");
+  LoadedProject out{project_from_json(read_text_file(path), path), {}};
+  const Project& p = out.project;
+  if (!fs::exists(p.mesh_path, ec)) {
+    out.warnings.push_back(path.string() + ": mesh.path: " + p.mesh_path.string() +
+                           " is missing (recorded sha256 " + p.mesh_sha256 + ")");
+  } else {
+    const std::string now = sha256_file(p.mesh_path);
+    if (now != p.mesh_sha256)
+      out.warnings.push_back(path.string() + ": mesh.sha256: " + p.mesh_path.string() +
+                             " has changed since the project was saved (recorded " + p.mesh_sha256 +
+                             ", now " + now + ")");
+  }
+  return out;
+}
+
+}  // namespace suiboku

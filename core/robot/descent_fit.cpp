@@ -1,0 +1,38 @@
+#include "core/robot/descent_fit.hpp"
+
+#include <Eigen/Dense>
+
+#include "core/base/error.hpp"
+
+namespace suiboku {
+
+std::vector<DescentSample> paper_descent_table() {
+  const double widths[9] = {3, 4, 5, 6.5, 10.5, 12, 13, 14, 14.5};
+  std::vector<DescentSample> t;
+  for (int i = 0; i < 9; ++i) t.push_back({2.0 + 2.0 * i, widths[i]});
+  return t;
+}
+
+DescentFit fit_descent(const std::vector<DescentSample>& s) {
+  if (s.size() < 2) throw Error("the descent fit needs at least two (descent, width) pairs");
+  const Eigen::Index n = static_cast<Eigen::Index>(s.size());
+  Eigen::MatrixXd a(n, 2);
+  Eigen::VectorXd h(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    a(i, 0) = s[static_cast<std::size_t>(i)].width_mm;
+    a(i, 1) = 1.0;
+    h(i) = s[static_cast<std::size_t>(i)].descent_mm;
+  }
+  if ((a.col(0).array() - a.col(0).mean()).abs().maxCoeff() == 0.0)
+    throw Error("the descent fit needs at least two different widths");
+  const Eigen::Vector2d x = a.colPivHouseholderQr().solve(h);
+  const Eigen::VectorXd r = h - a * x;
+  const double ss_tot = (h.array() - h.mean()).square().sum();
+  DescentFit f;
+  f.w = x(0);
+  f.b = x(1);
+  f.r2 = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+  return f;
+}
+
+}  // namespace suiboku

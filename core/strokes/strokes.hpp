@@ -1,0 +1,82 @@
+// The stroke model: the document the artist edits (paper §V) and that the ink preview, the
+// B-spline fit and the robot planner all read.
+//
+//   Stroke.shape      the polyline in image pixels (core/base/polyline2d.hpp)
+//   Stroke.picked     drawn in the painting (picked) or only offered in the editor
+//   Stroke.region     outside (on the outer silhouette) or inside; outside strokes are picked by
+//                     default (§V.B, Fig. 8)
+//   Stroke.thickness  t_min, t_max in simulation pixels (defaults 4 and 25, §VI.B); Eq. 3 gives
+//                     the width along the stroke (core/strokes/thickness.hpp)
+//   Stroke.style      Noutan (gradient, thick or light ink) or Kasure, with the dipped ratio
+//                     λ = L_dip / L_brush ∈ [1/12, 7/12] and the dipping time T_dip ∈ [0.5, 3] s
+//                     (§VII)
+// Every stroke has an id that stays with it through edits; StrokeSet.next_id hands out new ones.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/base/polyline2d.hpp"
+
+namespace suiboku {
+
+enum class Region : std::uint8_t { Outside, Inside };
+enum class InkStyle : std::uint8_t { NoutanGradient, NoutanThick, NoutanLight, Kasure };
+// Where a stroke came from: the vectorizer (replaced by Split) or the artist (Insert, Merge of
+// the artist's strokes), which Split keeps.
+enum class StrokeOrigin : std::uint8_t { Vectorized, Drawn };
+
+std::string_view region_name(Region r);  // "outside", "inside"
+std::optional<Region> parse_region(std::string_view name);
+std::string_view ink_style_name(InkStyle s);  // "noutan-gradient", "noutan-thick", …, "kasure"
+std::optional<InkStyle> parse_ink_style(std::string_view name);
+std::string_view stroke_origin_name(StrokeOrigin o);  // "vectorized", "drawn"
+std::optional<StrokeOrigin> parse_stroke_origin(std::string_view name);
+
+struct Thickness {
+  float t_min = 4.0f;
+  float t_max = 25.0f;
+  bool operator==(const Thickness&) const = default;
+};
+
+struct StrokeStyle {
+  InkStyle ink = InkStyle::NoutanGradient;
+  float dipped_ratio = 4.0f / 12.0f;  // λ
+  float dip_time_s = 1.5f;            // T_dip
+  bool operator==(const StrokeStyle&) const = default;
+};
+
+inline constexpr float kMinDippedRatio = 1.0f / 12.0f, kMaxDippedRatio = 7.0f / 12.0f;
+inline constexpr float kMinDipTime = 0.5f, kMaxDipTime = 3.0f;
+
+struct Stroke {
+  std::uint64_t id = 0;
+  Polyline2D shape;
+  bool picked = false;
+  Region region = Region::Inside;
+  StrokeOrigin origin = StrokeOrigin::Vectorized;
+  Thickness thickness;
+  StrokeStyle style;
+  bool operator==(const Stroke&) const = default;
+};
+
+struct StrokeSet {
+  std::vector<Stroke> strokes;
+  std::uint64_t next_id = 1;
+  bool operator==(const StrokeSet&) const = default;
+
+  const Stroke* find(std::uint64_t id) const;
+  std::optional<std::size_t> index_of(std::uint64_t id) const;
+  std::size_t num_picked() const;
+};
+
+// Strokes from vectorized polylines: fresh ids, the given regions, picked where `pick` says.
+enum class DefaultPick : std::uint8_t { Outside, All, None };
+std::optional<DefaultPick> parse_default_pick(std::string_view name);  // "outside", "all", "none"
+StrokeSet make_strokes(const std::vector<Polyline2D>& polylines, const std::vector<Region>& regions,
+                       DefaultPick pick, const Thickness& thickness = {},
+                       const StrokeStyle& style = {});
+
+}  // namespace suiboku

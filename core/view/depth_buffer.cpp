@@ -1,0 +1,151 @@
+#include "core/view/depth_buffer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+namespace suiboku {
+
+ProjectedVertices project_vertices(const Mesh& m, const Camera& camera) {
+  ProjectedVertices pv;
+  const int n = m.num_vertices();
+  pv.camera.resize(static_cast<std::size_t>(n));
+  pv.pixel.resize(static_cast<std::size_t>(n));
+  const Eigen::Matrix3f R = camera.world_to_camera.topLeftCorner<3, 3>().cast<float>();
+  const Eigen::Vector3f t = camera.world_to_camera.topRightCorner<3, 1>().cast<float>();
+  const float f = static_cast<float>(camera.focal_px);
+  const Eigen::Vector2f pp = camera.principal_px.cast<float>();
+  const bool perspective = camera.projection == Projection::Perspective;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3f c = R * Eigen::Vector3f(m.V.row(i)) + t;
+    pv.camera[static_cast<std::size_t>(i)] = c;
+    const float s = perspective ? (c.z() > 0.0f ? f / c.z() : 0.0f) : f;
+    pv.pixel[static_cast<std::size_t>(i)] = pp + s * c.head<2>();
+  }
+  return pv;
+}
+
+DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options) {
+  DepthBuffer db;
+  rasterize_depth(mesh, camera, options, db);
+  return db;
+}
+
+namespace {
+
+// Scans one triangle (pixel positions a, b, c; nearness w0, w1, w2) into the buffer. Rows are
+// cut to the covered run directly from the three edge crossings, so a row costs three
+// multiply-adds whatever its length, and pixels outside the triangle are never visited.
+void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
+                   float w0, float w1, float w2, float area, int f, DepthBuffer& db) {
+  const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5f)));
+  const int x1 =
+      std::min(db.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5f)));
+  const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5f)));
+  const int y1 =
+      std::min(db.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
+  if (x0 > x1 || y0 > y1) return;
+  // Barycentrics λ_k = c_k + lx_k·x + ly_k·y, scaled by 1/area (positive inside, either winding).
+  const float inv = 1.0f / area;
+  const float lx[3] = {(b.y() - c.y()) * inv, (c.y() - a.y()) * inv, (a.y() - b.y()) * inv};
+  const float ly[3] = {(c.x() - b.x()) * inv, (a.x() - c.x()) * inv, (b.x() - a.x()) * inv};
+  float lc[3] = {(b.x() * c.y() - b.y() * c.x()) * inv, (c.x() * a.y() - c.y() * a.x()) * inv,
+                 0.0f};
+  lc[2] = 1.0f - lc[0] - lc[1];
+  const float wc = w2 + lc[0] * (w0 - w2) + lc[1] * (w1 - w2);
+  const float wx = lx[0] * (w0 - w2) + lx[1] * (w1 - w2);
+  const float wy = ly[0] * (w0 - w2) + ly[1] * (w1 - w2);
+  // Edge k (opposite corner k) crossed at x = p.x + (y − p.y)·s, with its end points p, q in a
+  // canonical order: the two triangles that share an edge then compute bit-identical crossings,
+  // and a pixel centre on it belongs to both — never to neither (a pinhole in the surface).
+  const Eigen::Vector2f* corner[3] = {&a, &b, &c};
+  Eigen::Vector2f P[3];
+  float S[3] = {0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector2f* p = corner[(k + 1) % 3];
+    const Eigen::Vector2f* q = corner[(k + 2) % 3];
+    if (std::tie(q->y(), q->x()) < std::tie(p->y(), p->x())) std::swap(p, q);
+    P[k] = *p;
+    if (q->y() != p->y()) S[k] = (q->x() - p->x()) / (q->y() - p->y());
+  }
+  for (int y = y0; y <= y1; ++y) {
+    const float py = static_cast<float>(y) + 0.5f;
+    float lo = static_cast<float>(x0) + 0.5f, hi = static_cast<float>(x1) + 0.5f;  // pixel centres
+    for (int k = 0; k < 3; ++k) {
+      // A horizontal edge bounds only the rows, which y0..y1 and the other edges already do.
+      if (lx[k] == 0.0f) continue;
+      const float x = P[k].x() + (py - P[k].y()) * S[k];
+      if (lx[k] > 0.0f)
+        lo = std::max(lo, x);
+      else
+        hi = std::min(hi, x);
+    }
+    if (lo > hi) continue;
+    const int first = static_cast<int>(std::ceil(lo - 0.5f)),
+              last = static_cast<int>(std::floor(hi - 0.5f));
+    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(db.width);
+    float* near_row = db.nearness.data() + row;
+    int* face_row = db.face.data() + row;
+    float w = wc + wx * (static_cast<float>(first) + 0.5f) + wy * py;
+    for (int x = first; x <= last; ++x, w += wx) {
+      const bool nearer = w > near_row[x];  // branch-free: the outcome is a coin toss
+      near_row[x] = nearer ? w : near_row[x];
+      face_row[x] = nearer ? f : face_row[x];
+    }
+  }
+}
+
+}  // namespace
+
+void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& options,
+                     DepthBuffer& db) {
+  db.width = camera.width;
+  db.height = camera.height;
+  const std::size_t npix = static_cast<std::size_t>(db.width) * static_cast<std::size_t>(db.height);
+  db.perspective = camera.projection == Projection::Perspective;
+  db.nearness.assign(npix, db.perspective ? 0.0f : -std::numeric_limits<float>::infinity());
+  db.face.assign(npix, -1);
+  const int nf = m.num_faces();
+  db.face_offset.assign(static_cast<std::size_t>(nf), 0.0f);
+
+  const ProjectedVertices pv = project_vertices(m, camera);
+  const bool perspective = db.perspective;
+  const float near = 1e-4f * m.radius;
+  const float max_slope = options.max_slope_offset * m.radius;
+  const float constant = options.constant_offset * m.radius;
+  const bool cull_back_faces = m.closed_outward;
+  const Eigen::Vector3f eye = camera.eye().cast<float>(), forward = camera.forward().cast<float>();
+  for (int f = 0; f < nf; ++f) {
+    const int i0 = m.F(f, 0), i1 = m.F(f, 1), i2 = m.F(f, 2);
+    const Eigen::Vector3f& c0 = pv.camera[static_cast<std::size_t>(i0)];
+    const Eigen::Vector3f& c1 = pv.camera[static_cast<std::size_t>(i1)];
+    const Eigen::Vector3f& c2 = pv.camera[static_cast<std::size_t>(i2)];
+    if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near))
+      continue;  // no clipping
+    // On a closed, outward mesh a back face is always behind a front one.
+    if (cull_back_faces) {
+      const Eigen::Vector3f view = perspective ? Eigen::Vector3f(m.V.row(i0)) - eye : forward;
+      if (Eigen::Vector3f(m.FN.row(f)).dot(view) >= 0.0f) continue;
+    }
+    const Eigen::Vector2f& a = pv.pixel[static_cast<std::size_t>(i0)];
+    const Eigen::Vector2f& b = pv.pixel[static_cast<std::size_t>(i1)];
+    const Eigen::Vector2f& c = pv.pixel[static_cast<std::size_t>(i2)];
+    const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    if (area == 0.0f || !std::isfinite(area)) continue;
+    // Slope of camera z across the screen (plane through the projected corners) → offset.
+    const float dzdx =
+        ((c1.z() - c0.z()) * (c.y() - a.y()) - (c2.z() - c0.z()) * (b.y() - a.y())) / area;
+    const float dzdy =
+        ((c2.z() - c0.z()) * (b.x() - a.x()) - (c1.z() - c0.z()) * (c.x() - a.x())) / area;
+    db.face_offset[static_cast<std::size_t>(f)] =
+        std::min(options.slope_factor * std::max(std::abs(dzdx), std::abs(dzdy)), max_slope) +
+        constant;
+    const float w0 = perspective ? 1.0f / c0.z() : -c0.z();
+    const float w1 = perspective ? 1.0f / c1.z() : -c1.z();
+    const float w2 = perspective ? 1.0f / c2.z() : -c2.z();
+    scan_triangle(a, b, c, w0, w1, w2, area, f, db);
+  }
+}
+
+}  // namespace suiboku

@@ -1,0 +1,34 @@
+// Inside / outside (paper §V.B, Fig. 8): a polyline is outside when it runs along the model's
+// outer silhouette — the edge between the model and the paper in the silhouette mask of the same
+// camera — and inside otherwise (suggestive contours, ridges, occluding contours in front of the
+// model's own body).
+//
+//   silhouette_mask   CV_8UC1, 255 where the mesh covers the pixel centre (the depth buffer's
+//                     coverage), 0 on the paper
+//   silhouette_edges  CV_8UC1, 255 on the mask pixels that touch the paper (4-neighbours; the
+//                     image border counts as paper)
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/view/camera.hpp"
+#include "core/mesh/mesh.hpp"
+#include "core/base/polyline2d.hpp"
+#include "core/strokes/strokes.hpp"
+
+namespace suiboku {
+
+struct SilhouetteOptions {
+  float max_distance_px = 3.0f;  // how near the silhouette edge an outside point lies
+  float min_fraction = 0.5f;     // of a polyline's points, for it to be outside
+};
+
+cv::Mat silhouette_mask(const Mesh& mesh, const Camera& camera);
+cv::Mat silhouette_edges(const cv::Mat& mask);
+
+// One region per polyline.
+std::vector<Region> classify_regions(const std::vector<Polyline2D>& polylines, const cv::Mat& mask,
+                                     const SilhouetteOptions& options = {});
+
+}  // namespace suiboku
