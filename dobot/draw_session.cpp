@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "core/io/atomic_file.hpp"
-#include "core/robot/draw_journal.hpp"
 #include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/file_hash.hpp"
-#include "core/robot/resume.hpp"
 #include "core/io/text_file.hpp"
+#include "core/robot/draw_journal.hpp"
+#include "core/robot/resume.hpp"
 
 namespace suiboku::dobot {
 namespace {

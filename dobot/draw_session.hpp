@@ -1,7 +1,7 @@
 // One drawing, journalled and resumable (what `suiboku-cli draw` and the GUI's robot panel both
 // run): a RobotProgram drawn through DobotClient (dobot/client.hpp) with the journal
-// (core/robot/draw_journal.hpp) written atomically at the start, after each finished stroke and at the
-// end; with `resume`, the journal's program continued after waiting for the arm and reading how
+// (core/robot/draw_journal.hpp) written atomically at the start, after each finished stroke and at
+// the end; with `resume`, the journal's program continued after waiting for the arm and reading how
 // far it got (core/robot/resume.hpp).
 #pragma once
 

@@ -1,7 +1,7 @@
 // The simulated arm's brush and paper: the tip's path as the simulated Dobot executed it
 // (dobot/sim_engine.hpp's trace: each command's start and end position and time) turned into ink
-// on the calibrated sheet with the same brush model as the planner (core/ink/brush_model.hpp) and the
-// same renderer as the digital preview (core/ink/ink_painting.hpp).
+// on the calibrated sheet with the same brush model as the planner (core/ink/brush_model.hpp) and
+// the same renderer as the digital preview (core/ink/ink_painting.hpp).
 //
 //   - in an ink stone (tip below its surface, within its radius) the brush soaks ink at the depth
 //     ratio λ = depth / L_brush for the time it stays;

@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "core/io/atomic_file.hpp"
 #include "core/base/error.hpp"
-#include "core/io/image_io.hpp"
 #include "core/ink/ink_painting.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/image_io.hpp"
 #include "core/robot/robot_paper.hpp"
 #include "dobot/pty.hpp"
 

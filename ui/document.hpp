@@ -1,8 +1,8 @@
-// The open painting: a core Project (core/pipeline/project.hpp) with what the editor shows beside it — the
-// layers of the last extraction (shaded model, rough and simplified drawings, silhouette mask) and
-// its Vectorization, so the splitting ratio μ moves without re-extracting — and the QUndoStack
-// every edit goes through (ui/stroke_edit_command.hpp). No algorithm here: edits are core's
-// (core/strokes/stroke_edits.hpp); this class applies them and tells the views.
+// The open painting: a core Project (core/pipeline/project.hpp) with what the editor shows beside
+// it — the layers of the last extraction (shaded model, rough and simplified drawings, silhouette
+// mask) and its Vectorization, so the splitting ratio μ moves without re-extracting — and the
+// QUndoStack every edit goes through (ui/stroke_edit_command.hpp). No algorithm here: edits are
+// core's (core/strokes/stroke_edits.hpp); this class applies them and tells the views.
 #pragma once
 
 #include <QObject>

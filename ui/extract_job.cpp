@@ -3,9 +3,9 @@
 #include <QPromise>
 #include <QtConcurrent>
 
-#include "core/mesh/curvature.hpp"
 #include "core/base/error.hpp"
 #include "core/io/file_hash.hpp"
+#include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/view/shading.hpp"
 #include "core/view/silhouette.hpp"

@@ -1,7 +1,7 @@
 // Extract, in the background (QtConcurrent with a QPromise): mesh → curvature → shaded view →
 // rough lines → simplifier → silhouette → vectorization → strokes with the default picks, as
-// core/pipeline/paint_pipeline.hpp's stages; progress per stage, cancel between stages. The UI thread only
-// starts it and receives the Extraction (ui/document.hpp).
+// core/pipeline/paint_pipeline.hpp's stages; progress per stage, cancel between stages. The UI
+// thread only starts it and receives the Extraction (ui/document.hpp).
 #pragma once
 
 #include <QFutureWatcher>
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "core/view/camera.hpp"
 #include "core/pipeline/paint_pipeline.hpp"
+#include "core/view/camera.hpp"
 #include "ui/document.hpp"
 
 namespace suiboku::ui {

@@ -15,9 +15,9 @@
 #include <QToolBar>
 
 #include "core/base/error.hpp"
-#include "core/io/image_io.hpp"
 #include "core/ink/ink_painting.hpp"
 #include "core/ink/painting_svg.hpp"
+#include "core/io/image_io.hpp"
 #include "core/pipeline/project_painting.hpp"
 
 namespace suiboku::ui {

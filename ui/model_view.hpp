@@ -9,8 +9,8 @@
 #include <memory>
 #include <optional>
 
-#include "core/view/camera.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku::ui {
 

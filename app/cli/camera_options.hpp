@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "app/cli/arguments.hpp"
-#include "core/view/camera.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku::cli {
 

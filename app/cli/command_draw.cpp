@@ -6,7 +6,8 @@
 // target: an unsafe program sends no byte. Progress and ETA go to stderr. The journal (default
 // INPUT.journal, core/robot/draw_journal.hpp) is written when the drawing starts and after each
 // finished stroke; after any interruption `--resume` continues from the first unfinished stroke
-// (core/robot/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm at once.
+// (core/robot/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm at
+// once.
 #include <atomic>
 #include <cmath>
 #include <csignal>

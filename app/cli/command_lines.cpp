@@ -7,13 +7,13 @@
 
 #include "app/cli/camera_options.hpp"
 #include "app/cli/commands.hpp"
-#include "core/mesh/curvature.hpp"
 #include "core/io/image_io.hpp"
 #include "core/lines/lines.hpp"
 #include "core/lines/lines_io.hpp"
-#include "core/mesh/mesh_io.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 namespace suiboku::cli {
 namespace {

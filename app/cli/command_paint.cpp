@@ -11,8 +11,8 @@
 #include "core/io/image_io.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/pipeline/paint_pipeline.hpp"
-#include "core/vectorize/polylines_io.hpp"
 #include "core/pipeline/project.hpp"
+#include "core/vectorize/polylines_io.hpp"
 
 namespace suiboku::cli {
 

@@ -3,17 +3,17 @@
 // Plans the robot program for the project's picked strokes (core/robot/robot_program.hpp) against a
 // calibration (default: resources/calibration.json) and prints its summary. An unsafe program is
 // refused whole, nothing written. --preview renders the digital painting where the program puts
-// it on the calibrated sheet (core/robot/robot_paper.hpp): the picture dobot-sim's --paper is compared
-// with.
+// it on the calibrated sheet (core/robot/robot_paper.hpp): the picture dobot-sim's --paper is
+// compared with.
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
-#include "core/io/atomic_file.hpp"
 #include "core/ink/brush_stroke.hpp"
-#include "core/io/image_io.hpp"
 #include "core/ink/ink_painting.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/image_io.hpp"
 #include "core/robot/robot_paper.hpp"
 
 namespace suiboku::cli {

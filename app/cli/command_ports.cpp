@@ -17,8 +17,9 @@ int run_ports(int argc, char** argv) {
   if (ports.empty()) std::cout << "no serial ports found\n";
   for (const auto& p : ports) {
     std::cout << p.name << "  " << p.description;
-    if (p.vid) std::cout << "  (USB " << std::hex << std::setw(4) << std::setfill('0') << p.vid << ':'
-                         << std::setw(4) << p.pid << std::dec << std::setfill(' ') << ')';
+    if (p.vid)
+      std::cout << "  (USB " << std::hex << std::setw(4) << std::setfill('0') << p.vid << ':'
+                << std::setw(4) << p.pid << std::dec << std::setfill(' ') << ')';
     if (p.likely_magician) std::cout << "  <- likely a Dobot Magician";
     std::cout << '\n';
   }

@@ -5,9 +5,9 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
-#include "core/io/image_io.hpp"
 #include "core/ink/ink_painting.hpp"
 #include "core/ink/painting_svg.hpp"
+#include "core/io/image_io.hpp"
 #include "core/pipeline/project.hpp"
 #include "core/pipeline/project_painting.hpp"
 

@@ -1,6 +1,6 @@
 // suiboku-cli simplify IN.png -o OUT.png [--model PATH] [--threshold T] [--compare SIDE.png]
-// Runs the contour simplifier (core/simplify/simplifier.hpp) on a line drawing and writes the binary
-// result (black ink on white) for the vectorizer.
+// Runs the contour simplifier (core/simplify/simplifier.hpp) on a line drawing and writes the
+// binary result (black ink on white) for the vectorizer.
 #include <iostream>
 
 #include "app/cli/arguments.hpp"

@@ -10,8 +10,8 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
-#include "core/io/image_io.hpp"
 #include "core/ink/ink_painting.hpp"
+#include "core/io/image_io.hpp"
 
 namespace suiboku::cli {
 namespace {

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "app/cli/arguments.hpp"
-#include "core/robot/calibration.hpp"
 #include "core/pipeline/project.hpp"
+#include "core/robot/calibration.hpp"
 #include "core/robot/robot_program.hpp"
 
 namespace suiboku::cli {

@@ -11,8 +11,8 @@
 #include <iostream>
 #include <string>
 
-#include "core/robot/calibration.hpp"
 #include "core/base/error.hpp"
+#include "core/robot/calibration.hpp"
 #include "dobot/sim_session.hpp"
 
 namespace {

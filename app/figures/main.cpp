@@ -9,9 +9,9 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "core/robot/descent_fit.hpp"
 #include "core/base/error.hpp"
 #include "core/io/image_io.hpp"
+#include "core/robot/descent_fit.hpp"
 #include "core/robot/stroke_fit.hpp"
 #include "core/robot/trapezoid.hpp"
 

@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   // Insert: points clicked, not yet finished.
   w.tool_action(Tool::Insert)->trigger();
   const Camera& cam = w.document().project().camera;
-  const float x0 = 0.08f * static_cast<float>(cam.width), y0 = 0.9f * static_cast<float>(cam.height);
+  const float x0 = 0.08f * static_cast<float>(cam.width),
+              y0 = 0.9f * static_cast<float>(cam.height);
   for (int k = 0; k < 5; ++k)
     click({x0 + 60.0f * static_cast<float>(k), y0 - 25.0f * static_cast<float>(k % 2)});
   shoot(w, out.filePath("tool_insert.png"));

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/atomic_file.hpp"
 #include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace suiboku {
 

@@ -17,11 +17,11 @@
 #include <array>
 #include <vector>
 
-#include "core/view/camera.hpp"
-#include "core/mesh/curvature.hpp"
 #include "core/lines/line_chaining.hpp"
 #include "core/lines/line_types.hpp"
+#include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku {
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <string>
 
-#include "core/view/camera.hpp"
 #include "core/lines/line_types.hpp"
 #include "core/lines/raster.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku {
 

@@ -4,10 +4,10 @@
 // visibility changes. Samples outside the image count as hidden.
 #pragma once
 
-#include "core/view/camera.hpp"
-#include "core/view/depth_buffer.hpp"
 #include "core/lines/line_types.hpp"
 #include "core/lines/lines.hpp"
+#include "core/view/camera.hpp"
+#include "core/view/depth_buffer.hpp"
 
 namespace suiboku {
 

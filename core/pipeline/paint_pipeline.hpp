@@ -11,13 +11,13 @@
 #include <optional>
 #include <string_view>
 
-#include "core/mesh/curvature.hpp"
 #include "core/lines/lines.hpp"
+#include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh.hpp"
-#include "core/view/silhouette.hpp"
 #include "core/simplify/simplifier.hpp"
 #include "core/strokes/strokes.hpp"
 #include "core/vectorize/vectorize.hpp"
+#include "core/view/silhouette.hpp"
 
 namespace suiboku {
 

@@ -5,13 +5,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/io/atomic_file.hpp"
-#include "core/view/camera_io.hpp"
 #include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
 #include "core/io/file_hash.hpp"
 #include "core/io/json_fields.hpp"
-#include "core/strokes/stroke_edits.hpp"
 #include "core/io/text_file.hpp"
+#include "core/strokes/stroke_edits.hpp"
+#include "core/view/camera_io.hpp"
 
 namespace suiboku {
 namespace {

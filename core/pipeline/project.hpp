@@ -22,16 +22,17 @@
 #include <string>
 #include <vector>
 
-#include "core/view/camera.hpp"
 #include "core/ink/ink_model.hpp"
-#include "core/pipeline/paint_pipeline.hpp"
 #include "core/ink/paper.hpp"
+#include "core/pipeline/paint_pipeline.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku {
 
 inline constexpr int kProjectVersion = 1;
 
-// How the picked strokes become a painting (core/ink/ink_painting.hpp): the paper and the ink model.
+// How the picked strokes become a painting (core/ink/ink_painting.hpp): the paper and the ink
+// model.
 struct PaintingSettings {
   PaperLayout paper;
   InkOptions ink;

@@ -1,7 +1,7 @@
-// A project's painting (core/pipeline/project.hpp → core/ink/ink_painting.hpp): its picked strokes as brush
-// strokes on its paper (the camera image fitted inside the paper's margins), and the renderer's
-// options for its paper and seed. What the preview, the exports and `suiboku-cli preview` all
-// draw.
+// A project's painting (core/pipeline/project.hpp → core/ink/ink_painting.hpp): its picked strokes
+// as brush strokes on its paper (the camera image fitted inside the paper's margins), and the
+// renderer's options for its paper and seed. What the preview, the exports and `suiboku-cli
+// preview` all draw.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,6 @@
-// The drawing journal: what `draw` writes (atomically, core/io/atomic_file.hpp) when it starts, after
-// each finished stroke and at the end, so `draw --resume` can continue any interrupted drawing
-// (core/robot/resume.hpp) without drawing a stroke twice.
+// The drawing journal: what `draw` writes (atomically, core/io/atomic_file.hpp) when it starts,
+// after each finished stroke and at the end, so `draw --resume` can continue any interrupted
+// drawing (core/robot/resume.hpp) without drawing a stroke twice.
 //
 //   program          the program being drawn, whole (a resume draws exactly it)
 //   program_sha256   of its JSON: a resume from a project that now plans differently is refused

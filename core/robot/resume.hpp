@@ -11,7 +11,8 @@
 //
 // origin[i] is the original motion the resumed motion i is (−1 for 1–3's added motions), so a
 // resumed drawing can itself be resumed. Durations are recomputed with the trapezoid
-// (core/robot/trapezoid.hpp); every motion is checked again (core/robot/robot_program.hpp check_motion).
+// (core/robot/trapezoid.hpp); every motion is checked again (core/robot/robot_program.hpp
+// check_motion).
 #pragma once
 
 #include <vector>

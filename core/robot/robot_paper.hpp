@@ -1,14 +1,14 @@
 // The calibrated sheet as a painting's paper: the rectangle the arm paints on
-// (core/robot/calibration.hpp, robot millimetres) seen the way the painting is edited — image x runs
-// along robot y, image y along robot x (the axis swap of core/robot/robot_program.hpp) — so the simulated
-// arm's paper (dobot/sim_painter.hpp) and the digital preview of a program render on the same
-// pixels.
+// (core/robot/calibration.hpp, robot millimetres) seen the way the painting is edited — image x
+// runs along robot y, image y along robot x (the axis swap of core/robot/robot_program.hpp) — so
+// the simulated arm's paper (dobot/sim_painter.hpp) and the digital preview of a program render on
+// the same pixels.
 //
 //   paper (u, v) mm = (y − y_min, x − x_min)
 #pragma once
 
-#include "core/robot/calibration.hpp"
 #include "core/ink/paper.hpp"
+#include "core/robot/calibration.hpp"
 #include "core/robot/robot_program.hpp"
 
 namespace suiboku {

@@ -6,11 +6,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "core/ink/brush_model.hpp"
 #include "core/base/error.hpp"
+#include "core/ink/brush_model.hpp"
 #include "core/robot/stroke_order.hpp"
-#include "core/strokes/thickness.hpp"
 #include "core/robot/trapezoid.hpp"
+#include "core/strokes/thickness.hpp"
 
 namespace suiboku {
 namespace {

@@ -9,9 +9,9 @@
 // T_dip), A_scrape (drag across the stone's rim while rising, to shed ink). Noutan gradient is
 // Eq. 4 exactly — four cross-wise light-ink dips, each dragged to
 // P_light + ((−1)^n r cos π/4, (−1)^⌊n/2⌋ r sin π/4) and scraped, then a dip in the thick ink —
-// whenever the brush would begin to run dry (core/ink/brush_model.hpp: the load replayed on the brush
-// model the simulated arm paints with, capacity_share of the area before D_kasure reaches the dry
-// onset); Noutan thick / light dip in one stone likewise; all Noutans re-dip inside a long
+// whenever the brush would begin to run dry (core/ink/brush_model.hpp: the load replayed on the
+// brush model the simulated arm paints with, capacity_share of the area before D_kasure reaches the
+// dry onset); Noutan thick / light dip in one stone likewise; all Noutans re-dip inside a long
 // stroke too, resuming with a small overlap. Kasure takes one dip of its T_dip before each stroke
 // (its dryness must start afresh) and never re-dips inside it. The naive
 // plan (dip_every_stroke) loads the brush before every stroke.
@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "core/robot/calibration.hpp"
 #include "core/ink/ink_model.hpp"
+#include "core/robot/calibration.hpp"
 #include "core/robot/stroke_fit.hpp"
 #include "core/strokes/strokes.hpp"
 

@@ -23,8 +23,8 @@
 
 #include <vector>
 
-#include "core/robot/bspline.hpp"
 #include "core/base/polyline2d.hpp"
+#include "core/robot/bspline.hpp"
 #include "core/strokes/strokes.hpp"
 
 namespace suiboku {

@@ -16,11 +16,11 @@
 #include <opencv2/core.hpp>
 #include <random>
 
-#include "core/view/camera.hpp"
-#include "core/mesh/curvature.hpp"
 #include "core/lines/lines.hpp"
+#include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh.hpp"
 #include "core/mesh/mesh_smoothing.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku {
 

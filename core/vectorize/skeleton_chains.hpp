@@ -1,5 +1,5 @@
-// Skeleton chains: a one-pixel-wide skeleton (core/vectorize/thinning.hpp) traced into pixel chains that
-// run between end points and junctions, or round closed loops (paper §IV.C, before the corner
+// Skeleton chains: a one-pixel-wide skeleton (core/vectorize/thinning.hpp) traced into pixel chains
+// that run between end points and junctions, or round closed loops (paper §IV.C, before the corner
 // split).
 //
 //   in:  CV_8UC1 skeleton, non-zero = skeleton pixel

@@ -1,9 +1,9 @@
 // Vectorize: a binary contour image (the simplifier's output) to junction-free polylines split at
-// corners (paper §IV.C): thin (core/vectorize/thinning.hpp), trace pixel chains between end points and
-// junctions (core/vectorize/skeleton_chains.hpp), drop chains shorter than min_length_px, and split the rest
-// at the He–Yung corners for the splitting ratio μ (core/vectorize/corners.hpp, Eq. 1). Closed curves
-// without corners stay closed. Smaller μ breaks long curves into short polylines; larger μ keeps
-// them long; the number of polylines never grows with μ.
+// corners (paper §IV.C): thin (core/vectorize/thinning.hpp), trace pixel chains between end points
+// and junctions (core/vectorize/skeleton_chains.hpp), drop chains shorter than min_length_px, and
+// split the rest at the He–Yung corners for the splitting ratio μ (core/vectorize/corners.hpp, Eq.
+// 1). Closed curves without corners stay closed. Smaller μ breaks long curves into short polylines;
+// larger μ keeps them long; the number of polylines never grows with μ.
 //
 //   in:  CV_8UC1 drawing, ink where the value is below 128 (white paper, black lines)
 //   out: polylines with one point per skeleton pixel, at pixel centres
@@ -15,8 +15,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/vectorize/corners.hpp"
 #include "core/base/polyline2d.hpp"
+#include "core/vectorize/corners.hpp"
 #include "core/vectorize/skeleton_chains.hpp"
 
 namespace suiboku {

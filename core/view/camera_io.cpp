@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/io/atomic_file.hpp"
 #include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
 
 namespace suiboku {
 namespace {

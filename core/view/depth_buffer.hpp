@@ -14,8 +14,8 @@
 
 #include <vector>
 
-#include "core/view/camera.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku {
 

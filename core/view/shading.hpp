@@ -5,9 +5,9 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/mesh/mesh.hpp"
 #include "core/view/camera.hpp"
 #include "core/view/depth_buffer.hpp"
-#include "core/mesh/mesh.hpp"
 
 namespace suiboku {
 

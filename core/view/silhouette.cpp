@@ -2,8 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "core/view/depth_buffer.hpp"
 #include "core/base/error.hpp"
+#include "core/view/depth_buffer.hpp"
 
 namespace suiboku {
 

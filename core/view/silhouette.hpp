@@ -12,10 +12,10 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/view/camera.hpp"
-#include "core/mesh/mesh.hpp"
 #include "core/base/polyline2d.hpp"
+#include "core/mesh/mesh.hpp"
 #include "core/strokes/strokes.hpp"
+#include "core/view/camera.hpp"
 
 namespace suiboku {
 

@@ -2,12 +2,12 @@
 //   suiboku_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "core/mesh/curvature.hpp"
-#include "core/view/depth_buffer.hpp"
 #include "core/lines/lines.hpp"
-#include "core/mesh/mesh_io.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/depth_buffer.hpp"
 
 using namespace suiboku;
 

@@ -33,7 +33,8 @@ void BM_StrokeFitPerStroke(benchmark::State& state) {
     points += s.shape.points.size();
   }
   state.counters["strokes"] = static_cast<double>(set.strokes.size());
-  state.counters["points_per_stroke"] = static_cast<double>(points) / static_cast<double>(state.iterations());
+  state.counters["points_per_stroke"] =
+      static_cast<double>(points) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_StrokeFitPerStroke)->Unit(benchmark::kMillisecond);
 

@@ -3,12 +3,12 @@
 // "Steady" every later one. OpenCV uses all cores (2 here).
 #include <benchmark/benchmark.h>
 
-#include "core/mesh/curvature.hpp"
 #include "core/lines/lines.hpp"
-#include "core/mesh/mesh_io.hpp"
 #include "core/lines/raster.hpp"
-#include "core/simplify/simplifier.hpp"
 #include "core/lines/visibility.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/simplify/simplifier.hpp"
 
 using namespace suiboku;
 

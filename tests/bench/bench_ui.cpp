@@ -6,12 +6,12 @@
 //   BM_UiBlockDuringDrawing   the same while the robot panel drew the bunny on dobot-sim
 //                             (time scale 40)
 // The "max_block_ms" counters are the instrumented event-loop latency.
+#include <benchmark/benchmark.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTimer>
-#include <benchmark/benchmark.h>
 
 #include "ui/main_window.hpp"
 

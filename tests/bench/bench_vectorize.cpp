@@ -1,6 +1,7 @@
 // Vectorization of the bunny's simplified 1024² drawing (default view, shipped model): the whole
 // of vectorize(), its parts, and what moving the μ slider costs once a Vectorization exists.
-// OpenCV's own ximgproc::thinning is timed beside ours for the record (core/vectorize/thinning.hpp).
+// OpenCV's own ximgproc::thinning is timed beside ours for the record
+// (core/vectorize/thinning.hpp).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/ximgproc.hpp>

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "core/view/depth_buffer.hpp"
 #include "core/lines/line_filters.hpp"
-#include "core/mesh/mesh_io.hpp"
 #include "core/lines/visibility.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/depth_buffer.hpp"
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;

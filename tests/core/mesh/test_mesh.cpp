@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/mesh/curvature.hpp"
 #include "core/base/error.hpp"
+#include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "tests/support/shapes.hpp"
 #include "tests/support/temp_dir.hpp"

@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "core/robot/descent_fit.hpp"
 #include "core/base/error.hpp"
+#include "core/robot/descent_fit.hpp"
 
 using namespace suiboku;
 

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/view/depth_buffer.hpp"
-#include "core/mesh/mesh_io.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/depth_buffer.hpp"
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;

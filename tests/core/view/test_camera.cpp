@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/view/camera_io.hpp"
 #include "core/base/error.hpp"
+#include "core/view/camera_io.hpp"
 #include "tests/support/shapes.hpp"
 #include "tests/support/temp_dir.hpp"
 
