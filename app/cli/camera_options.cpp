@@ -5,9 +5,17 @@
 namespace suiboku::cli {
 
 std::vector<Flag> camera_flags() {
-  return {{"--azimuth", true}, {"--elevation", true}, {"--distance", true},
-          {"--fov", true},     {"--margin", true},    {"--ortho", false},
-          {"--camera", true},  {"--size", true},      {"--save-camera", true}};
+  return {{"--azimuth", true},     {"--elevation", true}, {"--distance", true}, {"--fov", true},
+          {"--margin", true},      {"--ortho", false},    {"--camera", true},   {"--size", true},
+          {"--save-camera", true}, {"--up", true}};
+}
+
+UpAxis up_axis_from_arguments(const Arguments& args, const Mesh& mesh) {
+  const std::string name = args.value("--up").value_or("auto");
+  if (name == "auto") return guess_up_axis(mesh);
+  const auto up = parse_up_axis(name);
+  if (!up) throw UsageError("--up: '" + name + "' is not one of auto, x, -x, y, -y, z, -z");
+  return *up;
 }
 
 CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh) {
@@ -18,7 +26,7 @@ CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mes
   Camera camera;
   if (const auto file = args.value("--camera")) {
     for (const char* flag :
-         {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho"})
+         {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho", "--up"})
       if (args.has(flag)) throw UsageError(std::string(flag) + " cannot be combined with --camera");
     const CameraFile cf = load_camera_file(*file);
     if (cf.camera) {
@@ -42,6 +50,7 @@ CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mes
     }
     view.fit_margin = args.number("--margin", 0.0, 0.45).value_or(view.fit_margin);
     if (args.has("--ortho")) view.projection = Projection::Orthographic;
+    view.up = up_axis_from_arguments(args, mesh);
     orbit = view;
     camera = orbit_camera(view, mesh.center, mesh.radius, mesh.V, width, height);
   }

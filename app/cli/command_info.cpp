@@ -1,6 +1,8 @@
 // suiboku-cli info FILE
 // Validates a project (.suiboku) or a mesh and prints its summary; a project's warnings (a
-// changed or missing mesh) go to stderr. Invalid files exit with status 1.
+// changed or missing mesh) go to stderr. Invalid files exit with status 1. A project's summary
+// ends with the painter's statistics of its picked strokes on its paper
+// (core/strokes/painter_statistics.hpp).
 #include <filesystem>
 #include <iostream>
 
@@ -9,9 +11,25 @@
 #include "core/io/file_hash.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/pipeline/project.hpp"
+#include "core/strokes/painter_statistics.hpp"
 
 namespace suiboku::cli {
 namespace {
+
+void print_painter_statistics(const Project& p) {
+  const float mm_per_px =
+      fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper).scale_mm_per_px;
+  const PainterStatisticsOptions o;
+  const PainterStatistics st = painter_statistics(p.strokes, mm_per_px, o);
+  std::cout << "  painter     " << st.picked << " picked (" << st.outside << " outside, "
+            << st.inside << " inside) on " << p.painting.paper.width_mm << "x"
+            << p.painting.paper.height_mm << " mm paper\n"
+            << "  length      median " << st.median_mm << " mm, total " << st.total_mm << " mm, "
+            << 100.0f * st.short_share << " % shorter than " << o.short_mm << " mm\n"
+            << "  overlap     " << st.side_by_side_pairs << " side-by-side pairs (within "
+            << o.side_by_side.distance_mm << " mm over " << 100.0f * o.side_by_side.min_fraction
+            << " %)\n";
+}
 
 void print_project(const std::string& path) {
   const LoadedProject loaded = load_project(path);
@@ -36,6 +54,7 @@ void print_project(const std::string& path) {
             << "  strokes     " << p.strokes.strokes.size() << " (" << p.strokes.num_picked()
             << " picked, " << outside << " outside, " << drawn << " drawn, " << closed
             << " closed)\n";
+  print_painter_statistics(p);
 }
 
 void print_mesh(const std::string& path) {

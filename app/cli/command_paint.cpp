@@ -1,8 +1,9 @@
-// suiboku-cli paint MESH [camera options] [--mu 160] [--pick outside|all|none]
+// suiboku-cli paint MESH [camera options] [--mu 160] [--pick auto|outside|all|none] [--detail X]
 //   [--simplifier neural|none] [--model PATH] [--threshold T] -o PROJECT.suiboku
 //   [--rough OUT.png] [--simplified OUT.png] [--preview OUT.png]
-// The headless Extract: lines → simplifier → vectorize → inside / outside → default picks, saved
-// as a project (core/pipeline/paint_pipeline.hpp, core/pipeline/project.hpp).
+// The headless Extract: lines → simplifier → vectorize → inside / outside → joined lines → the
+// default picks (auto: the strokes a painter keeps at --detail, 0 outline … 1 rich), saved as a
+// project (core/pipeline/paint_pipeline.hpp, core/pipeline/project.hpp).
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
@@ -21,6 +22,7 @@ int run_paint(int argc, char** argv) {
   flags.insert(flags.end(), {{"-o", true},
                              {"--mu", true},
                              {"--pick", true},
+                             {"--detail", true},
                              {"--simplifier", true},
                              {"--model", true},
                              {"--threshold", true},
@@ -36,8 +38,12 @@ int run_paint(int argc, char** argv) {
       static_cast<float>(args.number("--mu", 1.0, 10000.0).value_or(options.vectorize.mu));
   if (const auto pick = args.value("--pick")) {
     const auto p = parse_default_pick(*pick);
-    if (!p) throw UsageError("--pick: '" + *pick + "' is not one of outside, all, none");
+    if (!p) throw UsageError("--pick: '" + *pick + "' is not one of auto, outside, all, none");
     options.pick = *p;
+  }
+  if (const auto d = args.number("--detail", kMinDetail, kMaxDetail)) {
+    if (options.pick != DefaultPick::Auto) throw UsageError("--detail needs --pick auto");
+    options.selection.detail = static_cast<float>(*d);
   }
   if (const auto mode = args.value("--simplifier")) {
     const auto m = parse_simplifier_mode(*mode);
@@ -61,8 +67,9 @@ int run_paint(int argc, char** argv) {
   if (options.simplifier == SimplifierMode::Neural)
     simplifier = std::make_unique<Simplifier>(model);
 
-  const PaintResult result = paint(mesh, curv, cam.camera, options, simplifier.get());
   Project project;
+  options.paper = project.painting.paper;
+  const PaintResult result = paint(mesh, curv, cam.camera, options, simplifier.get());
   project.mesh_path = mesh_path;
   project.mesh_sha256 = sha256_file(mesh_path);
   project.camera = cam.camera;

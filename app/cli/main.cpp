@@ -19,7 +19,8 @@ constexpr const char* kUsage =
     "  simplify IN.png -o OUT.png [--model PATH] [--threshold T] [--compare SIDE_BY_SIDE.png]\n"
     "  training-pairs MESH [--views N] [--seed S] [--size W[xH]] [--prefix NAME] -o DIR\n"
     "  vectorize IN.png [--mu 160] [--min-length PX] -o POLYLINES.json [--preview OUT.png]\n"
-    "  paint MESH [camera] [--mu 160] [--pick outside|all|none] [--simplifier neural|none]\n"
+    "  paint MESH [camera] [--mu 160] [--pick auto|outside|all|none] [--detail 0.5]\n"
+    "        [--simplifier neural|none]\n"
     "        [--model PATH] [--threshold T] -o PROJECT.suiboku [--rough PNG] [--simplified PNG]\n"
     "        [--preview PNG]\n"
     "  info FILE (a .suiboku project or a mesh)\n"
@@ -32,6 +33,7 @@ constexpr const char* kUsage =
     "  ports   (serial ports; likely Dobot Magicians flagged)\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
+    "        [--up auto|x|-x|y|-y|z|-z]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
 
 }  // namespace

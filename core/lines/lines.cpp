@@ -197,6 +197,36 @@ void edge_segments(const Mesh& m, const std::vector<int>& edges, std::vector<Lin
   }
 }
 
+// Occluding contours where the smooth rule cannot run (faces next to a crease corner): the mesh
+// edges between a face that looks at the eye and one that looks away, by the faces' own normals,
+// so a coarse or faceted mesh keeps its whole outline. Edges that are creases are left to the
+// crease lines when those are drawn. Keys are vertex ids after `key_base`, a range of their own.
+void faceted_contour_edges(const Mesh& m, const Camera& camera,
+                           const std::vector<char>& near_crease, const std::vector<char>* is_crease,
+                           int key_base, std::vector<LineSegment>& out) {
+  const bool perspective = camera.projection == Projection::Perspective;
+  const Vec3 eye = camera.eye().cast<float>(), axis = (-camera.forward()).cast<float>();
+  const auto facing = [&](int f) {
+    const Vec3 c =
+        (Vec3(m.V.row(m.F(f, 0))) + Vec3(m.V.row(m.F(f, 1))) + Vec3(m.V.row(m.F(f, 2)))) / 3.0f;
+    return Vec3(m.FN.row(f)).dot(perspective ? Vec3(eye - c) : axis) > 0.0f;
+  };
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const int f0 = m.EF(e, 0), f1 = m.EF(e, 1);
+    if (f1 < 0 ||
+        !(near_crease[static_cast<std::size_t>(f0)] || near_crease[static_cast<std::size_t>(f1)]))
+      continue;
+    if (is_crease && (*is_crease)[static_cast<std::size_t>(e)]) continue;
+    if (facing(f0) == facing(f1)) continue;
+    LineSegment seg;
+    seg.p[0] = m.V.row(m.E(e, 0));
+    seg.p[1] = m.V.row(m.E(e, 1));
+    seg.key[0] = key_base + m.E(e, 0);
+    seg.key[1] = key_base + m.E(e, 1);
+    out.push_back(seg);
+  }
+}
+
 }  // namespace
 
 void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera,
@@ -341,7 +371,9 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   }
   const std::vector<int>& creases = ws.creases;
   const std::vector<char>& near_crease = ws.near_crease;
-  const int key_count = std::max(m.num_edges() + nf, m.num_vertices());
+  // Edge keys (and face centres after them) for the interpolated lines, then vertex keys for
+  // the faceted contours.
+  const int key_count = m.num_edges() + nf + m.num_vertices();
   std::vector<int>& workspace = ws.keys;
   LineSet out;
 
@@ -377,7 +409,17 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
         apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, options.ar_min_ndotv, ar);
     }
   }
-  if (want_oc) chain_segments(oc, LineType::Contour, key_count, workspace, out.polylines);
+  if (want_oc) {
+    std::vector<char>& is_crease = ws.crease_marks;
+    const bool draw_creases = options.types.has(LineType::Crease);
+    if (draw_creases) {
+      is_crease.assign(static_cast<std::size_t>(m.num_edges()), 0);
+      for (int e : creases) is_crease[static_cast<std::size_t>(e)] = 1;
+    }
+    faceted_contour_edges(m, camera, near_crease, draw_creases ? &is_crease : nullptr,
+                          m.num_edges() + nf, oc);
+    chain_segments(oc, LineType::Contour, key_count, workspace, out.polylines);
+  }
   if (want_sc) chain_segments(sc, LineType::Suggestive, key_count, workspace, out.polylines);
   if (want_ar) chain_segments(ar, LineType::ApparentRidge, key_count, workspace, out.polylines);
 

@@ -8,9 +8,11 @@
 //   AR: maxima of the view-dependent curvature q1 along t1 where q1 > ar_threshold / fs²,
 //       faded by k / (k + ar_threshold / fs²) (q1 is a squared curvature, hence fs²)
 //   boundary: edges with one face;  crease: edges whose faces' normals differ by more than
-//   crease_angle_deg. OC, SC and AR are not extracted on faces that touch a crease at a vertex
-//   whose normal is more than 40° off the face's: the surface is not smooth
-//   there (a cube's averaged corner normals would give false contours) and the crease is the line.
+//   crease_angle_deg. The smooth OC, SC and AR are not extracted on faces that touch a crease at
+//   a vertex whose normal is more than 40° off the face's: the surface is not smooth there (a
+//   cube's averaged corner normals would give false contours) and the crease is the line. The
+//   occluding contour is never lost there: on those faces it is the mesh edges between a face
+//   turned to the eye and one turned away (by face normals), except edges drawn as creases.
 // View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
 #pragma once
 
@@ -63,7 +65,7 @@ struct LineWorkspace {
   std::array<std::vector<LineSegment>, 3> segments;  // OC, SC, AR
   float crease_angle_deg = -1.0f;                    // the angle `creases` was computed for
   std::vector<int> creases;
-  std::vector<char> vertex_marks, near_crease;
+  std::vector<char> vertex_marks, near_crease, crease_marks;
 };
 
 // All requested line types, chained, with image positions; nothing is hidden yet.

@@ -1,5 +1,7 @@
 #include "core/pipeline/paint_pipeline.hpp"
 
+#include <algorithm>
+
 #include "core/base/error.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
@@ -33,15 +35,74 @@ cv::Mat simplified_drawing(const cv::Mat& rough, const PaintOptions& options,
                                       : simplifier->simplify(rough);
 }
 
+namespace {
+
+// An outside polyline beside a longer outside one doubles the silhouette: it is not the outline.
+void demote_doubled_outline(RegionPolylines& lines, float mm_per_px,
+                            const SideBySideOptions& clearance) {
+  std::vector<std::size_t> outside;
+  for (std::size_t i = 0; i < lines.polylines.size(); ++i)
+    if (lines.regions[i] == Region::Outside) outside.push_back(i);
+  std::stable_sort(outside.begin(), outside.end(), [&](std::size_t a, std::size_t b) {
+    return polyline_length(lines.polylines[a]) > polyline_length(lines.polylines[b]);
+  });
+  std::vector<Polyline2D> shapes;
+  for (const std::size_t i : outside) shapes.push_back(lines.polylines[i]);
+  std::vector<char> demoted(shapes.size(), 0);
+  for (const auto& [a, b] : side_by_side_pairs(shapes, mm_per_px, clearance))
+    if (!demoted[a]) demoted[b] = 1;  // b is the shorter: later in the order
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    if (demoted[k]) lines.regions[outside[k]] = Region::Inside;
+}
+
+}  // namespace
+
+float paper_mm_per_px(const Camera& camera, const PaperLayout& paper) {
+  return fit_image_to_paper(camera.width, camera.height, paper).scale_mm_per_px;
+}
+
+RegionPolylines painter_polylines(const Vectorization& vectorization, float mu, const cv::Mat& mask,
+                                  float mm_per_px, const PaintOptions& options) {
+  const std::vector<Polyline2D> pieces = vectorization.split(mu);
+  const std::vector<Region> piece_regions = classify_regions(pieces, mask, options.silhouette);
+  RegionPolylines out;
+  for (const Region region : {Region::Outside, Region::Inside}) {
+    std::vector<Polyline2D> own;
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      if (piece_regions[i] == region) own.push_back(pieces[i]);
+    JoinOptions join = region == Region::Outside ? options.outline_join : options.inner_join;
+    join.fragment_px = options.min_fragment_mm / mm_per_px;
+    for (Polyline2D& line : join_polylines(own, join)) {
+      if (polyline_length(line) * mm_per_px < options.min_fragment_mm) continue;
+      out.polylines.push_back(std::move(line));
+      out.regions.push_back(region);
+    }
+  }
+  demote_doubled_outline(out, mm_per_px, options.selection.clearance);
+  return out;
+}
+
+StrokeSet painter_strokes(const RegionPolylines& lines, const cv::Mat& rough, float mm_per_px,
+                          const PaintOptions& options) {
+  StrokeSet set =
+      make_strokes(lines.polylines, lines.regions, options.pick, options.thickness, options.style);
+  for (Stroke& s : set.strokes) s.salience = line_strength(s.shape, rough);
+  if (options.pick == DefaultPick::Auto) select_strokes(set, mm_per_px, options.selection);
+  return set;
+}
+
 PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                   const PaintOptions& options, const Simplifier* simplifier) {
   PaintResult r;
   r.rough = rough_drawing(mesh, curv, camera, options.lines);
   r.simplified = simplified_drawing(r.rough, options, simplifier);
   r.mask = silhouette_mask(mesh, camera);
-  r.polylines = vectorize(r.simplified, options.vectorize);
-  r.regions = classify_regions(r.polylines, r.mask, options.silhouette);
-  r.strokes = make_strokes(r.polylines, r.regions, options.pick, options.thickness, options.style);
+  const float mm_per_px = paper_mm_per_px(camera, options.paper);
+  RegionPolylines lines = painter_polylines(Vectorization(r.simplified, options.vectorize),
+                                            options.vectorize.mu, r.mask, mm_per_px, options);
+  r.strokes = painter_strokes(lines, r.rough, mm_per_px, options);
+  r.polylines = std::move(lines.polylines);
+  r.regions = std::move(lines.regions);
   return r;
 }
 

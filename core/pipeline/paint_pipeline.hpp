@@ -11,11 +11,14 @@
 #include <optional>
 #include <string_view>
 
+#include "core/ink/paper.hpp"
 #include "core/lines/lines.hpp"
 #include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh.hpp"
 #include "core/simplify/simplifier.hpp"
+#include "core/strokes/stroke_selection.hpp"
 #include "core/strokes/strokes.hpp"
+#include "core/vectorize/polyline_joining.hpp"
 #include "core/vectorize/vectorize.hpp"
 #include "core/view/silhouette.hpp"
 
@@ -30,8 +33,19 @@ struct PaintOptions {
   SimplifierMode simplifier = SimplifierMode::Neural;
   std::optional<float> simplifier_threshold;  // the model's own when unset
   VectorizeOptions vectorize;
+  // Pieces of one line joined again (painter_polylines): the outline breaks only at sharp turns
+  // (cusps, T-junctions), inner lines only where they stop running smoothly on.
+  JoinOptions outline_join{.max_gap_px = 20.0f, .max_turn_deg = 45.0f};
+  JoinOptions inner_join{.max_gap_px = 20.0f, .max_turn_deg = 40.0f};
+  // Pieces shorter than this join their neighbour at any reasonable turn; what is still shorter
+  // after joining is dropped as a speck.
+  float min_fragment_mm = 6.0f;
   SilhouetteOptions silhouette;
-  DefaultPick pick = DefaultPick::Outside;
+  DefaultPick pick = DefaultPick::Auto;
+  SelectionOptions selection;  // the automatic pick's detail and score (pick Auto)
+  // The sheet the strokes are measured on (lengths in mm); a project keeps it equal to its
+  // painting's paper.
+  PaperLayout paper;
   Thickness thickness;
   StrokeStyle style;
 };
@@ -43,6 +57,26 @@ cv::Mat rough_drawing(const Mesh& mesh, const Curvature& curv, const Camera& cam
 // no simplifier is given.
 cv::Mat simplified_drawing(const cv::Mat& rough, const PaintOptions& options,
                            const Simplifier* simplifier);
+
+// Millimetres on the options' paper per image pixel of the camera (core/ink/paper.hpp).
+float paper_mm_per_px(const Camera& camera, const PaperLayout& paper);
+
+// The vectorization at μ as a painter's lines: pieces classified inside / outside, each region's
+// pieces joined where one line continues (core/vectorize/polyline_joining.hpp, fragments under
+// min_fragment_mm to their neighbour), joined polylines still shorter than that dropped, and an
+// outside polyline that runs beside a longer outside one (within the selection's clearance: a
+// doubled silhouette) counted inside. One region per polyline.
+struct RegionPolylines {
+  std::vector<Polyline2D> polylines;
+  std::vector<Region> regions;
+};
+RegionPolylines painter_polylines(const Vectorization& vectorization, float mu, const cv::Mat& mask,
+                                  float mm_per_px, const PaintOptions& options);
+
+// Strokes for them, each with its strength in the rough drawing (line_strength), picked by the
+// options' default pick (Auto: select_strokes at the options' detail).
+StrokeSet painter_strokes(const RegionPolylines& lines, const cv::Mat& rough, float mm_per_px,
+                          const PaintOptions& options);
 
 struct PaintResult {
   cv::Mat rough, simplified, mask;  // CV_8UC1 each, the camera's size

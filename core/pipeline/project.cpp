@@ -69,9 +69,13 @@ json options_json(const PaintOptions& o) {
       {"silhouette",
        {{"max_distance_px", o.silhouette.max_distance_px},
         {"min_fraction", o.silhouette.min_fraction}}},
-      {"pick", o.pick == DefaultPick::Outside ? "outside"
-               : o.pick == DefaultPick::All   ? "all"
-                                              : "none"},
+      {"pick", std::string(default_pick_name(o.pick))},
+      {"painter",
+       {{"detail", o.selection.detail},
+        {"min_fragment_mm", o.min_fragment_mm},
+        {"join_max_gap_px", o.outline_join.max_gap_px},
+        {"outline_max_turn_deg", o.outline_join.max_turn_deg},
+        {"inner_max_turn_deg", o.inner_join.max_turn_deg}}},
       {"thickness", {{"t_min", o.thickness.t_min}, {"t_max", o.thickness.t_max}}},
       {"style",
        {{"ink", std::string(ink_style_name(o.style.ink))},
@@ -93,6 +97,16 @@ Thickness read_thickness(const Fields& f) {
   Thickness t{f.real("t_min", 0.01, 1000.0), f.real("t_max", 0.01, 1000.0)};
   if (t.t_min > t.t_max) throw f.error("t_min", "must not exceed t_max");
   return t;
+}
+
+// The painter's scale of the strokes; projects written before it have none (their pick is
+// never "auto").
+void read_painter_options(const Fields& f, PaintOptions& o) {
+  o.selection.detail = f.real("detail", kMinDetail, kMaxDetail);
+  o.min_fragment_mm = f.real("min_fragment_mm", 0.0, 1000.0);
+  o.outline_join.max_gap_px = o.inner_join.max_gap_px = f.real("join_max_gap_px", 0.0, 1000.0);
+  o.outline_join.max_turn_deg = f.real("outline_max_turn_deg", 0.0, 180.0);
+  o.inner_join.max_turn_deg = f.real("inner_max_turn_deg", 0.0, 180.0);
 }
 
 PaintOptions read_options(const Fields& f) {
@@ -128,7 +142,8 @@ PaintOptions read_options(const Fields& f) {
   const Fields h = f.object("silhouette");
   o.silhouette.max_distance_px = h.real("max_distance_px", 0.0, 1000.0);
   o.silhouette.min_fraction = h.real("min_fraction", 0.0, 1.0);
-  o.pick = f.name<DefaultPick>("pick", parse_default_pick, "outside, all, none");
+  o.pick = f.name<DefaultPick>("pick", parse_default_pick, "outside, all, none, auto");
+  if (f.has("painter") || o.pick == DefaultPick::Auto) read_painter_options(f.object("painter"), o);
   o.thickness = read_thickness(f.object("thickness"));
   o.style = read_style(f.object("style"), "ink");
   return o;
@@ -212,7 +227,8 @@ std::string project_to_json(const Project& p, const fs::path& project_file) {
                      {"t_max", s.thickness.t_max},
                      {"style", std::string(ink_style_name(s.style.ink))},
                      {"dipped_ratio", s.style.dipped_ratio},
-                     {"dip_time_s", s.style.dip_time_s}});
+                     {"dip_time_s", s.style.dip_time_s},
+                     {"salience", s.salience}});
   j["strokes"] = {{"next_id", p.strokes.next_id}, {"items", items}};
   return j.dump(1) + "\n";
 }
@@ -251,6 +267,7 @@ Project project_from_json(const std::string& text, const fs::path& project_file)
   p.simplifier_model = root.string("simplifier_model");
   p.options = read_options(root.object("options"));
   p.painting = read_painting(root.object("painting"));
+  p.options.paper = p.painting.paper;
 
   const json& polylines = root.array("polylines");
   for (std::size_t i = 0; i < polylines.size(); ++i) {
@@ -273,6 +290,8 @@ Project project_from_json(const std::string& text, const fs::path& project_file)
     s.origin = f.name<StrokeOrigin>("origin", parse_stroke_origin, "vectorized, drawn");
     s.thickness = read_thickness(f);
     s.style = read_style(f, "style");
+    // Strokes saved before the automatic selection have no strength: they count as full.
+    if (f.has("salience")) s.salience = f.real("salience", 0.0, 1.0);
     p.strokes.strokes.push_back(std::move(s));
   }
   p.strokes.next_id = static_cast<std::uint64_t>(strokes.integer("next_id", 1, (1LL << 53)));

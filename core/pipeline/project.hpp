@@ -1,7 +1,8 @@
 // The project file (.suiboku): one JSON document with a schema version that holds everything a
 // painting needs to be reopened exactly — the mesh (path and SHA-256), the camera, every
-// parameter of the pipeline (line thresholds, simplifier, μ, silhouette, default pick, thickness,
-// style), the vectorizer's polylines and the edited strokes.
+// parameter of the pipeline (line thresholds, simplifier, μ, silhouette, default pick, the
+// painter's scale — detail, fragment length, joining — thickness, style), the vectorizer's
+// polylines and the edited strokes (each with its strength, "salience").
 //
 //   { "suiboku_project": 1, "mesh": {"path": "bunny.ply", "sha256": "…"}, "camera": {…},
 //     "simplifier_model": "…/simplifier.onnx", "options": {…},

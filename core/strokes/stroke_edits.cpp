@@ -197,7 +197,8 @@ StrokeEdit edit_split(const StrokeSet& set, const std::vector<Polyline2D>& polyl
     s.shape = polylines[i];
     s.region = regions[i];
     s.picked = d.pick == DefaultPick::All ||
-               (d.pick == DefaultPick::Outside && s.region == Region::Outside);
+               ((d.pick == DefaultPick::Outside || d.pick == DefaultPick::Auto) &&
+                s.region == Region::Outside);
     s.thickness = d.thickness;
     s.style = d.style;
     const auto [index, count] = grid.best(s.shape);

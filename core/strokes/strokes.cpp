@@ -19,7 +19,7 @@ constexpr std::array<std::string_view, 2> kRegions{"outside", "inside"};
 constexpr std::array<std::string_view, 4> kInks{"noutan-gradient", "noutan-thick", "noutan-light",
                                                 "kasure"};
 constexpr std::array<std::string_view, 2> kOrigins{"vectorized", "drawn"};
-constexpr std::array<std::string_view, 3> kPicks{"outside", "all", "none"};
+constexpr std::array<std::string_view, 4> kPicks{"outside", "all", "none", "auto"};
 
 }  // namespace
 
@@ -40,6 +40,9 @@ std::string_view stroke_origin_name(StrokeOrigin o) {
 }
 std::optional<StrokeOrigin> parse_stroke_origin(std::string_view n) {
   return parse_name<StrokeOrigin>(n, kOrigins);
+}
+std::string_view default_pick_name(DefaultPick p) {
+  return kPicks[static_cast<std::size_t>(p)];
 }
 std::optional<DefaultPick> parse_default_pick(std::string_view n) {
   return parse_name<DefaultPick>(n, kPicks);
@@ -73,7 +76,8 @@ StrokeSet make_strokes(const std::vector<Polyline2D>& polylines, const std::vect
     s.shape = polylines[i];
     s.region = regions[i];
     s.picked =
-        pick == DefaultPick::All || (pick == DefaultPick::Outside && s.region == Region::Outside);
+        pick == DefaultPick::All || ((pick == DefaultPick::Outside || pick == DefaultPick::Auto) &&
+                                     s.region == Region::Outside);
     s.thickness = thickness;
     s.style = style;
     set.strokes.push_back(std::move(s));

@@ -59,6 +59,9 @@ struct Stroke {
   StrokeOrigin origin = StrokeOrigin::Vectorized;
   Thickness thickness;
   StrokeStyle style;
+  // The line's strength in the rough drawing, 0 … 1 (core/strokes/stroke_selection.hpp); 1 for
+  // strokes the artist drew.
+  float salience = 1.0f;
   bool operator==(const Stroke&) const = default;
 };
 
@@ -73,8 +76,11 @@ struct StrokeSet {
 };
 
 // Strokes from vectorized polylines: fresh ids, the given regions, picked where `pick` says.
-enum class DefaultPick : std::uint8_t { Outside, All, None };
-std::optional<DefaultPick> parse_default_pick(std::string_view name);  // "outside", "all", "none"
+// Auto: the automatic selection at a detail (core/strokes/stroke_selection.hpp); make_strokes
+// picks the outside strokes for it, the selection the rest.
+enum class DefaultPick : std::uint8_t { Outside, All, None, Auto };
+std::string_view default_pick_name(DefaultPick p);  // "outside", "all", "none", "auto"
+std::optional<DefaultPick> parse_default_pick(std::string_view name);
 StrokeSet make_strokes(const std::vector<Polyline2D>& polylines, const std::vector<Region>& regions,
                        DefaultPick pick, const Thickness& thickness = {},
                        const StrokeStyle& style = {});

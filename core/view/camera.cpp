@@ -21,13 +21,16 @@ Camera orbit_camera(const OrbitView& view, const Eigen::Vector3f& center, float 
   const double az = view.azimuth_deg * std::numbers::pi / 180.0;
   const double el = view.elevation_deg * std::numbers::pi / 180.0;
   const Eigen::Vector3d c = center.cast<double>();
-  const Eigen::Vector3d toward_eye(std::cos(el) * std::sin(az), std::sin(el),
-                                   std::cos(el) * std::cos(az));
+  const Eigen::Vector3d world_up = up_vector(view.up), front = front_vector(view.up);
+  const Eigen::Vector3d right = world_up.cross(front);
+  const Eigen::Vector3d toward_eye = std::cos(el) * std::sin(az) * right + std::sin(el) * world_up +
+                                     std::cos(el) * std::cos(az) * front;
   const Eigen::Vector3d eye = c + view.distance_radii * radius * toward_eye;
 
   const Eigen::Vector3d z = -toward_eye;  // forward
-  Eigen::Vector3d up(0.0, 1.0, 0.0);
-  if (std::abs(z.dot(up)) > 0.999) up = Eigen::Vector3d(0.0, 0.0, z.y() > 0 ? 1.0 : -1.0);
+  Eigen::Vector3d up = world_up;
+  // Straight down the up axis: the front is up in the image.
+  if (std::abs(z.dot(up)) > 0.999) up = z.dot(world_up) > 0 ? front : Eigen::Vector3d(-front);
   const Eigen::Vector3d x = z.cross(up).normalized();  // right
   const Eigen::Vector3d y = z.cross(x);                // down
 

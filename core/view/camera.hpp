@@ -7,12 +7,14 @@
 //
 // An orbit view (azimuth, elevation, distance in bounding radii) around a mesh's bounding sphere
 // gives one, and frame_to_fit() scales and centres it so the model fills the image with a margin.
-// World up is +y; azimuth 0, elevation 0 looks at the model from +z.
+// World up is the view's up axis (+y unless chosen); azimuth 0, elevation 0 looks at the model
+// from its front (+z for y-up).
 #pragma once
 
 #include <Eigen/Geometry>
 
 #include "core/base/types.hpp"
+#include "core/view/up_axis.hpp"
 
 namespace suiboku {
 
@@ -52,9 +54,12 @@ struct OrbitView {
   // Framing: the model's projection fills the image less this fraction on each side.
   // A negative value keeps fov_deg as given (orthographic: the bounding sphere fills the height).
   double fit_margin = 0.05;
+  // The model's up axis (core/view/up_axis.hpp): azimuth turns about it, elevation rises along it.
+  UpAxis up = UpAxis::PosY;
 };
 
-// A camera on the orbit around a sphere (centre, radius), looking at its centre with +y up.
+// A camera on the orbit around a sphere (centre, radius), looking at its centre, the view's up
+// axis up in the image.
 // Framing uses `points` (e.g. the mesh vertices) when the view asks for it.
 Camera orbit_camera(const OrbitView& view, const Eigen::Vector3f& center, float radius,
                     const RowMatrixX3f& points, int width, int height);

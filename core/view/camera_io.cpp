@@ -42,6 +42,12 @@ OrbitView parse_orbit(const json& o, const std::string& source) {
   if (o.contains("fov_deg")) v.fov_deg = number_field(o, "fov_deg", p, source);
   if (o.contains("fit_margin")) v.fit_margin = number_field(o, "fit_margin", p, source);
   v.projection = projection_field(o, p, source);
+  // Files written before the up axis was a choice were all y-up.
+  if (o.contains("up")) {
+    const auto up = o["up"].is_string() ? parse_up_axis(o["up"].get<std::string>()) : std::nullopt;
+    if (!up) throw field_error(source, "orbit.up", "must be one of x, -x, y, -y, z, -z");
+    v.up = *up;
+  }
   if (!(v.distance_radii > 1.0))
     throw field_error(source, "orbit.distance_radii",
                       "must be > 1 (the eye must be outside the model)");
@@ -146,9 +152,10 @@ std::string camera_to_json(const Camera& camera, const std::optional<OrbitView>&
   j["world_to_camera"] = m;
   if (orbit) {
     j["orbit"] = {
-        {"azimuth_deg", orbit->azimuth_deg},       {"elevation_deg", orbit->elevation_deg},
-        {"distance_radii", orbit->distance_radii}, {"fov_deg", orbit->fov_deg},
-        {"fit_margin", orbit->fit_margin},         {"projection", proj(orbit->projection)}};
+        {"azimuth_deg", orbit->azimuth_deg},         {"elevation_deg", orbit->elevation_deg},
+        {"distance_radii", orbit->distance_radii},   {"fov_deg", orbit->fov_deg},
+        {"fit_margin", orbit->fit_margin},           {"projection", proj(orbit->projection)},
+        {"up", std::string(up_axis_name(orbit->up))}};
   }
   return j.dump(2) + "\n";
 }

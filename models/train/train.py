@@ -220,6 +220,14 @@ def f1_scores(pred_ink, target_ink, tolerance):
     return int(pred_ink.sum()), int(tp_p), int(target_ink.sum()), int(tp_r)
 
 
+def ink_components(ink):
+    """Skeleton pixels and 8-connected components of a binary ink image: their ratio is the mean
+    length (px) of its connected lines, the drawing's continuity."""
+    skeleton = cv2.ximgproc.thinning(ink.astype(np.uint8) * 255)
+    n, _ = cv2.connectedComponents(skeleton, connectivity=8)
+    return np.array([int((skeleton > 0).sum()), n - 1], dtype=np.int64)
+
+
 def spread_sample(data, limit):
     """At most `limit` pairs, taken evenly across the list (and so across its meshes)."""
     if limit is None or len(data) <= limit:
@@ -234,6 +242,7 @@ def evaluate(onnx_path, data, mean, std, tolerance=2, threshold=0.5, limit=None)
     base = np.zeros(4, dtype=np.int64)
     base_any = np.zeros(4, dtype=np.int64)
     data = spread_sample(data, limit)
+    lines = {k: np.zeros(2, dtype=np.int64) for k in ("net", "half", "any", "target")}
     for rough, target, _ in data:
         out = run_opencv(net, (rough * 255.0 + 0.5).astype(np.uint8), mean, std)
         totals += f1_scores(out < threshold, target < 0.5, tolerance)
@@ -241,14 +250,19 @@ def evaluate(onnx_path, data, mean, std, tolerance=2, threshold=0.5, limit=None)
         # (the faint, faded clutter included).
         base += f1_scores(rough < 0.5, target < 0.5, tolerance)
         base_any += f1_scores(rough < 0.98, target < 0.5, tolerance)
+        for key, ink in (("net", out < threshold), ("half", rough < 0.5), ("any", rough < 0.98),
+                         ("target", target < 0.5)):
+            lines[key] += ink_components(ink)
 
-    def f1(t):
+    def f1(t, key):
         p = t[1] / max(t[0], 1)
         r = t[3] / max(t[2], 1)
-        return {"precision": float(p), "recall": float(r), "f1": float(2 * p * r / max(p + r, 1e-12))}
+        return {"precision": float(p), "recall": float(r), "f1": float(2 * p * r / max(p + r, 1e-12)),
+                "continuity_px": float(lines[key][0] / max(lines[key][1], 1))}
 
-    return {**f1(totals), "images": len(data), "rough_input_as_output": f1(base),
-            "rough_any_ink_as_output": f1(base_any)}
+    return {**f1(totals, "net"), "images": len(data), "rough_input_as_output": f1(base, "half"),
+            "rough_any_ink_as_output": f1(base_any, "any"),
+            "target_continuity_px": float(lines["target"][0] / max(lines["target"][1], 1))}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -301,6 +315,8 @@ def evaluate_splits(onnx_path, data, mean, std, threshold):
     """Every validation and test pair; 64 training pairs spread over the training meshes."""
     metrics = {}
     for split, limit in (("train", 64), ("val", None), ("test", None)):
+        if not data.get(split):
+            continue
         metrics[split] = evaluate(onnx_path, data[split], mean, std, threshold=threshold, limit=limit)
         print(split, metrics[split], flush=True)
     return metrics
@@ -325,6 +341,9 @@ def main():
     ap.add_argument("--smoke", action="store_true", help="tiny run: 2 meshes, 2 views of 256², 2 iterations")
     ap.add_argument("--evaluate-only", action="store_true",
                     help="evaluate the model already in --out on the data and update its metrics")
+    ap.add_argument("--splits", default="train,val,test",
+                    help="with --evaluate-only: the splits to generate and evaluate (val is always used "
+                         "for the threshold)")
     args = ap.parse_args()
 
     random.seed(args.seed)
@@ -334,6 +353,9 @@ def main():
     rng = random.Random(args.seed)
 
     meshes = read_meshes(args.meshes)
+    if args.evaluate_only:
+        wanted = set(args.splits.split(",")) | {"val"}
+        meshes = [(split, name) for split, name in meshes if split in wanted]
     if args.smoke:
         meshes = [("train", "models/teapot.ply"), ("val", "models/bunny.ply"), ("test", "models/bunny.ply")]
         args.views, args.size, args.iterations, args.patch, args.batch = 2, 256, 2, 64, 2
@@ -347,7 +369,8 @@ def main():
         meta = json.load(open(meta_path))
         onnx_path = os.path.join(args.out, "simplifier.onnx")
         meta["threshold"] = choose_threshold(onnx_path, data["val"], meta["input_mean"], meta["input_std"])
-        meta["metrics"] = evaluate_splits(onnx_path, data, meta["input_mean"], meta["input_std"], meta["threshold"])
+        meta["metrics"].update(
+            evaluate_splits(onnx_path, data, meta["input_mean"], meta["input_std"], meta["threshold"]))
         with open(meta_path + ".tmp", "w") as f:
             json.dump(meta, f, indent=1)
         os.replace(meta_path + ".tmp", meta_path)

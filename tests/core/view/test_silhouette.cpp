@@ -72,10 +72,20 @@ TEST(Silhouette, BunnysDefaultPicksTraceItsSilhouette) {
   RecordProperty("silhouette_coverage", std::to_string(coverage));
   std::cout << "silhouette pixels within 2 px of a picked stroke: " << coverage << '\n';
   EXPECT_GE(coverage, 0.95);
-  // The picks are the outside strokes only: the inside ones (SCs, ridges) wait for the artist.
-  for (std::size_t i = 0; i < r.strokes.strokes.size(); ++i)
-    EXPECT_EQ(r.strokes.strokes[i].picked, r.regions[i] == Region::Outside);
+  // The outside strokes are all picked, and some inside ones (SCs, ridges); at detail 0 the
+  // outside ones only: the others wait for the artist.
+  std::size_t inside_picked = 0;
+  for (std::size_t i = 0; i < r.strokes.strokes.size(); ++i) {
+    if (r.regions[i] == Region::Outside) EXPECT_TRUE(r.strokes.strokes[i].picked);
+    inside_picked += r.regions[i] == Region::Inside && r.strokes.strokes[i].picked;
+  }
+  EXPECT_GE(inside_picked, 3u);
   EXPECT_GT(r.strokes.strokes.size(), r.strokes.num_picked());
+  PaintOptions outline;
+  outline.selection.detail = 0.0f;
+  const PaintResult o = paint(bunny, curv, cam, outline, &simplifier);
+  for (std::size_t i = 0; i < o.strokes.strokes.size(); ++i)
+    EXPECT_EQ(o.strokes.strokes[i].picked, o.regions[i] == Region::Outside);
   // Without the simplifier, explicitly, the rough drawing itself is vectorized.
   PaintOptions none;
   none.simplifier = SimplifierMode::None;

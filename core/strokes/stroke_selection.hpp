@@ -1,0 +1,51 @@
+// Automatic selection of expressive strokes (the paper's future work, §VIII; issue "strokes a
+// painter would draw", item 4): which vectorized strokes the painting draws by default, from the
+// outline only (detail 0) to a rich drawing (detail 1). The artist's Pick tool overrides it.
+//
+//   outside strokes (on the outer silhouette, §V.B) are always picked;
+//   each inside stroke scores   score = L · s²
+//     L  its length on the paper in mm (a stroke under min_length_mm scores 0: a dot, not a line)
+//     s  its strength in [0, 1]: the mean ink of the rough line drawing along it (line_strength),
+//        i.e. the fade of suggestive contours and apparent ridges (their curvature salience over
+//        the threshold) and 1 for occluding contours, creases and boundaries;
+//   inside strokes are taken best score first while score ≥ S(detail), the geometric blend
+//   S = S_sparse^(1−d) · S_rich^d, at most ceil(d · max_inside) of them, and a candidate that
+//   would run beside a stroke already picked (core/strokes/side_by_side.hpp at the clearance
+//   below: its closeness to the strokes already picked) is passed over.
+// The candidates at a detail are a prefix of one fixed order, so raising the detail never unpicks
+// a stroke, and detail 0 picks exactly the outside strokes. Strokes the artist drew keep their
+// pick.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "core/strokes/side_by_side.hpp"
+#include "core/strokes/strokes.hpp"
+
+namespace suiboku {
+
+struct SelectionOptions {
+  float detail = 0.5f;            // 0 outline only … 1 rich
+  float min_length_mm = 10.0f;    // shorter inside strokes are never picked
+  float score_sparse_mm = 60.0f;  // S at detail 0+ (a full-strength inner line this long)
+  float score_rich_mm = 5.0f;     // S at detail 1
+  int max_inside = 60;            // inside strokes at detail 1
+  // Closeness to the strokes already picked: the side-by-side rule at the width of the brush
+  // (t_max = 25 simulation pixels is 4.4 mm on the default sheet), stricter than the 1.5 mm the
+  // statistics count, so that no two picked lines blur into one.
+  SideBySideOptions clearance{.distance_mm = 3.0f, .min_fraction = 0.2f};
+};
+
+inline constexpr float kMinDetail = 0.0f, kMaxDetail = 1.0f;
+
+// Mean darkness (0 paper … 1 black) of a CV_8UC1 drawing along the polyline, each point taking
+// the darkest pixel within `radius_px` (the vectorized line may sit a pixel off the drawn one).
+float line_strength(const Polyline2D& line, const cv::Mat& drawing, int radius_px = 2);
+
+// The score above, for one inside stroke.
+float selection_score(const Stroke& stroke, float mm_per_px, const SelectionOptions& options = {});
+
+// Sets `picked` on every vectorized stroke of the set. Throws Error for a detail outside [0, 1].
+void select_strokes(StrokeSet& strokes, float mm_per_px, const SelectionOptions& options = {});
+
+}  // namespace suiboku

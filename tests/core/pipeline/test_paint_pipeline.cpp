@@ -1,0 +1,144 @@
+#include "core/pipeline/paint_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "core/lines/raster.hpp"
+#include "core/lines/visibility.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/strokes/painter_statistics.hpp"
+#include "tests/support/shapes.hpp"
+
+using namespace suiboku;
+
+namespace {
+
+Camera default_camera(const Mesh& m) {
+  OrbitView view;
+  view.up = guess_up_axis(m);
+  return orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
+}
+
+// Longest run of consecutive pixels along the mask's outer contour that lie farther than
+// `tol` px from any ink of the drawing.
+int longest_gap_along_silhouette(const cv::Mat& mask, const cv::Mat& drawing, float tol) {
+  cv::Mat distance;
+  cv::distanceTransform(drawing >= 128, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  int longest = 0;
+  for (const auto& c : contours) {
+    int run = 0, first_run = -1;
+    for (const cv::Point& p : c) {
+      if (distance.at<float>(p) > tol) {
+        ++run;
+      } else {
+        if (first_run < 0) first_run = run;
+        longest = std::max(longest, run);
+        run = 0;
+      }
+    }
+    longest = std::max(longest, run + std::max(first_run, 0));  // a run across the start
+  }
+  return longest;
+}
+
+}  // namespace
+
+TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
+  for (const int levels : {1, 2}) {  // 80 and 320 faces
+    const Mesh m = test::make_icosphere(levels, 1.0f);
+    const Curvature curv = compute_curvature(m);
+    const Camera cam = default_camera(m);
+    // The occluding contour itself: one closed polyline.
+    LineOptions oc;
+    oc.types = LineTypeSet{}.add(LineType::Contour);
+    const LineSet lines = extract_lines(m, curv, cam, oc);
+    ASSERT_EQ(lines.polylines.size(), 1u) << levels;
+    EXPECT_TRUE(lines.polylines[0].closed) << levels;
+    // And the painting's outline: one closed outside stroke.
+    PaintOptions o;
+    o.simplifier = SimplifierMode::None;
+    const PaintResult r = paint(m, curv, cam, o, nullptr);
+    std::size_t outside = 0;
+    for (const Stroke& s : r.strokes.strokes)
+      if (s.region == Region::Outside) {
+        ++outside;
+        EXPECT_TRUE(s.shape.closed) << levels;
+        EXPECT_TRUE(s.picked);
+      }
+    EXPECT_EQ(outside, 1u) << levels;
+  }
+}
+
+TEST(PaintPipeline, AFacetedMeshDrawsItsSilhouetteEdgesWhenCreasesAreNotDrawn) {
+  const Mesh cube = test::make_cube(1.0f, 2);
+  OrbitView view;
+  view.azimuth_deg = 35.0;
+  view.elevation_deg = 25.0;
+  const Camera cam = orbit_camera(view, cube.center, cube.radius, cube.V, 512, 512);
+  LineOptions oc;
+  oc.types = LineTypeSet{}.add(LineType::Contour);
+  const LineSet lines = extract_lines(cube, compute_curvature(cube), cam, oc);
+  // The six silhouette edges of a cube seen from a corner, chained into one loop.
+  ASSERT_EQ(lines.polylines.size(), 1u);
+  EXPECT_TRUE(lines.polylines[0].closed);
+  EXPECT_EQ(lines.polylines[0].points.size(), 12u);  // 6 edges of 2 segments each
+}
+
+TEST(PaintPipeline, TheElephantsSilhouetteHasNoGapAtItsDefaultView) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "elephant.ply");
+  const Curvature curv = compute_curvature(m);
+  const Camera cam = default_camera(m);
+  const cv::Mat rough = rough_drawing(m, curv, cam, LineOptions{});
+  const cv::Mat mask = silhouette_mask(m, cam);
+  const int gap = longest_gap_along_silhouette(mask, rough, 2.0f);
+  RecordProperty("longest_gap_px", gap);
+  EXPECT_LE(gap, 2);
+}
+
+TEST(PaintPipeline, PainterPolylinesJoinTheOutlineAndDropSpecks) {
+  const Mesh m = test::make_icosphere(3, 1.0f);
+  const Camera cam = default_camera(m);
+  // A circle drawn broken in four with gaps of 5 px, and a speck inside.
+  cv::Mat drawing(1024, 1024, CV_8UC1, cv::Scalar(255));
+  const cv::Mat mask = silhouette_mask(m, cam);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  ASSERT_EQ(contours.size(), 1u);
+  const auto& c = contours[0];
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (i % (c.size() / 4) > 5) cv::circle(drawing, c[i], 1, 0, -1);
+  cv::circle(drawing, {512, 512}, 2, 0, -1);
+  const Vectorization v(drawing);
+  PaintOptions o;
+  const float mm_per_px = paper_mm_per_px(cam, o.paper);
+  EXPECT_NEAR(mm_per_px, 180.0f / 1024.0f, 1e-6);
+  ASSERT_GE(v.split(o.vectorize.mu).size(), 4u);
+  const RegionPolylines lines = painter_polylines(v, o.vectorize.mu, mask, mm_per_px, o);
+  ASSERT_EQ(lines.polylines.size(), 1u);
+  EXPECT_EQ(lines.regions[0], Region::Outside);
+  EXPECT_TRUE(lines.polylines[0].closed);
+}
+
+TEST(PaintPipeline, DefaultPaintOfTheBunnyIsAPaintersDrawing) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  const Curvature curv = compute_curvature(m);
+  const Camera cam = default_camera(m);
+  const Simplifier simplifier(std::filesystem::path(SUIBOKU_MODELS_DIR) / "simplifier.onnx");
+  const PaintOptions o;
+  const PaintResult r = paint(m, curv, cam, o, &simplifier);
+  const PainterStatistics st = painter_statistics(r.strokes, paper_mm_per_px(cam, o.paper));
+  RecordProperty("median_mm", std::to_string(st.median_mm));
+  EXPECT_GE(st.median_mm, 25.0f);
+  EXPECT_LE(st.short_share, 0.10f);
+  EXPECT_GE(st.inside, 3u);
+  EXPECT_EQ(st.side_by_side_pairs, 0u);
+  // Every stroke carries its strength in the rough drawing.
+  for (const Stroke& s : r.strokes.strokes) {
+    EXPECT_GE(s.salience, 0.0f);
+    EXPECT_LE(s.salience, 1.0f);
+  }
+}
