@@ -57,9 +57,11 @@ void Document::push_edit(StrokeEdit edit, int drag) {
 
 void Document::set_mu(float mu, int drag) {
   if (!vectorization_ || layers_.mask.empty()) return;
-  std::vector<Polyline2D> polylines = vectorization_->split(mu);
-  const std::vector<Region> regions =
-      classify_regions(polylines, layers_.mask, project_.options.silhouette);
+  RegionPolylines lines = painter_polylines(
+      *vectorization_, mu, layers_.mask, paper_mm_per_px(project_.camera, project_.painting.paper),
+      project_.options);
+  std::vector<Polyline2D> polylines = std::move(lines.polylines);
+  const std::vector<Region>& regions = lines.regions;
   SplitDefaults defaults;
   defaults.pick = project_.options.pick;
   defaults.thickness = project_.options.thickness;

@@ -42,17 +42,20 @@ std::optional<Extraction> run_extraction(const ExtractRequest& r,
   if (!stage(85, "vectorization")) return std::nullopt;
   auto vec = std::make_shared<Vectorization>(e.layers.simplified, r.options.vectorize);
   Project& p = e.project;
-  p.polylines = vec->split(r.options.vectorize.mu);
-  const std::vector<Region> regions =
-      classify_regions(p.polylines, e.layers.mask, r.options.silhouette);
-  p.strokes =
-      make_strokes(p.polylines, regions, r.options.pick, r.options.thickness, r.options.style);
+  // The same painter's lines and picks as `suiboku-cli paint` (core/pipeline/paint_pipeline.hpp).
+  PaintOptions options = r.options;
+  options.paper = r.painting.paper;
+  const float mm_per_px = paper_mm_per_px(camera, options.paper);
+  RegionPolylines lines =
+      painter_polylines(*vec, options.vectorize.mu, e.layers.mask, mm_per_px, options);
+  p.strokes = painter_strokes(lines, e.layers.rough, mm_per_px, options);
+  p.polylines = std::move(lines.polylines);
   p.mesh_path = r.mesh_path;
   p.mesh_sha256 = sha256_file(r.mesh_path);
   p.camera = camera;
   p.orbit = r.view;
   p.simplifier_model = simplifier ? r.model_path.string() : "";
-  p.options = r.options;
+  p.options = options;
   p.painting = r.painting;
   e.vectorization = std::move(vec);
   stage(100, "done");

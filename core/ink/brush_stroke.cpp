@@ -1,5 +1,6 @@
 #include "core/ink/brush_stroke.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/strokes/thickness.hpp"
@@ -78,11 +79,62 @@ BrushStroke make_brush_stroke(const Stroke& stroke, const ImageToPaper& to_paper
   return b;
 }
 
+namespace {
+
+// Whether the disc of radius r at p touches the ink of stroke `other`.
+bool touches(const BrushStroke& other, const Eigen::Vector2f& p, float r) {
+  for (std::size_t i = 0; i < other.centre_mm.size(); ++i)
+    if ((other.centre_mm[i] - p).norm() < r + 0.5f * other.width_mm[i]) return true;
+  return false;
+}
+
+// Drops samples from the front (or back) of `s` while its footprint there touches an earlier
+// stroke: at most a third of the stroke, and no farther than twice its widest width (a stroke
+// that runs along another is the artist's choice, not a joint).
+void clear_end(BrushStroke& s, const std::vector<BrushStroke>& earlier, bool front, float tail) {
+  const std::size_t n = s.centre_mm.size();
+  float widest = 0.0f;
+  for (const float w : s.width_mm) widest = std::max(widest, w);
+  const auto at = [&](std::size_t k) { return front ? k : n - 1 - k; };
+  const auto blocked = [&](std::size_t i) {
+    // The droplet tail trails tail · width behind the first sample, along the stroke.
+    const float reach = (front ? std::max(0.5f, tail) : 0.5f) * s.width_mm[i];
+    return std::any_of(earlier.begin(), earlier.end(),
+                       [&](const BrushStroke& e) { return touches(e, s.centre_mm[i], reach); });
+  };
+  std::size_t cut = 0;
+  while (cut + 1 < n / 3 && blocked(at(cut)) &&
+         (s.centre_mm[at(cut)] - s.centre_mm[at(0)]).norm() < 2.0f * widest)
+    ++cut;
+  if (cut + 1 >= n / 3 || (cut > 0 && blocked(at(cut)))) cut = 0;  // no clear end within reach
+  if (cut == 0) return;
+  const auto trim = [&](auto& v) {
+    if (v.empty()) return;
+    if (front)
+      v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(cut));
+    else
+      v.resize(v.size() - cut);
+  };
+  trim(s.centre_mm);
+  trim(s.width_mm);
+  trim(s.tone);
+  trim(s.dryness);
+}
+
+}  // namespace
+
 std::vector<BrushStroke> brush_strokes(const StrokeSet& strokes, const ImageToPaper& to_paper,
                                        const BrushOptions& brush, const InkOptions& ink) {
   std::vector<BrushStroke> out;
-  for (const Stroke& s : strokes.strokes)
-    if (s.picked) out.push_back(make_brush_stroke(s, to_paper, brush, ink));
+  for (const Stroke& s : strokes.strokes) {
+    if (!s.picked) continue;
+    BrushStroke b = make_brush_stroke(s, to_paper, brush, ink);
+    if (brush.clear_joints && !s.shape.closed && b.centre_mm.size() > 2) {
+      clear_end(b, out, true, brush.droplet_tail);
+      clear_end(b, out, false, brush.droplet_tail);
+    }
+    out.push_back(std::move(b));
+  }
   return out;
 }
 

@@ -27,6 +27,12 @@ struct BrushStroke {
 struct BrushOptions {
   float sample_step_px = 1.0f;  // resampling step along the stroke, simulation pixels
   float smoothing_px = 2.0f;    // Gaussian σ that takes the pixel staircase out of the polyline
+  // Joints: where a stroke's end lies in the ink of an earlier picked stroke (two strokes meeting
+  // end to end, or at a T), the later stroke stops at the edge of that ink instead of laying a
+  // second coat on it — the dark blot of two overlapping tips. Its tip, and the droplet tail of
+  // its first sample (this many first widths long, PaintingOptions::droplet_tail), stay clear.
+  bool clear_joints = true;
+  float droplet_tail = 0.8f;
 };
 
 // A polyline resampled every `step` along its length (the last point kept) and smoothed with a
@@ -35,7 +41,7 @@ std::vector<Eigen::Vector2f> resample_and_smooth(const Polyline2D& line, float s
 
 BrushStroke make_brush_stroke(const Stroke& stroke, const ImageToPaper& to_paper,
                               const BrushOptions& brush = {}, const InkOptions& ink = {});
-// The picked strokes, in order.
+// The picked strokes, in order, joints cleared (BrushOptions::clear_joints).
 std::vector<BrushStroke> brush_strokes(const StrokeSet& strokes, const ImageToPaper& to_paper,
                                        const BrushOptions& brush = {}, const InkOptions& ink = {});
 

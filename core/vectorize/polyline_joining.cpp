@@ -83,7 +83,7 @@ void append_line(const Polyline2D& l, bool reversed, Polyline2D& out) {
   if (reversed) std::reverse(pts.begin(), pts.end());
   if (!out.points.empty()) {
     const Vec2 from = out.points.back(), to = pts.front();
-    const int steps = static_cast<int>(std::floor((to - from).norm()));
+    const int steps = static_cast<int>(std::ceil((to - from).norm()));
     for (int k = 1; k < steps; ++k)
       out.points.push_back(from +
                            (static_cast<float>(k) / static_cast<float>(steps)) * (to - from));

@@ -341,6 +341,8 @@ def main():
     ap.add_argument("--smoke", action="store_true", help="tiny run: 2 meshes, 2 views of 256², 2 iterations")
     ap.add_argument("--evaluate-only", action="store_true",
                     help="evaluate the model already in --out on the data and update its metrics")
+    ap.add_argument("--keep-threshold", action="store_true",
+                    help="with --evaluate-only: keep the threshold stored in simplifier.json")
     ap.add_argument("--splits", default="train,val,test",
                     help="with --evaluate-only: the splits to generate and evaluate (val is always used "
                          "for the threshold)")
@@ -368,7 +370,8 @@ def main():
         meta_path = os.path.join(args.out, "simplifier.json")
         meta = json.load(open(meta_path))
         onnx_path = os.path.join(args.out, "simplifier.onnx")
-        meta["threshold"] = choose_threshold(onnx_path, data["val"], meta["input_mean"], meta["input_std"])
+        if not args.keep_threshold:
+            meta["threshold"] = choose_threshold(onnx_path, data["val"], meta["input_mean"], meta["input_std"])
         meta["metrics"].update(
             evaluate_splits(onnx_path, data, meta["input_mean"], meta["input_std"], meta["threshold"]))
         with open(meta_path + ".tmp", "w") as f:

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
+#include "core/ink/brush_stroke.hpp"
+#include "core/ink/ink_painting.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -48,7 +50,7 @@ int longest_gap_along_silhouette(const cv::Mat& mask, const cv::Mat& drawing, fl
 }  // namespace
 
 TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
-  for (const int levels : {1, 2}) {  // 80 and 320 faces
+  for (const int levels : {1, 2, 3}) {  // 80, 320 and 1280 faces
     const Mesh m = test::make_icosphere(levels, 1.0f);
     const Curvature curv = compute_curvature(m);
     const Camera cam = default_camera(m);
@@ -58,10 +60,15 @@ TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
     const LineSet lines = extract_lines(m, curv, cam, oc);
     ASSERT_EQ(lines.polylines.size(), 1u) << levels;
     EXPECT_TRUE(lines.polylines[0].closed) << levels;
-    // And the painting's outline: one closed outside stroke.
+  }
+  // And the painting's outline: one closed outside stroke. (On coarser spheres the smooth contour
+  // runs more than the silhouette tolerance, 3 px, inside the faceted mask, and parts of it count
+  // as inside.)
+  for (const int levels : {3, 4}) {
+    const Mesh m = test::make_icosphere(levels, 1.0f);
     PaintOptions o;
     o.simplifier = SimplifierMode::None;
-    const PaintResult r = paint(m, curv, cam, o, nullptr);
+    const PaintResult r = paint(m, compute_curvature(m), default_camera(m), o, nullptr);
     std::size_t outside = 0;
     for (const Stroke& s : r.strokes.strokes)
       if (s.region == Region::Outside) {
@@ -140,5 +147,67 @@ TEST(PaintPipeline, DefaultPaintOfTheBunnyIsAPaintersDrawing) {
   for (const Stroke& s : r.strokes.strokes) {
     EXPECT_GE(s.salience, 0.0f);
     EXPECT_LE(s.salience, 1.0f);
+  }
+}
+
+namespace {
+
+Stroke picked_line(std::vector<Eigen::Vector2f> corners, std::uint64_t id) {
+  Stroke s;
+  s.id = id;
+  s.picked = true;
+  s.style.ink = InkStyle::NoutanThick;
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    const Eigen::Vector2f a = corners[k - 1], b = corners[k];
+    const int n = static_cast<int>(std::ceil((b - a).norm()));
+    for (int i = k == 1 ? 0 : 1; i <= n; ++i)
+      s.shape.points.push_back(a + (static_cast<float>(i) / n) * (b - a));
+  }
+  return s;
+}
+
+// Darkest value (0 black) of any channel within `r` px of `p` (or anywhere when r < 0).
+int darkest(const cv::Mat& bgr, cv::Point p = {}, int r = -1) {
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::Rect box = r < 0 ? cv::Rect(0, 0, gray.cols, gray.rows)
+                       : cv::Rect(p.x - r, p.y - r, 2 * r + 1, 2 * r + 1) &
+                             cv::Rect(0, 0, gray.cols, gray.rows);
+  double lo = 0.0;
+  cv::minMaxLoc(gray(box), &lo);
+  return static_cast<int>(lo);
+}
+
+}  // namespace
+
+TEST(PaintPipeline, NoBlotWhereTwoPickedStrokesMeet) {
+  // End to end at a corner, and a stem ending on a bar (a T), on a 512² image of the default
+  // sheet.
+  const ImageToPaper to_paper = fit_image_to_paper(512, 512, PaperLayout{});
+  PaintingOptions po;
+  po.dpi = 100.0f;
+  const float px_per_image_px = to_paper.scale_mm_per_px * po.dpi / 25.4f;
+  for (const auto& [first, second, joint] :
+       {std::tuple{picked_line({{100, 300}, {250, 300}}, 1),
+                   picked_line({{250, 300}, {250, 150}}, 2), Eigen::Vector2f(250, 300)},
+        std::tuple{picked_line({{100, 300}, {400, 300}}, 1),
+                   picked_line({{250, 300}, {250, 150}}, 2), Eigen::Vector2f(250, 300)}}) {
+    StrokeSet both, one, other;
+    both.strokes = {first, second};
+    one.strokes = {first};
+    other.strokes = {second};
+    const int body = std::min(darkest(render_painting(brush_strokes(one, to_paper), po)),
+                              darkest(render_painting(brush_strokes(other, to_paper), po)));
+    const Eigen::Vector2f j = to_paper.map(joint) * po.dpi / 25.4f;
+    const cv::Point at(static_cast<int>(j.x()), static_cast<int>(j.y()));
+    const int r = static_cast<int>(std::ceil(12.0f * px_per_image_px));
+    const cv::Mat painting = render_painting(brush_strokes(both, to_paper), po);
+    EXPECT_GE(darkest(painting, at, r), body - 2);
+    // The joint is still inked, and the old overlap did make a blot.
+    EXPECT_LT(darkest(painting, at, 2), 200);
+    BrushOptions overlap;
+    overlap.clear_joints = false;
+    EXPECT_LT(darkest(render_painting(brush_strokes(both, to_paper, overlap), po), at, r),
+              body - 10);
   }
 }

@@ -76,7 +76,9 @@ TEST(Silhouette, BunnysDefaultPicksTraceItsSilhouette) {
   // outside ones only: the others wait for the artist.
   std::size_t inside_picked = 0;
   for (std::size_t i = 0; i < r.strokes.strokes.size(); ++i) {
-    if (r.regions[i] == Region::Outside) EXPECT_TRUE(r.strokes.strokes[i].picked);
+    if (r.regions[i] == Region::Outside) {
+      EXPECT_TRUE(r.strokes.strokes[i].picked);
+    }
     inside_picked += r.regions[i] == Region::Inside && r.strokes.strokes[i].picked;
   }
   EXPECT_GE(inside_picked, 3u);
