@@ -227,6 +227,136 @@ void faceted_contour_edges(const Mesh& m, const Camera& camera,
   }
 }
 
+// The view-dependent fields of one vertex: n·v, κr, the SC numerator and, for ARs, q1 and t1.
+void vertex_view_fields(const Mesh& m, const Curvature& c, int i, const Vec3& view, float sc_thresh,
+                        bool want_sc, bool want_ar, ViewFields& vf) {
+  const auto si = static_cast<std::size_t>(i);
+  const Vec3 n = m.N.row(i);
+  const float ndotv = n.dot(view);
+  const float u = view.dot(Vec3(c.e1.row(i))), up = view.dot(Vec3(c.e2.row(i)));
+  const float u2 = u * u, up2 = up * up;
+  const float k1 = c.k1[i], k2 = c.k2[i];
+  vf.ndotv[si] = ndotv;
+  vf.kr[si] = k1 * u2 + k2 * up2;
+  const float sin2 = u2 + up2;
+  const float inv_sin2 = sin2 > 1e-12f ? 1.0f / sin2 : 0.0f;
+  if (want_sc) {
+    if (sin2 > 1e-12f) {
+      const float d = c.dcurv(i, 0), e = c.dcurv(i, 1), g = c.dcurv(i, 2), h = c.dcurv(i, 3);
+      const float dwkr = (u2 * (u * d + 3.0f * up * e) + up2 * (3.0f * u * g + up * h)) * inv_sin2;
+      const float tr = (k2 - k1) * u * up * inv_sin2;
+      vf.sc_num[si] = dwkr - 2.0f * ndotv * tr * tr - sc_thresh * ndotv;
+    } else {
+      vf.sc_num[si] = -sc_thresh * ndotv;  // facing the eye: no radial direction, no SC
+    }
+  }
+  if (want_ar) {
+    const float sec = 1.0f / std::max(std::abs(ndotv), 1e-4f);
+    float uh = 1.0f, uph = 0.0f;
+    if (sin2 > 1e-12f) {
+      const float inv = std::sqrt(inv_sin2);
+      uh = u * inv;
+      uph = up * inv;
+    }
+    const float s1 = sec - 1.0f;
+    const float Q11 = k1 * (1.0f + s1 * uh * uh), Q12 = k1 * s1 * uh * uph;
+    const float Q21 = k2 * s1 * uh * uph, Q22 = k2 * (1.0f + s1 * uph * uph);
+    const float m11 = Q11 * Q11 + Q21 * Q21, m12 = Q11 * Q12 + Q21 * Q22;
+    const float m22 = Q12 * Q12 + Q22 * Q22;
+    const float mean = 0.5f * (m11 + m22);
+    const float lambda = mean + std::sqrt(m12 * m12 + 0.25f * (m22 - m11) * (m22 - m11));
+    // Eigenvector of QᵀQ for lambda, from whichever row gives the longer solution.
+    float a = m12, b = lambda - m11;
+    const float a2 = lambda - m22, b2 = m12;
+    if (a2 * a2 + b2 * b2 > a * a + b * b) a = a2, b = b2;
+    if (a * a + b * b == 0.0f) a = 1.0f, b = 0.0f;  // isotropic: any direction
+    const float inv_len = 1.0f / std::sqrt(a * a + b * b);
+    vf.q1[si] = lambda;
+    vf.t1[si] = (a * inv_len) * Vec3(c.e1.row(i)) + (b * inv_len) * Vec3(c.e2.row(i));
+  }
+}
+
+// Vertices where Dt1q1 is needed: the corners of faces that reach the AR threshold.
+void mark_ar_vertices(const Mesh& m, float ar_thresh, ViewFields& vf) {
+  const int nv = m.num_vertices();
+  // Dt1q1 is needed only at the corners of faces that reach the AR threshold (the others are
+  // skipped by the extraction), which on a smooth model is a small part of the mesh.
+  std::vector<char>& needed = vf.needed;
+  needed.assign(static_cast<std::size_t>(nv), 0);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const int a = m.F(f, 0), b = m.F(f, 1), d = m.F(f, 2);
+    if (vf.q1[static_cast<std::size_t>(a)] > ar_thresh ||
+        vf.q1[static_cast<std::size_t>(b)] > ar_thresh ||
+        vf.q1[static_cast<std::size_t>(d)] > ar_thresh)
+      needed[static_cast<std::size_t>(a)] = needed[static_cast<std::size_t>(b)] =
+          needed[static_cast<std::size_t>(d)] = 1;
+  }
+}
+
+void compute_dt1q1(const Mesh& m, ViewFields& vf) {
+  const int nv = m.num_vertices();
+  const std::vector<char>& needed = vf.needed;
+  // Dt1q1: difference quotient towards the point straight along ±t1 on each face's opposite
+  // edge, with the distance foreshortened by |cos θ|; the first two estimates are averaged.
+  for (int i = 0; i < nv; ++i) {
+    const auto si = static_cast<std::size_t>(i);
+    if (!needed[si]) continue;
+    const Vec3 p = m.V.row(i);
+    const Vec3 t1 = vf.t1[si];
+    const Vec3 t2 = Vec3(m.N.row(i)).cross(t1);
+    const float scale = std::max(std::abs(vf.ndotv[si]), 1e-4f);
+    float sum = 0.0f;
+    int count = 0;
+    for (int o = m.vertex_face_offsets[si]; o < m.vertex_face_offsets[si + 1] && count < 2; ++o) {
+      const int a = m.vertex_face_opposite[static_cast<std::size_t>(o)][0];
+      const int b = m.vertex_face_opposite[static_cast<std::size_t>(o)][1];
+      const Vec3 pa = m.V.row(a), pb = m.V.row(b);
+      const float da = (pa - p).dot(t2), db = (pb - p).dot(t2);
+      if ((da > 0.0f && db > 0.0f) || (da < 0.0f && db < 0.0f) || da == db) continue;
+      const float s = da / (da - db);
+      const Vec3 x = pa + s * (pb - pa);
+      const float dist = (x - p).dot(t1) * scale;
+      if (std::abs(dist) < 1e-12f) continue;
+      const float qx =
+          vf.q1[static_cast<std::size_t>(a)] +
+          s * (vf.q1[static_cast<std::size_t>(b)] - vf.q1[static_cast<std::size_t>(a)]);
+      sum += (qx - vf.q1[si]) / dist;
+      ++count;
+    }
+    vf.dt1q1[si] = count > 0 ? sum / static_cast<float>(count) : 0.0f;
+  }
+}
+
+// One pass over the smooth faces for the three surface line types, while each face's data is hot.
+void surface_line_segments(const Mesh& m, const ViewFields& vf,
+                           const std::vector<char>& near_crease, const LineOptions& options,
+                           float fs2, std::vector<LineSegment>& oc, std::vector<LineSegment>& sc,
+                           std::vector<LineSegment>& ar) {
+  const bool want_oc = options.types.has(LineType::Contour);
+  const bool want_sc = options.types.has(LineType::Suggestive);
+  const bool want_ar = options.types.has(LineType::ApparentRidge);
+  const int nf = m.num_faces();
+  const float sc_fade = options.fade ? options.sc_fade / fs2 : 0.0f;
+  const float ar_thresh = options.ar_threshold / fs2;
+  const std::vector<float>* oc_trim = options.trim_contours ? &vf.kr : nullptr;
+  for (int f = 0; f < nf; ++f) {
+    if (near_crease[static_cast<std::size_t>(f)]) continue;
+    if (want_oc) isoline_in_face(m, f, vf.ndotv, oc_trim, nullptr, 0.0f, oc);
+    if (want_sc) {
+      const auto v0 = static_cast<std::size_t>(m.F(f, 0)), v1 = static_cast<std::size_t>(m.F(f, 1)),
+                 v2 = static_cast<std::size_t>(m.F(f, 2));
+      const float d[3] = {vf.ndotv[v0], vf.ndotv[v1], vf.ndotv[v2]};
+      const float n[3] = {vf.sc_num[v0], vf.sc_num[v1], vf.sc_num[v2]};
+      const bool back = d[0] <= 0.0f && d[1] <= 0.0f && d[2] <= 0.0f;  // wholly back-facing
+      const bool fails = n[0] <= 0.0f && n[1] <= 0.0f && n[2] <= 0.0f && d[0] >= 0.0f &&
+                         d[1] >= 0.0f && d[2] >= 0.0f;  // the test fails on the whole face
+      if (!back && !fails) isoline_in_face(m, f, vf.kr, &vf.sc_num, &vf.ndotv, sc_fade, sc);
+    }
+    if (want_ar)
+      apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, options.ar_min_ndotv, ar);
+  }
+}
+
 }  // namespace
 
 void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera,
@@ -249,97 +379,12 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
     vf.dt1q1.assign(static_cast<std::size_t>(nv), 0.0f);
   }
   for (int i = 0; i < nv; ++i) {
-    const auto si = static_cast<std::size_t>(i);
-    const Vec3 n = m.N.row(i);
     const Vec3 view = perspective ? Vec3(eye - Vec3(m.V.row(i))).normalized() : axis;
-    const float ndotv = n.dot(view);
-    const float u = view.dot(Vec3(c.e1.row(i))), up = view.dot(Vec3(c.e2.row(i)));
-    const float u2 = u * u, up2 = up * up;
-    const float k1 = c.k1[i], k2 = c.k2[i];
-    vf.ndotv[si] = ndotv;
-    vf.kr[si] = k1 * u2 + k2 * up2;
-    const float sin2 = u2 + up2;
-    const float inv_sin2 = sin2 > 1e-12f ? 1.0f / sin2 : 0.0f;
-    if (want_sc) {
-      if (sin2 > 1e-12f) {
-        const float d = c.dcurv(i, 0), e = c.dcurv(i, 1), g = c.dcurv(i, 2), h = c.dcurv(i, 3);
-        const float dwkr =
-            (u2 * (u * d + 3.0f * up * e) + up2 * (3.0f * u * g + up * h)) * inv_sin2;
-        const float tr = (k2 - k1) * u * up * inv_sin2;
-        vf.sc_num[si] = dwkr - 2.0f * ndotv * tr * tr - sc_thresh * ndotv;
-      } else {
-        vf.sc_num[si] = -sc_thresh * ndotv;  // facing the eye: no radial direction, no SC
-      }
-    }
-    if (want_ar) {
-      const float sec = 1.0f / std::max(std::abs(ndotv), 1e-4f);
-      float uh = 1.0f, uph = 0.0f;
-      if (sin2 > 1e-12f) {
-        const float inv = std::sqrt(inv_sin2);
-        uh = u * inv;
-        uph = up * inv;
-      }
-      const float s1 = sec - 1.0f;
-      const float Q11 = k1 * (1.0f + s1 * uh * uh), Q12 = k1 * s1 * uh * uph;
-      const float Q21 = k2 * s1 * uh * uph, Q22 = k2 * (1.0f + s1 * uph * uph);
-      const float m11 = Q11 * Q11 + Q21 * Q21, m12 = Q11 * Q12 + Q21 * Q22;
-      const float m22 = Q12 * Q12 + Q22 * Q22;
-      const float mean = 0.5f * (m11 + m22);
-      const float lambda = mean + std::sqrt(m12 * m12 + 0.25f * (m22 - m11) * (m22 - m11));
-      // Eigenvector of QᵀQ for lambda, from whichever row gives the longer solution.
-      float a = m12, b = lambda - m11;
-      const float a2 = lambda - m22, b2 = m12;
-      if (a2 * a2 + b2 * b2 > a * a + b * b) a = a2, b = b2;
-      if (a * a + b * b == 0.0f) a = 1.0f, b = 0.0f;  // isotropic: any direction
-      const float inv_len = 1.0f / std::sqrt(a * a + b * b);
-      vf.q1[si] = lambda;
-      vf.t1[si] = (a * inv_len) * Vec3(c.e1.row(i)) + (b * inv_len) * Vec3(c.e2.row(i));
-    }
+    vertex_view_fields(m, c, i, view, sc_thresh, want_sc, want_ar, vf);
   }
-
   if (want_ar) {
-    // Dt1q1 is needed only at the corners of faces that reach the AR threshold (the others are
-    // skipped by the extraction), which on a smooth model is a small part of the mesh.
-    const float ar_thresh = options.ar_threshold / fs2;
-    std::vector<char>& needed = vf.needed;
-    needed.assign(static_cast<std::size_t>(nv), 0);
-    for (int f = 0; f < m.num_faces(); ++f) {
-      const int a = m.F(f, 0), b = m.F(f, 1), d = m.F(f, 2);
-      if (vf.q1[static_cast<std::size_t>(a)] > ar_thresh ||
-          vf.q1[static_cast<std::size_t>(b)] > ar_thresh ||
-          vf.q1[static_cast<std::size_t>(d)] > ar_thresh)
-        needed[static_cast<std::size_t>(a)] = needed[static_cast<std::size_t>(b)] =
-            needed[static_cast<std::size_t>(d)] = 1;
-    }
-    // Dt1q1: difference quotient towards the point straight along ±t1 on each face's opposite
-    // edge, with the distance foreshortened by |cos θ|; the first two estimates are averaged.
-    for (int i = 0; i < nv; ++i) {
-      const auto si = static_cast<std::size_t>(i);
-      if (!needed[si]) continue;
-      const Vec3 p = m.V.row(i);
-      const Vec3 t1 = vf.t1[si];
-      const Vec3 t2 = Vec3(m.N.row(i)).cross(t1);
-      const float scale = std::max(std::abs(vf.ndotv[si]), 1e-4f);
-      float sum = 0.0f;
-      int count = 0;
-      for (int o = m.vertex_face_offsets[si]; o < m.vertex_face_offsets[si + 1] && count < 2; ++o) {
-        const int a = m.vertex_face_opposite[static_cast<std::size_t>(o)][0];
-        const int b = m.vertex_face_opposite[static_cast<std::size_t>(o)][1];
-        const Vec3 pa = m.V.row(a), pb = m.V.row(b);
-        const float da = (pa - p).dot(t2), db = (pb - p).dot(t2);
-        if ((da > 0.0f && db > 0.0f) || (da < 0.0f && db < 0.0f) || da == db) continue;
-        const float s = da / (da - db);
-        const Vec3 x = pa + s * (pb - pa);
-        const float dist = (x - p).dot(t1) * scale;
-        if (std::abs(dist) < 1e-12f) continue;
-        const float qx =
-            vf.q1[static_cast<std::size_t>(a)] +
-            s * (vf.q1[static_cast<std::size_t>(b)] - vf.q1[static_cast<std::size_t>(a)]);
-        sum += (qx - vf.q1[si]) / dist;
-        ++count;
-      }
-      vf.dt1q1[si] = count > 0 ? sum / static_cast<float>(count) : 0.0f;
-    }
+    mark_ar_vertices(m, options.ar_threshold / fs2, vf);
+    compute_dt1q1(m, vf);
   }
 }
 
@@ -377,7 +422,6 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   std::vector<int>& workspace = ws.keys;
   LineSet out;
 
-  // One pass over the faces for the three surface line types, while each face's data is hot.
   const bool want_oc = options.types.has(LineType::Contour);
   const bool want_sc = options.types.has(LineType::Suggestive);
   const bool want_ar = options.types.has(LineType::ApparentRidge);
@@ -387,28 +431,8 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   oc.clear();
   sc.clear();
   ar.clear();
-  const float sc_fade = options.fade ? options.sc_fade / fs2 : 0.0f;
-  const float ar_thresh = options.ar_threshold / fs2;
-  const std::vector<float>* oc_trim = options.trim_contours ? &vf.kr : nullptr;
-  if (want_oc || want_sc || want_ar) {
-    for (int f = 0; f < nf; ++f) {
-      if (near_crease[static_cast<std::size_t>(f)]) continue;
-      if (want_oc) isoline_in_face(m, f, vf.ndotv, oc_trim, nullptr, 0.0f, oc);
-      if (want_sc) {
-        const auto v0 = static_cast<std::size_t>(m.F(f, 0)),
-                   v1 = static_cast<std::size_t>(m.F(f, 1)),
-                   v2 = static_cast<std::size_t>(m.F(f, 2));
-        const float d[3] = {vf.ndotv[v0], vf.ndotv[v1], vf.ndotv[v2]};
-        const float n[3] = {vf.sc_num[v0], vf.sc_num[v1], vf.sc_num[v2]};
-        const bool back = d[0] <= 0.0f && d[1] <= 0.0f && d[2] <= 0.0f;  // wholly back-facing
-        const bool fails = n[0] <= 0.0f && n[1] <= 0.0f && n[2] <= 0.0f && d[0] >= 0.0f &&
-                           d[1] >= 0.0f && d[2] >= 0.0f;  // the test fails on the whole face
-        if (!back && !fails) isoline_in_face(m, f, vf.kr, &vf.sc_num, &vf.ndotv, sc_fade, sc);
-      }
-      if (want_ar)
-        apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, options.ar_min_ndotv, ar);
-    }
-  }
+  if (want_oc || want_sc || want_ar)
+    surface_line_segments(m, vf, near_crease, options, fs2, oc, sc, ar);
   if (want_oc) {
     std::vector<char>& is_crease = ws.crease_marks;
     const bool draw_creases = options.types.has(LineType::Crease);
