@@ -1,8 +1,15 @@
 // One drawing, journalled and resumable (what `suiboku-cli draw` and the GUI's robot panel both
 // run): a RobotProgram drawn through DobotClient (dobot/client.hpp) with the journal
 // (core/robot/draw_journal.hpp) written atomically at the start, after each finished stroke and at
-// the end; with `resume`, the journal's program continued after waiting for the arm and reading how
-// far it got (core/robot/resume.hpp).
+// the end — recording only what the arm's verified executed index proves; with `resume`, the
+// journal's program continued after waiting for the arm and re-verifying how far it got
+// (core/robot/resume.hpp): an arm that restarted (its clock or its index began again) proves
+// nothing, and the drawing goes on from the journal's last proven stroke.
+//
+// A stuck queue, or a link that stopped answering while the port stays open, is recovered in the
+// session (up to max_recoveries times): force-stop, clear, clear alarms, re-home if the arm lost
+// steps, and continue from the first unproven motion. Only a failure after which the journal
+// can continue the drawing says "run the same command with --resume".
 #pragma once
 
 #include <filesystem>
@@ -20,6 +27,8 @@ struct DrawSessionOptions {
   std::filesystem::path journal;
   bool resume = false;
   bool home = false;
+  int max_recoveries = 3;
+  double resume_wait_s = 60.0;  // a resume's wait for the arm, without progress
 };
 
 struct DrawSessionEvents {
@@ -34,14 +43,15 @@ struct DrawSessionEvents {
 struct DrawSessionResult {
   DrawOutcome outcome = DrawOutcome::Finished;
   bool already_complete = false;
+  int recoveries = 0;
   LinkStats stats;
   int strokes_done = 0, strokes = 0;
   std::size_t motions = 0;
   double estimated_s = 0.0;
 };
 
-// Throws Error; a failure during the drawing names the journal and how to continue. A resume
-// whose journal is of another program is refused (naming both hashes).
+// Throws Error; a failure the journal can continue from names the journal and says to resume. A
+// resume whose journal is missing or of another program is refused (naming both hashes).
 DrawSessionResult run_draw_session(Link& link, const RobotProgram& program,
                                    const Calibration& calibration,
                                    const DrawSessionOptions& options,

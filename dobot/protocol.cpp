@@ -4,7 +4,8 @@
 #include <cstring>
 #include <iomanip>
 #include <sstream>
-#include <stdexcept>
+
+#include "core/base/error.hpp"
 
 namespace suiboku::dobot {
 
@@ -15,7 +16,7 @@ std::uint8_t checksum(std::uint8_t id, std::uint8_t ctrl, std::span<const std::u
 }
 
 std::vector<std::uint8_t> encode(const Frame& f) {
-  if (f.params.size() + 2 > kMaxLen) throw std::length_error("Dobot frame params too long");
+  if (f.params.size() + 2 > kMaxLen) throw Error("a Dobot frame holds at most " + std::to_string(kMaxLen - 2) + " parameter bytes, not " + std::to_string(f.params.size()));
   std::vector<std::uint8_t> out;
   out.reserve(f.params.size() + 6);
   out.push_back(kSync);
@@ -96,24 +97,32 @@ Params& Params::f32(float v) {
   return u32(std::bit_cast<std::uint32_t>(v));
 }
 
+namespace {
+
+Error short_params() {
+  return Error("a Dobot frame's parameters are shorter than its command needs");
+}
+
+}  // namespace
+
 std::uint8_t Reader::u8() {
-  if (left() < 1) throw std::out_of_range("Dobot reply too short");
+  if (left() < 1) throw short_params();
   return bytes_[at_++];
 }
 std::uint16_t Reader::u16() {
-  if (left() < 2) throw std::out_of_range("Dobot reply too short");
+  if (left() < 2) throw short_params();
   std::uint16_t v = 0;
   for (int i = 0; i < 2; ++i) v |= static_cast<std::uint16_t>(bytes_[at_++] << (8 * i));
   return v;
 }
 std::uint32_t Reader::u32() {
-  if (left() < 4) throw std::out_of_range("Dobot reply too short");
+  if (left() < 4) throw short_params();
   std::uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(bytes_[at_++]) << (8 * i);
   return v;
 }
 std::uint64_t Reader::u64() {
-  if (left() < 8) throw std::out_of_range("Dobot reply too short");
+  if (left() < 8) throw short_params();
   std::uint64_t v = 0;
   for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(bytes_[at_++]) << (8 * i);
   return v;
@@ -133,8 +142,8 @@ std::uint8_t set_ctrl(bool queued) {
 
 void expect(const Frame& f, std::uint8_t id, const char* what) {
   if (f.id != id)
-    throw std::invalid_argument(std::string("not a ") + what + " reply (ID " +
-                                std::to_string(f.id) + ")");
+    throw Error(std::string("the Dobot sent a frame with ID ") + std::to_string(f.id) +
+                " where a " + what + " reply was due");
 }
 
 }  // namespace
@@ -229,7 +238,8 @@ Pose decode_pose(const Frame& f) {
 
 std::uint64_t decode_queued_index(const Frame& f) {
   if (!(f.queued() || f.id == id::kQueueCurrentIndex))
-    throw std::invalid_argument("not a queued-command or current-index reply");
+    throw Error("the Dobot sent a frame with ID " + std::to_string(f.id) +
+                " where a queued-command or current-index reply was due");
   Reader r(f.params);
   return r.u64();
 }

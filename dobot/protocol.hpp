@@ -33,7 +33,7 @@ struct Frame {
 };
 
 std::uint8_t checksum(std::uint8_t id, std::uint8_t ctrl, std::span<const std::uint8_t> params);
-// Throws std::length_error when the params do not fit a frame.
+// Throws Error when the params do not fit a frame.
 std::vector<std::uint8_t> encode(const Frame& frame);
 
 class FrameParser {
@@ -65,7 +65,7 @@ class Params {
   std::vector<std::uint8_t> bytes;
 };
 
-// Reads params in order; every read checks the length (throws std::out_of_range when short).
+// Reads params in order; every read checks the length (throws Error when short).
 class Reader {
  public:
   explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
@@ -83,7 +83,8 @@ class Reader {
 
 // Command IDs the project sends and the simulator answers.
 namespace id {
-inline constexpr std::uint8_t kDeviceSN = 0, kDeviceName = 1, kDeviceVersion = 2, kPose = 10,
+inline constexpr std::uint8_t kDeviceSN = 0, kDeviceName = 1, kDeviceVersion = 2, kDeviceTime = 4,
+                              kPose = 10,
                               kAlarms = 20, kClearAlarmsDoc = 21, kHomeParams = 30, kHomeCmd = 31,
                               kEndEffectorParams = 60, kPtpJointParams = 80,
                               kPtpCoordinateParams = 81, kPtpJumpParams = 82, kPtpCommonParams = 83,
@@ -138,7 +139,7 @@ Frame queue_clear();
 Frame get_queue_current_index();
 Frame get_queue_left_space();
 
-// Replies. Each throws std::invalid_argument when the frame is not that reply.
+// Replies. Each throws Error when the frame is not that reply (or is too short for it).
 Pose decode_pose(const Frame& reply);
 std::uint64_t decode_queued_index(const Frame& reply);  // reply to a queued set, or to 246
 std::uint32_t decode_left_space(const Frame& reply);

@@ -29,18 +29,53 @@ bool is_cp(const Frame& f) {
   return f.id == id::kCpCmd;
 }
 
-// x, y, z in order (function arguments would be read in an unspecified order).
-Eigen::Vector3d read_xyz(Reader& r) {
-  const double x = r.f32();
-  const double y = r.f32();
-  const double z = r.f32();
-  return {x, y, z};
+float f32_at(const std::vector<std::uint8_t>& bytes, std::size_t offset) {
+  return Reader(std::span(bytes).subspan(offset, 4)).f32();
+}
+
+Eigen::Vector3d xyz_at(const std::vector<std::uint8_t>& bytes, std::size_t offset) {
+  return {f32_at(bytes, offset), f32_at(bytes, offset + 4), f32_at(bytes, offset + 8)};
+}
+
+// The parameter sets the device stores, with their params' size and power-on values.
+struct Setting {
+  std::uint8_t id;
+  std::vector<float> defaults;
+  std::size_t extra_bytes = 0;  // trailing u8 flags after the floats
+};
+const std::vector<Setting>& settings_table() {
+  static const std::vector<Setting> table = {
+      {id::kHomeParams, {200, 0, 0, 0}},
+      {id::kEndEffectorParams, {0, 0, 0}},
+      {id::kPtpJointParams, {200, 200, 200, 200, 200, 200, 200, 200}},
+      {id::kPtpCoordinateParams, {100, 100, 100, 100}},
+      {id::kPtpJumpParams, {10, 200}},
+      {id::kPtpCommonParams, {100, 100}},
+      {id::kCpParams, {100, 50, 100}, 1},
+      {id::kArcParams, {100, 100, 100, 100}},
+  };
+  return table;
+}
+const Setting* setting_of(std::uint8_t id) {
+  for (const Setting& s : settings_table())
+    if (s.id == id) return &s;
+  return nullptr;
+}
+std::size_t size_of(const Setting& s) {
+  return 4 * s.defaults.size() + s.extra_bytes;
 }
 
 }  // namespace
 
 SimulatedDobot::SimulatedDobot(const SimOptions& options)
-    : options_(options), joints_(options.start) {}
+    : options_(options), joints_(options.start) {
+  for (const Setting& s : settings_table()) {
+    Params p;
+    for (const float v : s.defaults) p.f32(v);
+    p.bytes.resize(size_of(s), 0);
+    settings_[s.id] = p.bytes;
+  }
+}
 
 Eigen::Vector3d SimulatedDobot::position() const {
   return forward_kinematics(joints_, arm_);
@@ -57,113 +92,101 @@ std::vector<std::uint8_t> SimulatedDobot::receive(std::span<const std::uint8_t> 
 }
 
 std::vector<std::uint8_t> SimulatedDobot::answer(const Frame& f) {
-  if (f.rw() && f.queued()) {
-    if (queued_or_running() >= options_.queue_capacity) {
-      if (options_.when_full == QueueFullMode::NoAck) return {};
-      return encode(reply(f, Params().u64(next_index_)));  // acked, yet dropped
-    }
-    const std::uint64_t index = next_index_++;
-    queue_.push_back({index, f});
-    return encode(reply(f, Params().u64(index)));
+  if (f.rw() && f.queued()) return answer_queued(f);
+  if (!f.rw()) return answer_get(f);
+  answer_immediate_set(f);
+  return encode(reply(f));
+}
+
+std::vector<std::uint8_t> SimulatedDobot::answer_queued(const Frame& f) {
+  if (queued_or_running() >= options_.queue_capacity) {
+    if (options_.when_full == QueueFullMode::NoAck) return {};
+    return encode(reply(f, Params().u64(next_index_)));  // acked, yet dropped
   }
-  if (f.rw()) {  // immediate sets
-    switch (f.id) {
-      case id::kAlarms:
-      case id::kClearAlarmsDoc:
-        alarms_.clear();
-        break;
-      case id::kQueueStart:
-        executing_ = true;
-        break;
-      case id::kQueueStop:
-        executing_ = false;  // the command in progress finishes
-        break;
-      case id::kQueueForceStop:
-        if (current_.active) {
-          // Stop where the brush is now; the command does not count as finished.
-          const double u =
-              current_.end_s > current_.start_s
-                  ? std::clamp((now_ - current_.start_s) / (current_.end_s - current_.start_s), 0.0,
-                               1.0)
-                  : 1.0;
-          const Eigen::Vector3d at = current_.from + u * (current_.to - current_.from);
-          if (const auto ik = inverse_kinematics(at, arm_, options_.limits); ik.joints)
-            joints_ = *ik.joints;
-          ExecutedCommand rec;
-          rec.index = current_.command.index;
-          rec.id = current_.command.frame.id;
-          rec.start_s = current_.start_s;
-          rec.end_s = now_;
-          rec.from = current_.from;
-          rec.to = at;
-          rec.interrupted = true;
-          trace_.push_back(rec);
-          current_.active = false;
-          run_ = {};
-        }
-        executing_ = false;
-        break;
-      case id::kQueueClear:
-        queue_.clear();
-        run_ = {};
-        break;
-      case id::kEndEffectorParams:
-        try {
-          Reader r(f.params);
-          arm_.tool_x_mm = r.f32();
-          r.f32();
-          arm_.tool_z_mm = r.f32();
-        } catch (const std::out_of_range&) {
-        }
-        break;
-      case id::kPtpCoordinateParams:
-        try {
-          Reader r(f.params);
-          ptp_velocity_ = r.f32();
-          r.f32();
-          ptp_acceleration_ = r.f32();
-        } catch (const std::out_of_range&) {
-        }
-        break;
-      case id::kPtpCommonParams:
-        try {
-          Reader r(f.params);
-          ptp_velocity_ratio_ = r.f32();
-          ptp_acceleration_ratio_ = r.f32();
-        } catch (const std::out_of_range&) {
-        }
-        break;
-      case id::kCpParams:
-        try {
-          Reader r(f.params);
-          cp_plan_acc_ = r.f32();
-          cp_junction_vel_ = r.f32();
-        } catch (const std::out_of_range&) {
-        }
-        break;
-      case id::kHomeParams:
-        try {
-          Reader r(f.params);
-          for (float& v : home_) v = r.f32();
-        } catch (const std::out_of_range&) {
-        }
-        break;
-      default:
-        break;
-    }
-    return encode(reply(f));
+  const std::uint64_t index = next_index_++;
+  queue_.push_back({index, f});
+  return encode(reply(f, Params().u64(index)));
+}
+
+void SimulatedDobot::store_setting(const Frame& f) {
+  const Setting* s = setting_of(f.id);
+  if (!s) return;
+  if (f.params.size() < size_of(*s)) {
+    ++malformed_;  // too short to say what to set: nothing changes
+    return;
   }
-  switch (f.id) {  // gets
+  settings_[f.id].assign(f.params.begin(), f.params.begin() + static_cast<long>(size_of(*s)));
+  if (f.id == id::kEndEffectorParams) {
+    arm_.tool_x_mm = setting(f.id, 0);
+    arm_.tool_z_mm = setting(f.id, 2);
+  }
+}
+
+float SimulatedDobot::setting(std::uint8_t id, int k) const {
+  return f32_at(settings_.at(id), 4 * static_cast<std::size_t>(k));
+}
+
+void SimulatedDobot::force_stop() {
+  executing_ = false;
+  if (!current_.active) return;
+  // Stop where the brush is now; the command does not count as finished.
+  const double u = current_.end_s > current_.start_s
+                       ? std::clamp((now_ - current_.start_s) / (current_.end_s - current_.start_s),
+                                    0.0, 1.0)
+                       : 1.0;
+  const Eigen::Vector3d at = current_.from + u * (current_.to - current_.from);
+  if (const auto ik = inverse_kinematics(at, arm_, options_.limits); ik.joints)
+    joints_ = *ik.joints;
+  ExecutedCommand rec;
+  rec.index = current_.command.index;
+  rec.id = current_.command.frame.id;
+  rec.start_s = current_.start_s;
+  rec.end_s = now_;
+  rec.from = current_.from;
+  rec.to = at;
+  rec.interrupted = true;
+  trace_.push_back(rec);
+  current_.active = false;
+  run_ = {};
+}
+
+void SimulatedDobot::answer_immediate_set(const Frame& f) {
+  switch (f.id) {
+    case id::kAlarms:
+    case id::kClearAlarmsDoc:
+      alarms_.clear();
+      break;
+    case id::kQueueStart:
+      executing_ = true;
+      break;
+    case id::kQueueStop:
+      executing_ = false;  // the command in progress finishes
+      break;
+    case id::kQueueForceStop:
+      force_stop();
+      break;
+    case id::kQueueClear:
+      queue_.clear();
+      run_ = {};
+      break;
+    default:
+      store_setting(f);
+      break;
+  }
+}
+
+std::vector<std::uint8_t> SimulatedDobot::answer_get(const Frame& f) {
+  switch (f.id) {
     case id::kDeviceVersion:
       return encode(reply(f, Params().u8(3).u8(1).u8(2)));
+    case id::kDeviceTime:
+      return encode(reply(f, Params().u32(static_cast<std::uint32_t>(now_ * 1000.0))));
     case id::kPose: {
       const Eigen::Vector3d p = position();
+      const auto f32 = [](double v) { return static_cast<float>(v); };
       Params q;
-      q.f32(static_cast<float>(p.x()))
-          .f32(static_cast<float>(p.y()))
-          .f32(static_cast<float>(p.z()));
-      q.f32(static_cast<float>(joints_.j1)).f32(static_cast<float>(joints_.j1));
-      q.f32(static_cast<float>(joints_.j2)).f32(static_cast<float>(joints_.j3)).f32(0.0f);
+      q.f32(f32(p.x())).f32(f32(p.y())).f32(f32(p.z())).f32(f32(joints_.j1 + j4_));
+      q.f32(f32(joints_.j1)).f32(f32(joints_.j2)).f32(f32(joints_.j3)).f32(f32(j4_));
       return encode(reply(f, q));
     }
     case id::kAlarms: {
@@ -176,140 +199,147 @@ std::vector<std::uint8_t> SimulatedDobot::answer(const Frame& f) {
     case id::kQueueLeftSpace:
       return encode(reply(f, Params().u32(static_cast<std::uint32_t>(options_.queue_capacity -
                                                                      queued_or_running()))));
-    case id::kEndEffectorParams:
-      return encode(reply(f, Params()
-                                 .f32(static_cast<float>(arm_.tool_x_mm))
-                                 .f32(0.0f)
-                                 .f32(static_cast<float>(arm_.tool_z_mm))));
     default:
+      if (const auto it = settings_.find(f.id); it != settings_.end())
+        return encode(Frame{f.id, f.ctrl, it->second});
       return encode(reply(f));
   }
 }
 
-bool SimulatedDobot::target_of(const Frame& f, Eigen::Vector3d& target) const {
-  try {
-    Reader r(f.params);
-    if (f.id == id::kPtpCmd) {
-      const auto mode = static_cast<PtpMode>(r.u8());
-      const Eigen::Vector3d v = read_xyz(r);
-      switch (mode) {
-        case PtpMode::MovlInc:
-        case PtpMode::MovjXyzInc:
-          target = position() + v;
-          return true;
-        case PtpMode::JumpAngle:
-        case PtpMode::MovjAngle:
-        case PtpMode::MovlAngle:
-          target = forward_kinematics({v.x(), v.y(), v.z()}, arm_);
-          return true;
-        case PtpMode::MovjInc:
-          target = forward_kinematics({joints_.j1 + v.x(), joints_.j2 + v.y(), joints_.j3 + v.z()},
-                                      arm_);
-          return true;
-        default:
-          target = v;
-          return true;
-      }
+bool SimulatedDobot::target_of(const Frame& f, Eigen::Vector3d& target, double* j4) const {
+  const std::size_t n = f.params.size();
+  double servo = j4_;
+  if (f.id == id::kPtpCmd) {
+    if (n < 17) return false;
+    const auto mode = static_cast<PtpMode>(f.params[0]);
+    const Eigen::Vector3d v = xyz_at(f.params, 1);
+    const double r = f32_at(f.params, 13);
+    switch (mode) {
+      case PtpMode::MovlInc:
+      case PtpMode::MovjXyzInc:
+        target = position() + v;
+        servo = j4_ + r;
+        break;
+      case PtpMode::JumpAngle:
+      case PtpMode::MovjAngle:
+      case PtpMode::MovlAngle:
+        target = forward_kinematics({v.x(), v.y(), v.z()}, arm_);
+        servo = r;
+        break;
+      case PtpMode::MovjInc:
+        target = forward_kinematics({joints_.j1 + v.x(), joints_.j2 + v.y(), joints_.j3 + v.z()},
+                                    arm_);
+        servo = j4_ + r;
+        break;
+      default:  // a Cartesian target: r is the tool's yaw in the base frame, r = J1 + J4
+        target = v;
+        servo = r - std::atan2(v.y(), v.x()) * 180.0 / M_PI;
+        break;
     }
-    if (f.id == id::kCpCmd) {
-      const bool absolute = r.u8() != 0;
-      const Eigen::Vector3d v = read_xyz(r);  // the 14-byte variant stops here
-      target = absolute ? v : position() + v;
-      return true;
-    }
-    if (f.id == id::kHomeCmd) {
-      target = Eigen::Vector3d(home_[0], home_[1], home_[2]);
-      return true;
-    }
-    if (f.id == id::kArcCmd) {
-      for (int i = 0; i < 4; ++i) r.f32();
-      target = read_xyz(r);
-      return true;
-    }
-  } catch (const std::out_of_range&) {
+  } else if (f.id == id::kCpCmd) {
+    if (n < 13) return false;
+    const Eigen::Vector3d v = xyz_at(f.params, 1);  // the 14-byte variant stops after z
+    target = f.params[0] != 0 ? v : position() + v;
+  } else if (f.id == id::kHomeCmd) {
+    target = {setting(id::kHomeParams, 0), setting(id::kHomeParams, 1),
+              setting(id::kHomeParams, 2)};
+    servo = setting(id::kHomeParams, 3) - std::atan2(target.y(), target.x()) * 180.0 / M_PI;
+  } else if (f.id == id::kArcCmd) {
+    if (n < 32) return false;
+    target = xyz_at(f.params, 16);
+  } else {
+    return false;
   }
-  return false;
+  if (j4) *j4 = servo;
+  return true;
+}
+
+bool SimulatedDobot::start_wait(const Queued& q) {
+  if (q.frame.id != id::kWaitCmd) return false;
+  double ms = 0.0;
+  if (q.frame.params.size() >= 4)
+    ms = Reader(q.frame.params).u32();
+  else
+    ++malformed_;  // no duration: no wait
+  const Eigen::Vector3d at = position();
+  current_ = {true, q, at, at, now_, now_ + ms / 1000.0, j4_};
+  return true;
+}
+
+void SimulatedDobot::start_cp_run(const Frame& f, const Eigen::Vector3d& from,
+                                  const Eigen::Vector3d& target) {
+  // A new blended run: this CP command and every CP command right behind it.
+  run_ = {};
+  run_.start_s = now_;
+  run_.length = (target - from).norm();
+  run_.left = 1;
+  Eigen::Vector3d at = target, next;
+  for (const Queued& behind : queue_) {
+    if (!is_cp(behind.frame) || !target_of(behind.frame, next)) break;
+    run_.length += (next - at).norm();
+    at = next;
+    ++run_.left;
+  }
+  run_.end = at;
+  const float v = f.params.size() >= 17 ? f32_at(f.params, 13) : 0.0f;
+  run_.speed = v > 0.0f ? v : setting(id::kCpParams, 1);
+  run_.accel = setting(id::kCpParams, 0);
+}
+
+void SimulatedDobot::start_motion(const Queued& q, const Eigen::Vector3d& target, double j4) {
+  const Eigen::Vector3d from = position();
+  const double dist = (target - from).norm();
+  if (is_cp(q.frame)) {
+    if (run_.left == 0)
+      start_cp_run(q.frame, from, target);
+    else
+      extend_run();
+    const TrapezoidProfile p = trapezoid(run_.length, run_.speed, run_.accel);
+    const double t0 = time_at(p, run_.done), t1 = time_at(p, run_.done + dist);
+    current_ = {true, q, from, target, run_.start_s + t0, run_.start_s + t1, j4};
+    run_.done += dist;
+    --run_.left;
+    return;
+  }
+  run_ = {};
+  const double v = setting(id::kPtpCoordinateParams, 0) * setting(id::kPtpCommonParams, 0) / 100.0,
+               a = setting(id::kPtpCoordinateParams, 2) * setting(id::kPtpCommonParams, 1) / 100.0;
+  current_ = {true, q, from, target, now_, now_ + trapezoid(dist, v, a).duration(), j4};
 }
 
 void SimulatedDobot::start_next() {
   while (!current_.active && executing_ && alarms_.empty() && !queue_.empty()) {
     const Queued q = queue_.front();
     queue_.pop_front();
-    const Frame& f = q.frame;
+    if (start_wait(q)) return;
     ExecutedCommand rec;
     rec.index = q.index;
-    rec.id = f.id;
-    rec.start_s = now_;
-    rec.from = position();
+    rec.id = q.frame.id;
+    rec.start_s = rec.end_s = now_;
+    rec.from = rec.to = position();
     Eigen::Vector3d target;
-    if (f.id == id::kWaitCmd) {
-      double ms = 0.0;
-      try {
-        ms = Reader(f.params).u32();
-      } catch (const std::out_of_range&) {
-      }
-      current_ = {true, q, rec.from, rec.from, now_, now_ + ms / 1000.0};
-      return;
-    }
-    if (!target_of(f, target)) {
+    double j4 = j4_;
+    if (!target_of(q.frame, target, &j4)) {
       // A queued set of parameters (or something without motion): applies at once.
-      Frame immediate = f;
-      immediate.ctrl = kSet;
-      answer(immediate);
+      answer_immediate_set(q.frame);
       executed_ = q.index;
-      rec.end_s = now_;
-      rec.to = rec.from;
       trace_.push_back(rec);
       maybe_inject_alarm();
       continue;
     }
     const IkResult ik = inverse_kinematics(target, arm_, options_.limits);
-    if (!ik.joints) {
-      const int code = ik.problem.find("reach") != std::string::npos ? 0x11 : 0x12;
+    const bool servo_ok = std::abs(j4) <= 150.0;
+    if (!ik.joints || !servo_ok) {
+      const int code = !ik.joints && ik.problem.find("reach") != std::string::npos ? 0x11 : 0x12;
       alarms_.push_back(code);
       executing_ = false;
-      rec.end_s = now_;
       rec.to = target;
       rec.alarm = code;
       trace_.push_back(rec);
       run_ = {};
       return;
     }
-    const double dist = (target - rec.from).norm();
-    if (is_cp(f)) {
-      if (run_.left == 0) {
-        // A new blended run: this CP command and every CP command right behind it.
-        run_ = {};
-        run_.start_s = now_;
-        Eigen::Vector3d at = rec.from, next;
-        run_.length = dist;
-        at = target;
-        run_.left = 1;
-        for (const Queued& behind : queue_) {
-          if (!is_cp(behind.frame) || !target_of(behind.frame, next)) break;
-          run_.length += (next - at).norm();
-          at = next;
-          ++run_.left;
-        }
-        run_.end = at;
-        float v = 0.0f;
-        if (f.params.size() >= 17) v = Reader(std::span(f.params).subspan(13)).f32();
-        run_.speed = v > 0.0f ? v : cp_junction_vel_;
-        run_.accel = cp_plan_acc_;
-      } else {
-        extend_run();
-      }
-      const TrapezoidProfile p = trapezoid(run_.length, run_.speed, run_.accel);
-      const double t0 = time_at(p, run_.done), t1 = time_at(p, run_.done + dist);
-      current_ = {true, q, rec.from, target, run_.start_s + t0, run_.start_s + t1};
-      run_.done += dist;
-      --run_.left;
-      return;
-    }
-    run_ = {};
-    const double v = ptp_velocity_ * ptp_velocity_ratio_ / 100.0,
-                 a = ptp_acceleration_ * ptp_acceleration_ratio_ / 100.0;
-    current_ = {true, q, rec.from, target, now_, now_ + trapezoid(dist, v, a).duration()};
+    start_motion(q, target, j4);
     return;
   }
 }
@@ -340,9 +370,11 @@ void SimulatedDobot::finish_current() {
   rec.from = current_.from;
   rec.to = current_.to;
   rec.moved = current_.command.frame.id != id::kWaitCmd;
-  if (rec.moved)
+  if (rec.moved) {
     if (const auto ik = inverse_kinematics(current_.to, arm_, options_.limits); ik.joints)
       joints_ = *ik.joints;
+    j4_ = current_.j4;
+  }
   executed_ = rec.index;
   trace_.push_back(rec);
   current_.active = false;

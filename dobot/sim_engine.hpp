@@ -11,7 +11,13 @@
 //     executed index + (capacity − left space) is the last index taken, at any instant;
 //   - unreachable targets latch alarm 0x11 and joint-limit violations 0x12 (the target is not
 //     moved to) and stop the queue until ClearAllAlarmsState (ID 20 with rw, or ID 21);
-//   - GetPose reports forward kinematics of the current joints with the tool bias;
+//   - GetPose reports forward kinematics of the current joints with the tool bias, and r = J1 + J4
+//     as the real arm does: a Cartesian PTP target's r sets the servo J4 = r − J1, a joint target
+//     sets J4 itself, CP moves keep J4;
+//   - parameter sets (home, tool offset, PTP, CP, ARC parameters) are stored as sent and read back
+//     by the matching get; a set whose params are too short for its command changes nothing and is
+//     counted (malformed_frames());
+//   - GetDeviceTime is the milliseconds since power-on (simulated time);
 //   - tolerated variants: a 14-byte SetCPCmd, an empty SetHOMECmd, clear alarms as ID 21.
 // Motions run in simulated time (advance()) with the trapezoidal model of core/robot/trapezoid.hpp:
 // PTP moves at the PTP coordinate velocity × common ratio; consecutive CP commands in the queue
@@ -25,6 +31,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <span>
 #include <vector>
 
@@ -74,7 +81,10 @@ class SimulatedDobot {
   const std::vector<int>& alarms() const { return alarms_; }
   const std::vector<ExecutedCommand>& trace() const { return trace_; }
   Eigen::Vector3d position() const;  // tool position (firmware frame, tool bias included)
+  double j4() const { return j4_; }   // the servo, degrees; r = J1 + J4
   const ArmGeometry& arm() const { return arm_; }
+  // Frames well-formed by the checksum whose params were too short for their command.
+  std::uint64_t malformed_frames() const { return malformed_; }
 
  private:
   struct Queued {
@@ -82,32 +92,43 @@ class SimulatedDobot {
     Frame frame;
   };
   std::vector<std::uint8_t> answer(const Frame& f);
+  std::vector<std::uint8_t> answer_queued(const Frame& f);
+  void answer_immediate_set(const Frame& f);
+  std::vector<std::uint8_t> answer_get(const Frame& f);
+  void store_setting(const Frame& f);
+  float setting(std::uint8_t id, int k) const;
+  void force_stop();
   void start_next();
+  bool start_wait(const Queued& q);
+  void start_motion(const Queued& q, const Eigen::Vector3d& target, double j4);
+  void start_cp_run(const Frame& f, const Eigen::Vector3d& from, const Eigen::Vector3d& target);
   void finish_current();
   void maybe_inject_alarm();
   std::size_t queued_or_running() const { return queue_.size() + (current_.active ? 1 : 0); }
-  bool target_of(const Frame& f, Eigen::Vector3d& target) const;
+  // The target of a motion command and the servo angle J4 it ends with; false for commands that do
+  // not move (or are too short to say where to).
+  bool target_of(const Frame& f, Eigen::Vector3d& target, double* j4 = nullptr) const;
 
   SimOptions options_;
   FrameParser parser_;
   ArmGeometry arm_;
   Joints joints_;
+  double j4_ = 0.0;
   std::deque<Queued> queue_;
   std::uint64_t next_index_ = 1, executed_ = 0;
   bool executing_ = false, injected_ = false;
   std::vector<int> alarms_;
   double now_ = 0.0;
-  // PTP and CP parameters as the client set them.
-  float ptp_velocity_ = 100.0f, ptp_acceleration_ = 100.0f, ptp_velocity_ratio_ = 100.0f,
-        ptp_acceleration_ratio_ = 100.0f;
-  float cp_plan_acc_ = 100.0f, cp_junction_vel_ = 50.0f;
-  float home_[4] = {200.0f, 0.0f, 0.0f, 0.0f};
+  std::uint64_t malformed_ = 0;
+  // Parameter sets by command ID, their params as the client sent them (or the power-on values).
+  std::map<std::uint8_t, std::vector<std::uint8_t>> settings_;
   // The motion in progress: a straight move, or one CP segment of a blended run.
   struct Current {
     bool active = false;
     Queued command;
     Eigen::Vector3d from, to;
     double start_s = 0.0, end_s = 0.0;
+    double j4 = 0.0;  // the servo angle at the end
   } current_;
   // The blended CP run the current segment belongs to.
   struct Run {

@@ -52,6 +52,7 @@ class TtyLink final : public Link {
     if (n > 0) out.assign(buf, buf + n);
     return out;
   }
+  std::string name() const override { return path_; }
 
  private:
   std::string path_;
@@ -85,6 +86,7 @@ class SerialLink final : public Link {
     if (n < 0) throw file_error(path_, "read failed");
     return {buf, buf + n};
   }
+  std::string name() const override { return path_; }
 
  private:
   std::string path_;

@@ -17,6 +17,8 @@ class Link {
   virtual void write(std::span<const std::uint8_t> bytes) = 0;
   // What has arrived, waiting at most `timeout_ms` for the first byte.
   virtual std::vector<std::uint8_t> read(int timeout_ms) = 0;
+  // The port's path, for messages.
+  virtual std::string name() const { return "the port"; }
 };
 
 // /dev/pts/* and other ttys libserialport does not know open with termios; the rest with

@@ -9,7 +9,14 @@ target_compile_options(suiboku_test_support PRIVATE ${SUIBOKU_WARNINGS})
 target_compile_definitions(suiboku_test_support PUBLIC
   SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   SUIBOKU_CLI="$<TARGET_FILE:suiboku-cli>"
-  SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
+  SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>"
+  SUIBOKU_DOBOT_MITM="$<TARGET_FILE:dobot-mitm>")
+
+# The link's man-in-the-middle (byte drops, bit flips, held-back replies), independent of
+# dobot-sim's own faults: the end-to-end link tests and scripts/link_faults.sh run it.
+add_executable(dobot-mitm support/dobot_mitm.cpp)
+target_link_libraries(dobot-mitm PRIVATE suiboku_dobot)
+target_compile_options(dobot-mitm PRIVATE ${SUIBOKU_WARNINGS})
 
 if(SUIBOKU_BUILD_TESTS)
   # Mirrors core/: tests/core/STAGE/test_MODULE.cpp for core/STAGE/MODULE.hpp.
@@ -25,14 +32,14 @@ if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_dobot_tests ${SUIBOKU_DOBOT_TEST_SOURCES})
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
     GTest::gtest_main nlohmann_json::nlohmann_json)
-  add_dependencies(suiboku_dobot_tests dobot-sim)
+  add_dependencies(suiboku_dobot_tests dobot-sim dobot-mitm)
   target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(suiboku_cli_tests cli/test_cli.cpp)
   target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
-  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim)
+  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim dobot-mitm)
   gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
 
 

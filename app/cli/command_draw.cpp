@@ -7,7 +7,9 @@
 // INPUT.journal, core/robot/draw_journal.hpp) is written when the drawing starts and after each
 // finished stroke; after any interruption `--resume` continues from the first unfinished stroke
 // (core/robot/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm at
-// once.
+// once — at any moment, a resume's wait for the arm included — and the command exits with 3.
+// Errors say what happened: a port that cannot open or is not a Magician, and only a failure the
+// journal can continue from says to run the command again with --resume.
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -26,13 +28,17 @@ namespace {
 std::atomic<dobot::DobotClient*> active_client{nullptr};
 std::atomic<int> interrupts{0};
 
+// The first Ctrl-C pauses, the second stops; one that comes before the client exists is applied
+// as soon as it does.
+void apply_interrupts(dobot::DobotClient& c) {
+  const int n = interrupts.load();
+  if (n >= 1) c.request_pause();
+  if (n >= 2) c.emergency_stop();
+}
+
 void on_interrupt(int) {
-  dobot::DobotClient* c = active_client.load();
-  if (!c) return;
-  if (interrupts.fetch_add(1) == 0)
-    c->request_pause();
-  else
-    c->emergency_stop();
+  interrupts.fetch_add(1);
+  if (dobot::DobotClient* c = active_client.load()) apply_interrupts(*c);
 }
 
 struct DrawInput {
@@ -94,7 +100,7 @@ int run_draw(int argc, char** argv) {
   dobot::DrawSessionEvents events;
   events.client_ready = [](dobot::DobotClient& c) {
     active_client = &c;
-    std::signal(SIGINT, on_interrupt);
+    apply_interrupts(c);
   };
   events.note = [](const std::string& n) { std::cerr << "suiboku-cli: " << n << '\n'; };
   events.progress = [&](const dobot::DrawProgress& p, int done, int strokes,
@@ -109,17 +115,21 @@ int run_draw(int argc, char** argv) {
               << static_cast<int>(std::ceil(p.estimated_left_s)) << " s left   " << std::flush;
   };
   const auto link = dobot::open_link(port);
+  interrupts = 0;
+  std::signal(SIGINT, on_interrupt);
+  struct Restore {
+    ~Restore() {
+      active_client = nullptr;
+      std::signal(SIGINT, SIG_DFL);
+    }
+  } restore;
   dobot::DrawSessionResult r;
   try {
     r = dobot::run_draw_session(*link, in.program, in.calibration, options, events);
-  } catch (const Error& e) {
-    active_client = nullptr;
-    std::signal(SIGINT, SIG_DFL);
+  } catch (const Error&) {
     std::cerr << '\n';
-    throw Error(std::string(e.what()) + "; run the same command with --resume to continue");
+    throw;
   }
-  active_client = nullptr;
-  std::signal(SIGINT, SIG_DFL);
   if (r.already_complete) {
     std::cout << "the drawing in " << journal_path << " is already complete\n";
     return 0;
@@ -136,7 +146,9 @@ int run_draw(int argc, char** argv) {
             << "; estimated " << r.estimated_s << " s; link: " << st.timeouts << " timeouts, "
             << st.lost_acks << " lost acks reconciled, " << st.resent
             << " commands resent that the Dobot never took, " << st.stale_replies
-            << " late replies discarded\n";
+            << " late replies discarded, " << st.implausible << " implausible replies refused, "
+            << st.readback_mismatches << " parameter sets sent again after a read-back, "
+            << r.recoveries << " stuck-queue recoveries\n";
   return 0;
 }
 

@@ -31,6 +31,7 @@ std::string journal_to_json(const DrawJournal& j) {
            {"session",
             {{"base_index", j.session.base_index},
              {"capacity", j.session.capacity},
+             {"device_time_ms", j.session.device_time_ms},
              {"origin", j.session.origin},
              {"last_frame", j.session.last_frame}}},
            {"program", program}};
@@ -58,6 +59,10 @@ DrawJournal parse_journal(const std::string& text, const std::string& source) {
   const Fields s = f.object("session");
   j.session.base_index = static_cast<std::uint64_t>(s.integer("base_index", 0, 1LL << 62));
   j.session.capacity = static_cast<std::size_t>(s.integer("capacity", 1, 1024));
+  // Journals written before the device's clock was recorded: 0, no restart check.
+  if (s.has("device_time_ms"))
+    j.session.device_time_ms =
+        static_cast<std::uint32_t>(s.integer("device_time_ms", 0, 0xFFFFFFFFLL));
   const json& origin = s.array("origin");
   const json& last = s.array("last_frame");
   if (origin.size() != last.size())

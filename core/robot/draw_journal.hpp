@@ -9,8 +9,11 @@
 //   session          the frames of the current run: the device's last taken index before its
 //                    first frame (base_index), and for each of its motions the original motion it
 //                    is (origin, −1 for a resume's own) and the index of its last frame, and the
-//                    queue's capacity — so the
-//                    Dobot's executed index, if it kept counting, says exactly how far it got
+//                    queue's capacity — so the Dobot's executed index, if it kept counting, says
+//                    exactly how far it got — and the device's clock then (ms since power-on),
+//                    so a resume can tell an arm that restarted, whose count began again
+//
+// done_motions only ever holds what the arm's verified executed index proved (dobot/client.hpp).
 #pragma once
 
 #include <cstdint>
@@ -24,6 +27,7 @@ namespace suiboku {
 struct DrawSession {
   std::uint64_t base_index = 0;
   std::size_t capacity = 32;              // the device's queue, as measured at connect
+  std::uint32_t device_time_ms = 0;       // GetDeviceTime when the session started
   std::vector<long> origin;               // per session motion
   std::vector<std::uint64_t> last_frame;  // per session motion: frames counted from 0
 };

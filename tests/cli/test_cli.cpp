@@ -1,10 +1,14 @@
 // suiboku-cli end to end: outputs, exit codes, error messages, nothing half-written.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
@@ -453,6 +457,213 @@ TEST(Cli, AnInjectedAlarmStopsTheDrawingByNameAndResumeFinishesIt) {
     const auto xyz = nlohmann::json::parse(got[i]);
     for (int a = 0; a < 3; ++a) ASSERT_NEAR(xyz[a].get<double>(), want[i][a], 1e-3) << i;
   }
+}
+
+namespace {
+
+// A small program for the link tests: the bunny at 256² (36 strokes, 338 CP moves), or its first
+// `strokes` strokes (every motion up to the last of that stroke).
+std::filesystem::path small_program(const TempDir& dir, int strokes = 0) {
+  const auto project = dir.file("small.suiboku"), program = dir.file("small.json");
+  EXPECT_EQ(cli("paint " + kBunny + " --size 256 --simplifier none -o " + project.string()).status,
+            0);
+  EXPECT_EQ(cli("plan " + project.string() + " -o " + program.string()).status, 0);
+  if (!strokes) return program;
+  auto doc = nlohmann::json::parse(read_text(program));
+  std::set<std::uint64_t> seen;
+  std::size_t end = 0;
+  for (std::size_t k = 0; k < doc["motions"].size(); ++k) {
+    const std::uint64_t id = doc["motions"][k].value("stroke", std::uint64_t{0});
+    if (!id) continue;
+    seen.insert(id);
+    if (seen.size() <= static_cast<std::size_t>(strokes)) end = k;
+  }
+  doc["motions"].erase(doc["motions"].begin() + static_cast<long>(end) + 1, doc["motions"].end());
+  return dir.write("first_strokes.json", doc.dump());
+}
+
+// Draws `program` on `port`, resuming after every failure (at most 12 times); the number of
+// resumes, or -1 when it never finished.
+int draw_resuming(const std::filesystem::path& program, const std::string& port,
+                  const std::filesystem::path& journal, std::string* last_output) {
+  const std::string draw = "draw " + program.string() + " --port " + port + " --journal " +
+                           journal.string() + " --reply-timeout-ms 80";
+  for (int resumes = 0; resumes <= 12; ++resumes) {
+    const CliRun r = cli(draw + (resumes ? " --resume" : ""));
+    *last_output = r.output;
+    if (r.status == 0) return resumes;
+    EXPECT_EQ(r.status, 1) << r.output;
+    if (resumes) {
+      EXPECT_EQ(r.output.find("already complete"), std::string::npos) << r.output;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+// The done-when of the link: byte drops, bit flips (two adjacent ones too) and held-back replies
+// from an independent man-in-the-middle at 1 %, --resume after every failure; and dobot-sim's own
+// byte drops. Every run's executed CP targets equal the fault-free run's.
+TEST(CliLink, DropsFlipsAndDelaysAt1PercentLoseRepeatAndCorruptNothing) {
+  TempDir dir;
+  const auto program = small_program(dir, 3);
+  const auto clean_trace = dir.file("clean.json");
+  {
+    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                  {"--time-scale", "50", "--trace", clean_trace.string()});
+    std::string out;
+    ASSERT_EQ(draw_resuming(program, sim.port(), dir.file("clean.journal"), &out), 0) << out;
+    ASSERT_EQ(sim.stop(), 0);
+  }
+  const auto clean = executed_draws(clean_trace);
+  ASSERT_GT(clean.size(), 40u);
+  std::vector<int> resumes;
+  for (const int seed : {1, 2, 3, 0}) {
+    const auto trace = dir.file("trace" + std::to_string(seed) + ".json");
+    std::vector<std::string> sim_args{"--time-scale", "50", "--trace", trace.string()};
+    if (seed == 0)  // dobot-sim's own faults: bytes dropped both ways
+      sim_args.insert(sim_args.end(), {"--drop-rate", "0.01", "--seed", "7"});
+    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, sim_args);
+    std::optional<suiboku::test::SimProcess> mitm;
+    if (seed)
+      mitm.emplace(SUIBOKU_DOBOT_MITM,
+                   std::vector<std::string>{"--device", sim.port(), "--drop-rate", "0.01",
+                                            "--flip-rate", "0.01", "--seed",
+                                            std::to_string(seed)});
+    std::string out;
+    const int n = draw_resuming(program, mitm ? mitm->port() : sim.port(),
+                                dir.file("j" + std::to_string(seed)), &out);
+    if (mitm) {
+      EXPECT_EQ(mitm->stop(), 0);
+    }
+    ASSERT_EQ(sim.stop(), 0);
+    ASSERT_GE(n, 0) << "seed " << seed << ": " << out;
+    std::cout << "seed " << seed << ": " << n << " resumes; "
+              << out.substr(out.rfind("link: ")) << "\n";
+    EXPECT_EQ(executed_draws(trace), clean) << "seed " << seed;  // none lost, twice or corrupted
+    if (seed) resumes.push_back(n);
+  }
+  std::sort(resumes.begin(), resumes.end());
+  EXPECT_LE(resumes[resumes.size() / 2], 3);
+}
+
+namespace {
+
+// Runs the CLI, sends SIGINT once `cue` appears in its output, and returns its status and output.
+CliRun interrupt_when(const std::string& args, const std::string& cue) {
+  int out[2];
+  if (pipe(out) != 0) return {-1, "pipe"};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(out[1], STDOUT_FILENO);
+    dup2(out[1], STDERR_FILENO);
+    close(out[0]);
+    execl("/bin/sh", "sh", "-c", (std::string("exec ") + SUIBOKU_CLI + " " + args).c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(out[1]);
+  CliRun r{-1, ""};
+  bool sent = false;
+  char buf[512];
+  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) {
+    r.output.append(buf, static_cast<std::size_t>(n));
+    if (!sent && r.output.find(cue) != std::string::npos) sent = kill(pid, SIGINT) == 0;
+  }
+  close(out[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// The program with its first dwell made `seconds` long (a dip the arm is still in).
+std::filesystem::path with_long_dwell(const TempDir& dir, const std::filesystem::path& program,
+                                      double seconds) {
+  auto doc = nlohmann::json::parse(read_text(program));
+  for (auto& m : doc["motions"])
+    if (m["kind"] == "dwell") {
+      m["duration_s"] = seconds;
+      break;
+    }
+  return dir.write("long_dwell.json", doc.dump());
+}
+
+}  // namespace
+
+TEST(CliLink, CtrlCDuringTheResumeWaitStopsCleanlyWithExit3) {
+  TempDir dir;
+  const auto program = with_long_dwell(dir, small_program(dir, 3), 30.0);
+  const auto journal = dir.file("journal"), link = dir.file("port");
+  // The cable is pulled while the arm dwells 30 s with commands queued behind the dwell.
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                {"--link", link.string(), "--disconnect-after", "12"});
+  const std::string draw =
+      "draw " + program.string() + " --port " + link.string() + " --journal " + journal.string();
+  const CliRun first = cli(draw);
+  ASSERT_EQ(first.status, 1) << first.output;
+  EXPECT_NE(first.output.find("the connection was lost: run the same command with --resume"),
+            std::string::npos)
+      << first.output;
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun r = interrupt_when(draw + " --resume", "waiting for the Dobot to finish");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("paused after 0 of"), std::string::npos) << r.output;
+  EXPECT_LT(s, 15.0);  // did not sit out the dwell
+  // The journal is intact: a later resume continues.
+  EXPECT_FALSE(nlohmann::json::parse(read_text(journal))["complete"].get<bool>());
+  ASSERT_EQ(sim.stop(), 0);
+}
+
+TEST(CliLink, AfterAPowerCycleResumeRedrawsExactlyTheUnprovenStrokes) {
+  TempDir dir;
+  const auto program = small_program(dir);
+  const auto journal = dir.file("journal"), trace1 = dir.file("t1.json"),
+             trace2 = dir.file("t2.json");
+  const std::string draw = "draw " + program.string() + " --journal " + journal.string();
+  {
+    // Drawing until the cable is pulled after 200 commands; then the arm is switched off.
+    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "50", "--trace",
+                                                      trace1.string(), "--disconnect-after", "200"});
+    const CliRun first = cli(draw + " --port " + sim.port());
+    ASSERT_EQ(first.status, 1) << first.output;
+    ASSERT_EQ(sim.stop(), 0);
+  }
+  const auto j = nlohmann::json::parse(read_text(journal));
+  const std::size_t proven = j["done_motions"].get<std::size_t>();
+  ASSERT_FALSE(j["complete"].get<bool>());
+  const auto planned = nlohmann::json::parse(read_text(program))["motions"];
+  std::vector<std::string> before, after;
+  for (std::size_t k = 0; k < planned.size(); ++k)
+    if (planned[k]["kind"] == "draw") {
+      auto t = planned[k]["target"];
+      const std::string xyz =
+          nlohmann::json::array({static_cast<float>(t[0].get<double>()),
+                                 static_cast<float>(t[1].get<double>()),
+                                 static_cast<float>(t[2].get<double>())})
+              .dump();
+      (k < proven ? before : after).push_back(xyz);
+    }
+  // The journal claims no more than the first arm drew.
+  const auto drawn1 = executed_draws(trace1);
+  ASSERT_GE(drawn1.size(), before.size());
+  EXPECT_GT(before.size(), 0u);
+  // A freshly powered arm (index 0, clock 0): the resume does not claim completion and draws
+  // exactly the strokes the journal cannot prove.
+  suiboku::test::SimProcess fresh(SUIBOKU_DOBOT_SIM, {"--time-scale", "50", "--trace",
+                                                      trace2.string()});
+  const CliRun resumed = cli(draw + " --port " + fresh.port() + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(resumed.output.find("already complete"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("per the journal: the Dobot restarted since"), std::string::npos)
+      << resumed.output;
+  ASSERT_EQ(fresh.stop(), 0);
+  const auto drawn2 = executed_draws(trace2);
+  ASSERT_EQ(drawn2.size(), after.size());
+  for (std::size_t i = 0; i < after.size(); ++i)
+    EXPECT_EQ(nlohmann::json::parse(drawn2[i]), nlohmann::json::parse(after[i])) << i;
 }
 
 TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {

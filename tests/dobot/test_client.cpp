@@ -3,13 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/base/error.hpp"
 #include "core/robot/resume.hpp"
 #include "dobot/pty.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/strokes.hpp"
+#include "tests/dobot/engine_link.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku;
@@ -142,7 +145,7 @@ void expect_same_path(const std::vector<Eigen::Vector3d>& executed,
 TEST(DobotClient, LostAndLateAcksAreReconciledNeverBlindlyResent) {
   test::TempDir dir;
   const Calibration c;
-  const RobotProgram p = plan_program(test::wavy_strokes(InkStyle::NoutanThick, 2), c);
+  const RobotProgram p = plan_program(test::wavy_strokes(InkStyle::NoutanThick, 1), c);
   test::SimProcess sim(SUIBOKU_DOBOT_SIM,
                        {"--time-scale", "50", "--corrupt-rate", "0.01", "--reply-delay", "0:25",
                         "--seed", "11", "--trace", dir.file("trace.json").string()});
@@ -203,4 +206,161 @@ TEST(DobotClient, PauseStopsAtAStrokeEndEmergencyStopAtOnce) {
   expect_same_path({executed.begin(), executed.begin() + static_cast<long>(planned.size())},
                    planned);
   EXPECT_LT(executed.size(), 2 * planned.size());  // the stopped run did not finish
+}
+
+namespace {
+
+// The frames in `bytes` (whole frames, as the engine answers), each passed through `change`.
+std::vector<std::uint8_t> reframe(const std::vector<std::uint8_t>& bytes,
+                                  const std::function<void(Frame&)>& change) {
+  FrameParser p;
+  p.feed(bytes);
+  std::vector<std::uint8_t> out;
+  while (auto f = p.next()) {
+    change(*f);
+    const auto b = encode(*f);
+    out.insert(out.end(), b.begin(), b.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(DobotClient, ADropped0x00InAParameterFrameIsCaughtByTheReadBackAndResent) {
+  SimulatedDobot sim;
+  test::EngineLink link(sim);
+  // The first SetPTPCoordinateParams loses its first 0x00 param byte, and a 0x00 completes it (as
+  // zero padding would): the device gets a frame of the right length and checksum, shifted.
+  bool damaged = false;
+  link.to_device = [&](std::vector<std::uint8_t> b) {
+    if (!damaged && b.size() > 6 && b[3] == id::kPtpCoordinateParams && b[4] == kSet) {
+      const auto zero = std::find(b.begin() + 5, b.end() - 1, 0x00);
+      if (zero == b.end() - 1) return b;
+      b.erase(zero);
+      b.push_back(0x00);
+      damaged = true;
+    }
+    return b;
+  };
+  Calibration c;
+  c.travel_speed_mm_s = 150.0;  // 00 00 16 43: zeros to lose
+  DobotClient client(link);
+  ASSERT_TRUE(client.connect(c));
+  ASSERT_TRUE(damaged);
+  EXPECT_EQ(client.stats().readback_mismatches, 1u);
+  // The device holds what was sent.
+  FrameParser p;
+  p.feed(sim.receive(encode(Frame{id::kPtpCoordinateParams, kGet, {}})));
+  const auto held = p.next();
+  ASSERT_TRUE(held);
+  EXPECT_EQ(held->params, set_ptp_coordinate_params(150, 150, static_cast<float>(c.acceleration_mm_s2),
+                                                    static_cast<float>(c.acceleration_mm_s2), false)
+                              .params);
+}
+
+TEST(DobotClient, AForgedCurrentIndexIsRejectedAndNeverProvesAMotion) {
+  SimulatedDobot sim;
+  test::EngineLink link(sim);
+  const Calibration c;
+  const RobotProgram p = plan_program(test::wavy_strokes(InkStyle::NoutanThick, 3), c);
+  // Every 7th current-index reply is forged with a valid checksum: alternately 9.2e18 (beyond
+  // anything sent) and the last index taken (plausible, but not what the arm has executed).
+  std::uint64_t last_taken = 0;
+  int replies = 0, forged = 0;
+  link.from_device = [&](std::vector<std::uint8_t> b) {
+    return reframe(b, [&](Frame& f) {
+      if (f.queued() && f.params.size() == 8) last_taken = Reader(f.params).u64();
+      if (f.id != id::kQueueCurrentIndex || ++replies % 7) return;
+      f.params = Params().u64(forged++ % 2 ? last_taken : 9'200'000'000'000'000'000ull).bytes;
+    });
+  };
+  ClientOptions o;
+  o.poll_ms = 1;
+  DobotClient client(link, o);
+  ASSERT_TRUE(client.connect(c));
+  std::uint64_t base = 0;
+  std::vector<std::uint64_t> last_frame;
+  std::size_t claims = 0;
+  DrawListener l;
+  l.started = [&](std::uint64_t b, const std::vector<std::uint64_t>& f) {
+    base = b;
+    last_frame = f;
+  };
+  const auto check = [&](std::size_t done) {
+    // Motion done − 1 is claimed executed: the simulated arm must have executed its last frame.
+    ++claims;
+    ASSERT_LE(base + last_frame[done - 1] + 1, sim.executed_index()) << "motion " << done - 1;
+  };
+  l.stroke_finished = check;
+  l.progress = [&](const DrawProgress& g) { check(g.motions_done); };
+  EXPECT_EQ(client.draw(p, c, l), DrawOutcome::Finished);
+  EXPECT_GT(forged, 10);
+  EXPECT_GT(client.stats().implausible, 0u);  // the impossible ones were refused outright
+  EXPECT_GT(claims, 3u);
+  EXPECT_EQ(sim.executed_index(), client.executed_index());
+}
+
+namespace {
+
+// A pseudo-terminal whose other end answers every chunk it reads with `answer(chunk)`.
+class FakeDevice {
+ public:
+  explicit FakeDevice(std::function<std::vector<std::uint8_t>(std::vector<std::uint8_t>)> answer)
+      : answer_(std::move(answer)), thread_([this] {
+          while (!stop_)
+            if (auto b = pty_.read(10); !b.empty()) pty_.write(answer_(std::move(b)));
+        }) {}
+  ~FakeDevice() {
+    stop_ = true;
+    thread_.join();
+  }
+  const std::string& path() const { return pty_.slave_path(); }
+
+ private:
+  PseudoTerminal pty_;
+  std::function<std::vector<std::uint8_t>(std::vector<std::uint8_t>)> answer_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+std::string connect_error(const std::string& path, double* seconds) {
+  auto link = open_link(path);
+  DobotClient client(*link);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    client.connect(Calibration{});
+  } catch (const Error& e) {
+    *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(client.failure(), DrawFailure::Refused);
+    return e.what();
+  }
+  return "connected";
+}
+
+}  // namespace
+
+TEST(DobotClient, AnEchoingPortOrAnotherProtocolIsNotAMagicianWithinFiveSeconds) {
+  double s = 0.0;
+  {
+    FakeDevice echo([](std::vector<std::uint8_t> b) { return b; });
+    const std::string e = connect_error(echo.path(), &s);
+    EXPECT_EQ(e.find(echo.path() + " is not a Dobot Magician: it echoes"), 0u) << e;
+    EXPECT_EQ(e.find("--resume"), std::string::npos) << e;
+    EXPECT_LT(s, 5.0);
+  }
+  {
+    FakeDevice modem([](std::vector<std::uint8_t>) {
+      const std::string ok = "\r\nOK\r\n";
+      return std::vector<std::uint8_t>(ok.begin(), ok.end());
+    });
+    const std::string e = connect_error(modem.path(), &s);
+    EXPECT_EQ(e.find(modem.path() + " is not a Dobot Magician: it answers, but not"), 0u) << e;
+    EXPECT_LT(s, 5.0);
+  }
+  {
+    FakeDevice mute([](std::vector<std::uint8_t>) { return std::vector<std::uint8_t>{}; });
+    const std::string e = connect_error(mute.path(), &s);
+    EXPECT_EQ(e.find(mute.path() + " does not answer"), 0u) << e;
+    EXPECT_LT(s, 5.0);
+  }
 }

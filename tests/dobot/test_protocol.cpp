@@ -1,5 +1,7 @@
 #include "dobot/protocol.hpp"
 
+#include "core/base/error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,8 +65,8 @@ TEST(DobotProtocol, RepliesDecode) {
   const Pose p = decode_pose({id::kPose, kGet, pose.bytes});
   EXPECT_FLOAT_EQ(p.y, 177.591187f);
   EXPECT_FLOAT_EQ(p.j3, 59.563831f);
-  EXPECT_THROW(decode_pose({id::kPose, kGet, {1, 2, 3}}), std::out_of_range);
-  EXPECT_THROW(decode_pose({id::kAlarms, kGet, pose.bytes}), std::invalid_argument);
+  EXPECT_THROW(decode_pose({id::kPose, kGet, {1, 2, 3}}), suiboku::Error);
+  EXPECT_THROW(decode_pose({id::kAlarms, kGet, pose.bytes}), suiboku::Error);
   const Frame alarms{id::kAlarms, kGet, encode_alarms({0x11, 0x48, 3})};
   EXPECT_EQ(decode_alarms(alarms), (std::vector<int>{3, 0x11, 0x48}));
   EXPECT_EQ(alarms.params.size(), 16u);
@@ -149,5 +151,5 @@ TEST(DobotProtocol, ParserHandlesSplitConcatenatedCorruptedAndTruncatedInput) {
     }
     EXPECT_GT(good, 300u);
   }
-  EXPECT_THROW(encode(Frame{1, 1, std::vector<std::uint8_t>(200, 0)}), std::length_error);
+  EXPECT_THROW(encode(Frame{1, 1, std::vector<std::uint8_t>(200, 0)}), suiboku::Error);
 }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/robot/trapezoid.hpp"
 
 using namespace suiboku;
@@ -161,4 +163,45 @@ TEST(SimulatedDobot, CpCommandsArrivingBeforeTheRunSlowsDownJoinIt) {
   for (int k = 1; k <= 3; ++k) one(sim, set_cp_cmd(true, 300.0f - 2.0f * k, 0, -20, 80));
   sim.run_until_idle();
   EXPECT_NEAR(sim.time() - t1, trapezoid(6.0, 80.0, 400.0).duration(), 1e-6);
+}
+
+TEST(SimulatedDobot, ReportsRAndJ4AsTheArmDoes) {
+  SimulatedDobot sim;
+  one(sim, queue_start());
+  // A Cartesian PTP target's r is the tool's yaw: J4 = r − J1.
+  one(sim, set_ptp_cmd(PtpMode::MovlXyz, 200, 100, 0, 40));
+  sim.run_until_idle();
+  Pose p = decode_pose(one(sim, get_pose()));
+  const double j1 = std::atan2(100.0, 200.0) * 180.0 / M_PI;
+  EXPECT_NEAR(p.j1, j1, 1e-3);
+  EXPECT_NEAR(p.r, 40.0, 1e-3);
+  EXPECT_NEAR(p.j4, 40.0 - j1, 1e-3);
+  // A CP move keeps the servo: r follows J1.
+  one(sim, set_cp_cmd(true, 200, -100, 0, 50));
+  sim.run_until_idle();
+  p = decode_pose(one(sim, get_pose()));
+  EXPECT_NEAR(p.j4, 40.0 - j1, 1e-3);
+  EXPECT_NEAR(p.r, p.j1 + p.j4, 1e-3);
+  EXPECT_NEAR(p.j1, -j1, 1e-3);
+  // A servo angle beyond its range is a joint-limit alarm, and the arm stays.
+  one(sim, set_ptp_cmd(PtpMode::MovlXyz, 200, 0, 0, 170));
+  sim.run_until_idle();
+  EXPECT_EQ(sim.alarms(), std::vector<int>{0x12});
+}
+
+TEST(SimulatedDobot, StoresParameterSetsAsSentAndIgnoresShortOnes) {
+  SimulatedDobot sim;
+  const Frame set = set_ptp_coordinate_params(120, 60, 300, 150, false);
+  one(sim, set);
+  const Frame held = one(sim, Frame{id::kPtpCoordinateParams, kGet, {}});
+  EXPECT_EQ(held.params, set.params);
+  Frame cut = set_cp_params(10, 20, 30, false, false);
+  const Frame before = one(sim, Frame{id::kCpParams, kGet, {}});
+  cut.params.resize(5);
+  EXPECT_TRUE(one(sim, cut).params.empty());  // answered like any immediate set …
+  EXPECT_EQ(one(sim, Frame{id::kCpParams, kGet, {}}).params, before.params);  // … changed nothing
+  EXPECT_EQ(sim.malformed_frames(), 1u);
+  // GetDeviceTime counts milliseconds of simulated time since power-on.
+  sim.advance(2.5);
+  EXPECT_EQ(Reader(one(sim, Frame{id::kDeviceTime, kGet, {}}).params).u32(), 2500u);
 }
