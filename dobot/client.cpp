@@ -171,9 +171,9 @@ void DobotClient::resync() {
     if (exchange(marker(marker_++), {})) return;
   }
   fail(DrawFailure::Silent, link_.name() + ": the Dobot stopped answering (" +
-                                  std::to_string(options_.max_attempts) +
-                                  " requests in a row got no reply within " +
-                                  std::to_string(options_.reply_timeout_ms) + " ms)");
+                                std::to_string(options_.max_attempts) +
+                                " requests in a row got no reply within " +
+                                std::to_string(options_.reply_timeout_ms) + " ms)");
 }
 
 Frame DobotClient::request(const Frame& f) {
@@ -185,9 +185,9 @@ Frame DobotClient::request(const Frame& f) {
     resync();
   }
   fail(DrawFailure::Silent, link_.name() + ": the Dobot did not answer command " +
-                                  std::to_string(f.id) + " within " +
-                                  std::to_string(options_.reply_timeout_ms) + " ms, " +
-                                  std::to_string(4 * options_.max_attempts) + " times");
+                                std::to_string(f.id) + " within " +
+                                std::to_string(options_.reply_timeout_ms) + " ms, " +
+                                std::to_string(4 * options_.max_attempts) + " times");
 }
 
 bool DobotClient::believable(const Frame& r) {
@@ -243,8 +243,8 @@ Frame DobotClient::identify() {
   if (foreign)
     fail(DrawFailure::Refused,
          link_.name() + " is not a Dobot Magician: it answers, but not in the Magician's protocol");
-  fail(DrawFailure::Refused, link_.name() + " does not answer: is the Dobot switched on, and is " +
-                                 "this its port?");
+  fail(DrawFailure::Refused,
+       link_.name() + " does not answer: is the Dobot switched on, and is " + "this its port?");
 }
 
 void DobotClient::set_verified(const Frame& set) {
@@ -293,13 +293,26 @@ std::uint64_t DobotClient::read_index() {
   return decode_queued_index(request(get_queue_current_index()));
 }
 
+std::uint64_t DobotClient::settled_index() {
+  // Two successive reads alike: the index now (the queue is idle), verified.
+  for (std::uint64_t a = read_index();;) {
+    const std::uint64_t b = read_index();
+    previous_read_ = b;
+    if (a == b) {
+      executed_ = std::max(executed_, a);
+      return a;
+    }
+    a = b;
+  }
+}
+
 bool DobotClient::sync_index() {
   // A cleared queue's indices are gone, not reused: the next command gets the index after the
   // last one ever taken, which only its ack tells. So a no-op (WAIT 0) is queued first and its
-  // index learned — from its ack, or, if the ack is lost, from the executed index once it ran
-  // (it is alone in the queue).
+  // index learned — from its ack, or, if the ack is lost, from the executed index once the queue
+  // is empty again (it is alone in the queue).
   bound_.reset();
-  const std::uint64_t before = executed_index();
+  const std::uint64_t before = settled_index();
   for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
     if (auto r = exchange(set_wait_cmd(0), [&](const Frame& a) {
           return decode_queued_index(a) > before;
@@ -309,12 +322,12 @@ bool DobotClient::sync_index() {
       ++stats_.timeouts;
       resync();
       const auto start = Clock::now();
-      while (executed_index() == before &&
-             decode_left_space(request(get_queue_left_space())) < capacity_ &&
+      while (decode_left_space(request(get_queue_left_space())) < capacity_ &&
              seconds_since(start) < 5.0)
         sleep_ms(options_.poll_ms);
-      if (executed_ == before) continue;  // never taken: queue it again
-      last_index_ = executed_;
+      const std::uint64_t now = settled_index();
+      if (now == before) continue;  // never taken: queue it again
+      last_index_ = now;
     }
     bound_ = last_index_;
     return wait_for(last_index_, options_.stall_s, "after connecting");
@@ -414,11 +427,7 @@ void DobotClient::force_stop() {
   request(queue_force_stop());
   request(queue_clear());
   // Nothing is queued now: what was taken and not executed is gone.
-  for (std::uint64_t a = read_index(), b = a + 1; a != b; a = b, b = read_index()) {
-  }
-  executed_index();
-  executed_index();
-  last_index_ = executed_;
+  last_index_ = settled_index();
   bound_ = last_index_;
 }
 
@@ -449,7 +458,7 @@ std::uint64_t DobotClient::send_queued(const Frame& f) {
     ++stats_.resent;  // not taken: sending it again cannot duplicate it
   }
   fail(DrawFailure::Silent, "the Dobot would not take a queued command after " +
-                                  std::to_string(options_.max_attempts) + " tries");
+                                std::to_string(options_.max_attempts) + " tries");
 }
 
 bool DobotClient::wait_until_idle(double max_s) {
@@ -536,10 +545,9 @@ bool DobotClient::wait_poll(Streaming& s, const char* when) {
   if (++s.idle_polls % 50 == 0) throw_if_alarm(when);
   if (seconds_since(s.last_progress) > s.patience_s(options_.stall_s)) {
     throw_if_alarm(when);
-    fail(DrawFailure::Stuck, std::string("the Dobot's queue is stuck ") + when +
-                                 " (no progress for " +
-                                 std::to_string(static_cast<int>(seconds_since(s.last_progress))) +
-                                 " s, no alarm)");
+    fail(DrawFailure::Stuck,
+         std::string("the Dobot's queue is stuck ") + when + " (no progress for " +
+             std::to_string(static_cast<int>(seconds_since(s.last_progress))) + " s, no alarm)");
   }
   return true;
 }
@@ -561,7 +569,8 @@ std::optional<DrawOutcome> DobotClient::stream(Streaming& s) {
     while (last_index_ - executed_ + 1 > static_cast<std::uint64_t>(options_.max_in_flight))
       if (!wait_poll(s, "while drawing")) return DrawOutcome::Stopped;
     if (send_queued(s.frames[i].frame) != s.base + i + 1)
-      fail(DrawFailure::Refused, "the Dobot's queue index jumped: a command was lost or taken twice");
+      fail(DrawFailure::Refused,
+           "the Dobot's queue index jumped: a command was lost or taken twice");
     // A client slower than the arm never waits for room: poll now and then all the same, so
     // finished strokes reach the journal.
     if (Clock::now() - s.last_poll > std::chrono::milliseconds(10 * options_.poll_ms)) {

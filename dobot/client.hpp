@@ -15,7 +15,8 @@
 //     executed index nor beyond the last one taken, queue space within capacity, poses within the
 //     Magician's reach, alarms confirmed by a second read; an implausible reply is a link fault;
 //   - the executed index is *verified*: the lesser of two successive plausible reads, so one
-//     forged reply can never advance it — progress, the journal and the end of a drawing rest on it;
+//     forged reply can never advance it — progress, the journal and the end of a drawing rest on
+//     it;
 //   - a queued command whose ack did not come is never blindly resent: the device's last taken
 //     index (executed + capacity − left space, read twice alike) says whether it was taken;
 //   - a queue that stops advancing for far longer than the motion in progress takes is stuck
@@ -41,10 +42,10 @@ namespace suiboku::dobot {
 struct ClientOptions {
   int reply_timeout_ms = 1000;
   int max_in_flight = 16;
-  int poll_ms = 10;          // GetQueuedCmdCurrentIndex at most this often (100 Hz)
-  int max_attempts = 12;     // consecutive failed exchanges before the link counts as dead
-  double stall_s = 10.0;     // a queue still this long past twice its motion's time is stuck
-  double identify_s = 4.0;   // a port that does not answer like a Magician by then is refused
+  int poll_ms = 10;         // GetQueuedCmdCurrentIndex at most this often (100 Hz)
+  int max_attempts = 12;    // consecutive failed exchanges before the link counts as dead
+  double stall_s = 10.0;    // a queue still this long past twice its motion's time is stuck
+  double identify_s = 4.0;  // a port that does not answer like a Magician by then is refused
 };
 
 struct DrawProgress {
@@ -126,6 +127,7 @@ class DobotClient {
   void set_verified(const Frame& set);
   bool believable(const Frame& reply);
   std::uint64_t read_index();
+  std::uint64_t settled_index();
   std::optional<std::uint64_t> read_taken();
   std::uint64_t taken_after_lost_ack(std::uint64_t expected);
   bool sync_index();

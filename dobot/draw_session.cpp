@@ -158,7 +158,8 @@ DrawSessionResult Session::run() {
         break;
       } catch (const Error& e) {
         const DrawFailure f = client_.failure();
-        if (recoveries_ >= o_.max_recoveries || (f != DrawFailure::Stuck && f != DrawFailure::Silent))
+        if (recoveries_ >= o_.max_recoveries ||
+            (f != DrawFailure::Stuck && f != DrawFailure::Silent))
           throw;
         if (!journal_written_) throw;
         ++recoveries_;

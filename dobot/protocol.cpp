@@ -16,7 +16,9 @@ std::uint8_t checksum(std::uint8_t id, std::uint8_t ctrl, std::span<const std::u
 }
 
 std::vector<std::uint8_t> encode(const Frame& f) {
-  if (f.params.size() + 2 > kMaxLen) throw Error("a Dobot frame holds at most " + std::to_string(kMaxLen - 2) + " parameter bytes, not " + std::to_string(f.params.size()));
+  if (f.params.size() + 2 > kMaxLen)
+    throw Error("a Dobot frame holds at most " + std::to_string(kMaxLen - 2) +
+                " parameter bytes, not " + std::to_string(f.params.size()));
   std::vector<std::uint8_t> out;
   out.reserve(f.params.size() + 6);
   out.push_back(kSync);

@@ -84,9 +84,8 @@ class Reader {
 // Command IDs the project sends and the simulator answers.
 namespace id {
 inline constexpr std::uint8_t kDeviceSN = 0, kDeviceName = 1, kDeviceVersion = 2, kDeviceTime = 4,
-                              kPose = 10,
-                              kAlarms = 20, kClearAlarmsDoc = 21, kHomeParams = 30, kHomeCmd = 31,
-                              kEndEffectorParams = 60, kPtpJointParams = 80,
+                              kPose = 10, kAlarms = 20, kClearAlarmsDoc = 21, kHomeParams = 30,
+                              kHomeCmd = 31, kEndEffectorParams = 60, kPtpJointParams = 80,
                               kPtpCoordinateParams = 81, kPtpJumpParams = 82, kPtpCommonParams = 83,
                               kPtpCmd = 84, kCpParams = 90, kCpCmd = 91, kArcParams = 100,
                               kArcCmd = 101, kWaitCmd = 110, kQueueStart = 240, kQueueStop = 241,

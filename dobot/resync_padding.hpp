@@ -4,8 +4,8 @@
 // After a lost reply the device's parser may sit inside the last frame it was sent: a frame that
 // lost bytes on the wire (it waits for as many as it lacks) or whose Len byte was corrupted (it
 // waits for more than the frame has). Whatever comes next completes that frame, and the protocol's
-// checksum is an 8-bit sum: a frame that lost one 0x00 byte and is completed by a 0x00 keeps its sum
-// and passes, so padding with zeros turns a truncated command into a corrupted one the device
+// checksum is an 8-bit sum: a frame that lost one 0x00 byte and is completed by a 0x00 keeps its
+// sum and passes, so padding with zeros turns a truncated command into a corrupted one the device
 // executes. The padding here is one byte value p (never the sync byte 0xAA, so nothing starts a new
 // frame inside it), and the first two bytes p1, p2 may differ; they are chosen by running the
 // device's own parser (FrameParser, the vendor's resync rules) over every damaged form of `sent` —

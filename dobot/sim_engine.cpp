@@ -130,10 +130,10 @@ void SimulatedDobot::force_stop() {
   executing_ = false;
   if (!current_.active) return;
   // Stop where the brush is now; the command does not count as finished.
-  const double u = current_.end_s > current_.start_s
-                       ? std::clamp((now_ - current_.start_s) / (current_.end_s - current_.start_s),
-                                    0.0, 1.0)
-                       : 1.0;
+  const double u =
+      current_.end_s > current_.start_s
+          ? std::clamp((now_ - current_.start_s) / (current_.end_s - current_.start_s), 0.0, 1.0)
+          : 1.0;
   const Eigen::Vector3d at = current_.from + u * (current_.to - current_.from);
   if (const auto ik = inverse_kinematics(at, arm_, options_.limits); ik.joints)
     joints_ = *ik.joints;
@@ -227,8 +227,8 @@ bool SimulatedDobot::target_of(const Frame& f, Eigen::Vector3d& target, double* 
         servo = r;
         break;
       case PtpMode::MovjInc:
-        target = forward_kinematics({joints_.j1 + v.x(), joints_.j2 + v.y(), joints_.j3 + v.z()},
-                                    arm_);
+        target =
+            forward_kinematics({joints_.j1 + v.x(), joints_.j2 + v.y(), joints_.j3 + v.z()}, arm_);
         servo = j4_ + r;
         break;
       default:  // a Cartesian target: r is the tool's yaw in the base frame, r = J1 + J4

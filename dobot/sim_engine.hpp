@@ -81,7 +81,7 @@ class SimulatedDobot {
   const std::vector<int>& alarms() const { return alarms_; }
   const std::vector<ExecutedCommand>& trace() const { return trace_; }
   Eigen::Vector3d position() const;  // tool position (firmware frame, tool bias included)
-  double j4() const { return j4_; }   // the servo, degrees; r = J1 + J4
+  double j4() const { return j4_; }  // the servo, degrees; r = J1 + J4
   const ArmGeometry& arm() const { return arm_; }
   // Frames well-formed by the checksum whose params were too short for their command.
   std::uint64_t malformed_frames() const { return malformed_; }

@@ -42,6 +42,7 @@ PY
 start() {
   local out=$1
   shift
+  rm -f "$out"
   "$@" >"$out" 2>>"$work/stderr" &
   pids+=($!)
   until [ -s "$out" ]; do sleep 0.05; done
@@ -75,8 +76,10 @@ for seed in $(seq 1 "$seeds"); do
   resumes=0
   totals=(0 0 0 0 0 0 0)
   while true; do
+    # As the errors say: --resume once the journal exists (a failure before the drawing started
+    # leaves none, and the same command runs again).
     flag=""
-    [ "$resumes" -gt 0 ] && flag=--resume
+    [ -e "$work/j" ] && flag=--resume
     if "$cli" draw "$work/p.json" --port "$port" --journal "$work/j" --reply-timeout-ms 80 \
       $flag >"$work/out" 2>&1; then
       break

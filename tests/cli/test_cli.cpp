@@ -8,8 +8,8 @@
 #include <csignal>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <set>
 
 #include "core/view/camera_io.hpp"
@@ -482,14 +482,14 @@ std::filesystem::path small_program(const TempDir& dir, int strokes = 0) {
   return dir.write("first_strokes.json", doc.dump());
 }
 
-// Draws `program` on `port`, resuming after every failure (at most 12 times); the number of
-// resumes, or -1 when it never finished.
+// Draws `program` on `port`, again after every failure (at most 12 times) — with --resume once the
+// journal exists, as the errors say; the number of retries, or -1 when it never finished.
 int draw_resuming(const std::filesystem::path& program, const std::string& port,
                   const std::filesystem::path& journal, std::string* last_output) {
   const std::string draw = "draw " + program.string() + " --port " + port + " --journal " +
                            journal.string() + " --reply-timeout-ms 80";
   for (int resumes = 0; resumes <= 12; ++resumes) {
-    const CliRun r = cli(draw + (resumes ? " --resume" : ""));
+    const CliRun r = cli(draw + (std::filesystem::exists(journal) ? " --resume" : ""));
     *last_output = r.output;
     if (r.status == 0) return resumes;
     EXPECT_EQ(r.status, 1) << r.output;
@@ -529,8 +529,7 @@ TEST(CliLink, DropsFlipsAndDelaysAt1PercentLoseRepeatAndCorruptNothing) {
     if (seed)
       mitm.emplace(SUIBOKU_DOBOT_MITM,
                    std::vector<std::string>{"--device", sim.port(), "--drop-rate", "0.01",
-                                            "--flip-rate", "0.01", "--seed",
-                                            std::to_string(seed)});
+                                            "--flip-rate", "0.01", "--seed", std::to_string(seed)});
     std::string out;
     const int n = draw_resuming(program, mitm ? mitm->port() : sim.port(),
                                 dir.file("j" + std::to_string(seed)), &out);
@@ -539,8 +538,8 @@ TEST(CliLink, DropsFlipsAndDelaysAt1PercentLoseRepeatAndCorruptNothing) {
     }
     ASSERT_EQ(sim.stop(), 0);
     ASSERT_GE(n, 0) << "seed " << seed << ": " << out;
-    std::cout << "seed " << seed << ": " << n << " resumes; "
-              << out.substr(out.rfind("link: ")) << "\n";
+    std::cout << "seed " << seed << ": " << n << " resumes; " << out.substr(out.rfind("link: "))
+              << "\n";
     EXPECT_EQ(executed_draws(trace), clean) << "seed " << seed;  // none lost, twice or corrupted
     if (seed) resumes.push_back(n);
   }
@@ -625,8 +624,9 @@ TEST(CliLink, AfterAPowerCycleResumeRedrawsExactlyTheUnprovenStrokes) {
   const std::string draw = "draw " + program.string() + " --journal " + journal.string();
   {
     // Drawing until the cable is pulled after 200 commands; then the arm is switched off.
-    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "50", "--trace",
-                                                      trace1.string(), "--disconnect-after", "200"});
+    suiboku::test::SimProcess sim(
+        SUIBOKU_DOBOT_SIM,
+        {"--time-scale", "50", "--trace", trace1.string(), "--disconnect-after", "200"});
     const CliRun first = cli(draw + " --port " + sim.port());
     ASSERT_EQ(first.status, 1) << first.output;
     ASSERT_EQ(sim.stop(), 0);
@@ -639,11 +639,10 @@ TEST(CliLink, AfterAPowerCycleResumeRedrawsExactlyTheUnprovenStrokes) {
   for (std::size_t k = 0; k < planned.size(); ++k)
     if (planned[k]["kind"] == "draw") {
       auto t = planned[k]["target"];
-      const std::string xyz =
-          nlohmann::json::array({static_cast<float>(t[0].get<double>()),
-                                 static_cast<float>(t[1].get<double>()),
-                                 static_cast<float>(t[2].get<double>())})
-              .dump();
+      const std::string xyz = nlohmann::json::array({static_cast<float>(t[0].get<double>()),
+                                                     static_cast<float>(t[1].get<double>()),
+                                                     static_cast<float>(t[2].get<double>())})
+                                  .dump();
       (k < proven ? before : after).push_back(xyz);
     }
   // The journal claims no more than the first arm drew.
@@ -652,8 +651,8 @@ TEST(CliLink, AfterAPowerCycleResumeRedrawsExactlyTheUnprovenStrokes) {
   EXPECT_GT(before.size(), 0u);
   // A freshly powered arm (index 0, clock 0): the resume does not claim completion and draws
   // exactly the strokes the journal cannot prove.
-  suiboku::test::SimProcess fresh(SUIBOKU_DOBOT_SIM, {"--time-scale", "50", "--trace",
-                                                      trace2.string()});
+  suiboku::test::SimProcess fresh(SUIBOKU_DOBOT_SIM,
+                                  {"--time-scale", "50", "--trace", trace2.string()});
   const CliRun resumed = cli(draw + " --port " + fresh.port() + " --resume");
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(resumed.output.find("already complete"), std::string::npos) << resumed.output;

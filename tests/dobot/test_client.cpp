@@ -10,9 +10,9 @@
 #include "core/base/error.hpp"
 #include "core/robot/resume.hpp"
 #include "dobot/pty.hpp"
+#include "tests/dobot/engine_link.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/strokes.hpp"
-#include "tests/dobot/engine_link.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku;
@@ -253,9 +253,10 @@ TEST(DobotClient, ADropped0x00InAParameterFrameIsCaughtByTheReadBackAndResent) {
   p.feed(sim.receive(encode(Frame{id::kPtpCoordinateParams, kGet, {}})));
   const auto held = p.next();
   ASSERT_TRUE(held);
-  EXPECT_EQ(held->params, set_ptp_coordinate_params(150, 150, static_cast<float>(c.acceleration_mm_s2),
-                                                    static_cast<float>(c.acceleration_mm_s2), false)
-                              .params);
+  EXPECT_EQ(held->params,
+            set_ptp_coordinate_params(150, 150, static_cast<float>(c.acceleration_mm_s2),
+                                      static_cast<float>(c.acceleration_mm_s2), false)
+                .params);
 }
 
 TEST(DobotClient, AForgedCurrentIndexIsRejectedAndNeverProvesAMotion) {
