@@ -1,6 +1,6 @@
 #include "ui/document.hpp"
 
-#include "core/view/silhouette.hpp"
+#include "core/pipeline/resplit.hpp"
 #include "ui/stroke_edit_command.hpp"
 
 namespace suiboku::ui {
@@ -57,16 +57,9 @@ void Document::push_edit(StrokeEdit edit, int drag) {
 
 void Document::set_mu(float mu, int drag) {
   if (!vectorization_ || layers_.mask.empty()) return;
-  std::vector<Polyline2D> polylines = vectorization_->split(mu);
-  const std::vector<Region> regions =
-      classify_regions(polylines, layers_.mask, project_.options.silhouette);
-  SplitDefaults defaults;
-  defaults.pick = project_.options.pick;
-  defaults.thickness = project_.options.thickness;
-  defaults.style = project_.options.style;
-  StrokeEdit edit = edit_split(project_.strokes, polylines, regions, defaults);
-  undo_.push(new SplitCommand(*this, project_.options.vectorize.mu, project_.polylines, mu,
-                              std::move(polylines), std::move(edit), drag));
+  Resplit split = resplit(project_, *vectorization_, layers_.mask, mu);
+  undo_.push(new SplitCommand(*this, project_.options.vectorize.mu, project_.polylines, split.mu,
+                              std::move(split.polylines), std::move(split.edit), drag));
 }
 
 void Document::apply_edit(const StrokeEdit& edit, bool forward) {

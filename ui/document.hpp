@@ -1,8 +1,9 @@
 // The open painting: a core Project (core/pipeline/project.hpp) with what the editor shows beside
 // it — the layers of the last extraction (shaded model, rough and simplified drawings, silhouette
 // mask) and its Vectorization, so the splitting ratio μ moves without re-extracting — and the
-// QUndoStack every edit goes through (ui/stroke_edit_command.hpp). No algorithm here: edits are
-// core's (core/strokes/stroke_edits.hpp); this class applies them and tells the views.
+// QUndoStack every edit goes through (ui/stroke_edit_command.hpp). No algorithm here: extraction,
+// re-splitting and edits are core's (core/pipeline/extraction.hpp, core/pipeline/resplit.hpp,
+// core/strokes/stroke_edits.hpp); this class applies them and tells the views.
 #pragma once
 
 #include <QObject>
@@ -10,23 +11,14 @@
 #include <filesystem>
 #include <memory>
 
+#include "core/pipeline/extraction.hpp"
 #include "core/pipeline/project.hpp"
 #include "core/strokes/stroke_edits.hpp"
 #include "core/vectorize/vectorize.hpp"
 
 namespace suiboku::ui {
 
-struct Layers {
-  cv::Mat shaded, rough, simplified, mask;  // the camera's size; empty when not extracted
-  std::shared_ptr<const Mesh> mesh;         // the extracted mesh (the model view's)
-};
-
-// What Extract produced (ui/extract_job.hpp).
-struct Extraction {
-  Project project;  // mesh, camera, options, polylines, strokes
-  Layers layers;
-  std::shared_ptr<const Vectorization> vectorization;
-};
+using Layers = ExtractionLayers;
 
 class Document : public QObject {
   Q_OBJECT

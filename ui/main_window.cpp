@@ -19,6 +19,7 @@
 #include "core/ink/painting_svg.hpp"
 #include "core/io/image_io.hpp"
 #include "core/pipeline/project_painting.hpp"
+#include "ui/failure_report.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -82,6 +83,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   hdock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, hdock);
 
+  connect_extract_job();
+  connect(canvas_, &StrokeCanvas::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+  connect(&doc_, &Document::file_changed, this, &MainWindow::update_title);
+
+  build_actions();
+  autosave_timer_.setInterval(30000);
+  connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::autosave_now);
+  autosave_timer_.start();
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  update_title();
+}
+
+// The progress bar, its Cancel button and what the window does when Extract ends.
+void MainWindow::connect_extract_job() {
   progress_ = new QProgressBar;
   progress_->setRange(0, 100);
   progress_->setVisible(false);
@@ -108,23 +125,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(&job_, &ExtractJob::failed, this, [this, job_over](const QString& m) {
     job_over();
-    statusBar()->showMessage("Extract failed: " + m);
+    report_failure(this, "Extract", m);
   });
   connect(&job_, &ExtractJob::cancelled, this, [this, job_over] {
     job_over();
-    statusBar()->showMessage("Extract cancelled", 5000);
+    report_note(this, "Extract cancelled");
   });
-  connect(canvas_, &StrokeCanvas::message, this,
-          [this](const QString& m) { statusBar()->showMessage(m, 5000); });
-  connect(&doc_, &Document::file_changed, this, &MainWindow::update_title);
-
-  build_actions();
-  autosave_timer_.setInterval(30000);
-  connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::autosave_now);
-  autosave_timer_.start();
-  QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
-  update_title();
 }
 
 MainWindow::~MainWindow() {
@@ -191,6 +197,11 @@ void MainWindow::build_actions() {
       edit->addAction("E&xtract", QKeySequence("Ctrl+E"), this, &MainWindow::extract);
   extract_action->setObjectName("extract");
 
+  build_tool_bar({undo, redo, extract_action});
+}
+
+// The tools (one checkable action each, in a group), the edit actions, the layer shown.
+void MainWindow::build_tool_bar(const QList<QAction*>& edit_actions) {
   QToolBar* bar = addToolBar("Tools");
   bar->setObjectName("tools");
   tools_ = new QActionGroup(this);
@@ -215,9 +226,7 @@ void MainWindow::build_actions() {
   tool_action(Tool::Pick)->setChecked(true);
   canvas_->set_tool(Tool::Pick);
   bar->addSeparator();
-  bar->addAction(undo);
-  bar->addAction(redo);
-  bar->addAction(extract_action);
+  bar->addActions(edit_actions);
   layer_ = new QComboBox;
   layer_->setObjectName("layer");
   layer_->addItems({"No layer", "Shaded model", "Rough contours", "Simplified contours"});
@@ -235,38 +244,36 @@ void MainWindow::update_title() {
 }
 
 bool MainWindow::open_path(const QString& path, bool quiet) {
-  try {
-    if (is_project(path)) {
-      doc_.open_project(path.toStdString());
-      mesh_path_ = QString::fromStdString(doc_.project().mesh_path.string());
-      if (doc_.project().orbit) model_->set_view(*doc_.project().orbit);
-    } else {
-      mesh_path_ = path;
-      model_->set_view({});
-      extract();
-    }
-    add_recent(path);
-    return true;
-  } catch (const std::exception& e) {
-    if (!quiet) QMessageBox::warning(this, "Cannot open", QString::fromStdString(e.what()));
-    statusBar()->showMessage(QString::fromStdString(e.what()));
-    return false;
-  }
+  return guarded(
+      this, "Open",
+      [&] {
+        if (is_project(path)) {
+          doc_.open_project(path.toStdString());
+          mesh_path_ = QString::fromStdString(doc_.project().mesh_path.string());
+          if (doc_.project().orbit) model_->set_view(*doc_.project().orbit);
+        } else {
+          mesh_path_ = path;
+          model_->set_view({});
+          extract();
+        }
+        add_recent(path);
+      },
+      quiet ? Report::StatusBar : Report::Dialog);
 }
 
 void MainWindow::extract() {
   if (mesh_path_.isEmpty() || job_.running()) return;
   ExtractRequest r;
   r.mesh_path = mesh_path_.toStdString();
-  r.view = model_->view();
-  r.pan = model_->pan();
-  r.zoom = model_->zoom();
+  r.view.orbit = model_->view();
+  r.view.pan = model_->pan();
+  r.view.zoom = model_->zoom();
   r.model_path = SUIBOKU_DEFAULT_MODEL;
   if (!doc_.file().empty() || !doc_.strokes().strokes.empty()) {
     r.options = doc_.project().options;
     r.painting = doc_.project().painting;
-    r.width = doc_.project().camera.width;
-    r.height = doc_.project().camera.height;
+    r.view.width = doc_.project().camera.width;
+    r.view.height = doc_.project().camera.height;
   }
   progress_->setValue(0);
   progress_->setVisible(true);
@@ -275,39 +282,27 @@ void MainWindow::extract() {
 }
 
 bool MainWindow::save_to(const QString& path) {
-  try {
+  return guarded(this, "Save", [&] {
     doc_.save(path.toStdString());
     QFile::remove(autosave_path());
     QFile::remove(untitled_autosave());
     add_recent(path);
-    statusBar()->showMessage("Saved " + path, 3000);
-    return true;
-  } catch (const std::exception& e) {
-    QMessageBox::warning(this, "Cannot save", QString::fromStdString(e.what()));
-    return false;
-  }
+    report_note(this, "Saved " + path, 3000);
+  });
 }
 
 bool MainWindow::export_png(const QString& path) {
-  try {
+  return guarded(this, "Export PNG", [&] {
     const Project& p = doc_.project();
     write_png(path.toStdString(), render_painting(painting_strokes(p), painting_options(p)));
-    return true;
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(QString::fromStdString(e.what()));
-    return false;
-  }
+  });
 }
 
 bool MainWindow::export_svg(const QString& path) {
-  try {
+  return guarded(this, "Export SVG", [&] {
     const Project& p = doc_.project();
     save_painting_svg(path.toStdString(), painting_strokes(p), painting_options(p));
-    return true;
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(QString::fromStdString(e.what()));
-    return false;
-  }
+  });
 }
 
 QString MainWindow::autosave_path() const {
@@ -319,12 +314,13 @@ void MainWindow::autosave_now() {
   if (!doc_.modified() || doc_.strokes().strokes.empty()) return;
   const QString path = autosave_path();
   QDir().mkpath(QFileInfo(path).absolutePath());
-  try {
-    doc_.save(path.toStdString(), true);
-    QSettings().setValue("autosave/pending", path);
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(QString("Autosave failed: ") + e.what());
-  }
+  guarded(
+      this, "Autosave",
+      [&] {
+        doc_.save(path.toStdString(), true);
+        QSettings().setValue("autosave/pending", path);
+      },
+      Report::StatusBar);
 }
 
 QString MainWindow::pending_recovery() {

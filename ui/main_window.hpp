@@ -64,6 +64,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_actions();
+  void build_tool_bar(const QList<QAction*>& edit_actions);
+  void connect_extract_job();
   void update_title();
   void add_recent(const QString& path);
   void rebuild_recent_menu();

@@ -6,18 +6,11 @@
 #include <QWheelEvent>
 #include <algorithm>
 
+#include "core/pipeline/view_camera.hpp"
 #include "core/view/shading.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {
-
-Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2d& pan, double zoom,
-                   int w, int h) {
-  Camera c = orbit_camera(view, mesh.center, mesh.radius, mesh.V, w, h);
-  c.focal_px *= zoom;
-  c.principal_px += Eigen::Vector2d(pan.x() * w, pan.y() * h);
-  return c;
-}
 
 ModelView::ModelView(QWidget* parent) : QWidget(parent) {
   setMinimumSize(160, 160);
@@ -69,12 +62,11 @@ void ModelView::mousePressEvent(QMouseEvent* e) {
 void ModelView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF d = e->position() - last_;
   last_ = e->position();
+  const Eigen::Vector2d drag(d.x(), d.y());
   if (e->buttons() & Qt::LeftButton) {
-    view_.azimuth_deg = std::fmod(view_.azimuth_deg - 0.5 * d.x(), 360.0);
-    view_.elevation_deg = std::clamp(view_.elevation_deg + 0.5 * d.y(), -89.0, 89.0);
+    orbit_by_drag(view_, drag);
   } else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
-    const double s = std::max(1, std::min(width(), height()));
-    pan_ += Eigen::Vector2d(d.x() / s, d.y() / s);
+    pan_ = pan_by_drag(pan_, drag, std::min(width(), height()));
   } else {
     return;
   }
@@ -83,7 +75,7 @@ void ModelView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void ModelView::wheelEvent(QWheelEvent* e) {
-  zoom_ = std::clamp(zoom_ * std::pow(1.0015, e->angleDelta().y()), 0.25, 8.0);
+  zoom_ = zoom_by_wheel(zoom_, e->angleDelta().y());
   render();
   emit view_changed();
 }

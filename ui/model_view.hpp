@@ -1,6 +1,7 @@
 // The 3D model view: the mesh shaded on the CPU (core/view/shading.hpp — so it works under Xvfb and
 // the offscreen platform), orbited with the left button (azimuth, elevation), zoomed with the
-// wheel, panned with the right or middle button. The viewpoint it shows is what Extract uses.
+// wheel, panned with the right or middle button; the camera and the interaction math are core's
+// (core/pipeline/view_camera.hpp). The viewpoint it shows is what Extract uses.
 //   view()  the orbit; pan() the image-plane shift (a fraction of the image size); zoom() the
 //           focal length over the framed one
 #pragma once
@@ -50,9 +51,5 @@ class ModelView : public QWidget {
   QPointF last_;
   double render_ms_ = 0.0;
 };
-
-// The camera Extract uses for a view, pan and zoom at the given size.
-Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2d& pan, double zoom,
-                   int width, int height);
 
 }  // namespace suiboku::ui

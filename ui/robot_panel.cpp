@@ -8,13 +8,16 @@
 #include <QStandardPaths>
 #include <QtConcurrent>
 
-#include "core/base/error.hpp"
+#include "core/pipeline/project_program.hpp"
 #include "dobot/transport.hpp"
+#include "ui/failure_report.hpp"
 
 namespace suiboku::ui {
 namespace {
 
 constexpr const char* kSim = "sim";
+// The worker's outcome when the drawing failed: its message follows (reported on the UI thread).
+const QString kFailed = "failed: ";
 
 QString dobot_sim_binary() {
   const QString beside = QCoreApplication::applicationDirPath() + "/dobot-sim";
@@ -87,6 +90,7 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
     const QString how = watcher_.result();
     status_->setText(how);
+    if (how.startsWith(kFailed)) report_failure(this, "Draw", how.mid(kFailed.size()));
     preview_.set_arm(std::nullopt);
     if (!how.startsWith("paused")) stop_sim();
     update_buttons();
@@ -105,15 +109,16 @@ RobotPanel::~RobotPanel() {
 void RobotPanel::refresh_ports() {
   ports_->clear();
   ports_->addItem("Simulated Dobot", kSim);
-  try {
-    for (const dobot::PortInfo& p : dobot::list_ports())
-      ports_->addItem(
-          QString::fromStdString(p.name + (p.likely_magician ? "  (Dobot Magician?)" : "") +
-                                 (p.description.empty() ? "" : " — " + p.description)),
-          QString::fromStdString(p.name));
-  } catch (const Error& e) {
-    status_->setText(QString::fromStdString(e.what()));
-  }
+  guarded(
+      this, "Listing the serial ports",
+      [&] {
+        for (const dobot::PortInfo& p : dobot::list_ports())
+          ports_->addItem(
+              QString::fromStdString(p.name + (p.likely_magician ? "  (Dobot Magician?)" : "") +
+                                     (p.description.empty() ? "" : " — " + p.description)),
+              QString::fromStdString(p.name));
+      },
+      Report::StatusBar);
 }
 
 std::filesystem::path RobotPanel::journal_path() const {
@@ -124,12 +129,13 @@ std::filesystem::path RobotPanel::journal_path() const {
 }
 
 bool RobotPanel::plan() {
-  try {
+  program_.reset();
+  const bool planned = guarded(this, "Plan", [&] {
     calibration_data_ = load_calibration(calibration_->text().toStdString());
-    ProgramOptions o;
-    o.artist_order = order_->currentIndex() == 1;
-    o.ink = doc_.project().painting.ink;
-    program_ = plan_program(doc_.strokes(), calibration_data_, o);
+    PlanChoices choices;
+    choices.artist_order = order_->currentIndex() == 1;
+    program_ =
+        plan_program(doc_.strokes(), calibration_data_, program_options(doc_.project(), choices));
     const ProgramSummary& s = program_->summary;
     summary_->setText(QString("%1 strokes, %2 dips, drawn %3 mm, travel %4 mm, about %5 s")
                           .arg(s.strokes)
@@ -142,9 +148,10 @@ bool RobotPanel::plan() {
                                "continues it")
                            .arg(r->strokes_done)
                            .arg(r->strokes));
-  } catch (const std::exception& e) {
+  });
+  if (!planned) {
     program_.reset();
-    summary_->setText(QString("Refused: ") + e.what());
+    summary_->setText("Refused: see the message");
   }
   update_buttons();
   return program_.has_value();
@@ -221,7 +228,7 @@ void RobotPanel::draw(bool resume) {
       return "ended";
     } catch (const std::exception& e) {
       client_ = nullptr;
-      return QString("failed: ") + e.what();
+      return kFailed + e.what();
     }
   }));
   update_buttons();

@@ -4,21 +4,6 @@
 
 namespace suiboku::ui {
 
-bool edits_chain(const StrokeEdit& a, const StrokeEdit& b) {
-  if (a.inserted.size() != b.removed.size() || a.next_id_after != b.next_id_before) return false;
-  for (std::size_t i = 0; i < a.inserted.size(); ++i)
-    if (a.inserted[i].first != b.removed[i].first || !(a.inserted[i].second == b.removed[i].second))
-      return false;
-  return true;
-}
-
-StrokeEdit chain_edits(const StrokeEdit& a, const StrokeEdit& b) {
-  StrokeEdit e = a;
-  e.inserted = b.inserted;
-  e.next_id_after = b.next_id_after;
-  return e;
-}
-
 StrokeEditCommand::StrokeEditCommand(Document& doc, StrokeEdit edit, int drag)
     : doc_(doc), edit_(std::move(edit)), drag_(drag) {
   setText(QString::fromStdString(edit_.name));

@@ -46,8 +46,4 @@ class SplitCommand : public QUndoCommand {
   int drag_;
 };
 
-// Whether `second` applied after `first` equals one edit (first.removed, second.inserted).
-bool edits_chain(const StrokeEdit& first, const StrokeEdit& second);
-StrokeEdit chain_edits(const StrokeEdit& first, const StrokeEdit& second);
-
 }  // namespace suiboku::ui

@@ -10,43 +10,46 @@ std::vector<Flag> camera_flags() {
           {"--camera", true},  {"--size", true},      {"--save-camera", true}};
 }
 
-CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh) {
-  int width = 1024, height = 1024;
-  if (const auto size = args.value("--size")) std::tie(width, height) = parse_size(*size, "--size");
-
-  std::optional<OrbitView> orbit;
-  Camera camera;
+ViewRequest view_request_from_arguments(const Arguments& args) {
+  ViewRequest r;
+  if (const auto size = args.value("--size"))
+    std::tie(r.width, r.height) = parse_size(*size, "--size");
   if (const auto file = args.value("--camera")) {
     for (const char* flag :
          {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho"})
       if (args.has(flag)) throw UsageError(std::string(flag) + " cannot be combined with --camera");
     const CameraFile cf = load_camera_file(*file);
-    if (cf.camera) {
-      camera = *cf.camera;
-      if (args.has("--size") && (camera.width != width || camera.height != height))
-        throw UsageError("--size differs from the image size in camera file " + *file);
-      orbit = cf.orbit;
-    } else {
-      orbit = *cf.orbit;
-      camera = orbit_camera(*orbit, mesh.center, mesh.radius, mesh.V, width, height);
-    }
-  } else {
-    OrbitView view;
-    view.azimuth_deg = args.number("--azimuth", -360.0, 360.0).value_or(view.azimuth_deg);
-    view.elevation_deg = args.number("--elevation", -90.0, 90.0).value_or(view.elevation_deg);
-    view.distance_radii = args.number("--distance", 1.01, 1000.0).value_or(view.distance_radii);
-    if (const auto fov = args.number("--fov", 1.0, 170.0)) {
-      view.fov_deg = *fov;
-      view.fit_margin = -1.0;  // an explicit field of view is kept, not refitted
-      if (args.has("--margin")) throw UsageError("--margin cannot be combined with --fov");
-    }
-    view.fit_margin = args.number("--margin", 0.0, 0.45).value_or(view.fit_margin);
-    if (args.has("--ortho")) view.projection = Projection::Orthographic;
-    orbit = view;
-    camera = orbit_camera(view, mesh.center, mesh.radius, mesh.V, width, height);
+    r.orbit = cf.orbit;
+    r.camera = cf.camera;
+    if (cf.camera && args.has("--size") &&
+        (cf.camera->width != r.width || cf.camera->height != r.height))
+      throw UsageError("--size differs from the image size in camera file " + *file);
+    return r;
   }
+  OrbitView view;
+  view.azimuth_deg = args.number("--azimuth", -360.0, 360.0).value_or(view.azimuth_deg);
+  view.elevation_deg = args.number("--elevation", -90.0, 90.0).value_or(view.elevation_deg);
+  view.distance_radii = args.number("--distance", 1.01, 1000.0).value_or(view.distance_radii);
+  if (const auto fov = args.number("--fov", 1.0, 170.0)) {
+    view.fov_deg = *fov;
+    view.fit_margin = -1.0;  // an explicit field of view is kept, not refitted
+    if (args.has("--margin")) throw UsageError("--margin cannot be combined with --fov");
+  }
+  view.fit_margin = args.number("--margin", 0.0, 0.45).value_or(view.fit_margin);
+  if (args.has("--ortho")) view.projection = Projection::Orthographic;
+  r.orbit = view;
+  return r;
+}
+
+void save_camera_if_asked(const Arguments& args, const Camera& camera,
+                          const std::optional<OrbitView>& orbit) {
   if (const auto save = args.value("--save-camera")) save_camera_file(*save, camera, orbit);
-  return {camera, orbit};
+}
+
+CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh) {
+  const ViewChoice v = resolve_view(mesh, view_request_from_arguments(args));
+  save_camera_if_asked(args, v.camera, v.orbit);
+  return {v.camera, v.orbit};
 }
 
 }  // namespace suiboku::cli

@@ -8,6 +8,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/pipeline/view_camera.hpp"
 #include "core/view/camera.hpp"
 
 namespace suiboku::cli {
@@ -19,6 +20,11 @@ struct CameraChoice {
   std::optional<OrbitView> orbit;  // when the camera came from an orbit view
 };
 
+// The view the flags ask for (an orbit, or a camera file), before the mesh is known.
+ViewRequest view_request_from_arguments(const Arguments& args);
+// Writes the camera file --save-camera asks for, if it does.
+void save_camera_if_asked(const Arguments& args, const Camera& camera,
+                          const std::optional<OrbitView>& orbit);
 // Builds the camera the flags ask for around `mesh`, saving it when --save-camera is given.
 CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh);
 inline Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {

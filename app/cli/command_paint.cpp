@@ -1,36 +1,20 @@
 // suiboku-cli paint MESH [camera options] [--mu 160] [--pick outside|all|none]
 //   [--simplifier neural|none] [--model PATH] [--threshold T] -o PROJECT.suiboku
 //   [--rough OUT.png] [--simplified OUT.png] [--preview OUT.png]
-// The headless Extract: lines → simplifier → vectorize → inside / outside → default picks, saved
-// as a project (core/pipeline/paint_pipeline.hpp, core/pipeline/project.hpp).
+// The headless Extract: core's extract() (core/pipeline/extraction.hpp, the GUI's Extract too)
+// from the flags, saved as a project (core/pipeline/project.hpp).
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
 #include "app/cli/commands.hpp"
-#include "core/io/file_hash.hpp"
 #include "core/io/image_io.hpp"
-#include "core/mesh/mesh_io.hpp"
-#include "core/pipeline/paint_pipeline.hpp"
-#include "core/pipeline/project.hpp"
+#include "core/pipeline/extraction.hpp"
 #include "core/vectorize/polylines_io.hpp"
 
 namespace suiboku::cli {
+namespace {
 
-int run_paint(int argc, char** argv) {
-  std::vector<Flag> flags = camera_flags();
-  flags.insert(flags.end(), {{"-o", true},
-                             {"--mu", true},
-                             {"--pick", true},
-                             {"--simplifier", true},
-                             {"--model", true},
-                             {"--threshold", true},
-                             {"--rough", true},
-                             {"--simplified", true},
-                             {"--preview", true}});
-  const Arguments args(argc, argv, 2, flags);
-  if (args.positional().size() != 1) throw UsageError("paint needs exactly one MESH file");
-  const std::string out = args.required("-o");
-
+PaintOptions paint_options_from_arguments(const Arguments& args) {
   PaintOptions options;
   options.vectorize.mu =
       static_cast<float>(args.number("--mu", 1.0, 10000.0).value_or(options.vectorize.mu));
@@ -49,48 +33,59 @@ int run_paint(int argc, char** argv) {
     throw UsageError("--model and --threshold need --simplifier neural");
   if (const auto t = args.number("--threshold", 0.0, 1.0))
     options.simplifier_threshold = static_cast<float>(*t);
+  return options;
+}
 
-  const std::string mesh_path = args.positional()[0];
-  const Mesh mesh = load_mesh(mesh_path);
-  const CameraChoice cam = camera_choice_from_arguments(args, mesh);
-  const Curvature curv = compute_curvature(mesh);
-
-  // Loaded before the long stages, so a bad model fails fast; never replaced by a fallback.
-  std::unique_ptr<Simplifier> simplifier;
-  const std::string model = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
-  if (options.simplifier == SimplifierMode::Neural)
-    simplifier = std::make_unique<Simplifier>(model);
-
-  const PaintResult result = paint(mesh, curv, cam.camera, options, simplifier.get());
-  Project project;
-  project.mesh_path = mesh_path;
-  project.mesh_sha256 = sha256_file(mesh_path);
-  project.camera = cam.camera;
-  project.orbit = cam.orbit;
-  project.simplifier_model = simplifier ? model : "";
-  project.options = options;
-  project.polylines = result.polylines;
-  project.strokes = result.strokes;
-
-  if (const auto p = args.value("--rough")) write_png(*p, result.rough);
-  if (const auto p = args.value("--simplified")) write_png(*p, result.simplified);
-  if (const auto p = args.value("--preview")) {
-    std::vector<bool> faded;
-    std::vector<Polyline2D> shapes;
-    for (const Stroke& s : result.strokes.strokes) {
-      shapes.push_back(s.shape);
-      faded.push_back(!s.picked);
-    }
-    write_png(*p, draw_polylines_coloured(shapes, cam.camera.width, cam.camera.height, &faded));
+cv::Mat picks_preview(const Project& project) {
+  std::vector<bool> faded;
+  std::vector<Polyline2D> shapes;
+  for (const Stroke& s : project.strokes.strokes) {
+    shapes.push_back(s.shape);
+    faded.push_back(!s.picked);
   }
+  return draw_polylines_coloured(shapes, project.camera.width, project.camera.height, &faded);
+}
+
+}  // namespace
+
+int run_paint(int argc, char** argv) {
+  std::vector<Flag> flags = camera_flags();
+  flags.insert(flags.end(), {{"-o", true},
+                             {"--mu", true},
+                             {"--pick", true},
+                             {"--simplifier", true},
+                             {"--model", true},
+                             {"--threshold", true},
+                             {"--rough", true},
+                             {"--simplified", true},
+                             {"--preview", true}});
+  const Arguments args(argc, argv, 2, flags);
+  if (args.positional().size() != 1) throw UsageError("paint needs exactly one MESH file");
+  const std::string out = args.required("-o");
+
+  ExtractRequest request;
+  request.mesh_path = args.positional()[0];
+  request.view = view_request_from_arguments(args);
+  request.options = paint_options_from_arguments(args);
+  request.model_path = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
+  request.shade = false;
+  const Extraction e = *extract(request);  // never cancelled here
+  const Project& project = e.project;
+
+  save_camera_if_asked(args, project.camera, project.orbit);
+  if (const auto p = args.value("--rough")) write_png(*p, e.layers.rough);
+  if (const auto p = args.value("--simplified")) write_png(*p, e.layers.simplified);
+  if (const auto p = args.value("--preview")) write_png(*p, picks_preview(project));
   save_project(out, project);
 
   std::size_t outside = 0;
-  for (const Region r : result.regions) outside += r == Region::Outside;
-  std::cout << "wrote " << out << ": " << result.polylines.size() << " polylines at mu "
-            << options.vectorize.mu << " (" << outside << " outside, "
-            << result.polylines.size() - outside << " inside), " << result.strokes.num_picked()
-            << " picked; simplifier " << (simplifier ? model : "none") << '\n';
+  for (const Region r : e.regions) outside += r == Region::Outside;
+  const std::string simplifier =
+      project.simplifier_model.empty() ? std::string("none") : project.simplifier_model;
+  std::cout << "wrote " << out << ": " << project.polylines.size() << " polylines at mu "
+            << project.options.vectorize.mu << " (" << outside << " outside, "
+            << project.polylines.size() - outside << " inside), " << project.strokes.num_picked()
+            << " picked; simplifier " << simplifier << '\n';
   return 0;
 }
 

@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "core/pipeline/project_program.hpp"
+
 namespace suiboku::cli {
 
 std::vector<Flag> plan_flags() {
@@ -10,18 +12,19 @@ std::vector<Flag> plan_flags() {
 
 PlanInputs plan_inputs_from_arguments(const Arguments& args) {
   PlanInputs in;
+  PlanChoices choices;
   if (const auto order = args.value("--order")) {
     if (*order != "travel" && *order != "artist")
       throw UsageError("--order: '" + *order + "' is not one of travel, artist");
-    in.options.artist_order = *order == "artist";
+    choices.artist_order = *order == "artist";
   }
-  in.options.keep_direction = args.has("--keep-direction");
+  choices.keep_direction = args.has("--keep-direction");
   in.calibration =
       load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
   in.project = load_project(args.positional()[0]);
   for (const std::string& w : in.project.warnings)
     std::cerr << "suiboku-cli: warning: " << w << '\n';
-  in.options.ink = in.project.project.painting.ink;
+  in.options = program_options(in.project.project, choices);
   return in;
 }
 

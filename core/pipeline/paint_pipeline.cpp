@@ -33,16 +33,32 @@ cv::Mat simplified_drawing(const cv::Mat& rough, const PaintOptions& options,
                                       : simplifier->simplify(rough);
 }
 
-PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
-                  const PaintOptions& options, const Simplifier* simplifier) {
+bool StageHooks::next(int percent, const char* stage) const {
+  if (progress) progress(percent, stage);
+  return !(cancelled && cancelled());
+}
+
+std::optional<PaintResult> paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                                 const PaintOptions& options, const Simplifier* simplifier,
+                                 const StageHooks& hooks) {
   PaintResult r;
+  if (!hooks.next(40, "lines")) return std::nullopt;
   r.rough = rough_drawing(mesh, curv, camera, options.lines);
+  if (!hooks.next(60, "simplifier")) return std::nullopt;
   r.simplified = simplified_drawing(r.rough, options, simplifier);
+  if (!hooks.next(80, "silhouette")) return std::nullopt;
   r.mask = silhouette_mask(mesh, camera);
-  r.polylines = vectorize(r.simplified, options.vectorize);
+  if (!hooks.next(85, "vectorization")) return std::nullopt;
+  r.vectorization = std::make_shared<const Vectorization>(r.simplified, options.vectorize);
+  r.polylines = r.vectorization->split(options.vectorize.mu);
   r.regions = classify_regions(r.polylines, r.mask, options.silhouette);
   r.strokes = make_strokes(r.polylines, r.regions, options.pick, options.thickness, options.style);
   return r;
+}
+
+PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                  const PaintOptions& options, const Simplifier* simplifier) {
+  return *paint(mesh, curv, camera, options, simplifier, StageHooks{});
 }
 
 }  // namespace suiboku

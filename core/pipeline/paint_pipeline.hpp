@@ -8,6 +8,8 @@
 // binarised at half ink.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string_view>
 
@@ -45,12 +47,25 @@ cv::Mat simplified_drawing(const cv::Mat& rough, const PaintOptions& options,
                            const Simplifier* simplifier);
 
 struct PaintResult {
-  cv::Mat rough, simplified, mask;  // CV_8UC1 each, the camera's size
-  std::vector<Polyline2D> polylines;
-  std::vector<Region> regions;
+  cv::Mat rough, simplified, mask;                     // CV_8UC1 each, the camera's size
+  std::shared_ptr<const Vectorization> vectorization;  // of `simplified`, to re-split at a new μ
+  std::vector<Polyline2D> polylines;                   // split at options.vectorize.mu
+  std::vector<Region> regions;                         // one per polyline
   StrokeSet strokes;
 };
 
+// Progress and cancellation of a long run: next(percent, stage) reports the stage about to run
+// and is false when the caller asked to stop (polled between stages, never inside one).
+struct StageHooks {
+  std::function<void(int percent, const char* stage)> progress;
+  std::function<bool()> cancelled;
+  bool next(int percent, const char* stage) const;
+};
+
+// The stages after the camera, in order; nullopt when cancelled between two of them.
+std::optional<PaintResult> paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                                 const PaintOptions& options, const Simplifier* simplifier,
+                                 const StageHooks& hooks);
 PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
                   const PaintOptions& options, const Simplifier* simplifier);
 

@@ -340,4 +340,19 @@ StrokeEdit edit_set_style(const StrokeSet& set, const std::vector<std::uint64_t>
   return modify(set, ids, "Style", [&](Stroke& s) { s.style = style; });
 }
 
+bool edits_chain(const StrokeEdit& a, const StrokeEdit& b) {
+  if (a.inserted.size() != b.removed.size() || a.next_id_after != b.next_id_before) return false;
+  for (std::size_t i = 0; i < a.inserted.size(); ++i)
+    if (a.inserted[i].first != b.removed[i].first || !(a.inserted[i].second == b.removed[i].second))
+      return false;
+  return true;
+}
+
+StrokeEdit chain_edits(const StrokeEdit& a, const StrokeEdit& b) {
+  StrokeEdit e = a;
+  e.inserted = b.inserted;
+  e.next_id_after = b.next_id_after;
+  return e;
+}
+
 }  // namespace suiboku

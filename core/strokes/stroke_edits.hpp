@@ -69,6 +69,12 @@ StrokeEdit edit_set_thickness(const StrokeSet& set, const std::vector<std::uint6
 StrokeEdit edit_set_style(const StrokeSet& set, const std::vector<std::uint64_t>& ids,
                           const StrokeStyle& style);
 
+// Composition, for one undo step per drag: whether `second` applied after `first` equals one
+// edit that removes what `first` removed and inserts what `second` inserted (exact when each
+// step's removals are the previous step's insertions), and that edit.
+bool edits_chain(const StrokeEdit& first, const StrokeEdit& second);
+StrokeEdit chain_edits(const StrokeEdit& first, const StrokeEdit& second);
+
 // Range checks shared with the project file: throw Error naming `what`.
 void check_thickness(const Thickness& t, const std::string& what);
 void check_style(const StrokeStyle& s, const std::string& what);

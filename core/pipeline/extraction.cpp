@@ -1,0 +1,56 @@
+#include "core/pipeline/extraction.hpp"
+
+#include "core/io/file_hash.hpp"
+#include "core/mesh/curvature.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/shading.hpp"
+
+namespace suiboku {
+namespace {
+
+Project project_of(const ExtractRequest& r, const ViewChoice& view, PaintResult&& painted,
+                   bool with_model) {
+  Project p;
+  p.mesh_path = r.mesh_path;
+  p.mesh_sha256 = sha256_file(r.mesh_path);
+  p.camera = view.camera;
+  p.orbit = view.orbit;
+  p.simplifier_model = with_model ? r.model_path.string() : "";
+  p.options = r.options;
+  p.painting = r.painting;
+  p.polylines = std::move(painted.polylines);
+  p.strokes = std::move(painted.strokes);
+  return p;
+}
+
+}  // namespace
+
+std::optional<Extraction> extract(const ExtractRequest& r, const StageHooks& hooks) {
+  std::unique_ptr<Simplifier> simplifier;
+  if (r.options.simplifier == SimplifierMode::Neural)
+    simplifier = std::make_unique<Simplifier>(r.model_path);  // fails fast, never a fallback
+  if (!hooks.next(2, "loading the mesh")) return std::nullopt;
+  auto mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path));
+  if (!hooks.next(10, "curvature")) return std::nullopt;
+  const Curvature curv = compute_curvature(*mesh);
+  const ViewChoice view = resolve_view(*mesh, r.view);
+  Extraction e;
+  if (r.shade) {
+    if (!hooks.next(30, "shading")) return std::nullopt;
+    e.layers.shaded = render_shaded(*mesh, view.camera);
+  }
+  std::optional<PaintResult> painted =
+      paint(*mesh, curv, view.camera, r.options, simplifier.get(), hooks);
+  if (!painted) return std::nullopt;
+  e.layers.rough = std::move(painted->rough);
+  e.layers.simplified = std::move(painted->simplified);
+  e.layers.mask = std::move(painted->mask);
+  e.layers.mesh = std::move(mesh);
+  e.vectorization = std::move(painted->vectorization);
+  e.regions = std::move(painted->regions);
+  e.project = project_of(r, view, std::move(*painted), simplifier != nullptr);
+  hooks.next(100, "done");
+  return e;
+}
+
+}  // namespace suiboku

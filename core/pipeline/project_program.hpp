@@ -1,0 +1,19 @@
+// From a Project to the robot: the ProgramOptions both faces plan with (the CLI's `plan` / `draw`
+// flags, the GUI's robot panel) — the artist's choices of order and direction, and the project's
+// own ink model (core/robot/robot_program.hpp), so a painting is planned with the ink it was
+// previewed with.
+#pragma once
+
+#include "core/pipeline/project.hpp"
+#include "core/robot/robot_program.hpp"
+
+namespace suiboku {
+
+struct PlanChoices {
+  bool artist_order = false;  // as edited; otherwise travel-minimising
+  bool keep_direction = false;
+};
+
+ProgramOptions program_options(const Project& project, const PlanChoices& choices = {});
+
+}  // namespace suiboku

@@ -1,0 +1,38 @@
+#include "core/pipeline/view_camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/base/error.hpp"
+
+namespace suiboku {
+
+Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2d& pan, double zoom,
+                   int width, int height) {
+  Camera c = orbit_camera(view, mesh.center, mesh.radius, mesh.V, width, height);
+  c.focal_px *= zoom;
+  c.principal_px += Eigen::Vector2d(pan.x() * width, pan.y() * height);
+  return c;
+}
+
+ViewChoice resolve_view(const Mesh& mesh, const ViewRequest& r) {
+  if (r.camera) return {*r.camera, r.orbit};
+  if (!r.orbit) throw Error("the view names neither an orbit nor a camera");
+  return {view_camera(mesh, *r.orbit, r.pan, r.zoom, r.width, r.height), r.orbit};
+}
+
+void orbit_by_drag(OrbitView& view, const Eigen::Vector2d& drag_px) {
+  view.azimuth_deg = std::fmod(view.azimuth_deg - 0.5 * drag_px.x(), 360.0);
+  view.elevation_deg = std::clamp(view.elevation_deg + 0.5 * drag_px.y(), -89.0, 89.0);
+}
+
+Eigen::Vector2d pan_by_drag(const Eigen::Vector2d& pan, const Eigen::Vector2d& drag_px,
+                            int view_px) {
+  return pan + drag_px / static_cast<double>(std::max(1, view_px));
+}
+
+double zoom_by_wheel(double zoom, double wheel_delta) {
+  return std::clamp(zoom * std::pow(1.0015, wheel_delta), 0.25, 8.0);
+}
+
+}  // namespace suiboku

@@ -1,0 +1,48 @@
+// The viewpoint of an extraction, as the CLI's camera flags and the GUI's model view both give it:
+// an orbit view around the mesh (core/view/camera.hpp) shifted and zoomed in the image plane, or
+// a fixed camera read from a camera file. Also the model view's interaction math (orbit by a
+// drag, pan by a drag, zoom by the wheel), so the GUI only forwards mouse deltas.
+//
+//   pan   the principal point's shift, a fraction of the image size (x of the width, y of the
+//         height); (0, 0) is the framed view
+//   zoom  the focal length over the framed one; 1 is the framed view
+// view_camera(mesh, view, (0, 0), 1, w, h) equals orbit_camera(view, …, w, h) exactly, so the CLI
+// (no pan, no zoom) and the GUI give the same camera for the same view.
+#pragma once
+
+#include <optional>
+
+#include "core/mesh/mesh.hpp"
+#include "core/view/camera.hpp"
+
+namespace suiboku {
+
+struct ViewRequest {
+  std::optional<OrbitView> orbit = OrbitView{};   // recorded in the project when set
+  Eigen::Vector2d pan = Eigen::Vector2d::Zero();  // see above
+  double zoom = 1.0;
+  int width = 1024, height = 1024;
+  std::optional<Camera> camera;  // a fixed camera: used as is (its own size), no pan or zoom
+};
+
+struct ViewChoice {
+  Camera camera;
+  std::optional<OrbitView> orbit;
+};
+
+// The camera of an orbit view, pan and zoom at the given size.
+Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2d& pan, double zoom,
+                   int width, int height);
+// The request's camera around `mesh`. Throws Error when it names neither an orbit nor a camera.
+ViewChoice resolve_view(const Mesh& mesh, const ViewRequest& request);
+
+// Interaction: a drag of `drag_px` widget pixels turns the orbit (half a degree a pixel; the
+// elevation stays within ±89°), a pan drag moves the image by the same share of a `view_px`-sized
+// view, and a wheel turn of `wheel_delta` eighths of a degree zooms by 1.0015 a step within
+// [0.25, 8].
+void orbit_by_drag(OrbitView& view, const Eigen::Vector2d& drag_px);
+Eigen::Vector2d pan_by_drag(const Eigen::Vector2d& pan, const Eigen::Vector2d& drag_px,
+                            int view_px);
+double zoom_by_wheel(double zoom, double wheel_delta);
+
+}  // namespace suiboku

@@ -1,0 +1,99 @@
+#include "core/pipeline/view_camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/base/error.hpp"
+#include "tests/support/shapes.hpp"
+
+using namespace suiboku;
+
+namespace {
+
+const Mesh& sphere() {
+  static const Mesh m = test::make_icosphere(2, 1.5f);
+  return m;
+}
+
+OrbitView sample_view() {
+  OrbitView v;
+  v.azimuth_deg = 25.0;
+  v.elevation_deg = -10.0;
+  return v;
+}
+
+}  // namespace
+
+TEST(ViewCamera, NoPanNoZoomIsTheOrbitCameraExactly) {
+  const Mesh& m = sphere();
+  const Camera a = view_camera(m, sample_view(), Eigen::Vector2d::Zero(), 1.0, 320, 240);
+  const Camera b = orbit_camera(sample_view(), m.center, m.radius, m.V, 320, 240);
+  EXPECT_EQ(a.world_to_camera, b.world_to_camera);
+  EXPECT_EQ(a.focal_px, b.focal_px);
+  EXPECT_EQ(a.principal_px, b.principal_px);
+  EXPECT_EQ(a.width, 320);
+  EXPECT_EQ(a.height, 240);
+}
+
+TEST(ViewCamera, ZoomScalesAndPanShiftsTheImage) {
+  const Mesh& m = sphere();
+  const Camera framed = view_camera(m, sample_view(), Eigen::Vector2d::Zero(), 1.0, 400, 200);
+  const Camera moved = view_camera(m, sample_view(), Eigen::Vector2d(0.25, -0.5), 2.0, 400, 200);
+  // A vertex's offset from the principal point doubles; the principal point moves by pan × size.
+  const Eigen::Vector3d p = m.V.row(7).cast<double>().transpose();
+  const Eigen::Vector2d a = framed.project(p) - framed.principal_px;
+  const Eigen::Vector2d b = moved.project(p) - moved.principal_px;
+  EXPECT_NEAR((b - 2.0 * a).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(moved.principal_px.x() - framed.principal_px.x(), 100.0, 1e-12);
+  EXPECT_NEAR(moved.principal_px.y() - framed.principal_px.y(), -100.0, 1e-12);
+}
+
+TEST(ViewCamera, ResolvesAFixedCameraAsIsAndRefusesAnEmptyRequest) {
+  Camera fixed;
+  fixed.width = 64;
+  fixed.focal_px = 123.0;
+  ViewRequest r;
+  r.camera = fixed;
+  r.zoom = 3.0;  // ignored with a fixed camera
+  const ViewChoice c = resolve_view(sphere(), r);
+  EXPECT_EQ(c.camera.focal_px, 123.0);
+  EXPECT_EQ(c.camera.width, 64);
+  ASSERT_TRUE(c.orbit);  // the request's orbit is recorded
+  r.orbit.reset();
+  EXPECT_FALSE(resolve_view(sphere(), r).orbit);
+  r.camera.reset();
+  EXPECT_THROW(resolve_view(sphere(), r), Error);
+}
+
+TEST(ViewCamera, ResolvesAnOrbitWithItsSize) {
+  ViewRequest r;
+  r.orbit = sample_view();
+  r.width = 200;
+  r.height = 100;
+  const ViewChoice c = resolve_view(sphere(), r);
+  EXPECT_EQ(c.camera.width, 200);
+  EXPECT_EQ(c.camera.height, 100);
+  EXPECT_EQ(c.orbit->azimuth_deg, 25.0);
+}
+
+TEST(ViewInteraction, DragsOrbitAndPanWheelZooms) {
+  OrbitView v;
+  orbit_by_drag(v, {20.0, 10.0});  // half a degree a pixel, dragging right turns left
+  EXPECT_DOUBLE_EQ(v.azimuth_deg, -10.0);
+  EXPECT_DOUBLE_EQ(v.elevation_deg, 5.0);
+  orbit_by_drag(v, {0.0, 1000.0});
+  EXPECT_DOUBLE_EQ(v.elevation_deg, 89.0);  // never over the pole
+  orbit_by_drag(v, {-1000.0, 0.0});
+  EXPECT_LT(std::abs(v.azimuth_deg), 360.0);  // wrapped
+
+  const Eigen::Vector2d pan = pan_by_drag({0.1, 0.0}, {50.0, -25.0}, 100);
+  EXPECT_DOUBLE_EQ(pan.x(), 0.6);
+  EXPECT_DOUBLE_EQ(pan.y(), -0.25);
+  EXPECT_DOUBLE_EQ(pan_by_drag({0, 0}, {5.0, 0.0}, 0).x(), 5.0);  // a zero-sized view: no blow-up
+
+  EXPECT_NEAR(zoom_by_wheel(1.0, 120.0), std::pow(1.0015, 120.0), 1e-12);
+  EXPECT_LT(zoom_by_wheel(1.0, -120.0), 1.0);
+  EXPECT_DOUBLE_EQ(zoom_by_wheel(1.0, 1e6), 8.0);
+  EXPECT_DOUBLE_EQ(zoom_by_wheel(1.0, -1e6), 0.25);
+}
