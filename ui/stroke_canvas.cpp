@@ -7,13 +7,19 @@
 #include <QWheelEvent>
 #include <algorithm>
 
-#include "core/base/error.hpp"
+#include "ui/failure_report.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {
 namespace {
 
 constexpr float kHitPx = 6.0f;
+
+// The action a click of a tool starts, as a failure names it.
+QString tool_name(Tool t) {
+  static const char* const names[] = {"Select", "Pick", "Delete", "Merge", "Insert", "Extend"};
+  return names[static_cast<int>(t)];
+}
 
 QColor stroke_colour(const Stroke& s) {
   if (!s.picked)
@@ -98,7 +104,7 @@ void StrokeCanvas::reset_gesture() {
 }
 
 void StrokeCanvas::finish_points() {
-  try {
+  guarded(this, tool_ == Tool::Insert ? "Insert" : "Extend", [&] {
     if (tool_ == Tool::Insert && points_.size() >= 2) {
       Polyline2D shape{points_, false};
       doc_.push_edit(edit_insert(doc_.strokes(), shape, doc_.project().options.thickness,
@@ -106,9 +112,7 @@ void StrokeCanvas::finish_points() {
     } else if (tool_ == Tool::Extend && first_ && !points_.empty()) {
       doc_.push_edit(edit_extend(doc_.strokes(), *first_, points_, extend_at_end_));
     }
-  } catch (const Error& e) {
-    emit message(QString::fromStdString(e.what()));
-  }
+  });
   reset_gesture();
   update();
 }
@@ -121,7 +125,7 @@ void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton) return;
   const QPointF at = e->position();
   const auto id = hit(at);
-  try {
+  const bool done = guarded(this, tool_name(tool_), [&] {
     switch (tool_) {
       case Tool::Select:
         if (!(e->modifiers() & Qt::ShiftModifier)) selection_.clear();
@@ -168,10 +172,8 @@ void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
         }
         break;
     }
-  } catch (const Error& err) {
-    emit message(QString::fromStdString(err.what()));
-    first_.reset();
-  }
+  });
+  if (!done) first_.reset();
   update();
 }
 

@@ -3,7 +3,8 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
-#include "core/base/error.hpp"
+#include "ui/failure_report.hpp"
+#include "ui/option_slider.hpp"
 
 namespace suiboku::ui {
 
@@ -11,20 +12,20 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
                        QWidget* parent)
     : QWidget(parent), doc_(doc), selection_(std::move(selection)) {
   auto* form = new QFormLayout(this);
-  mu_ = slider(20, 600, 160);
+  mu_ = option_slider(kMuRange);
   mu_->setObjectName("mu");
-  t_max_ = slider(2, 80, 25);
+  t_max_ = option_slider(kTMaxRange);
   t_max_->setObjectName("t_max");
-  t_min_ = slider(1, 80, 4);
+  t_min_ = option_slider(kTMinRange);
   t_min_->setObjectName("t_min");
   ink_ = new QComboBox;
   ink_->setObjectName("ink");
   for (const InkStyle s :
        {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight, InkStyle::Kasure})
     ink_->addItem(QString::fromUtf8(std::string(ink_style_name(s)).c_str()), static_cast<int>(s));
-  lambda_ = slider(1, 7, 4);
+  lambda_ = option_slider(kDippedRatioRange);
   lambda_->setObjectName("lambda");
-  t_dip_ = slider(5, 30, 15);
+  t_dip_ = option_slider(kDipTimeRange);
   t_dip_->setObjectName("t_dip");
   mu_label_ = new QLabel;
   t_label_ = new QLabel;
@@ -45,7 +46,7 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
     connect(s, &QSlider::sliderReleased, this, [this] { drag_ = 0; });
   connect(mu_, &QSlider::valueChanged, this, [this](int v) {
     if (refreshing_) return;
-    doc_.set_mu(static_cast<float>(v), drag_);
+    doc_.set_mu(kMuRange.value(v), drag_);
   });
   connect(t_max_, &QSlider::valueChanged, this, [this] { apply_thickness(); });
   connect(t_min_, &QSlider::valueChanged, this, [this] { apply_thickness(); });
@@ -55,13 +56,6 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   connect(&doc_, &Document::strokes_changed, this, &StylePanel::refresh);
   connect(&doc_, &Document::layers_changed, this, &StylePanel::refresh);
   refresh();
-}
-
-QSlider* StylePanel::slider(int lo, int hi, int value) {
-  auto* s = new QSlider(Qt::Horizontal);
-  s->setRange(lo, hi);
-  s->setValue(value);
-  return s;
 }
 
 std::vector<std::uint64_t> StylePanel::targets() const {
@@ -76,14 +70,13 @@ void StylePanel::apply_thickness() {
   if (refreshing_) return;
   const auto ids = targets();
   if (ids.empty()) return;
-  Thickness t{static_cast<float>(std::min(t_min_->value(), t_max_->value())),
-              static_cast<float>(t_max_->value())};
-  try {
+  const float t_max = option_value(*t_max_, kTMaxRange);
+  const Thickness t{std::min(option_value(*t_min_, kTMinRange), t_max), t_max};
+  guarded(this, "Width", [&] {
     StrokeEdit e = edit_set_thickness(doc_.strokes(), ids, t);
     e.name = "Width";
     doc_.push_edit(std::move(e), drag_);
-  } catch (const Error&) {
-  }
+  });
 }
 
 void StylePanel::apply_style() {
@@ -92,17 +85,19 @@ void StylePanel::apply_style() {
   if (ids.empty()) return;
   StrokeStyle st;
   st.ink = static_cast<InkStyle>(ink_->currentData().toInt());
-  st.dipped_ratio = static_cast<float>(lambda_->value()) / 12.0f;
-  st.dip_time_s = static_cast<float>(t_dip_->value()) / 10.0f;
-  StrokeEdit e = edit_set_style(doc_.strokes(), ids, st);
-  e.name = "Style";
-  doc_.push_edit(std::move(e), drag_);
+  st.dipped_ratio = option_value(*lambda_, kDippedRatioRange);
+  st.dip_time_s = option_value(*t_dip_, kDipTimeRange);
+  guarded(this, "Style", [&] {
+    StrokeEdit e = edit_set_style(doc_.strokes(), ids, st);
+    e.name = "Style";
+    doc_.push_edit(std::move(e), drag_);
+  });
 }
 
 void StylePanel::refresh() {
   refreshing_ = true;
   mu_->setEnabled(doc_.can_split());
-  mu_->setValue(static_cast<int>(std::lround(doc_.project().options.vectorize.mu)));
+  set_option_value(*mu_, kMuRange, doc_.project().options.vectorize.mu);
   mu_label_->setText(doc_.can_split() ? QString("%1 polylines").arg(doc_.project().polylines.size())
                                       : "extract to split again");
   const auto ids = targets();
@@ -111,21 +106,25 @@ void StylePanel::refresh() {
     for (const Stroke& k : doc_.strokes().strokes)
       if (k.id == ids.front()) s = &k;
     if (!t_max_->isSliderDown() && !t_min_->isSliderDown()) {
-      t_max_->setValue(static_cast<int>(std::lround(s->thickness.t_max)));
-      t_min_->setValue(static_cast<int>(std::lround(s->thickness.t_min)));
+      set_option_value(*t_max_, kTMaxRange, s->thickness.t_max);
+      set_option_value(*t_min_, kTMinRange, s->thickness.t_min);
     }
     if (!lambda_->isSliderDown() && !t_dip_->isSliderDown()) {
       ink_->setCurrentIndex(ink_->findData(static_cast<int>(s->style.ink)));
-      lambda_->setValue(static_cast<int>(std::lround(s->style.dipped_ratio * 12.0f)));
-      t_dip_->setValue(static_cast<int>(std::lround(s->style.dip_time_s * 10.0f)));
+      set_option_value(*lambda_, kDippedRatioRange, s->style.dipped_ratio);
+      set_option_value(*t_dip_, kDipTimeRange, s->style.dip_time_s);
     }
   }
-  t_label_->setText(QString("t_max %1 px, t_min %2 px on %3 strokes")
-                        .arg(t_max_->value())
-                        .arg(std::min(t_min_->value(), t_max_->value()))
-                        .arg(ids.size()));
-  style_label_->setText(
-      QString("λ %1/12, T_dip %2 s").arg(lambda_->value()).arg(t_dip_->value() / 10.0));
+  const float t_max = option_value(*t_max_, kTMaxRange);
+  t_label_->setText(
+      QString("t_max %1 px, t_min %2 px on %3 strokes")
+          .arg(static_cast<double>(t_max))
+          .arg(static_cast<double>(std::min(option_value(*t_min_, kTMinRange), t_max)))
+          .arg(ids.size()));
+  style_label_->setText(QString("λ %1/%2, T_dip %3 s")
+                            .arg(lambda_->value())
+                            .arg(static_cast<double>(kDippedRatioRange.steps_per_unit))
+                            .arg(static_cast<double>(option_value(*t_dip_, kDipTimeRange))));
   refreshing_ = false;
 }
 

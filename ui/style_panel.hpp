@@ -1,8 +1,9 @@
-// The stroke panel: the splitting ratio μ (default 160), the maximum and minimum widths t_max and
-// t_min (25 and 4 px, Eq. 3), and the style of the selected strokes — Noutan gradient / thick /
-// light or Kasure, λ = L_dip / L_brush (1/12 … 7/12) and T_dip (0.5 … 3 s). Widths and style act
-// on the selection, or on every picked stroke when nothing is selected. Each slider drag is one
-// undo step; the preview follows while it moves.
+// The stroke panel: the splitting ratio μ, the maximum and minimum widths t_max and t_min (Eq. 3),
+// and the style of the selected strokes — Noutan gradient / thick / light or Kasure, λ = L_dip /
+// L_brush and T_dip. Every slider's range, default and scaling is core's (kMuRange,
+// kTMaxRange, kTMinRange, kDippedRatioRange, kDipTimeRange; ui/option_slider.hpp). Widths and
+// style act on the selection, or on every picked stroke when nothing is selected. Each slider drag
+// is one undo step; the preview follows while it moves.
 #pragma once
 
 #include <QComboBox>
@@ -33,7 +34,6 @@ class StylePanel : public QWidget {
 
  private:
   std::vector<std::uint64_t> targets() const;
-  QSlider* slider(int lo, int hi, int value);
   void apply_thickness();
   void apply_style();
   Document& doc_;

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/base/option_range.hpp"
 #include "core/base/polyline2d.hpp"
 
 namespace suiboku {
@@ -35,21 +36,30 @@ std::optional<InkStyle> parse_ink_style(std::string_view name);
 std::string_view stroke_origin_name(StrokeOrigin o);  // "vectorized", "drawn"
 std::optional<StrokeOrigin> parse_stroke_origin(std::string_view name);
 
+// The editable ranges and defaults (core/base/option_range.hpp): widths t_min, t_max in
+// simulation pixels (the paper's 4 and 25), λ = L_dip / L_brush in twelfths within [1/12, 7/12],
+// T_dip in tenths of a second within [0.5, 3] s.
+inline constexpr OptionRange kTMinRange{1.0f, 80.0f, 4.0f, 1.0f};
+inline constexpr OptionRange kTMaxRange{2.0f, 80.0f, 25.0f, 1.0f};
+inline constexpr OptionRange kDippedRatioRange{1.0f / 12.0f, 7.0f / 12.0f, 4.0f / 12.0f, 12.0f};
+inline constexpr OptionRange kDipTimeRange{0.5f, 3.0f, 1.5f, 10.0f};
+
 struct Thickness {
-  float t_min = 4.0f;
-  float t_max = 25.0f;
+  float t_min = kTMinRange.default_value;
+  float t_max = kTMaxRange.default_value;
   bool operator==(const Thickness&) const = default;
 };
 
 struct StrokeStyle {
   InkStyle ink = InkStyle::NoutanGradient;
-  float dipped_ratio = 4.0f / 12.0f;  // λ
-  float dip_time_s = 1.5f;            // T_dip
+  float dipped_ratio = kDippedRatioRange.default_value;  // λ
+  float dip_time_s = kDipTimeRange.default_value;        // T_dip
   bool operator==(const StrokeStyle&) const = default;
 };
 
-inline constexpr float kMinDippedRatio = 1.0f / 12.0f, kMaxDippedRatio = 7.0f / 12.0f;
-inline constexpr float kMinDipTime = 0.5f, kMaxDipTime = 3.0f;
+inline constexpr float kMinDippedRatio = kDippedRatioRange.min,
+                       kMaxDippedRatio = kDippedRatioRange.max;
+inline constexpr float kMinDipTime = kDipTimeRange.min, kMaxDipTime = kDipTimeRange.max;
 
 struct Stroke {
   std::uint64_t id = 0;

@@ -15,15 +15,19 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/base/option_range.hpp"
 #include "core/base/polyline2d.hpp"
 #include "core/vectorize/corners.hpp"
 #include "core/vectorize/skeleton_chains.hpp"
 
 namespace suiboku {
 
+// The splitting ratio's editable range and default (the paper's 160), in whole percent.
+inline constexpr OptionRange kMuRange{20.0f, 600.0f, 160.0f, 1.0f};
+
 struct VectorizeOptions {
-  float mu = 160.0f;            // splitting ratio, percent of the mean |κ| over the support
-  float min_length_px = 10.0f;  // shorter chains are dropped as specks
+  float mu = kMuRange.default_value;  // splitting ratio, percent of the mean |κ| over the support
+  float min_length_px = 10.0f;        // shorter chains are dropped as specks
   CornerOptions corners;
   SkeletonOptions skeleton;
 };
