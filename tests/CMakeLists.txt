@@ -42,6 +42,17 @@ if(SUIBOKU_BUILD_TESTS)
   set_tests_properties(dobot_parser_fuzz PROPERTIES TIMEOUT 300
     ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
 
+  # CI checks the code's shape: every tracked source formatted, no production function over 80
+  # lines (the allow-list names the ones still waiting for their owners' split).
+  add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+  add_test(NAME function_length_check
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py
+      --root ${PROJECT_SOURCE_DIR} --allow ${PROJECT_SOURCE_DIR}/scripts/function_length_allow.txt
+      ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/dobot ${PROJECT_SOURCE_DIR}/ui
+      ${PROJECT_SOURCE_DIR}/app)
+  add_test(NAME function_length_check_self_test
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py --self-test)
+
   # The training script must not rot: a few iterations on a tiny generated set, in a temp dir.
   add_test(NAME simplifier_training_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train/smoke_test.sh $<TARGET_FILE:suiboku-cli>)
@@ -62,6 +73,7 @@ if(SUIBOKU_BUILD_TESTS)
     add_executable(${target} ${source})
     set_target_properties(${target} PROPERTIES AUTOMOC ON)
     target_link_libraries(${target} PRIVATE suiboku_ui suiboku_test_support Qt6::Test)
+    add_dependencies(${target} suiboku-cli)  # test_extract_job compares the CLI's project file
     target_compile_options(${target} PRIVATE ${SUIBOKU_WARNINGS})
     add_test(NAME ${target} COMMAND ${target})
     set_tests_properties(${target} PROPERTIES TIMEOUT 600

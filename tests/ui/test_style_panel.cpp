@@ -1,0 +1,134 @@
+// The stroke panel (ui/style_panel.hpp): a slider drag is one undo step (μ re-splits, the width
+// re-renders the preview), a real mouse drag on the μ slider too, the ink style restyles the
+// selection in one step.
+#include <QComboBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include "tests/ui/window_fixture.hpp"
+
+using namespace suiboku;
+using namespace suiboku::ui;
+using namespace suiboku::ui::testing;
+
+class StylePanelTest : public BunnyWindowTest {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() { QVERIFY(open_bunny()); }
+
+  void slidersAreOneUndoStepPerDragAndThePreviewFollows() {
+    StylePanel* panel = w_->style_panel();
+    QUndoStack* undo = w_->document().undo_stack();
+    const StrokeSet before = strokes();
+    const std::size_t polylines = w_->document().project().polylines.size();
+    const int steps = undo->count();
+    QSlider* mu = panel->mu_slider();
+    emit mu->sliderPressed();
+    for (int v : {200, 260, 320}) mu->setValue(v);
+    emit mu->sliderReleased();
+    QCOMPARE(undo->count(), steps + 1);                              // one drag, one step
+    QVERIFY(w_->document().project().polylines.size() < polylines);  // fewer splits at larger μ
+    QCOMPARE(w_->document().project().options.vectorize.mu, 320.0f);
+    undo->undo();
+    QVERIFY(strokes() == before);
+    QCOMPARE(w_->document().project().polylines.size(), polylines);
+    // The width: all picked strokes, one step, the preview re-rendered.
+    const QImage image = w_->preview()->image();
+    QSlider* t_max = panel->t_max_slider();
+    emit t_max->sliderPressed();
+    for (int v : {30, 35, 40}) t_max->setValue(v);
+    emit t_max->sliderReleased();
+    QCOMPARE(undo->count(), steps + 1);
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked) QCOMPARE(s.thickness.t_max, 40.0f);
+    QVERIFY(w_->preview()->image() != image);
+    undo->undo();
+    QVERIFY(strokes() == before);
+    undo->redo();
+  }
+
+  void aMouseDragOnTheMuSliderIsOneStep() {
+    QSlider* mu = w_->style_panel()->mu_slider();
+    QUndoStack* undo = w_->document().undo_stack();
+    const int steps = undo->index();
+    const StrokeSet before = strokes();
+    QStyleOptionSlider opt;
+    opt.initFrom(mu);
+    opt.orientation = mu->orientation();
+    opt.minimum = mu->minimum();
+    opt.maximum = mu->maximum();
+    opt.sliderPosition = mu->sliderPosition();
+    opt.sliderValue = mu->value();
+    const QPoint handle =
+        mu->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, mu).center();
+    QTest::mousePress(mu, Qt::LeftButton, {}, handle);
+    for (int dx = 10; dx <= 60; dx += 10) QTest::mouseMove(mu, handle + QPoint(dx, 0));
+    QTest::mouseRelease(mu, Qt::LeftButton, {}, handle + QPoint(60, 0));
+    QVERIFY(mu->value() > 160);
+    QCOMPARE(w_->document().project().options.vectorize.mu, static_cast<float>(mu->value()));
+    QCOMPARE(undo->index(), steps + 1);  // the whole drag: one step
+    undo->undo();
+    QVERIFY(strokes() == before);
+  }
+
+  void theStylePanelRestylesTheSelectionInOneStep() {
+    use(Tool::Select);
+    std::optional<Eigen::Vector2f> at;
+    std::uint64_t id = 0;
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked && (at = clear_point(strokes(), s, 8))) {
+        id = s.id;
+        break;
+      }
+    QVERIFY(at);
+    click(*at);
+    QCOMPARE(w_->canvas()->selection().size(), std::size_t{1});
+    QUndoStack* undo = w_->document().undo_stack();
+    const int steps = undo->index();
+    const StrokeSet before = strokes();
+    QComboBox* ink = w_->style_panel()->ink_combo();
+    ink->setCurrentIndex(ink->findData(static_cast<int>(InkStyle::Kasure)));
+    QCOMPARE(undo->index(), steps + 1);
+    for (const Stroke& s : strokes().strokes)  // only the selected stroke changed
+      QCOMPARE(s.style.ink == InkStyle::Kasure, s.id == id);
+    undo->undo();
+    QVERIFY(strokes() == before);
+    w_->canvas()->clear_selection();
+  }
+
+  void theSlidersAreBuiltFromCoresOptionTables() {
+    StylePanel* panel = w_->style_panel();
+    const struct {
+      QSlider* slider;
+      OptionRange range;
+    } sliders[] = {{panel->mu_slider(), kMuRange},
+                   {panel->t_max_slider(), kTMaxRange},
+                   {panel->t_min_slider(), kTMinRange},
+                   {panel->dipped_ratio_slider(), kDippedRatioRange},
+                   {panel->dip_time_slider(), kDipTimeRange}};
+    for (const auto& s : sliders) {
+      QCOMPARE(s.slider->minimum(), s.range.position(s.range.min));
+      QCOMPARE(s.slider->maximum(), s.range.position(s.range.max));
+    }
+    // A fresh panel starts at the published defaults (μ in percent, λ in twelfths, T_dip in
+    // tenths of a second).
+    Document empty;
+    StylePanel fresh(empty, {});
+    QCOMPARE(fresh.mu_slider()->value(), 160);
+    QCOMPARE(fresh.t_max_slider()->value(), 25);
+    QCOMPARE(fresh.t_min_slider()->value(), 4);
+    QCOMPARE(fresh.dipped_ratio_slider()->value(), 4);
+    QCOMPARE(fresh.dip_time_slider()->value(), 15);
+  }
+
+  void cleanupTestCase() { close(); }
+};
+
+QTEST_MAIN(StylePanelTest)
+#include "test_style_panel.moc"
