@@ -88,16 +88,13 @@ float feature_size(const Eigen::VectorXf& k1, const Eigen::VectorXf& k2, float r
   return k10 > 0.0f ? std::min(0.01f / k10, cap) : cap;
 }
 
-Curvature compute_curvature(const Mesh& m) {
+namespace {
+
+// Starting frame per vertex: an incident edge, made tangent.
+void initial_frames(const Mesh& m, Curvature& c) {
   const int nv = m.num_vertices(), nf = m.num_faces();
-  Curvature c;
   c.e1.resize(nv, 3);
   c.e2.resize(nv, 3);
-  c.k1 = Eigen::VectorXf::Zero(nv);
-  c.k2 = Eigen::VectorXf::Zero(nv);
-  c.dcurv = RowMatrixX4f::Zero(nv, 4);
-
-  // Starting frame per vertex: an incident edge, made tangent.
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       c.e1.row(m.F(f, k)) = m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k));
@@ -107,14 +104,15 @@ Curvature compute_curvature(const Mesh& m) {
     c.e1.row(v) = e1;
     c.e2.row(v) = n.cross(e1);
   }
+}
 
-  // Per face: least-squares second fundamental form from the normal differences along edges,
-  // pushed to the corners' frames with Voronoi weights.
-  RowMatrixX3f form2 = RowMatrixX3f::Zero(nv, 3);  // (ku, kuv, kv) in each vertex frame
-  std::vector<FaceFrame> frames(static_cast<std::size_t>(nf));
-  for (int f = 0; f < nf; ++f) {
-    const FaceFrame fr = face_frame(m, f);
-    frames[static_cast<std::size_t>(f)] = fr;
+// Per face: least-squares second fundamental form from the normal differences along edges,
+// pushed to the corners' frames with Voronoi weights. Returns (ku, kuv, kv) in each vertex frame.
+RowMatrixX3f vertex_second_forms(const Mesh& m, const Curvature& c,
+                                 const std::vector<FaceFrame>& frames) {
+  RowMatrixX3f form2 = RowMatrixX3f::Zero(m.num_vertices(), 3);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const FaceFrame& fr = frames[static_cast<std::size_t>(f)];
     Eigen::Matrix3f w = Eigen::Matrix3f::Zero();
     Eigen::Vector3f rhs = Eigen::Vector3f::Zero();
     for (int j = 0; j < 3; ++j) {
@@ -143,9 +141,14 @@ Curvature compute_curvature(const Mesh& m) {
       form2.row(vj) += (m.corner_area(f, j) / m.point_area[vj]) * transform_form2(ch, sff);
     }
   }
+  return form2;
+}
 
-  // Diagonalise with one Jacobi rotation; order so |k1| ≥ |k2|.
-  for (int v = 0; v < nv; ++v) {
+// Diagonalise with one Jacobi rotation; order so |k1| ≥ |k2|.
+void principal_directions(const Mesh& m, const RowMatrixX3f& form2, Curvature& c) {
+  c.k1 = Eigen::VectorXf::Zero(m.num_vertices());
+  c.k2 = Eigen::VectorXf::Zero(m.num_vertices());
+  for (int v = 0; v < m.num_vertices(); ++v) {
     const Vec3 n = m.N.row(v);
     Vec3 ru, rv;
     rotate_frame(c.e1.row(v), c.e2.row(v), n, ru, rv);
@@ -170,10 +173,45 @@ Curvature compute_curvature(const Mesh& m) {
     c.e1.row(v) = e1;
     c.e2.row(v) = n.cross(e1);
   }
+}
 
-  // Curvature derivative: per face, least squares for C from the change of the second
-  // fundamental form along the edges, pushed to the vertices like the curvature.
-  for (int f = 0; f < nf; ++f) {
+// The least-squares system for a face's curvature derivative C from the change of the second
+// fundamental form `fcurv` (in the face frame) along its edges.
+Eigen::Vector4f face_derivative(const FaceFrame& fr, const Eigen::Vector3f (&fcurv)[3], bool& ok) {
+  Eigen::Matrix4f w = Eigen::Matrix4f::Zero();
+  Eigen::Vector4f rhs = Eigen::Vector4f::Zero();
+  for (int j = 0; j < 3; ++j) {
+    const Eigen::Vector3f d = fcurv[(j + 2) % 3] - fcurv[(j + 1) % 3];
+    const float u = fr.e[j].dot(fr.t), v = fr.e[j].dot(fr.b);
+    const float u2 = u * u, v2 = v * v, uv = u * v;
+    w(0, 0) += u2;
+    w(0, 1) += uv;
+    w(1, 1) += 2.0f * u2 + v2;
+    w(1, 2) += 2.0f * uv;
+    w(2, 2) += u2 + 2.0f * v2;
+    w(2, 3) += uv;
+    w(3, 3) += v2;
+    rhs[0] += u * d[0];
+    rhs[1] += v * d[0] + 2.0f * u * d[1];
+    rhs[2] += 2.0f * v * d[1] + u * d[2];
+    rhs[3] += v * d[2];
+  }
+  w(1, 0) = w(0, 1);
+  w(2, 1) = w(1, 2);
+  w(3, 2) = w(2, 3);
+  const Eigen::LLT<Eigen::Matrix4f> llt(w);
+  ok = llt.info() == Eigen::Success;
+  if (!ok) return Eigen::Vector4f::Zero();
+  const Eigen::Vector4f C = llt.solve(rhs);
+  ok = C.allFinite();
+  return C;
+}
+
+// Curvature derivative: per face, C from face_derivative, pushed to the vertices like the
+// curvature.
+void curvature_derivatives(const Mesh& m, const std::vector<FaceFrame>& frames, Curvature& c) {
+  c.dcurv = RowMatrixX4f::Zero(m.num_vertices(), 4);
+  for (int f = 0; f < m.num_faces(); ++f) {
     const FaceFrame& fr = frames[static_cast<std::size_t>(f)];
     Eigen::Vector3f fcurv[3];
     for (int j = 0; j < 3; ++j) {
@@ -181,31 +219,9 @@ Curvature compute_curvature(const Mesh& m) {
       const FrameChange ch = frame_change(c.e1.row(vj), c.e2.row(vj), fr.t, fr.b);
       fcurv[j] = transform_form2(ch, Eigen::Vector3f(c.k1[vj], 0.0f, c.k2[vj]));
     }
-    Eigen::Matrix4f w = Eigen::Matrix4f::Zero();
-    Eigen::Vector4f rhs = Eigen::Vector4f::Zero();
-    for (int j = 0; j < 3; ++j) {
-      const Eigen::Vector3f d = fcurv[(j + 2) % 3] - fcurv[(j + 1) % 3];
-      const float u = fr.e[j].dot(fr.t), v = fr.e[j].dot(fr.b);
-      const float u2 = u * u, v2 = v * v, uv = u * v;
-      w(0, 0) += u2;
-      w(0, 1) += uv;
-      w(1, 1) += 2.0f * u2 + v2;
-      w(1, 2) += 2.0f * uv;
-      w(2, 2) += u2 + 2.0f * v2;
-      w(2, 3) += uv;
-      w(3, 3) += v2;
-      rhs[0] += u * d[0];
-      rhs[1] += v * d[0] + 2.0f * u * d[1];
-      rhs[2] += 2.0f * v * d[1] + u * d[2];
-      rhs[3] += v * d[2];
-    }
-    w(1, 0) = w(0, 1);
-    w(2, 1) = w(1, 2);
-    w(3, 2) = w(2, 3);
-    const Eigen::LLT<Eigen::Matrix4f> llt(w);
-    if (llt.info() != Eigen::Success) continue;
-    const Eigen::Vector4f C = llt.solve(rhs);
-    if (!C.allFinite()) continue;
+    bool ok = false;
+    const Eigen::Vector4f C = face_derivative(fr, fcurv, ok);
+    if (!ok) continue;
     for (int j = 0; j < 3; ++j) {
       const int vj = m.F(f, j);
       if (!(m.point_area[vj] > 0.0f)) continue;
@@ -214,7 +230,18 @@ Curvature compute_curvature(const Mesh& m) {
           (m.corner_area(f, j) / m.point_area[vj]) * transform_form3(ch, C).transpose();
     }
   }
+}
 
+}  // namespace
+
+Curvature compute_curvature(const Mesh& m) {
+  Curvature c;
+  initial_frames(m, c);
+  std::vector<FaceFrame> frames(static_cast<std::size_t>(m.num_faces()));
+  for (int f = 0; f < m.num_faces(); ++f) frames[static_cast<std::size_t>(f)] = face_frame(m, f);
+  const RowMatrixX3f form2 = vertex_second_forms(m, c, frames);
+  principal_directions(m, form2, c);
+  curvature_derivatives(m, frames, c);
   c.feature_size = feature_size(c.k1, c.k2, m.radius);
   return c;
 }

@@ -18,15 +18,13 @@ namespace {
 constexpr std::array<std::string_view, 7> kKinds{"travel", "lower",  "draw", "lift",
                                                  "dip",    "scrape", "dwell"};
 
-// Appends a straight move to `target`, timed by the trapezoid at `speed`.
+// Appends a straight move to `target` at `speed` (timed later, by time_motions).
 void move(std::vector<Motion>& out, MotionKind kind, const Eigen::Vector3d& target, double speed,
-          double accel, std::uint64_t stroke, const char* action) {
-  const Eigen::Vector3d from = out.empty() ? target : out.back().target;
+          std::uint64_t stroke, const char* action) {
   Motion m;
   m.kind = kind;
   m.target = target;
   m.speed_mm_s = speed;
-  m.duration_s = trapezoid((target - from).norm(), speed, accel).duration();
   m.stroke_id = stroke;
   m.action = action;
   out.push_back(m);
@@ -50,21 +48,21 @@ double safe_z(const Calibration& c, const PaperPlane& plane, const Eigen::Vector
 void dip(std::vector<Motion>& out, const Calibration& c, const PaperPlane& plane,
          const InkStone& stone, const Eigen::Vector2d& at, double lambda, double seconds) {
   const double high = safe_z(c, plane, at);
-  const double v = c.travel_speed_mm_s, a = c.acceleration_mm_s2;
-  move(out, MotionKind::Travel, {at.x(), at.y(), high}, v, a, 0, "A_tran");
+  const double v = c.travel_speed_mm_s;
+  move(out, MotionKind::Travel, {at.x(), at.y(), high}, v, 0, "A_tran");
   move(out, MotionKind::Dip, {at.x(), at.y(), stone.surface_z_mm - lambda * c.brush_length_mm}, v,
-       a, 0, "A_dip");
+       0, "A_dip");
   dwell(out, seconds, "A_dip");
 }
 
 // A_scrape: from inside the stone at its surface, drag over the rim point and out, rising.
 void scrape(std::vector<Motion>& out, const Calibration& c, const InkStone& stone,
             const Eigen::Vector2d& rim) {
-  const double v = 0.5 * c.travel_speed_mm_s, a = c.acceleration_mm_s2;
-  move(out, MotionKind::Scrape, {rim.x(), rim.y(), stone.surface_z_mm}, v, a, 0, "A_scrape");
+  const double v = 0.5 * c.travel_speed_mm_s;
+  move(out, MotionKind::Scrape, {rim.x(), rim.y(), stone.surface_z_mm}, v, 0, "A_scrape");
   const Eigen::Vector2d out_dir = (rim - stone.centre).normalized();
   const Eigen::Vector2d beyond = stone.centre + out_dir * stone.radius_mm * 0.98;
-  move(out, MotionKind::Scrape, {beyond.x(), beyond.y(), stone.surface_z_mm + 3.0}, v, a, 0,
+  move(out, MotionKind::Scrape, {beyond.x(), beyond.y(), stone.surface_z_mm + 3.0}, v, 0,
        "A_scrape");
 }
 
@@ -110,8 +108,8 @@ std::vector<Motion> noutan_motions(const Calibration& c, const PaperPlane& plane
                                          ((n / 2) % 2 ? -1.0 : 1.0) * r * std::sin(k));
     const double v = 0.5 * c.travel_speed_mm_s;
     move(out, MotionKind::Dip,
-         {rim.x(), rim.y(), c.light.surface_z_mm - style.dipped_ratio * c.brush_length_mm}, v,
-         c.acceleration_mm_s2, 0, "A_tran");
+         {rim.x(), rim.y(), c.light.surface_z_mm - style.dipped_ratio * c.brush_length_mm}, v, 0,
+         "A_tran");
     scrape(out, c, c.light, rim);
   }
   dip(out, c, plane, c.thick, c.thick.centre, style.dipped_ratio, style.dip_time_s);
@@ -182,7 +180,9 @@ double load_capacity(const StrokeStyle& st, const ProgramOptions& o) {
 }  // namespace
 
 std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style) {
-  return noutan_motions(c, fit_paper_plane(c.paper_probes), style);
+  std::vector<Motion> out = noutan_motions(c, fit_paper_plane(c.paper_probes), style);
+  time_motions(out, c);
+  return out;
 }
 
 void check_motion(const Motion& m, const Calibration& c, const std::string& what) {
@@ -190,149 +190,191 @@ void check_motion(const Motion& m, const Calibration& c, const std::string& what
   if (!problem.empty()) throw Error(what + problem);
 }
 
-RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const ProgramOptions& o) {
-  const PaperPlane plane = fit_paper_plane(c.paper_probes);
-  const DescentFit fit = fit_descent(c.descent_table);
-  // Fit every picked stroke (image pixels) first: the map is fitted to all of them.
-  struct Item {
-    const Stroke* stroke;
-    StrokeFit fit;
-  };
-  std::vector<Item> items;
+std::vector<FittedStroke> fit_picked_strokes(const StrokeSet& set, const ProgramOptions& o) {
+  std::vector<FittedStroke> fitted;
+  for (const Stroke& s : set.strokes)
+    if (s.picked)
+      fitted.push_back({s.id, s.style, s.thickness, fit_stroke(s.shape, s.thickness, o.fit)});
+  return fitted;
+}
+
+MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& c,
+                           const PaperPlane& plane, const ProgramOptions& o) {
   std::vector<Eigen::Vector2d> all;
-  for (const Stroke& s : set.strokes) {
-    if (!s.picked) continue;
-    items.push_back({&s, fit_stroke(s.shape, s.thickness, o.fit)});
-    all.insert(all.end(), items.back().fit.samples.begin(), items.back().fit.samples.end());
-  }
-  const ImageToRobot map = fit_image_to_robot(all, c);
-  // Robot samples every sample_step_mm along each fitted curve: dense enough to follow it, sparse
-  // enough that the controller's queue (which bounds its CP look-ahead) holds more than the
-  // distance the arm needs to stop, so runs blend instead of stuttering.
-  for (Item& it : items) {
-    it.fit.samples = sample_by_arc_length(it.fit.spline, o.sample_step_mm / map.s);
-    it.fit.thickness =
-        stroke_thickness(static_cast<int>(it.fit.samples.size()), it.stroke->thickness);
-  }
-  struct Path {
-    std::uint64_t id;
-    StrokeStyle style;
-    std::vector<Eigen::Vector3d> points;
-    std::vector<double> width_mm;
-  };
-  std::vector<Path> paths;
-  std::vector<StrokeEnds> ends;
-  for (const Item& it : items) {
-    Path p{it.stroke->id, it.stroke->style, {}, {}};
-    for (std::size_t i = 0; i < it.fit.samples.size(); ++i) {
-      const Eigen::Vector2d xy = map.map(it.fit.samples[i]);
-      const double t_mm = map.s * it.fit.thickness[i];
-      const double descent = std::clamp(fit.descent_for(t_mm), 0.0, c.max_descent_mm);
-      p.points.emplace_back(xy.x(), xy.y(), plane.z(xy) - descent);
+  for (const FittedStroke& f : fitted)
+    all.insert(all.end(), f.fit.samples.begin(), f.fit.samples.end());
+  MappedStrokes mapped;
+  mapped.map = fit_image_to_robot(all, c);
+  const ImageToRobot& map = mapped.map;
+  const DescentFit descent = fit_descent(c.descent_table);
+  for (FittedStroke& f : fitted) {
+    // Robot samples every sample_step_mm along the fitted curve: dense enough to follow it, sparse
+    // enough that the controller's queue (which bounds its CP look-ahead) holds more than the
+    // distance the arm needs to stop, so runs blend instead of stuttering.
+    f.fit.samples = sample_by_arc_length(f.fit.spline, o.sample_step_mm / map.s);
+    f.fit.thickness = stroke_thickness(static_cast<int>(f.fit.samples.size()), f.thickness);
+    RobotPath p{f.id, f.style, {}, {}};
+    for (std::size_t i = 0; i < f.fit.samples.size(); ++i) {
+      const Eigen::Vector2d xy = map.map(f.fit.samples[i]);
+      const double t_mm = map.s * f.fit.thickness[i];
+      const double depth = std::clamp(descent.descent_for(t_mm), 0.0, c.max_descent_mm);
+      p.points.emplace_back(xy.x(), xy.y(), plane.z(xy) - depth);
       p.width_mm.push_back(t_mm);
     }
-    ends.push_back({p.points.front().head<2>(), p.points.back().head<2>()});
-    paths.push_back(std::move(p));
+    mapped.paths.push_back(std::move(p));
   }
+  return mapped;
+}
+
+PathOrder order_paths(const std::vector<RobotPath>& paths, const Calibration& c,
+                      const ProgramOptions& o) {
+  std::vector<StrokeEnds> ends;
+  for (const RobotPath& p : paths)
+    ends.push_back({p.points.front().head<2>(), p.points.back().head<2>()});
   const Eigen::Vector2d home = c.light.centre;
   const auto artist = artist_order(paths.size());
   const auto ordered = travel_order(ends, home, o.keep_direction);
-  RobotProgram prog;
-  prog.image_map = map;
-  prog.summary.scale_mm_per_px = map.s;
-  prog.summary.travel_artist_mm = travel_length(ends, artist, home);
-  prog.summary.travel_ordered_mm = travel_length(ends, ordered, home);
-  const auto& order = o.artist_order ? artist : ordered;
+  PathOrder r;
+  r.travel_artist_mm = travel_length(ends, artist, home);
+  r.travel_ordered_mm = travel_length(ends, ordered, home);
+  r.order = o.artist_order ? artist : ordered;
+  return r;
+}
 
-  const double v = c.travel_speed_mm_s, a = c.acceleration_mm_s2, vd = c.drawing_speed_mm_s;
-  std::vector<Motion>& out = prog.motions;
-  move(out, MotionKind::Travel, {home.x(), home.y(), safe_z(c, plane, home)}, v, a, 0, "home");
+namespace {
+
+// A load of the brush for a stroke of style `st` (Eq. 4 for the gradient, one dip and a scrape
+// otherwise), its motions tagged with the stroke.
+void load_brush(std::vector<Motion>& out, const Calibration& c, const PaperPlane& plane,
+                const StrokeStyle& st, std::uint64_t stroke) {
+  const std::size_t before = out.size();
+  if (st.ink == InkStyle::NoutanGradient) {
+    const std::vector<Motion> noutan = noutan_motions(c, plane, st);
+    out.insert(out.end(), noutan.begin(), noutan.end());
+  } else {
+    const InkStone& stone = st.ink == InkStyle::NoutanLight ? c.light : c.thick;
+    dip(out, c, plane, stone, stone.centre, st.dipped_ratio, st.dip_time_s);
+    scrape(out, c, stone, stone.centre + Eigen::Vector2d(0.0, -stone.radius_mm * 0.9));
+  }
+  for (std::size_t i = before; i < out.size(); ++i) out[i].stroke_id = stroke;
+}
+
+// One CP run of `p` from sample `i`: down, draw until the end or until the brush is spent
+// (`painted` reaches `capacity`; never for Kasure), up. Returns the sample it stopped at.
+std::size_t draw_run(InkedMotions& r, const RobotPath& p, std::size_t i, const Calibration& c,
+                     const PaperPlane& plane, double capacity, double& painted) {
+  std::vector<Motion>& out = r.motions;
+  const double v = c.travel_speed_mm_s;
+  const Eigen::Vector3d& first = p.points[i];
+  move(out, MotionKind::Travel, {first.x(), first.y(), safe_z(c, plane, first.head<2>())}, v, p.id,
+       "A_tran");
+  move(out, MotionKind::Lower, first, v, p.id, "stroke");
+  std::size_t j = i + 1;
+  for (; j < p.points.size(); ++j) {
+    const double seg = (p.points[j].head<2>() - p.points[j - 1].head<2>()).norm();
+    painted += 0.5 * (p.width_mm[j] + p.width_mm[j - 1]) * seg;
+    r.drawn_mm += seg;
+    move(out, MotionKind::Draw, p.points[j], c.drawing_speed_mm_s, p.id, "stroke");
+    if (p.style.ink != InkStyle::Kasure && painted >= capacity && j + 1 < p.points.size())
+      break;  // the brush is spent: re-dip and resume
+  }
+  const Eigen::Vector3d last = out.back().target;
+  move(out, MotionKind::Lift, {last.x(), last.y(), safe_z(c, plane, last.head<2>())}, v, p.id,
+       "lift");
+  return j;
+}
+
+}  // namespace
+
+InkedMotions ink_paths(const std::vector<RobotPath>& paths, const std::vector<OrderedStroke>& order,
+                       const Calibration& c, const PaperPlane& plane, const ProgramOptions& o) {
+  InkedMotions r;
+  const Eigen::Vector2d home = c.light.centre;
+  move(r.motions, MotionKind::Travel, {home.x(), home.y(), safe_z(c, plane, home)},
+       c.travel_speed_mm_s, 0, "home");
   double painted = std::numeric_limits<double>::infinity();  // area painted since the last dip
   for (const OrderedStroke& os : order) {
-    Path p = paths[os.index];
-    if (os.reversed)
-      std::reverse(p.points.begin(), p.points.end()),
-          std::reverse(p.width_mm.begin(), p.width_mm.end());
-    const StrokeStyle& st = p.style;
-    // What a load leaves in the brush (core/ink/brush_model.hpp, as the simulated arm computes it):
-    // the brush is re-loaded before its first bristle would run dry.
-    const double capacity = load_capacity(st, o);
-    const auto load = [&] {
-      const std::size_t before = out.size();
-      if (st.ink == InkStyle::NoutanGradient) {
-        for (Motion m : noutan_motions(c, plane, st)) {
-          m.duration_s =
-              m.kind == MotionKind::Dwell
-                  ? m.duration_s
-                  : trapezoid((m.target - out.back().target).norm(), m.speed_mm_s, a).duration();
-          out.push_back(m);
-        }
-      } else {
-        const InkStone& stone = st.ink == InkStyle::NoutanLight ? c.light : c.thick;
-        dip(out, c, plane, stone, stone.centre, st.dipped_ratio, st.dip_time_s);
-        scrape(out, c, stone, stone.centre + Eigen::Vector2d(0.0, -stone.radius_mm * 0.9));
-      }
-      for (std::size_t i = before; i < out.size(); ++i) out[i].stroke_id = p.id;
-      ++prog.summary.dips;
-    };
-    // Kasure loads for every stroke, the Noutans when the reservoir is spent.
-    if (o.dip_every_stroke || st.ink == InkStyle::Kasure || painted >= capacity) {
-      load();
-      painted = 0.0;
+    RobotPath p = paths[os.index];
+    if (os.reversed) {
+      std::reverse(p.points.begin(), p.points.end());
+      std::reverse(p.width_mm.begin(), p.width_mm.end());
     }
-    std::size_t i = 0;
-    while (i < p.points.size()) {
-      const Eigen::Vector3d& first = p.points[i];
-      move(out, MotionKind::Travel, {first.x(), first.y(), safe_z(c, plane, first.head<2>())}, v, a,
-           p.id, "A_tran");
-      move(out, MotionKind::Lower, first, v, a, p.id, "stroke");
-      std::size_t j = i + 1;
-      for (; j < p.points.size(); ++j) {
-        const double seg = (p.points[j].head<2>() - p.points[j - 1].head<2>()).norm();
-        painted += 0.5 * (p.width_mm[j] + p.width_mm[j - 1]) * seg;
-        prog.summary.drawn_mm += seg;
-        Motion m;
-        m.kind = MotionKind::Draw;
-        m.target = p.points[j];
-        m.speed_mm_s = vd;
-        m.duration_s = 0.0;  // the run is timed as one blended move below
-        m.stroke_id = p.id;
-        m.action = "stroke";
-        out.push_back(m);
-        if (st.ink != InkStyle::Kasure && painted >= capacity && j + 1 < p.points.size())
-          break;  // the brush is spent: re-dip and resume
-      }
-      // The blended CP run: one trapezoid over its length.
-      double run = 0.0;
-      for (std::size_t k = i + 1; k <= std::min(j, p.points.size() - 1); ++k)
-        run += (p.points[k] - p.points[k - 1]).norm();
-      out.back().duration_s = trapezoid(run, vd, a).duration();
-      const Eigen::Vector3d last = out.back().target;
-      move(out, MotionKind::Lift, {last.x(), last.y(), safe_z(c, plane, last.head<2>())}, v, a,
-           p.id, "lift");
+    // What a load leaves in the brush (core/ink/brush_model.hpp, as the simulated arm computes it):
+    // the brush is re-loaded before its first bristle would run dry. Kasure loads for every
+    // stroke, the Noutans when the reservoir is spent.
+    const double capacity = load_capacity(p.style, o);
+    const auto load = [&] {
+      load_brush(r.motions, c, plane, p.style, p.id);
+      ++r.dips;
+      painted = 0.0;
+    };
+    if (o.dip_every_stroke || p.style.ink == InkStyle::Kasure || painted >= capacity) load();
+    for (std::size_t i = 0;;) {
+      const std::size_t j = draw_run(r, p, i, c, plane, capacity, painted);
       if (j + 1 >= p.points.size()) break;
       load();
-      painted = 0.0;
-      i = j > static_cast<std::size_t>(o.resume_overlap_samples)
-              ? j - static_cast<std::size_t>(o.resume_overlap_samples)
-              : 0;
+      const auto overlap = static_cast<std::size_t>(o.resume_overlap_samples);
+      i = j > overlap ? j - overlap : 0;
     }
-    ++prog.summary.strokes;
+    ++r.strokes;
   }
-  // Safety: all or nothing.
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    const std::string problem = motion_problem(out[k], c, plane);
+  return r;
+}
+
+void time_motions(std::vector<Motion>& motions, const Calibration& c) {
+  const double a = c.acceleration_mm_s2;
+  double run = 0.0;  // the blended CP run so far
+  for (std::size_t k = 0; k < motions.size(); ++k) {
+    Motion& m = motions[k];
+    const double d = k ? (m.target - motions[k - 1].target).norm() : 0.0;
+    if (m.kind == MotionKind::Dwell) continue;  // its own duration
+    if (m.kind != MotionKind::Draw) {
+      m.duration_s = trapezoid(d, m.speed_mm_s, a).duration();
+      continue;
+    }
+    run += d;
+    const bool last_of_run = k + 1 == motions.size() || motions[k + 1].kind != MotionKind::Draw;
+    m.duration_s = last_of_run ? trapezoid(run, m.speed_mm_s, a).duration() : 0.0;
+    if (last_of_run) run = 0.0;
+  }
+}
+
+void check_program(const std::vector<Motion>& motions, const Calibration& c,
+                   const PaperPlane& plane) {
+  for (std::size_t k = 0; k < motions.size(); ++k) {
+    const std::string problem = motion_problem(motions[k], c, plane);
     if (problem.empty()) continue;
     std::ostringstream what;
-    what << "motion " << k << " (" << motion_kind_name(out[k].kind);
-    if (out[k].stroke_id) what << ", stroke " << out[k].stroke_id;
+    what << "motion " << k << " (" << motion_kind_name(motions[k].kind);
+    if (motions[k].stroke_id) what << ", stroke " << motions[k].stroke_id;
     what << ")";
     throw Error(what.str() + problem);
   }
+}
+
+RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const ProgramOptions& o) {
+  const PaperPlane plane = fit_paper_plane(c.paper_probes);
+  MappedStrokes mapped = map_to_robot(fit_picked_strokes(set, o), c, plane, o);
+  const PathOrder order = order_paths(mapped.paths, c, o);
+  InkedMotions inked = ink_paths(mapped.paths, order.order, c, plane, o);
+  time_motions(inked.motions, c);
+  check_program(inked.motions, c, plane);  // all or nothing
+
+  RobotProgram prog;
+  prog.motions = std::move(inked.motions);
+  prog.image_map = mapped.map;
+  ProgramSummary& s = prog.summary;
+  s.strokes = inked.strokes;
+  s.dips = inked.dips;
+  s.drawn_mm = inked.drawn_mm;
+  s.scale_mm_per_px = mapped.map.s;
+  s.travel_artist_mm = order.travel_artist_mm;
+  s.travel_ordered_mm = order.travel_ordered_mm;
+  const std::vector<Motion>& out = prog.motions;
   for (std::size_t k = 1; k < out.size(); ++k)
     if (out[k].kind == MotionKind::Travel)
-      prog.summary.travel_mm += (out[k].target - out[k - 1].target).norm();
-  for (const Motion& m : out) prog.summary.time_s += m.duration_s;
+      s.travel_mm += (out[k].target - out[k - 1].target).norm();
+  for (const Motion& m : out) s.time_s += m.duration_s;
   return prog;
 }
 

@@ -28,6 +28,7 @@
 #include "core/ink/ink_model.hpp"
 #include "core/robot/calibration.hpp"
 #include "core/robot/stroke_fit.hpp"
+#include "core/robot/stroke_order.hpp"
 #include "core/strokes/strokes.hpp"
 
 namespace suiboku {
@@ -89,6 +90,58 @@ ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& points_px,
 // The Eq. 4 action sequence (without the final stroke) as motions, for tests and the planner.
 std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style);
 
+// The phases of plan_program, in the order it runs them; each a function of its inputs.
+//   fit    each picked stroke's optimized B-spline in image pixels (core/robot/stroke_fit.hpp)
+//   map    the image → robot map fitted to all of them, each resampled every sample_step_mm and
+//          lowered by the descent of its width: robot paths in millimetres
+//   order  the artist's order or the travel-minimising one (core/robot/stroke_order.hpp)
+//   ink    the motions: home, the brush loaded when spent (Kasure: every stroke), CP runs split
+//          where a Noutan load runs out, resumed with an overlap; untimed but for the dwells
+//   time   each move's trapezoid; a run of Draw moves is one blended trapezoid on its last move
+//   check  every target safe, or Error naming the motion, its stroke and its place
+struct FittedStroke {
+  std::uint64_t id = 0;
+  StrokeStyle style;
+  Thickness thickness;
+  StrokeFit fit;
+};
+std::vector<FittedStroke> fit_picked_strokes(const StrokeSet& strokes, const ProgramOptions& o);
+
+struct RobotPath {
+  std::uint64_t id = 0;
+  StrokeStyle style;
+  std::vector<Eigen::Vector3d> points;  // robot mm, z the brush tip (paper plane − descent)
+  std::vector<double> width_mm;         // per point
+};
+struct MappedStrokes {
+  ImageToRobot map;
+  std::vector<RobotPath> paths;  // in the fitted strokes' order
+};
+// Throws Error when nothing is picked or the paper leaves no room.
+MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& c,
+                           const PaperPlane& plane, const ProgramOptions& o);
+
+struct PathOrder {
+  std::vector<OrderedStroke> order;  // indices into the paths, and whether each is reversed
+  double travel_artist_mm = 0.0, travel_ordered_mm = 0.0;
+};
+PathOrder order_paths(const std::vector<RobotPath>& paths, const Calibration& c,
+                      const ProgramOptions& o);
+
+struct InkedMotions {
+  std::vector<Motion> motions;
+  int strokes = 0, dips = 0;
+  double drawn_mm = 0.0;
+};
+InkedMotions ink_paths(const std::vector<RobotPath>& paths, const std::vector<OrderedStroke>& order,
+                       const Calibration& c, const PaperPlane& plane, const ProgramOptions& o);
+
+void time_motions(std::vector<Motion>& motions, const Calibration& c);
+// Throws Error naming the first unsafe motion.
+void check_program(const std::vector<Motion>& motions, const Calibration& c,
+                   const PaperPlane& plane);
+
+// fit → map → order → ink → time → check, and the summary.
 RobotProgram plan_program(const StrokeSet& strokes, const Calibration& calibration,
                           const ProgramOptions& options = {});
 

@@ -135,6 +135,88 @@ BSpline2 control_polygon_bspline(const std::vector<Eigen::Vector2d>& p, int m) {
   return s;
 }
 
+namespace {
+
+// The frozen SDM model at a foot point t of the curve (the squared-distance minimisation's
+// tangent and normal weights), for the data point x.
+PointTerm sdm_term(const BSpline2& spline, const Eigen::Vector2d& x, double t, int m,
+                   const StrokeFitOptions& o) {
+  Eigen::Vector2d foot, d1, d2;
+  spline.eval(t, foot, d1, d2);
+  const double speed = d1.norm();
+  PointTerm term;
+  term.basis = cubic_basis(m, t);
+  term.x = x;
+  if (speed < 1e-12) {
+    term.tangent = {1.0, 0.0};
+    term.normal = {0.0, 1.0};
+    term.wt = term.wn = 1.0;
+  } else {
+    term.tangent = d1 / speed;
+    const double kappa = (d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
+    // Normal towards the centre of curvature; ρ > 0.
+    term.normal =
+        Eigen::Vector2d(-term.tangent.y(), term.tangent.x()) * (kappa >= 0.0 ? 1.0 : -1.0);
+    const double rho = std::abs(kappa) > 1e-12 ? 1.0 / std::abs(kappa) : 1e12;
+    const double d = (x - foot).dot(term.normal);
+    term.wt = d < 0.0 ? d / (d - rho) : 0.0;
+    term.wn = 1.0;
+  }
+  term.wt += o.point_share;
+  term.wn += o.point_share;
+  return term;
+}
+
+// Foot points: the nearest of a dense sampling within three knot spans of the last foot point
+// `t[i]`, then Newton (Newton alone can jump to the wrong lobe of a tight wiggle); and the
+// frozen SDM model at each.
+std::vector<PointTerm> foot_point_terms(const BSpline2& spline,
+                                        const std::vector<Eigen::Vector2d>& x,
+                                        std::vector<double>& t, int m, const StrokeFitOptions& o) {
+  const int per_span = 16, dense = (m - 3) * per_span;
+  std::vector<Eigen::Vector2d> table(static_cast<std::size_t>(dense) + 1);
+  for (int q = 0; q <= dense; ++q)
+    table[static_cast<std::size_t>(q)] = spline.at(static_cast<double>(q) / dense);
+  std::vector<PointTerm> terms;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const int centre = static_cast<int>(std::lround(t[i] * dense));
+    int best = centre;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int q = std::max(0, centre - 3 * per_span); q <= std::min(dense, centre + 3 * per_span);
+         ++q) {
+      const double d = (table[static_cast<std::size_t>(q)] - x[i]).squaredNorm();
+      if (d < best_d) best_d = d, best = q;
+    }
+    t[i] = project(spline, x[i], static_cast<double>(best) / dense);
+    terms.push_back(sdm_term(spline, x[i], t[i], m, o));
+  }
+  return terms;
+}
+
+// One quasi-Newton solve of the iteration's model from `v`. LBFGS reports a generic failure when
+// its line search can make no progress (typically at the optimum of this iteration's model); the
+// point it returns is then still the best it found. Keep it only if it is finite and no worse
+// than where this iteration started. Returns the energy at the kept point.
+double minimise(nlopt::opt& opt, const Problem& pr, std::vector<double>& v) {
+  const std::vector<double> start = v;
+  const double f_start = energy(pr, start.data(), nullptr);
+  double f = f_start;
+  try {
+    opt.optimize(v, f);
+  } catch (const nlopt::roundoff_limited&) {
+  } catch (const nlopt::forced_stop&) {
+  } catch (const std::runtime_error&) {  // NLOPT_FAILURE
+  }
+  f = energy(pr, v.data(), nullptr);
+  if (!std::isfinite(f) || f > f_start) {
+    v = start;
+    f = f_start;
+  }
+  return f;
+}
+
+}  // namespace
+
 StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
                      const StrokeFitOptions& o) {
   std::vector<Eigen::Vector2d> x;
@@ -162,72 +244,14 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
   opt.set_xtol_rel(1e-9);
   std::vector<double> v(static_cast<std::size_t>(2 * m));
   for (int it = 0; it < o.iterations; ++it) {
-    // Foot points and the frozen SDM model at each.
-    pr.terms.clear();
-    // Foot points: the nearest of a dense sampling within three knot spans of the last foot
-    // point, then Newton. (Newton alone can jump to the wrong lobe of a tight wiggle.)
-    const int per_span = 16, dense = (m - 3) * per_span;
-    std::vector<Eigen::Vector2d> table(static_cast<std::size_t>(dense) + 1);
-    for (int q = 0; q <= dense; ++q)
-      table[static_cast<std::size_t>(q)] = fit.spline.at(static_cast<double>(q) / dense);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const int centre = static_cast<int>(std::lround(t[i] * dense));
-      int best = centre;
-      double best_d = std::numeric_limits<double>::infinity();
-      for (int q = std::max(0, centre - 3 * per_span); q <= std::min(dense, centre + 3 * per_span);
-           ++q) {
-        const double d = (table[static_cast<std::size_t>(q)] - x[i]).squaredNorm();
-        if (d < best_d) best_d = d, best = q;
-      }
-      t[i] = project(fit.spline, x[i], static_cast<double>(best) / dense);
-      Eigen::Vector2d foot, d1, d2;
-      fit.spline.eval(t[i], foot, d1, d2);
-      const double speed = d1.norm();
-      PointTerm term;
-      term.basis = cubic_basis(m, t[i]);
-      term.x = x[i];
-      if (speed < 1e-12) {
-        term.tangent = {1.0, 0.0};
-        term.normal = {0.0, 1.0};
-        term.wt = term.wn = 1.0;
-      } else {
-        term.tangent = d1 / speed;
-        const double kappa = (d1.x() * d2.y() - d1.y() * d2.x()) / (speed * speed * speed);
-        // Normal towards the centre of curvature; ρ > 0.
-        term.normal =
-            Eigen::Vector2d(-term.tangent.y(), term.tangent.x()) * (kappa >= 0.0 ? 1.0 : -1.0);
-        const double rho = std::abs(kappa) > 1e-12 ? 1.0 / std::abs(kappa) : 1e12;
-        const double d = (x[i] - foot).dot(term.normal);
-        term.wt = d < 0.0 ? d / (d - rho) : 0.0;
-        term.wn = 1.0;
-      }
-      term.wt += o.point_share;
-      term.wn += o.point_share;
-      pr.terms.push_back(term);
-    }
+    pr.terms = foot_point_terms(fit.spline, x, t, m, o);
     for (int j = 0; j < m; ++j) {
       v[static_cast<std::size_t>(2 * j)] = fit.spline.control[static_cast<std::size_t>(j)].x();
       v[static_cast<std::size_t>(2 * j + 1)] = fit.spline.control[static_cast<std::size_t>(j)].y();
     }
     pr.previous = v;
     pr.damping = o.damping * k / m;
-    // LBFGS reports a generic failure when its line search can make no progress (typically at
-    // the optimum of this iteration's model); the point it returns is then still the best it
-    // found. Keep it only if it is finite and no worse than where this iteration started.
-    const std::vector<double> start = v;
-    const double f_start = energy(pr, start.data(), nullptr);
-    double f = f_start;
-    try {
-      opt.optimize(v, f);
-    } catch (const nlopt::roundoff_limited&) {
-    } catch (const nlopt::forced_stop&) {
-    } catch (const std::runtime_error&) {  // NLOPT_FAILURE
-    }
-    f = energy(pr, v.data(), nullptr);
-    if (!std::isfinite(f) || f > f_start) {
-      v = start;
-      f = f_start;
-    }
+    const double f = minimise(opt, pr, v);
     for (int j = 0; j < m; ++j)
       fit.spline.control[static_cast<std::size_t>(j)] = {v[static_cast<std::size_t>(2 * j)],
                                                          v[static_cast<std::size_t>(2 * j + 1)]};
