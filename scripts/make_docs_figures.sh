@@ -111,6 +111,40 @@ The feature size is 1 % of the radius of curvature of the flattest 10 % of the m
 radius. Curvatures and their derivatives are estimated per vertex after Rusinkiewicz,
 "Estimating Curvatures and Their Derivatives on Triangle Meshes" (3DPVT 2004).
 
+## Curvature, normals and the feature size
+
+Every line type above is a function of the surface's curvature as seen from the camera, so the
+mesh's curvature is computed once, before any view (`core/mesh/curvature.hpp`), and each view
+only combines it with its view vectors.
+
+- **Normals and areas** (`core/mesh/mesh.hpp`). A vertex normal is the sum of its faces' normals,
+  each weighted at that corner by the sine of the corner angle over the product of the two edge
+  lengths meeting there (Max's weights: small, sliver-shaped faces do not pull the normal). A
+  vertex's area is its share of the surrounding triangles, split at the circumcentre for acute
+  triangles and by a fixed rule for obtuse ones (the "mixed Voronoi" areas of Meyer et al.).
+  These areas are the weights of every per-vertex average below.
+- **Principal curvatures and directions.** Per face, the second fundamental form (a symmetric
+  2×2 tensor in the face's plane) is the one that best maps the face's three edges to the
+  differences of the normals at their ends, in the least-squares sense. Each face's tensor is
+  rotated into the tangent frame of each of its corners and averaged there with the corner's
+  share of the vertex area. One Jacobi rotation diagonalises the vertex tensor: its eigenvalues
+  are the principal curvatures k1, k2, ordered so that |k1| ≥ |k2| (the larger in magnitude
+  first, not the larger signed value), e1 the direction of k1 and e2 = n × e1.
+- **Curvature derivatives.** The change of the second fundamental form across a face is a
+  symmetric 3-tensor C with four distinct entries (C111, C112, C122, C222). Per face, C is the
+  least-squares fit to how the corners' curvature tensors differ along the edges; it is carried
+  to the vertices with the same rotations and area weights. The suggestive contours need it (the
+  derivative of the radial curvature towards the viewer).
+- **Feature size.** Thresholds in absolute units would depend on the model's scale and its
+  tessellation, so they are expressed in units of a feature size fs: 1 % of the radius of
+  curvature at the 10th percentile of |k1|, |k2| over all vertices (the flattest tenth of the
+  surface), and never more than 5 % of the bounding radius. The SC threshold is 0.01 / fs² and
+  the AR threshold 0.1 / fs² (a curvature derivative and a squared curvature respectively, hence
+  the square).
+
+Faces whose tensor fit is degenerate (a zero-area face, a singular system) add nothing, so a
+vertex surrounded only by such faces keeps zero curvature rather than a value made of noise.
+
 ## Visibility
 
 Hidden lines are removed in image space, entirely on the CPU (no GPU or OpenGL context is
