@@ -314,9 +314,8 @@ bool DobotClient::sync_index() {
   bound_.reset();
   const std::uint64_t before = settled_index();
   for (int attempt = 0; attempt < options_.max_attempts; ++attempt) {
-    if (auto r = exchange(set_wait_cmd(0), [&](const Frame& a) {
-          return decode_queued_index(a) > before;
-        })) {
+    if (auto r = exchange(set_wait_cmd(0),
+                          [&](const Frame& a) { return decode_queued_index(a) > before; })) {
       last_index_ = decode_queued_index(*r);
     } else {
       ++stats_.timeouts;

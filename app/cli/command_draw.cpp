@@ -68,6 +68,17 @@ DrawInput draw_input(const Arguments& args) {
           plan_program(plan.project.project.strokes, plan.calibration, plan.options)};
 }
 
+void print_drawn(const dobot::DrawSessionResult& r, const std::string& port) {
+  const dobot::LinkStats& st = r.stats;
+  std::cout << "drew " << r.strokes << " strokes (" << r.motions << " motions) on " << port
+            << "; estimated " << r.estimated_s << " s; link: " << st.timeouts << " timeouts, "
+            << st.lost_acks << " lost acks reconciled, " << st.resent
+            << " commands resent that the Dobot never took, " << st.stale_replies
+            << " late replies discarded, " << st.implausible << " implausible replies refused, "
+            << st.readback_mismatches << " parameter sets sent again after a read-back, "
+            << r.recoveries << " stuck-queue recoveries\n";
+}
+
 }  // namespace
 
 int run_draw(int argc, char** argv) {
@@ -141,14 +152,7 @@ int run_draw(int argc, char** argv) {
               << " (journal " << journal_path << ")\n";
     return 3;
   }
-  const dobot::LinkStats& st = r.stats;
-  std::cout << "drew " << r.strokes << " strokes (" << r.motions << " motions) on " << port
-            << "; estimated " << r.estimated_s << " s; link: " << st.timeouts << " timeouts, "
-            << st.lost_acks << " lost acks reconciled, " << st.resent
-            << " commands resent that the Dobot never took, " << st.stale_replies
-            << " late replies discarded, " << st.implausible << " implausible replies refused, "
-            << st.readback_mismatches << " parameter sets sent again after a read-back, "
-            << r.recoveries << " stuck-queue recoveries\n";
+  print_drawn(r, port);
   return 0;
 }
 
