@@ -20,7 +20,7 @@ RobotProgram sample_program() {
     Motion m;
     m.kind = kinds[k];
     m.target = {200.0 + k, -10.5 + 0.25 * k, -40.0 + 3 * k};
-    m.speed_mm_s = 10.0 * k;
+    m.speed_mm_s = kinds[k] == MotionKind::Dwell ? 0.0 : 10.0 * (k + 1);
     m.duration_s = 0.125 * k;
     m.stroke_id = static_cast<std::uint64_t>(k % 3);
     m.action = k == 4 ? "A_dip" : "stroke";

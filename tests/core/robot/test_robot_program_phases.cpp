@@ -84,8 +84,11 @@ TEST(ProgramPhases, InkLoadsKasureBeforeEveryStrokeAndDrawsEverySample) {
   for (const Motion& mo : ink.motions) draws += mo.kind == MotionKind::Draw;
   EXPECT_EQ(draws, samples);  // Kasure never re-dips inside a stroke
   EXPECT_EQ(ink.motions.front().action, "home");
-  for (const Motion& mo : ink.motions)  // untimed: only the dwells carry a duration
-    if (mo.kind != MotionKind::Dwell) EXPECT_EQ(mo.duration_s, 0.0);
+  for (const Motion& mo : ink.motions) {  // untimed: only the dwells carry a duration
+    if (mo.kind != MotionKind::Dwell) {
+      EXPECT_EQ(mo.duration_s, 0.0);
+    }
+  }
 }
 
 TEST(ProgramPhases, TimeIsATrapezoidPerMoveAndOnePerDrawRun) {
