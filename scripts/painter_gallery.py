@@ -9,7 +9,7 @@ painting. Writes the tables as Markdown and one gallery image per mesh (strokes 
 below; before, detail 0, 0.5, 1 from left to right).
 
     /usr/bin/python3 scripts/painter_gallery.py [--cli build/app/suiboku-cli]
-        [--before-cli OLD/suiboku-cli] [--work /tmp/suiboku-gallery] [--out docs]
+        [--before-cli OLD/suiboku-cli] [--work /tmp/suiboku-gallery] [--out docs] [--no-gallery]
 """
 import argparse
 import os
@@ -95,6 +95,7 @@ def main():
     ap.add_argument("--before-cli", help="an older build whose default paint is the 'before'")
     ap.add_argument("--work", default="/tmp/suiboku-gallery")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs"))
+    ap.add_argument("--no-gallery", action="store_true", help="the tables only")
     args = ap.parse_args()
     os.makedirs(args.work, exist_ok=True)
     os.makedirs(os.path.join(args.out, "gallery"), exist_ok=True)
@@ -113,7 +114,7 @@ def main():
                 p = paint(args.cli, path, az, el, stem, ["--detail", str(d)])
                 runs[d].append(((mesh, (az, el)), stats(args.cli, p)))
                 variants.append((f"detail {d:g}", stem))
-            if mesh in GALLERY and (az, el) == VIEWS[0]:
+            if mesh in GALLERY and (az, el) == VIEWS[0] and not args.no_gallery:
                 top = np.hstack([label(tile(s + "_strokes.png"), t) for t, s in variants])
                 bottom = np.hstack([tile(s + "_painting.png") for _, s in variants])
                 cv2.imwrite(os.path.join(args.out, "gallery", f"{mesh}.png"), np.vstack([top, bottom]),

@@ -1,7 +1,7 @@
 // The camera flags shared by the CLI's commands:
 //   --azimuth DEG --elevation DEG --distance RADII --fov DEG --margin F --ortho | --camera FILE
-//   --size W[xH]  --save-camera FILE  --up auto|x|-x|y|-y|z|-z (auto: guess_up_axis,
-//   core/view/up_axis.hpp)
+//   --size W[xH]  --save-camera FILE  --up auto|x|-x|y|-y|z|-z (auto, the default: guessed from
+//   the mesh, core/view/up_axis.hpp)
 #pragma once
 
 #include <optional>
@@ -9,6 +9,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/pipeline/view_camera.hpp"
 #include "core/view/camera.hpp"
 
 namespace suiboku::cli {
@@ -20,9 +21,11 @@ struct CameraChoice {
   std::optional<OrbitView> orbit;  // when the camera came from an orbit view
 };
 
-// --up's axis for `mesh`.
-UpAxis up_axis_from_arguments(const Arguments& args, const Mesh& mesh);
-
+// The view the flags ask for (an orbit, or a camera file), before the mesh is known.
+ViewRequest view_request_from_arguments(const Arguments& args);
+// Writes the camera file --save-camera asks for, if it does.
+void save_camera_if_asked(const Arguments& args, const Camera& camera,
+                          const std::optional<OrbitView>& orbit);
 // Builds the camera the flags ask for around `mesh`, saving it when --save-camera is given.
 CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh);
 inline Camera camera_from_arguments(const Arguments& args, const Mesh& mesh) {

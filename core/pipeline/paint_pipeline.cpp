@@ -39,7 +39,7 @@ namespace {
 
 // An outside polyline beside a longer outside one doubles the silhouette: it is not the outline.
 void demote_doubled_outline(RegionPolylines& lines, float mm_per_px,
-                            const SideBySideOptions& clearance) {
+                            const SelectionOptions& selection) {
   std::vector<std::size_t> outside;
   for (std::size_t i = 0; i < lines.polylines.size(); ++i)
     if (lines.regions[i] == Region::Outside) outside.push_back(i);
@@ -49,8 +49,9 @@ void demote_doubled_outline(RegionPolylines& lines, float mm_per_px,
   std::vector<Polyline2D> shapes;
   for (const std::size_t i : outside) shapes.push_back(lines.polylines[i]);
   std::vector<char> demoted(shapes.size(), 0);
-  for (const auto& [a, b] : side_by_side_pairs(shapes, mm_per_px, clearance))
-    if (!demoted[a]) demoted[b] = 1;  // b is the shorter: later in the order
+  for (const SideBySideOptions& rule : {selection.clearance, selection.side_by_side})
+    for (const auto& [a, b] : side_by_side_pairs(shapes, mm_per_px, rule))
+      if (!demoted[a]) demoted[b] = 1;  // b is the shorter: later in the order
   for (std::size_t k = 0; k < shapes.size(); ++k)
     if (demoted[k]) lines.regions[outside[k]] = Region::Inside;
 }
@@ -78,7 +79,7 @@ RegionPolylines painter_polylines(const Vectorization& vectorization, float mu, 
       out.regions.push_back(region);
     }
   }
-  demote_doubled_outline(out, mm_per_px, options.selection.clearance);
+  demote_doubled_outline(out, mm_per_px, options.selection);
   return out;
 }
 
@@ -91,19 +92,35 @@ StrokeSet painter_strokes(const RegionPolylines& lines, const cv::Mat& rough, fl
   return set;
 }
 
-PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
-                  const PaintOptions& options, const Simplifier* simplifier) {
+bool StageHooks::next(int percent, const char* stage) const {
+  if (progress) progress(percent, stage);
+  return !(cancelled && cancelled());
+}
+
+std::optional<PaintResult> paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                                 const PaintOptions& options, const Simplifier* simplifier,
+                                 const StageHooks& hooks) {
   PaintResult r;
+  if (!hooks.next(40, "lines")) return std::nullopt;
   r.rough = rough_drawing(mesh, curv, camera, options.lines);
+  if (!hooks.next(60, "simplifier")) return std::nullopt;
   r.simplified = simplified_drawing(r.rough, options, simplifier);
+  if (!hooks.next(80, "silhouette")) return std::nullopt;
   r.mask = silhouette_mask(mesh, camera);
+  if (!hooks.next(85, "vectorization")) return std::nullopt;
+  r.vectorization = std::make_shared<const Vectorization>(r.simplified, options.vectorize);
   const float mm_per_px = paper_mm_per_px(camera, options.paper);
-  RegionPolylines lines = painter_polylines(Vectorization(r.simplified, options.vectorize),
-                                            options.vectorize.mu, r.mask, mm_per_px, options);
+  RegionPolylines lines =
+      painter_polylines(*r.vectorization, options.vectorize.mu, r.mask, mm_per_px, options);
   r.strokes = painter_strokes(lines, r.rough, mm_per_px, options);
   r.polylines = std::move(lines.polylines);
   r.regions = std::move(lines.regions);
   return r;
+}
+
+PaintResult paint(const Mesh& mesh, const Curvature& curv, const Camera& camera,
+                  const PaintOptions& options, const Simplifier* simplifier) {
+  return *paint(mesh, curv, camera, options, simplifier, StageHooks{});
 }
 
 }  // namespace suiboku

@@ -97,13 +97,16 @@ std::vector<std::pair<std::size_t, std::size_t>> side_by_side_pairs(
       w = std::max(w, p.x() + 1), h = std::max(h, p.y() + 1);
   SideBySideGrid grid(options.distance_mm / mm_per_px, static_cast<int>(w), static_cast<int>(h));
   for (std::size_t i = 0; i < lines.size(); ++i) grid.add(i, lines[i]);
+  std::vector<std::vector<std::size_t>> run(lines.size());
+  for (std::size_t i = 0; i < lines.size(); ++i) run[i] = grid.run_beside(lines[i]);
+  // The run is measured on the shorter stroke of each pair.
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::vector<std::size_t> run = grid.run_beside(lines[i]);
-    for (std::size_t j = i + 1; j < lines.size(); ++j)
-      if (is_side_by_side(run[j], grid.samples_of(i), grid.samples_of(j), options))
-        pairs.emplace_back(i, j);
-  }
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    for (std::size_t j = i + 1; j < lines.size(); ++j) {
+      const std::size_t ni = grid.samples_of(i), nj = grid.samples_of(j);
+      const std::size_t r = ni <= nj ? run[i][j] : run[j][i];
+      if (is_side_by_side(r, ni, nj, options)) pairs.emplace_back(i, j);
+    }
   return pairs;
 }
 

@@ -6,7 +6,7 @@
 // so that a stroke's run beside every other is counted in time linear in its length. A sample
 // counts as beside stroke j when it lies within the distance of j and farther than the distance
 // from j's end points and from its own: strokes that meet end to end or at a T are not "side by
-// side". The run is measured on the candidate and compared with the shorter stroke's length.
+// side". The run is measured on the shorter stroke and compared with its length.
 //
 //   lines     image polylines (pixels); mm_per_px the image-to-paper scale
 #pragma once
@@ -54,7 +54,8 @@ class SideBySideGrid {
 bool is_side_by_side(std::size_t run, std::size_t samples_a, std::size_t samples_b,
                      const SideBySideOptions& options = {});
 
-// Pairs (i < j) of the given polylines that run side by side.
+// Pairs (i < j) of the given polylines that run side by side, the run measured on the shorter of
+// the two.
 std::vector<std::pair<std::size_t, std::size_t>> side_by_side_pairs(
     const std::vector<Polyline2D>& lines, float mm_per_px, const SideBySideOptions& options = {});
 

@@ -30,23 +30,36 @@ float selection_score(const Stroke& stroke, float mm_per_px, const SelectionOpti
   return length_mm * stroke.salience * stroke.salience;
 }
 
+namespace {
+
+// conflict[i][j]: strokes i and j may not both be picked (side by side at the clearance, or by
+// the statistics' own rule).
+std::vector<std::vector<char>> conflicts(const StrokeSet& set, float mm_per_px,
+                                         const SelectionOptions& o) {
+  std::vector<Polyline2D> shapes;
+  for (const Stroke& s : set.strokes) shapes.push_back(s.shape);
+  std::vector<std::vector<char>> c(shapes.size(), std::vector<char>(shapes.size(), 0));
+  for (const SideBySideOptions& rule : {o.clearance, o.side_by_side})
+    for (const auto& [a, b] : side_by_side_pairs(shapes, mm_per_px, rule)) c[a][b] = c[b][a] = 1;
+  return c;
+}
+
+}  // namespace
+
 void select_strokes(StrokeSet& set, float mm_per_px, const SelectionOptions& options) {
   if (!(options.detail >= kMinDetail && options.detail <= kMaxDetail))
     throw Error("stroke selection: detail must lie in [0, 1]");
   if (!(mm_per_px > 0.0f)) throw Error("stroke selection: the paper scale must be positive");
-  float w = 1.0f, h = 1.0f;
-  for (const Stroke& s : set.strokes)
-    for (const Eigen::Vector2f& p : s.shape.points)
-      w = std::max(w, p.x() + 1.0f), h = std::max(h, p.y() + 1.0f);
-  SideBySideGrid grid(options.clearance.distance_mm / mm_per_px, static_cast<int>(w),
-                      static_cast<int>(h));
-  std::vector<std::size_t> inside;
+  std::vector<std::size_t> inside, picked;
   for (std::size_t i = 0; i < set.strokes.size(); ++i) {
     Stroke& s = set.strokes[i];
-    if (s.origin == StrokeOrigin::Drawn) continue;
+    if (s.origin == StrokeOrigin::Drawn) {
+      if (s.picked) picked.push_back(i);
+      continue;
+    }
     s.picked = s.region == Region::Outside;
     if (s.picked)
-      grid.add(i, s.shape);
+      picked.push_back(i);
     else
       inside.push_back(i);
   }
@@ -60,18 +73,14 @@ void select_strokes(StrokeSet& set, float mm_per_px, const SelectionOptions& opt
                           std::pow(options.score_rich_mm, options.detail);
   const auto cap =
       static_cast<std::size_t>(std::ceil(options.detail * static_cast<float>(options.max_inside)));
+  const std::vector<std::vector<char>> conflict = conflicts(set, mm_per_px, options);
   std::size_t taken = 0;
   for (const std::size_t i : inside) {
     if (taken >= cap || score[i] <= 0.0f || score[i] < threshold) break;
-    Stroke& s = set.strokes[i];
-    const std::vector<std::size_t> run = grid.run_beside(s.shape);
-    const std::size_t own = sample_polyline(s.shape).size();
-    bool beside = false;
-    for (std::size_t j = 0; j < run.size() && !beside; ++j)
-      beside = run[j] > 0 && is_side_by_side(run[j], own, grid.samples_of(j), options.clearance);
-    if (beside) continue;
-    s.picked = true;
-    grid.add(i, s.shape);
+    if (std::any_of(picked.begin(), picked.end(), [&](std::size_t j) { return conflict[i][j]; }))
+      continue;
+    set.strokes[i].picked = true;
+    picked.push_back(i);
     ++taken;
   }
 }

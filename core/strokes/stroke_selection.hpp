@@ -34,6 +34,7 @@ struct SelectionOptions {
   // (t_max = 25 simulation pixels is 4.4 mm on the default sheet), stricter than the 1.5 mm the
   // statistics count, so that no two picked lines blur into one.
   SideBySideOptions clearance{.distance_mm = 3.0f, .min_fraction = 0.2f};
+  SideBySideOptions side_by_side;  // the statistics' rule (1.5 mm), never broken either
 };
 
 inline constexpr float kMinDetail = 0.0f, kMaxDetail = 1.0f;
