@@ -172,21 +172,24 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
   TempDir dir;
   const auto project = dir.file("bunny.suiboku"), preview = dir.file("preview.png"),
              simplified = dir.file("simplified.png");
-  const CliRun r = cli("paint " + kBunny + " --size 512 --mu 160 -o " + project.string() +
-                       " --preview " + preview.string() + " --simplified " + simplified.string());
+  const CliRun r =
+      cli("paint " + kBunny + " --size 512 --mu 160 --detail 0 -o " + project.string() +
+          " --preview " + preview.string() + " --simplified " + simplified.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const auto j = nlohmann::json::parse(read_text(project));
   EXPECT_EQ(j["suiboku_project"], 1);
   EXPECT_EQ(j["options"]["vectorize"]["mu"], 160.0);
   EXPECT_EQ(j["camera"]["width"], 512);
-  EXPECT_GT(j["polylines"].size(), 10u);
+  EXPECT_EQ(j["options"]["pick"], "auto");
+  EXPECT_EQ(j["options"]["painter"]["detail"], 0.0);
+  EXPECT_GT(j["polylines"].size(), 5u);
   std::size_t picked = 0, outside = 0;
   for (const auto& s : j["strokes"]["items"]) {
     picked += s["picked"].get<bool>();
     outside += s["region"] == "outside";
-    EXPECT_EQ(s["picked"].get<bool>(), s["region"] == "outside");  // --pick outside, the default
+    EXPECT_EQ(s["picked"].get<bool>(), s["region"] == "outside");  // detail 0: the outline
   }
-  EXPECT_GT(picked, 3u);
+  EXPECT_GT(picked, 0u);
   EXPECT_EQ(picked, outside);
   const CliRun info = cli("info " + project.string());
   ASSERT_EQ(info.status, 0) << info.output;
@@ -194,6 +197,11 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
                              std::to_string(picked) + " picked"),
             std::string::npos)
       << info.output;
+  EXPECT_NE(info.output.find("painter     " + std::to_string(picked) + " picked (" +
+                             std::to_string(outside) + " outside, 0 inside)"),
+            std::string::npos)
+      << info.output;
+  EXPECT_NE(info.output.find("side-by-side pairs"), std::string::npos) << info.output;
   EXPECT_EQ(info.output.find("warning"), std::string::npos) << info.output;
   // --pick all and --simplifier none are explicit choices.
   const auto all = dir.file("all.suiboku");
