@@ -90,6 +90,16 @@ int run_draw(int argc, char** argv) {
                              {"--home", false},
                              {"--reply-timeout-ms", true}});
   const Arguments args(argc, argv, 2, flags);
+  // From here on Ctrl-C pauses (then stops) instead of killing: planning included.
+  interrupts = 0;
+  std::signal(SIGINT, on_interrupt);
+  struct Restore {
+    ~Restore() {
+      active_client = nullptr;
+      std::signal(SIGINT, SIG_DFL);
+    }
+  } restore;
+
   if (args.positional().size() != 1)
     throw UsageError("draw needs exactly one PROJECT or PROGRAM.json file");
   const std::string port = args.required("--port");
@@ -126,14 +136,10 @@ int run_draw(int argc, char** argv) {
               << static_cast<int>(std::ceil(p.estimated_left_s)) << " s left   " << std::flush;
   };
   const auto link = dobot::open_link(port);
-  interrupts = 0;
-  std::signal(SIGINT, on_interrupt);
-  struct Restore {
-    ~Restore() {
-      active_client = nullptr;
-      std::signal(SIGINT, SIG_DFL);
-    }
-  } restore;
+  if (interrupts > 0) {
+    std::cout << "interrupted before drawing: nothing was sent to " << port << "\n";
+    return 3;
+  }
   dobot::DrawSessionResult r;
   try {
     r = dobot::run_draw_session(*link, in.program, in.calibration, options, events);
