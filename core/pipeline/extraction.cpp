@@ -17,6 +17,7 @@ Project project_of(const ExtractRequest& r, const ViewChoice& view, PaintResult&
   p.orbit = view.orbit;
   p.simplifier_model = with_model ? r.model_path.string() : "";
   p.options = r.options;
+  p.options.paper = r.painting.paper;
   p.painting = r.painting;
   p.polylines = std::move(painted.polylines);
   p.strokes = std::move(painted.strokes);
@@ -39,8 +40,10 @@ std::optional<Extraction> extract(const ExtractRequest& r, const StageHooks& hoo
     if (!hooks.next(30, "shading")) return std::nullopt;
     e.layers.shaded = render_shaded(*mesh, view.camera);
   }
+  PaintOptions options = r.options;
+  options.paper = r.painting.paper;  // strokes are measured on the painting's own sheet
   std::optional<PaintResult> painted =
-      paint(*mesh, curv, view.camera, r.options, simplifier.get(), hooks);
+      paint(*mesh, curv, view.camera, options, simplifier.get(), hooks);
   if (!painted) return std::nullopt;
   e.layers.rough = std::move(painted->rough);
   e.layers.simplified = std::move(painted->simplified);
