@@ -1,6 +1,7 @@
 // The camera flags shared by the CLI's commands:
 //   --azimuth DEG --elevation DEG --distance RADII --fov DEG --margin F --ortho | --camera FILE
-//   --size W[xH]  --save-camera FILE
+//   --size W[xH]  --save-camera FILE  --up auto|x|-x|y|-y|z|-z (auto, the default: guessed from
+//   the mesh, core/view/up_axis.hpp)
 #pragma once
 
 #include <optional>

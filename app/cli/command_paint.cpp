@@ -1,8 +1,9 @@
-// suiboku-cli paint MESH [camera options] [--mu 160] [--pick outside|all|none]
+// suiboku-cli paint MESH [camera options] [--mu 160] [--pick auto|outside|all|none] [--detail X]
 //   [--simplifier neural|none] [--model PATH] [--threshold T] -o PROJECT.suiboku
 //   [--rough OUT.png] [--simplified OUT.png] [--preview OUT.png]
 // The headless Extract: core's extract() (core/pipeline/extraction.hpp, the GUI's Extract too)
-// from the flags, saved as a project (core/pipeline/project.hpp).
+// from the flags, saved as a project (core/pipeline/project.hpp). The default pick is auto: the
+// strokes a painter keeps at --detail, 0 the outline … 1 rich (core/strokes/stroke_selection.hpp).
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
@@ -20,8 +21,12 @@ PaintOptions paint_options_from_arguments(const Arguments& args) {
       static_cast<float>(args.number("--mu", 1.0, 10000.0).value_or(options.vectorize.mu));
   if (const auto pick = args.value("--pick")) {
     const auto p = parse_default_pick(*pick);
-    if (!p) throw UsageError("--pick: '" + *pick + "' is not one of outside, all, none");
+    if (!p) throw UsageError("--pick: '" + *pick + "' is not one of auto, outside, all, none");
     options.pick = *p;
+  }
+  if (const auto d = args.number("--detail", kMinDetail, kMaxDetail)) {
+    if (options.pick != DefaultPick::Auto) throw UsageError("--detail needs --pick auto");
+    options.selection.detail = static_cast<float>(*d);
   }
   if (const auto mode = args.value("--simplifier")) {
     const auto m = parse_simplifier_mode(*mode);
@@ -53,6 +58,7 @@ int run_paint(int argc, char** argv) {
   flags.insert(flags.end(), {{"-o", true},
                              {"--mu", true},
                              {"--pick", true},
+                             {"--detail", true},
                              {"--simplifier", true},
                              {"--model", true},
                              {"--threshold", true},

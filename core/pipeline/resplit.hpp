@@ -1,5 +1,6 @@
 // Re-split at μ (paper §V.B, Split): the project's polylines split anew from its Vectorization at
-// a new splitting ratio, classified inside / outside against the silhouette mask, and the
+// a new splitting ratio, as `paint` makes them (painter_polylines: classified inside / outside
+// against the silhouette mask, joined, fragments dropped), and the
 // vectorized strokes replaced as one StrokeEdit (core/strokes/stroke_edits.hpp) that keeps the
 // picks, widths and styles of the strokes they overlap and the project's defaults elsewhere.
 // The GUI's μ slider pushes the result as one undo step; nothing here changes the project.

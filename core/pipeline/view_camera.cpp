@@ -18,7 +18,9 @@ Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2
 ViewChoice resolve_view(const Mesh& mesh, const ViewRequest& r) {
   if (r.camera) return {*r.camera, r.orbit};
   if (!r.orbit) throw Error("the view names neither an orbit nor a camera");
-  return {view_camera(mesh, *r.orbit, r.pan, r.zoom, r.width, r.height), r.orbit};
+  OrbitView orbit = *r.orbit;
+  if (r.guess_up) orbit.up = guess_up_axis(mesh);
+  return {view_camera(mesh, orbit, r.pan, r.zoom, r.width, r.height), orbit};
 }
 
 void orbit_by_drag(OrbitView& view, const Eigen::Vector2d& drag_px) {
