@@ -43,10 +43,16 @@ TEST(Extraction, EqualsTheStagesRunOneByOne) {
   const Camera camera = orbit_camera(*r.view.orbit, mesh.center, mesh.radius, mesh.V, 256, 256);
   const cv::Mat rough = rough_drawing(mesh, curv, camera, r.options.lines);
   const cv::Mat binary = rough >= 128;
-  const std::vector<Polyline2D> polylines = vectorize(binary, r.options.vectorize);
-  const std::vector<Region> regions =
-      classify_regions(polylines, silhouette_mask(mesh, camera), r.options.silhouette);
-  const StrokeSet strokes = make_strokes(polylines, regions, r.options.pick);
+  // The painter's lines of the vectorization, and their strokes (core/pipeline/paint_pipeline.hpp).
+  PaintOptions o = r.options;
+  o.paper = r.painting.paper;
+  const float mm_per_px = paper_mm_per_px(camera, o.paper);
+  const RegionPolylines lines =
+      painter_polylines(Vectorization(binary, o.vectorize), o.vectorize.mu,
+                        silhouette_mask(mesh, camera), mm_per_px, o);
+  const std::vector<Polyline2D>& polylines = lines.polylines;
+  const std::vector<Region>& regions = lines.regions;
+  const StrokeSet strokes = painter_strokes(lines, rough, mm_per_px, o);
 
   const Project& p = e->project;
   EXPECT_EQ(p.camera.world_to_camera, camera.world_to_camera);
