@@ -71,7 +71,8 @@ TEST(Extraction, EqualsTheStagesRunOneByOne) {
   ASSERT_TRUE(e->layers.mesh);
   EXPECT_EQ(e->layers.mesh->F.rows(), mesh.F.rows());
   ASSERT_TRUE(e->vectorization);
-  EXPECT_EQ(e->vectorization->split(r.options.vectorize.mu), polylines);
+  EXPECT_EQ(e->vectorization->split(r.options.vectorize.mu),
+            vectorize(binary, r.options.vectorize));
 }
 
 TEST(Extraction, ReportsEachStageAndStopsWhenCancelled) {
