@@ -2,12 +2,14 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(suiboku_test_support STATIC support/shapes.cpp support/strokes.cpp support/temp_dir.cpp
+  support/mesh_files.cpp
   support/sim_process.cpp)
 target_include_directories(suiboku_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest)
 target_compile_options(suiboku_test_support PRIVATE ${SUIBOKU_WARNINGS})
 target_compile_definitions(suiboku_test_support PUBLIC
   SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
+  SUIBOKU_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SUIBOKU_CLI="$<TARGET_FILE:suiboku-cli>"
   SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
 
@@ -41,6 +43,17 @@ if(SUIBOKU_BUILD_TESTS)
   add_test(NAME dobot_parser_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh 100000)
   set_tests_properties(dobot_parser_fuzz PROPERTIES TIMEOUT 300
     ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
+
+  # Issue 16: bounded libFuzzer runs of core's readers (mesh loader, project, calibration and
+  # program parsers, ONNX loading; a few minutes of sanitizer build first, cached by ccache), and
+  # the seeded mutation corpus through the CLI. docs/benchmarks.md reports the long runs.
+  add_test(NAME core_readers_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz_core.sh 3000)
+  set_tests_properties(core_readers_fuzz PROPERTIES TIMEOUT 1800
+    ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;SUIBOKU_CLI=$<TARGET_FILE:suiboku-cli>")
+  add_test(NAME mutation_corpus COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mutate_corpus.py $<TARGET_FILE:suiboku-cli>
+    --meshes 200 --projects 200 --seed 16)
+  set_tests_properties(mutation_corpus PROPERTIES TIMEOUT 180)
 
   # The training script must not rot: a few iterations on a tiny generated set, in a temp dir.
   add_test(NAME simplifier_training_smoke

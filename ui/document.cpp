@@ -1,6 +1,7 @@
 #include "ui/document.hpp"
 
 #include "core/view/silhouette.hpp"
+#include "ui/extract_command.hpp"
 #include "ui/stroke_edit_command.hpp"
 
 namespace suiboku::ui {
@@ -39,15 +40,17 @@ void Document::mark_recovered(const std::filesystem::path& original) {
 }
 
 void Document::set_extraction(Extraction e) {
-  project_ = std::move(e.project);
-  layers_ = std::move(e.layers);
-  vectorization_ = std::move(e.vectorization);
-  file_.clear();
-  unsaved_ = true;
-  undo_.clear();
+  if (file_.empty()) unsaved_ = true;  // a saved project stays the file Extract re-extracts
+  undo_.push(new ExtractCommand(*this, {project_, layers_, vectorization_}, std::move(e)));
+  emit file_changed();
+}
+
+void Document::apply_extraction(const Extraction& e) {
+  project_ = e.project;
+  layers_ = e.layers;
+  vectorization_ = e.vectorization;
   emit layers_changed();
   emit strokes_changed();
-  emit file_changed();
 }
 
 void Document::push_edit(StrokeEdit edit, int drag) {

@@ -48,7 +48,8 @@ class Document : public QObject {
   void save(const std::filesystem::path& path, bool as_autosave = false);
   // After opening an autosave: the painting is the file's it was saved for, and unsaved.
   void mark_recovered(const std::filesystem::path& original);
-  // A new extraction replaces the painting (a fresh undo history).
+  // A new extraction replaces the painting as one undo step (ui/extract_command.hpp); the edits
+  // before it stay in the history.
   void set_extraction(Extraction e);
 
   // An edit of the strokes, as one undo step; drags (`drag` > 0, the same for one slider drag)
@@ -59,6 +60,7 @@ class Document : public QObject {
   int begin_drag() { return ++drag_; }
 
   // Called by the undo commands only.
+  void apply_extraction(const Extraction& e);
   void apply_edit(const StrokeEdit& edit, bool forward);
   void apply_split(float mu, const std::vector<Polyline2D>& polylines, const StrokeEdit& edit,
                    bool forward);

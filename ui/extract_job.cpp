@@ -24,7 +24,15 @@ std::optional<Extraction> run_extraction(const ExtractRequest& r,
   if (r.options.simplifier == SimplifierMode::Neural)
     simplifier = std::make_unique<Simplifier>(r.model_path);  // fails fast, never a fallback
   if (!stage(2, "loading the mesh")) return std::nullopt;
-  auto shared_mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path));
+  // The reader runs in a child process that Cancel (and window close) kills within 50 ms.
+  MeshLoadOptions load;
+  load.cancelled = cancelled;
+  std::shared_ptr<const Mesh> shared_mesh;
+  try {
+    shared_mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path, nullptr, load));
+  } catch (const Cancelled&) {
+    return std::nullopt;
+  }
   const Mesh& mesh = *shared_mesh;
   if (!stage(10, "curvature")) return std::nullopt;
   const Curvature curv = compute_curvature(mesh);

@@ -363,8 +363,21 @@ void MainWindow::rebuild_recent_menu() {
 
 bool MainWindow::confirm_discard() {
   if (!doc_.modified()) return true;
-  return QMessageBox::question(this, "Unsaved changes", "Discard the unsaved changes?") ==
-         QMessageBox::Yes;
+  // Cancel is the default: Enter (or Escape) after Ctrl+Q keeps the window and the work.
+  QMessageBox box(QMessageBox::Warning, "Unsaved changes",
+                  "The painting has unsaved changes. Save them first?",
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsaved_changes");
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.setEscapeButton(QMessageBox::Cancel);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Discard) return true;
+  if (answer != QMessageBox::Save) return false;
+  const QString path =
+      doc_.file().empty()
+          ? QFileDialog::getSaveFileName(this, "Save project", {}, "Suiboku (*.suiboku)")
+          : QString::fromStdString(doc_.file().string());
+  return !path.isEmpty() && save_to(path);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

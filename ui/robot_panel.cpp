@@ -129,6 +129,8 @@ bool RobotPanel::plan() {
     ProgramOptions o;
     o.artist_order = order_->currentIndex() == 1;
     o.ink = doc_.project().painting.ink;
+    o.image_width_px = doc_.project().camera.width;  // the preview's frame (image_to_robot.hpp)
+    o.image_height_px = doc_.project().camera.height;
     program_ = plan_program(doc_.strokes(), calibration_data_, o);
     const ProgramSummary& s = program_->summary;
     summary_->setText(QString("%1 strokes, %2 dips, drawn %3 mm, travel %4 mm, about %5 s")
@@ -248,7 +250,9 @@ void RobotPanel::show_progress(const dobot::DrawProgress& p, int done, int strok
   const Eigen::Vector2f px = program_->image_map.unmap(arm.head<2>()).cast<float>();
   const Project& pr = doc_.project();
   const Eigen::Vector2f mm =
-      fit_image_to_paper(pr.camera.width, pr.camera.height, pr.painting.paper).map(px);
+      fit_frame_to_paper(painting_frame(pr.strokes, pr.camera.width, pr.camera.height),
+                         pr.painting.paper)
+          .map(px);
   preview_.set_arm(QPointF(mm.x(), mm.y()));
 }
 

@@ -43,7 +43,9 @@ struct DrawInput {
 DrawInput draw_input(const Arguments& args) {
   const std::string& path = args.positional()[0];
   const std::string text = read_text_file(path);
-  if (text.find("\"suiboku_program\"") != std::string::npos) {
+  // A program says so; one that lost its version but has motions is still named as a program.
+  const auto has = [&](const char* key) { return text.find(key) != std::string::npos; };
+  if (has("\"suiboku_program\"") || (has("\"motions\"") && !has("\"suiboku_project\""))) {
     DrawInput in;
     in.calibration =
         load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/cli/camera_options.hpp"
+#include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
 #include "core/lines/lines.hpp"
@@ -49,6 +50,7 @@ int run_lines(int argc, char** argv) {
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("lines needs exactly one MESH file");
   const std::string out_png = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--svg", "--json", "--save-camera"}, {"--camera"});
 
   LineOptions options;
   if (const auto t = args.value("--types")) options.types = parse_types(*t);
@@ -74,6 +76,7 @@ int run_lines(int argc, char** argv) {
   if (const auto json = args.value("--json"))
     save_lines_json(*json, lines, camera, {mesh_path, curv.feature_size});
 
+  outputs.commit();
   std::array<int, kLineTypeCount> count{};
   for (const Polyline& p : lines.polylines)
     if (p.visible) ++count[static_cast<std::size_t>(p.type)];

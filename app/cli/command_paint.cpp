@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
+#include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/file_hash.hpp"
 #include "core/io/image_io.hpp"
@@ -30,6 +31,8 @@ int run_paint(int argc, char** argv) {
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("paint needs exactly one MESH file");
   const std::string out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--rough", "--simplified", "--preview", "--save-camera"},
+                               {"--camera", "--model"});
 
   PaintOptions options;
   options.vectorize.mu =
@@ -85,6 +88,7 @@ int run_paint(int argc, char** argv) {
   }
   save_project(out, project);
 
+  outputs.commit();
   std::size_t outside = 0;
   for (const Region r : result.regions) outside += r == Region::Outside;
   std::cout << "wrote " << out << ": " << result.polylines.size() << " polylines at mu "

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
 #include "core/ink/brush_stroke.hpp"
@@ -24,6 +25,7 @@ int run_plan(int argc, char** argv) {
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("plan needs exactly one PROJECT file");
   const std::string out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--preview"}, {"--calibration"});
   const PlanInputs in = plan_inputs_from_arguments(args);
   const Calibration& calibration = in.calibration;
   const ProgramOptions& options = in.options;
@@ -43,6 +45,7 @@ int run_plan(int argc, char** argv) {
   } else if (args.has("--dpi")) {
     throw UsageError("--dpi goes with --preview");
   }
+  outputs.commit();
   // The naive plan for comparison: the artist's order, the brush loaded before every stroke.
   ProgramOptions naive_options = options;
   naive_options.artist_order = true;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
 #include "core/simplify/simplifier.hpp"
@@ -15,6 +16,7 @@ int run_simplify(int argc, char** argv) {
       argc, argv, 2, {{"-o", true}, {"--model", true}, {"--threshold", true}, {"--compare", true}});
   if (args.positional().size() != 1) throw UsageError("simplify needs exactly one input image");
   const std::string out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--compare"}, {"--model"});
   const auto threshold = args.number("--threshold", 0.0, 1.0);
   const std::string model = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
   const cv::Mat input = read_gray_image(args.positional()[0]);
@@ -29,6 +31,7 @@ int run_simplify(int argc, char** argv) {
     simplified.copyTo(side(cv::Rect(input.cols + 4, 0, input.cols, input.rows)));
     write_png(*compare, side);
   }
+  outputs.commit();
   std::cout << "wrote " << out << " (" << input.cols << "x" << input.rows << ", model " << model
             << ")\n";
   return 0;

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
 #include "core/vectorize/polylines_io.hpp"
@@ -16,6 +17,7 @@ int run_vectorize(int argc, char** argv) {
                        {{"-o", true}, {"--mu", true}, {"--min-length", true}, {"--preview", true}});
   if (args.positional().size() != 1) throw UsageError("vectorize needs exactly one input image");
   const std::string out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--preview"});
   VectorizeOptions options;
   options.mu = static_cast<float>(args.number("--mu", 1.0, 10000.0).value_or(options.mu));
   options.min_length_px =
@@ -25,6 +27,7 @@ int run_vectorize(int argc, char** argv) {
   if (const auto preview = args.value("--preview"))
     write_png(*preview, draw_polylines_coloured(polylines, drawing.cols, drawing.rows));
   save_polylines_json(out, polylines, drawing.cols, drawing.rows, options.mu);
+  outputs.commit();
   std::size_t closed = 0;
   for (const auto& p : polylines) closed += p.closed;
   std::cout << "wrote " << out << ": " << polylines.size() << " polylines (" << closed

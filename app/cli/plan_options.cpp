@@ -22,6 +22,8 @@ PlanInputs plan_inputs_from_arguments(const Arguments& args) {
   for (const std::string& w : in.project.warnings)
     std::cerr << "suiboku-cli: warning: " << w << '\n';
   in.options.ink = in.project.project.painting.ink;
+  in.options.image_width_px = in.project.project.camera.width;
+  in.options.image_height_px = in.project.project.camera.height;
   return in;
 }
 

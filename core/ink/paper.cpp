@@ -11,14 +11,19 @@ namespace suiboku {
 
 ImageToPaper fit_image_to_paper(int width_px, int height_px, const PaperLayout& paper) {
   if (width_px <= 0 || height_px <= 0) throw Error("the image to place on the paper is empty");
+  return fit_frame_to_paper({{0.5 * width_px, 0.5 * height_px}, {0.5 * width_px, 0.5 * height_px}},
+                            paper);
+}
+
+ImageToPaper fit_frame_to_paper(const PaintingFrame& frame, const PaperLayout& paper) {
   const float w = paper.width_mm - 2.0f * paper.margin_mm,
               h = paper.height_mm - 2.0f * paper.margin_mm;
   if (!(w > 0.0f && h > 0.0f)) throw Error("the paper's margins leave no room to paint");
   ImageToPaper m;
-  m.scale_mm_per_px = std::min(w / static_cast<float>(width_px), h / static_cast<float>(height_px));
-  m.offset_mm =
-      Eigen::Vector2f(0.5f * (paper.width_mm - m.scale_mm_per_px * static_cast<float>(width_px)),
-                      0.5f * (paper.height_mm - m.scale_mm_per_px * static_cast<float>(height_px)));
+  const Eigen::Vector2f half = frame.half_extent_px.cast<float>();
+  m.scale_mm_per_px = std::min(0.5f * w / half.x(), 0.5f * h / half.y());
+  m.offset_mm = Eigen::Vector2f(0.5f * paper.width_mm, 0.5f * paper.height_mm) -
+                m.scale_mm_per_px * frame.centre_px.cast<float>();
   return m;
 }
 

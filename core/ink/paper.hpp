@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
+#include "core/strokes/stroke_bounds.hpp"
+
 namespace suiboku {
 
 struct PaperLayout {
@@ -26,6 +28,9 @@ struct ImageToPaper {
 
 // The image of width × height pixels, scaled uniformly to fit inside the margins, centred.
 ImageToPaper fit_image_to_paper(int width_px, int height_px, const PaperLayout& paper);
+// A painting's frame (core/strokes/stroke_bounds.hpp) fitted the same way: the mapping the
+// preview, the plan's preview and the GUI share.
+ImageToPaper fit_frame_to_paper(const PaintingFrame& frame, const PaperLayout& paper);
 
 // Pixels of a rendering of the paper at `dpi`.
 cv::Size paper_pixels(const PaperLayout& paper, float dpi);

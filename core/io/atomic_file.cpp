@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +15,8 @@
 namespace suiboku {
 
 namespace {
+
+thread_local AtomicWriteBatch* active_batch = nullptr;
 
 // Devices and pipes (/dev/null, /dev/stdout, a FIFO) are written in place: renaming a file over
 // them would replace the device node itself.
@@ -76,10 +79,78 @@ void write_file_atomically(const std::filesystem::path& requested, std::string_v
   }
   // mkstemp creates 0600; give the file the usual permissions of a user file.
   ::chmod(tmp.c_str(), 0644);
+  if (active_batch != nullptr) {
+    active_batch->stage(tmp, name);
+    return;
+  }
   if (std::rename(tmp.c_str(), name.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
     throw file_error(name, std::string("cannot replace the file: ") + std::strerror(err));
+  }
+}
+
+AtomicWriteBatch::AtomicWriteBatch() {
+  if (active_batch != nullptr) throw Error("internal: atomic write batches do not nest");
+  active_batch = this;
+}
+
+AtomicWriteBatch::~AtomicWriteBatch() {
+  active_batch = nullptr;
+  for (const auto& [tmp, target] : staged_) ::unlink(tmp.c_str());
+}
+
+void AtomicWriteBatch::stage(std::string tmp, std::string target) {
+  staged_.emplace_back(std::move(tmp), std::move(target));
+}
+
+void AtomicWriteBatch::commit() {
+  active_batch = nullptr;
+  while (!staged_.empty()) {
+    const auto [tmp, target] = staged_.front();
+    staged_.erase(staged_.begin());
+    if (std::rename(tmp.c_str(), target.c_str()) != 0) {
+      const int err = errno;
+      ::unlink(tmp.c_str());
+      throw file_error(target, std::string("cannot replace the file: ") + std::strerror(err));
+    }
+  }
+}
+
+namespace {
+
+bool same_file(const struct stat& a, const struct stat& b) {
+  return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
+}
+
+}  // namespace
+
+void check_output_paths(const std::vector<std::filesystem::path>& inputs,
+                        const std::vector<std::filesystem::path>& outputs) {
+  std::vector<std::pair<struct stat, std::string>> taken;  // inputs, then outputs seen
+  for (const auto& in : inputs) {
+    struct stat st {};
+    if (::stat(in.c_str(), &st) == 0) taken.emplace_back(st, "is the input file " + in.string());
+  }
+  std::error_code ec;
+  std::vector<std::filesystem::path> seen;  // outputs that do not exist yet, by resolved path
+  for (const auto& out : outputs) {
+    const std::string name = out.string();
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(out, ec);
+    if (std::find(seen.begin(), seen.end(), resolved) != seen.end())
+      throw file_error(name, "refusing to write: is also another output of this command");
+    seen.push_back(resolved);
+    struct stat st {};
+    if (::stat(out.c_str(), &st) == 0) {
+      if (S_ISDIR(st.st_mode)) throw file_error(name, "cannot write: is a directory");
+      for (const auto& [other, why] : taken)
+        if (S_ISREG(st.st_mode) && same_file(st, other))
+          throw file_error(name, "refusing to write: " + why);
+      taken.emplace_back(st, "is also another output of this command");
+    }
+    const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : ".";
+    if (!std::filesystem::is_directory(dir, ec))
+      throw file_error(name, "cannot write: folder " + dir.string() + " does not exist");
   }
 }
 

@@ -7,10 +7,89 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/base/error.hpp"
 
 namespace suiboku {
+
+namespace json_detail {
+
+// Follows the path of keys and indices while nlohmann parses, so that a parse error (a number out
+// of double's range such as 1e999, a syntax error) names the field it happened in.
+class PathSax : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool key(string_t& k) override {
+    stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+  // "strokes.items[3].shape[7]" for the value being read when the parse failed.
+  std::string path() const {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < stack_.size(); ++i) {
+      const Frame& f = stack_[i];
+      if (f.array)
+        out << '[' << f.index + (i + 1 == stack_.size() ? 1 : 0) << ']';
+      else if (!f.key.empty())
+        out << (i == 0 ? "" : ".") << f.key;
+    }
+    return out.str();
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    long long index = -1;
+    std::string key;
+  };
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return true;
+  }
+  bool open(bool array) {
+    value();
+    stack_.push_back({array, -1, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+  std::vector<Frame> stack_;
+};
+
+}  // namespace json_detail
+
+// Parses a whole JSON document; any failure is an Error naming the file, the field where it
+// happened and, in nlohmann's words without its exception tag, what went wrong.
+inline nlohmann::json parse_json_document(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    json_detail::PathSax sax;
+    nlohmann::json::sax_parse(text, &sax);
+    std::string why = e.what();
+    if (const auto tag = why.find("] "); why.rfind("[json.exception", 0) == 0 && tag != why.npos)
+      why = why.substr(tag + 2);
+    const std::string field = sax.path();
+    if (field.empty()) throw file_error(file, "not valid JSON: " + why);
+    throw field_error(file, field, "not valid JSON: " + why);
+  }
+}
 
 // Strict field access: every read names the file and the field's path when it fails.
 class Fields {
@@ -46,8 +125,9 @@ class Fields {
   long long integer(const std::string& key, long long lo, long long hi) const {
     const nlohmann::json& v = get(key);
     if (!v.is_number_integer()) throw field_error(file_, where(key), "must be an integer");
-    const long long i = v.get<long long>();
-    if (i < lo || i > hi)
+    const bool too_big = v.is_number_unsigned() && v.get<unsigned long long>() > 1ull << 62;
+    const long long i = too_big ? hi : v.get<long long>();
+    if (too_big || i < lo || i > hi)
       throw field_error(file_, where(key),
                         "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return i;

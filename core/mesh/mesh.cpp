@@ -31,10 +31,14 @@ std::uint32_t coordinate_bits(float v) {
 }
 
 void check_finite(const RowMatrixX3f& V, const std::string& source) {
-  for (Eigen::Index i = 0; i < V.rows(); ++i)
+  for (Eigen::Index i = 0; i < V.rows(); ++i) {
     if (!V.row(i).allFinite())
       throw file_error(source, "vertex " + std::to_string(i) +
                                    " has a coordinate that is not a finite number (NaN or inf)");
+    if (V.row(i).cwiseAbs().maxCoeff() > kMaxMeshCoordinate)
+      throw file_error(source, "vertex " + std::to_string(i) + " has a coordinate beyond ±1e9 (" +
+                                   std::to_string(V.row(i).cwiseAbs().maxCoeff()) + ")");
+  }
 }
 
 // Welds equal positions, drops degenerate faces and unused vertices.

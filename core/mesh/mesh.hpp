@@ -53,10 +53,15 @@ struct MeshCleanReport {
   int unused_vertices = 0;   // vertices no face refers to, dropped
 };
 
+// Coordinates beyond this are refused: squared distances (areas, the bounding sphere) must stay
+// finite in float.
+inline constexpr float kMaxMeshCoordinate = 1e9f;
+
 // Builds a Mesh from raw triangles: welds vertices at identical positions, drops degenerate
 // faces and unreferenced vertices, renumbers vertices and faces along a space-filling curve for
 // memory locality (ids differ from the input's), then computes normals, areas, adjacency and the
-// bounding sphere. Throws Error when nothing is left or a coordinate is not finite. `source` names
+// bounding sphere. Throws Error when nothing is left, a face id is out of range or a coordinate is
+// not finite or beyond ±kMaxMeshCoordinate. `source` names
 // the input in messages.
 Mesh build_mesh(const RowMatrixX3f& V, const RowMatrixX3i& F, const std::string& source,
                 MeshCleanReport* report = nullptr);

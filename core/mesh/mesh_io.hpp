@@ -1,15 +1,32 @@
 // Loading meshes from files with assimp: every format assimp reads (OBJ, PLY, STL, OFF, glTF 2,
 // ...). The scene graph is flattened with each node's transform, then build_mesh() cleans it.
+//
+// No file can crash or hang the caller (docs/robustness.md): the file is checked first
+// (core/mesh/mesh_file_checks.hpp: regular files only, header counts against the size), assimp
+// runs with its data-structure validation in a child process (core/io/isolated_call.hpp) that a
+// crash, a time limit or Cancel ends, and what it read is checked again (ids in range, finite and
+// bounded coordinates) by build_mesh().
 #pragma once
 
 #include <filesystem>
+#include <functional>
 
+#include "core/io/isolated_call.hpp"
 #include "core/mesh/mesh.hpp"
 
 namespace suiboku {
 
-// Throws Error naming `path` when the file is missing, unreadable, of an unsupported format,
-// has no triangles, or has a coordinate that is NaN or infinite.
-Mesh load_mesh(const std::filesystem::path& path, MeshCleanReport* report = nullptr);
+struct MeshLoadOptions {
+  std::function<bool()> cancelled;  // polled every 50 ms while assimp reads; true throws Cancelled
+  // Seconds before the reader is abandoned; 0: 30 s plus 4 s per MiB of file.
+  double time_limit_s = 0.0;
+};
+
+// Throws Error naming `path` and what is wrong when the file is missing, not a regular file,
+// unreadable, of an unsupported format, malformed (including a reader crash), has no triangles,
+// a face id out of range or a coordinate that is not finite or beyond ±kMaxMeshCoordinate;
+// Cancelled when options.cancelled returned true.
+Mesh load_mesh(const std::filesystem::path& path, MeshCleanReport* report = nullptr,
+               const MeshLoadOptions& options = {});
 
 }  // namespace suiboku

@@ -9,6 +9,7 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/file_hash.hpp"
 #include "core/io/json_fields.hpp"
+#include "core/strokes/stroke_bounds.hpp"
 #include "core/io/text_file.hpp"
 #include "core/strokes/stroke_edits.hpp"
 #include "core/view/camera_io.hpp"
@@ -219,12 +220,7 @@ std::string project_to_json(const Project& p, const fs::path& project_file) {
 
 Project project_from_json(const std::string& text, const fs::path& project_file) {
   const std::string file = project_file.string();
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw file_error(file, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const json j = parse_json_document(text, file);
   const Fields root(j, file, "");
   const json& version = root.get("suiboku_project");
   if (!version.is_number_integer()) throw root.error("suiboku_project", "must be an integer");
@@ -277,6 +273,7 @@ Project project_from_json(const std::string& text, const fs::path& project_file)
   }
   p.strokes.next_id = static_cast<std::uint64_t>(strokes.integer("next_id", 1, (1LL << 53)));
   if (p.strokes.next_id <= max_id) throw strokes.error("next_id", "must exceed every stroke id");
+  check_stroke_bounds(p.strokes, p.camera.width, p.camera.height, file);
   return p;
 }
 

@@ -3,9 +3,10 @@
 namespace suiboku {
 
 std::vector<BrushStroke> painting_strokes(const Project& p) {
-  return brush_strokes(p.strokes,
-                       fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper), {},
-                       p.painting.ink);
+  return brush_strokes(
+      p.strokes,
+      fit_frame_to_paper(painting_frame(p.strokes, p.camera.width, p.camera.height), p.painting.paper),
+      {}, p.painting.ink);
 }
 
 PaintingOptions painting_options(const Project& p, float dpi) {

@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/io/json_fields.hpp"
 #include "core/io/text_file.hpp"
+#include "core/robot/kinematics.hpp"
 
 namespace suiboku {
 namespace {
@@ -49,6 +51,31 @@ InkStone stone(const json& j, const std::string& key, const std::string& src) {
           number(s, "surface_z_mm", src + ": " + key, -300.0, 300.0)};
 }
 
+// The arm must reach every ink stone (its centre at the safe height and at the deepest dip) and
+// every paper corner: a calibration that places them out of reach is named here, by its field,
+// rather than later by the first motion that goes there.
+void check_reachable(const Calibration& c, const std::string& src) {
+  const auto reach = [&](const std::string& field, const Eigen::Vector3d& p) {
+    const IkResult ik = inverse_kinematics(p, c.arm, c.limits);
+    if (!ik.joints) {
+      std::ostringstream s;
+      s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") is out of the arm's reach ("
+        << ik.problem << ")";
+      throw field_error(src, field, s.str());
+    }
+  };
+  for (const auto& [field, stone] : {std::pair{"light_ink", c.light}, {"thick_ink", c.thick}}) {
+    const Eigen::Vector2d at = stone.centre;
+    reach(std::string(field) + ".centre", {at.x(), at.y(), stone.surface_z_mm + c.safe_height_mm});
+    reach(std::string(field) + ".surface_z_mm",
+          {at.x(), at.y(), stone.surface_z_mm - c.brush_length_mm * 7.0 / 12.0});
+  }
+  const PaperPlane plane = fit_paper_plane(c.paper_probes);
+  for (const double x : {c.paper.x_min, c.paper.x_max})
+    for (const double y : {c.paper.y_min, c.paper.y_max})
+      reach("paper_rect", {x, y, plane.z({x, y})});
+}
+
 }  // namespace
 
 PaperPlane fit_paper_plane(const std::vector<Eigen::Vector3d>& probes) {
@@ -66,12 +93,7 @@ PaperPlane fit_paper_plane(const std::vector<Eigen::Vector3d>& probes) {
 }
 
 Calibration parse_calibration(const std::string& text, const std::string& src) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw file_error(src, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const json j = parse_json_document(text, src);
   if (!j.is_object()) throw file_error(src, "must be a JSON object");
   if (!j.contains("suiboku_calibration") || !j["suiboku_calibration"].is_number_integer() ||
       j["suiboku_calibration"].get<int>() != 1)
@@ -82,9 +104,16 @@ Calibration parse_calibration(const std::string& text, const std::string& src) {
     throw field_error(src, "descent_table", "must be an array of [descent_mm, width_mm]");
   c.descent_table.clear();
   for (const json& p : j["descent_table"]) {
+    const std::string entry = "descent_table[" + std::to_string(c.descent_table.size()) + "]";
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-      throw field_error(src, "descent_table", "entries must be [descent_mm, width_mm]");
-    c.descent_table.push_back({p[0].get<double>(), p[1].get<double>()});
+      throw field_error(src, entry, "must be [descent_mm, width_mm]");
+    const DescentSample d{p[0].get<double>(), p[1].get<double>()};
+    if (!c.descent_table.empty() && !(d.descent_mm > c.descent_table.back().descent_mm &&
+                                      d.width_mm > c.descent_table.back().width_mm))
+      throw field_error(src, entry,
+                        "descent and width must both increase from the entry before (a deeper "
+                        "brush paints wider)");
+    c.descent_table.push_back(d);
   }
   try {
     fit_descent(c.descent_table);
@@ -97,7 +126,8 @@ Calibration parse_calibration(const std::string& text, const std::string& src) {
   for (const json& p : j["paper_probes"]) {
     if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
         !p[2].is_number())
-      throw field_error(src, "paper_probes", "entries must be [x, y, z]");
+      throw field_error(src, "paper_probes[" + std::to_string(c.paper_probes.size()) + "]",
+                        "must be [x, y, z]");
     c.paper_probes.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
   }
   try {
@@ -121,6 +151,7 @@ Calibration parse_calibration(const std::string& text, const std::string& src) {
   c.travel_speed_mm_s = number(j, "travel_speed_mm_s", src, 10.0, 300.0);
   c.acceleration_mm_s2 = number(j, "acceleration_mm_s2", src, 10.0, 2000.0);
   c.margin_mm = number(j, "margin_mm", src, 0.0, 100.0);
+  check_reachable(c, src);
   return c;
 }
 

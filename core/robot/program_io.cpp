@@ -1,4 +1,6 @@
 // RobotProgram ⇄ JSON ("suiboku_program": 1): what `plan` writes and `draw PROGRAM.json` reads.
+#include <algorithm>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "core/io/json_fields.hpp"
@@ -24,6 +26,10 @@ Eigen::Vector3d read_xyz(const Fields& f, const std::string& key) {
   }
   return {v[0], v[1], v[2]};
 }
+
+// The actions the planner and the resume writer name (core/robot/robot_program.cpp, resume.cpp).
+const char* const kActions[] = {"A_tran", "A_dip", "A_scrape", "stroke",
+                                "lift",   "home",  "resume lift"};
 
 std::optional<MotionKind> parse_kind(const std::string& name) {
   for (int k = 0; k <= static_cast<int>(MotionKind::Dwell); ++k)
@@ -63,13 +69,11 @@ std::string program_to_json(const RobotProgram& p) {
 }
 
 RobotProgram parse_program(const std::string& text, const std::string& source) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(source + ": not JSON: " + e.what());
-  }
+  const json doc = parse_json_document(text, source);
   const Fields f(doc, source, "");
+  if (!f.has("suiboku_program"))
+    throw f.error("suiboku_program",
+                  "missing: not a Suiboku robot program (plan writes one from a project)");
   const long long version = f.integer("suiboku_program", 1, 1000000);
   if (version != 1)
     throw f.error("suiboku_program",
@@ -105,6 +109,9 @@ RobotProgram parse_program(const std::string& text, const std::string& source) {
     mo.duration_s = mf.number("duration_s", 0.0, 1e6);
     mo.stroke_id = static_cast<std::uint64_t>(mf.integer("stroke", 0, 1LL << 62));
     mo.action = mf.string("action");
+    if (std::find(std::begin(kActions), std::end(kActions), mo.action) == std::end(kActions))
+      throw mf.error("action", "unknown action '" + mo.action +
+                                   "' (A_tran, A_dip, A_scrape, stroke, lift, home, resume lift)");
     if (mo.kind != MotionKind::Dwell && mo.speed_mm_s <= 0.0)
       throw mf.error("speed_mm_s", "a move needs a speed above 0");
     p.motions.push_back(std::move(mo));

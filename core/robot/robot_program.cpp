@@ -10,6 +10,7 @@
 #include "core/ink/brush_model.hpp"
 #include "core/robot/stroke_order.hpp"
 #include "core/robot/trapezoid.hpp"
+#include "core/robot/image_to_robot.hpp"
 #include "core/strokes/thickness.hpp"
 
 namespace suiboku {
@@ -72,29 +73,6 @@ void scrape(std::vector<Motion>& out, const Calibration& c, const InkStone& ston
 
 std::string_view motion_kind_name(MotionKind k) {
   return kKinds[static_cast<std::size_t>(k)];
-}
-
-ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& pts, const Calibration& c) {
-  if (pts.empty()) throw Error("nothing to paint: no picked stroke");
-  Eigen::Vector2d lo = pts.front(), hi = pts.front(), sum = Eigen::Vector2d::Zero();
-  for (const auto& p : pts) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-    sum += p;
-  }
-  ImageToRobot m;
-  m.centroid_px = sum / static_cast<double>(pts.size());
-  m.origin_mm = {0.5 * (c.paper.x_min + c.paper.x_max), 0.5 * (c.paper.y_min + c.paper.y_max)};
-  // Image y runs along robot x, image x along robot y; the farther side from the centroid must
-  // stay inside the margin.
-  const double room_x = 0.5 * (c.paper.x_max - c.paper.x_min) - c.margin_mm;
-  const double room_y = 0.5 * (c.paper.y_max - c.paper.y_min) - c.margin_mm;
-  if (room_x <= 0.0 || room_y <= 0.0) throw Error("the paper's margin leaves no room to paint");
-  const double reach_y = std::max(hi.y() - m.centroid_px.y(), m.centroid_px.y() - lo.y());
-  const double reach_x = std::max(hi.x() - m.centroid_px.x(), m.centroid_px.x() - lo.x());
-  m.s = std::min(reach_y > 0 ? room_x / reach_y : 1e9, reach_x > 0 ? room_y / reach_x : 1e9);
-  if (m.s >= 1e9) m.s = 1.0;
-  return m;
 }
 
 namespace {
@@ -193,19 +171,17 @@ void check_motion(const Motion& m, const Calibration& c, const std::string& what
 RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const ProgramOptions& o) {
   const PaperPlane plane = fit_paper_plane(c.paper_probes);
   const DescentFit fit = fit_descent(c.descent_table);
-  // Fit every picked stroke (image pixels) first: the map is fitted to all of them.
+  // Fit every picked stroke (image pixels) first; the map fits the painting's frame.
   struct Item {
     const Stroke* stroke;
     StrokeFit fit;
   };
   std::vector<Item> items;
-  std::vector<Eigen::Vector2d> all;
   for (const Stroke& s : set.strokes) {
     if (!s.picked) continue;
     items.push_back({&s, fit_stroke(s.shape, s.thickness, o.fit)});
-    all.insert(all.end(), items.back().fit.samples.begin(), items.back().fit.samples.end());
   }
-  const ImageToRobot map = fit_image_to_robot(all, c);
+  const ImageToRobot map = fit_frame_to_robot(program_frame(set, o), c);
   // Robot samples every sample_step_mm along each fitted curve: dense enough to follow it, sparse
   // enough that the controller's queue (which bounds its CP look-ahead) holds more than the
   // distance the arm needs to stop, so runs blend instead of stuttering.

@@ -54,6 +54,9 @@ struct ProgramOptions {
   double scrape_keep = 0.85;    // share of the ink a scrape leaves (core/ink/brush_model.hpp)
   int resume_overlap_samples = 3;
   InkOptions ink;
+  // The strokes' image (the project's camera), so that the plan maps it to the sheet as the
+  // preview maps it to its paper (core/robot/image_to_robot.hpp); 0: the strokes' own extent.
+  int image_width_px = 0, image_height_px = 0;
 };
 
 struct ProgramSummary {
@@ -82,9 +85,6 @@ struct RobotProgram {
   ProgramSummary summary;
   ImageToRobot image_map;  // where the strokes' image pixels went
 };
-
-ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& points_px,
-                                const Calibration& c);
 
 // The Eq. 4 action sequence (without the final stroke) as motions, for tests and the planner.
 std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& style);

@@ -8,11 +8,13 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/io/json_fields.hpp"
 
 namespace suiboku {
 
 struct Simplifier::Net {
   mutable cv::dnn::Net net;  // forward() is not const in OpenCV
+  std::string path;          // the model file, for messages
 };
 
 std::filesystem::path simplifier_sidecar(const std::filesystem::path& model) {
@@ -33,10 +35,25 @@ void check_readable(const std::filesystem::path& path, const char* what) {
     throw file_error(path.string(), std::string("empty file, not ") + what);
 }
 
+// The network must answer one finite channel of the input's size (1×1×H×W floats): anything
+// else would be read past its end or painted as ink.
+void check_output(const cv::Mat& out, int H, int W, const std::string& model) {
+  std::ostringstream shape;
+  for (int d = 0; d < out.dims; ++d) shape << (d ? "x" : "") << out.size[d];
+  if (out.dims != 4 || out.size[0] != 1 || out.size[1] != 1 || out.size[2] != H ||
+      out.size[3] != W || out.depth() != CV_32F)
+    throw file_error(model, "the model's output is " + shape.str() + " for a 1x1x" +
+                                std::to_string(H) + "x" + std::to_string(W) +
+                                " input; it must be one float channel of the input's size");
+  if (!cv::checkRange(out))
+    throw file_error(model, "the model's output has values that are not finite (NaN or inf)");
+}
+
 }  // namespace
 
 Simplifier::Simplifier(const std::filesystem::path& model) : net_(std::make_unique<Net>()) {
   check_readable(model, "an ONNX model");
+  net_->path = model.string();
   try {
     net_->net = cv::dnn::readNetFromONNX(model.string());
   } catch (const cv::Exception& e) {
@@ -51,12 +68,7 @@ Simplifier::Simplifier(const std::filesystem::path& model) : net_(std::make_uniq
   std::ifstream in(sidecar);
   std::stringstream text;
   text << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw file_error(sidecar.string(), std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json_document(text.str(), sidecar.string());
   for (const char* key : {"input_mean", "input_std"})
     if (!j.is_object() || !j.contains(key) || !j[key].is_number() ||
         !std::isfinite(j[key].get<double>()))
@@ -70,6 +82,7 @@ Simplifier::Simplifier(const std::filesystem::path& model) : net_(std::make_uniq
       throw field_error(sidecar.string(), "threshold", "must be a number in (0, 1)");
     threshold_ = j["threshold"].get<float>();
   }
+  run(cv::Mat(16, 16, CV_8UC1, cv::Scalar(255)));  // a model of the wrong shape fails here, fast
 }
 
 Simplifier::~Simplifier() = default;
@@ -83,8 +96,15 @@ cv::Mat Simplifier::run(const cv::Mat& gray) const {
   // (x/255 − mean)/std = (x − 255·mean) · 1/(255·std)
   const cv::Mat blob =
       cv::dnn::blobFromImage(padded, 1.0 / (255.0 * std_), cv::Size(), cv::Scalar(255.0 * mean_));
-  net_->net.setInput(blob);
-  const cv::Mat out = net_->net.forward();  // 1×1×H×W
+  cv::Mat out;
+  try {
+    net_->net.setInput(blob);
+    out = net_->net.forward();
+  } catch (const cv::Exception& e) {
+    throw file_error(net_->path, "the model cannot run on a 1-channel " + std::to_string(W) + "x" +
+                                     std::to_string(H) + " image: " + e.err);
+  }
+  check_output(out, H, W, net_->path);
   const cv::Mat plane(H, W, CV_32FC1, const_cast<float*>(out.ptr<float>()));
   return plane(cv::Rect(0, 0, w, h)).clone();
 }

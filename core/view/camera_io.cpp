@@ -7,6 +7,7 @@
 
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/json_fields.hpp"
 
 namespace suiboku {
 namespace {
@@ -98,12 +99,7 @@ Camera parse_explicit(const json& j, const std::string& source) {
 }  // namespace
 
 CameraFile parse_camera_json(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw file_error(source, std::string("not valid JSON: ") + e.what());
-  }
+  const json j = parse_json_document(text, source);
   if (!j.is_object()) throw file_error(source, "must be a JSON object");
   const auto version = j.find("suiboku_camera");
   if (version == j.end() || !version->is_number_integer())

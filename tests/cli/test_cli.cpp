@@ -1,5 +1,6 @@
 // suiboku-cli end to end: outputs, exit codes, error messages, nothing half-written.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -9,6 +10,8 @@
 #include <set>
 
 #include "core/view/camera_io.hpp"
+#include "tests/support/mesh_files.hpp"
+#include "tests/support/shapes.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -558,4 +561,160 @@ TEST(CliErrors, BadInputIsAClearErrorAndWritesNothing) {
   // No temporary files were left behind either.
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().filename().string().rfind(".out.png", 0), std::string::npos) << e.path();
+}
+
+namespace {
+
+// A project painted from a small sphere, as JSON to be made hostile, and its file.
+nlohmann::json sphere_project(const TempDir& dir, std::filesystem::path& file) {
+  const auto mesh = dir.write(
+      "sphere.off", suiboku::test::mesh_file_text(suiboku::test::make_icosphere(2, 1.0f), "off"));
+  file = dir.file("sphere.suiboku");
+  const CliRun r = cli("paint " + mesh.string() + " --simplifier none --pick all --size 256 -o " +
+                       file.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  return nlohmann::json::parse(read_text(file));
+}
+
+// `j` dumped with the string "@@" replaced by `raw` (a number nlohmann would not write).
+std::string with_raw(const nlohmann::json& j, const std::string& raw) {
+  std::string text = j.dump(1);
+  const std::size_t at = text.find("\"@@\"");
+  EXPECT_NE(at, std::string::npos);
+  return text.replace(at, 4, raw);
+}
+
+}  // namespace
+
+// Issue 16's hostile inputs, each a clear error naming the file and the field (or what is wrong),
+// exit status 1, and no output written; outputs that are inputs are refused and left intact.
+TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
+  TempDir dir;
+  const std::string out = dir.file("out.png").string();
+  const std::string sphere_off =
+      suiboku::test::mesh_file_text(suiboku::test::make_icosphere(2, 1.0f), "off");
+  const std::string sphere_ply =
+      suiboku::test::mesh_file_text(suiboku::test::make_icosphere(2, 1.0f), "ply-binary");
+  const auto mesh = [&](const std::string& name, const std::string& text) {
+    return dir.write(name, text).string();
+  };
+  const std::string fifo = dir.file("fifo.ply").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+
+  std::filesystem::path project_file;
+  const nlohmann::json project = sphere_project(dir, project_file);
+  const std::string p = project_file.string();
+  ASSERT_GT(project["strokes"]["items"].size(), 0u);
+  const auto variant = [&](const std::string& name, const auto& edit) {
+    nlohmann::json j = project;
+    edit(j);
+    return dir.write(name, j.dump(1)).string();
+  };
+  nlohmann::json overflow = project;
+  overflow["painting"]["paper"]["width_mm"] = "@@";
+  const std::string overflowing = dir.write("overflow.suiboku", with_raw(overflow, "1e999")).string();
+  const std::string one_point = variant("one_point.suiboku", [](nlohmann::json& j) {
+    auto& pts = j["strokes"]["items"][0]["points"];
+    pts.erase(pts.begin() + 1, pts.end());
+  });
+  const std::string stray = variant("stray.suiboku", [](nlohmann::json& j) {
+    j["strokes"]["items"][0]["points"][0] = {5000.0, 100.0};
+  });
+  const std::string huge = variant("huge.suiboku", [](nlohmann::json& j) {
+    j["strokes"]["items"][0]["points"][0] = {1e308, 2147483648.0};
+  });
+
+  const nlohmann::json calibration =
+      nlohmann::json::parse(read_text(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));
+  nlohmann::json cal_overflow = calibration;
+  cal_overflow["safe_height_mm"] = "@@";
+  const std::string cal_big = dir.write("big.json", with_raw(cal_overflow, "1e999")).string();
+  nlohmann::json flat = calibration;
+  flat["descent_table"][2] = flat["descent_table"][1];
+  const std::string cal_flat = dir.write("flat.json", flat.dump()).string();
+  nlohmann::json far = calibration;
+  far["light_ink"]["centre"] = {600.0, 0.0};
+  const std::string cal_far = dir.write("far.json", far.dump()).string();
+
+  const std::string motion =
+      R"({"kind": "travel", "target": [200, 0, 30], "speed_mm_s": 100, "duration_s": 1,)"
+      R"( "stroke": 0, "action": "A_fly"})";
+  const std::string summary =
+      R"("summary": {"strokes": 0, "dips": 0, "drawn_mm": 0, "travel_mm": 0,)"
+      R"( "pen_up_travel_artist_order_mm": 0, "pen_up_travel_travel_order_mm": 0,)"
+      R"( "estimated_time_s": 0, "scale_mm_per_px": 1}, "image_map": {"scale_mm_per_px": 1,)"
+      R"( "centroid_px": [0, 0], "origin_mm": [0, 0]})";
+  const std::string fly =
+      dir.write("fly.json", "{\"suiboku_program\": 1, " + summary + ", \"motions\": [" + motion + "]}")
+          .string();
+  const std::string unversioned =
+      dir.write("unversioned.json", "{" + summary + ", \"motions\": [" + motion + "]}").string();
+  const std::string bad_models = std::string(SUIBOKU_TEST_DATA_DIR) + "/onnx/";
+  const std::string drawing =
+      std::string(SUIBOKU_MODELS_DIR) + "/simplifier_reference/96x128_input.png";
+
+  struct Case {
+    std::string args, named, what;
+  };
+  const std::vector<Case> cases = {
+      {"lines " + mesh("cut.off", sphere_off.substr(0, sphere_off.rfind('\n', sphere_off.size() / 2))),
+       "cut.off", "ends after"},
+      {"lines " + mesh("cut.ply", sphere_ply.substr(0, sphere_ply.size() / 2)), "cut.ply",
+       "truncated"},
+      {"info " + mesh("many.off", "OFF\n10000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "many.off",
+       "10000000 vertices"},
+      {"lines " + mesh("spin.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"), "spin.ply",
+       "end_header"},
+      {"lines " + fifo, "fifo.ply", "FIFO"},
+      {"lines " + mesh("beyond.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "beyond.off",
+       "refers to vertex 7, outside [0, 3)"},
+      {"lines " + mesh("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"),
+       "negative.off", "refers to vertex -1"},
+      {"lines " + mesh("far.off", "OFF\n3 1 0\n0 0 0\n1e38 0 0\n0 1 0\n3 0 1 2\n"), "far.off",
+       "beyond"},
+      {"lines " + dir.file("sphere.off").string() + " --svg " + dir.file("nodir/x.svg").string(),
+       "nodir/x.svg", "does not exist"},
+      {"preview " + p + " --svg " + dir.file("nodir/x.svg").string(), "nodir/x.svg",
+       "does not exist"},
+      {"preview " + overflowing, "overflow.suiboku: painting.paper.width_mm", "number overflow"},
+      {"plan " + one_point, "one_point.suiboku: strokes.items[0] (stroke", "at least 2 points"},
+      {"preview " + stray, "stray.suiboku: strokes.items[0]", "outside the 256x256 image"},
+      {"preview " + huge, "huge.suiboku: strokes.items[0]", "outside the 256x256 image"},
+      {"plan " + p + " --calibration " + cal_big, "big.json: safe_height_mm", "number overflow"},
+      {"plan " + p + " --calibration " + cal_flat, "flat.json: descent_table[2]", "increase"},
+      {"plan " + p + " --calibration " + cal_far, "far.json: light_ink.centre", "out of the arm"},
+      {"draw " + fly + " --port /dev/null", "fly.json: motions[0].action", "unknown action 'A_fly'"},
+      {"draw " + unversioned + " --port /dev/null", "unversioned.json: suiboku_program", "missing"},
+      {"simplify " + drawing + " --model " + bad_models + "three_channels_in.onnx",
+       "three_channels_in.onnx", "cannot run on a 1-channel"},
+      {"simplify " + drawing + " --model " + bad_models + "half_size.onnx", "half_size.onnx",
+       "output is 1x1x8x8"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = cli(c.args + (c.args.rfind("info", 0) == 0 || c.args.rfind("draw", 0) == 0
+                                       ? ""
+                                       : " -o " + out));
+    EXPECT_EQ(r.status, 1) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.named), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.what), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("json.exception"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+  }
+
+  // An output that is an input (by inode, here through a second name) is refused, input intact.
+  std::filesystem::create_hard_link(p, dir.file("same.suiboku"));
+  const std::string same = dir.file("same.suiboku").string();
+  const std::string project_text = read_text(p), mesh_text = read_text(dir.file("sphere.off"));
+  const std::string m = dir.file("sphere.off").string();
+  for (const std::string& args :
+       {"lines " + m + " -o " + m, "paint " + m + " --simplifier none -o " + m,
+        "preview " + p + " -o " + same, "plan " + p + " -o " + p}) {
+    const CliRun r = cli(args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("refusing to write: is the input file"), std::string::npos)
+        << args << "\n" << r.output;
+  }
+  EXPECT_EQ(read_text(p), project_text);
+  EXPECT_EQ(read_text(dir.file("sphere.off")), mesh_text);
 }

@@ -52,3 +52,49 @@ TEST(AtomicFile, WritesThroughSymlinksAndLeavesDevicesAlone) {
   EXPECT_EQ(std::string(buf), "through the pipe");
   ::close(reader);
 }
+
+TEST(AtomicWriteBatch, WritesAllOrNone) {
+  suiboku::test::TempDir dir;
+  const auto a = dir.file("a.txt"), b = dir.file("b.txt");
+  suiboku::write_file_atomically(a, "old a");
+  {
+    suiboku::AtomicWriteBatch batch;
+    suiboku::write_file_atomically(a, "new a");
+    suiboku::write_file_atomically(b, "new b");
+    EXPECT_EQ(suiboku::test::read_text(a), "old a");  // staged, not yet in place
+    EXPECT_FALSE(std::filesystem::exists(b));
+  }  // destroyed uncommitted: an error part-way
+  EXPECT_EQ(suiboku::test::read_text(a), "old a");
+  EXPECT_FALSE(std::filesystem::exists(b));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);  // no temps
+  {
+    suiboku::AtomicWriteBatch batch;
+    suiboku::write_file_atomically(a, "new a");
+    suiboku::write_file_atomically(b, "new b");
+    batch.commit();
+  }
+  EXPECT_EQ(suiboku::test::read_text(a), "new a");
+  EXPECT_EQ(suiboku::test::read_text(b), "new b");
+}
+
+TEST(CheckOutputPaths, RefusesInputsByInodeMissingFoldersAndRepeats) {
+  suiboku::test::TempDir dir;
+  const auto in = dir.write("m.off", "mesh");
+  std::filesystem::create_hard_link(in, dir.file("alias.off"));
+  const auto error = [&](std::vector<std::filesystem::path> outputs) -> std::string {
+    try {
+      suiboku::check_output_paths({in}, outputs);
+    } catch (const suiboku::Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error({in}).find("refusing to write: is the input file"), std::string::npos);
+  EXPECT_NE(error({dir.file("alias.off")}).find("is the input file"), std::string::npos);
+  EXPECT_NE(error({dir.path() / "." / "m.off"}).find("is the input file"), std::string::npos);
+  EXPECT_NE(error({dir.file("no/x.svg")}).find("folder"), std::string::npos);
+  EXPECT_NE(error({dir.file("o.png"), dir.file("o.png")}).find("another output"), std::string::npos);
+  EXPECT_NE(error({dir.path()}).find("is a directory"), std::string::npos);
+  EXPECT_EQ(error({dir.file("o.png"), dir.file("o.svg")}), "");
+  EXPECT_EQ(suiboku::test::read_text(in), "mesh");
+}

@@ -215,7 +215,7 @@ TEST(MeshErrors, MalformedPly) {
   TempDir dir;
   expect_error_naming(
       dir.write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n"),
-      "not a mesh assimp can read");
+      "element vertex: has a count but no properties");
 }
 
 TEST(MeshErrors, NoTriangles) {

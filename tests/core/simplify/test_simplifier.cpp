@@ -82,3 +82,14 @@ TEST(SimplifierErrors, MissingEmptyAndNonOnnxFilesNameThePath) {
   dir.write("badside.json", R"({"input_mean": 0.9, "input_std": 0.1, "threshold": 7})");
   expect_error_naming(dir.file("badside.onnx"), "threshold", "(0, 1)");
 }
+
+// Models of the wrong shape (tests/data/onnx/make_bad_models.py) are refused when loaded, by path
+// and what is wrong, never read past their output or painted as ink.
+TEST(SimplifierErrors, OutputShapeChannelsAndFinitenessAreChecked) {
+  const std::filesystem::path bad = SUIBOKU_TEST_DATA_DIR "/onnx";
+  expect_error_naming(bad / "half_size.onnx", "half_size.onnx", "1x1x8x8");
+  expect_error_naming(bad / "two_channels.onnx", "two_channels.onnx", "1x2x16x16");
+  expect_error_naming(bad / "not_finite.onnx", "not_finite.onnx", "not finite");
+  expect_error_naming(bad / "three_channels_in.onnx", "three_channels_in.onnx",
+                      "cannot run on a 1-channel");
+}

@@ -1,0 +1,125 @@
+#include "core/io/isolated_call.hpp"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <new>
+
+#include "core/base/error.hpp"
+
+namespace suiboku {
+namespace {
+
+void write_all(int fd, const std::string& bytes) {
+  const char* data = bytes.data();
+  std::size_t left = bytes.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;  // the parent gave up on us
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+// In the child: 'O' + result, or 'E' + message; never returns.
+[[noreturn]] void run_child(int fd, const std::function<std::string()>& work) {
+  std::string reply;
+  try {
+    reply = work();
+    reply.insert(reply.begin(), 'O');
+  } catch (const std::bad_alloc&) {
+    reply = "Eout of memory";
+  } catch (const std::exception& e) {
+    reply = std::string("E") + e.what();
+  } catch (...) {
+    reply = "Eunknown failure";
+  }
+  write_all(fd, reply);
+  ::close(fd);
+  ::_exit(0);
+}
+
+void kill_child(pid_t pid) {
+  ::kill(pid, SIGKILL);
+  while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+  }
+}
+
+// Reads the child's reply until EOF, polling `cancelled` and the clock.
+std::string read_reply(int fd, pid_t pid, const std::string& name, const std::string& what,
+                       const IsolatedCallOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(o.time_limit_s);
+  std::string reply;
+  char buffer[1 << 16];
+  for (;;) {
+    if (o.cancelled && o.cancelled()) {
+      kill_child(pid);
+      throw Cancelled();
+    }
+    if (Clock::now() > deadline) {
+      kill_child(pid);
+      throw file_error(name, what + " did not finish within " +
+                                 std::to_string(static_cast<int>(o.time_limit_s)) +
+                                 " s (malformed or far too large)");
+    }
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, 50);
+    if (ready < 0 && errno != EINTR) {
+      kill_child(pid);
+      throw file_error(name, std::string("cannot wait for ") + what + ": " + std::strerror(errno));
+    }
+    if (ready <= 0) continue;
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return reply;
+    reply.append(buffer, static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace
+
+std::string run_isolated(const std::function<std::string()>& work, const std::string& name,
+                         const std::string& what, const IsolatedCallOptions& options) {
+  int fds[2];
+  if (::pipe(fds) != 0)
+    throw file_error(name, std::string("cannot start ") + what + ": " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw file_error(name, std::string("cannot start ") + what + ": " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    run_child(fds[1], work);
+  }
+  ::close(fds[1]);
+  std::string reply;
+  try {
+    reply = read_reply(fds[0], pid, name, what, options);
+  } catch (...) {
+    ::close(fds[0]);
+    throw;
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw file_error(name, what + " crashed on this file (" + ::strsignal(WTERMSIG(status)) +
+                               "): it is malformed");
+  if (reply.empty() || (reply[0] != 'O' && reply[0] != 'E'))
+    throw file_error(name, what + " ended without an answer (exit status " +
+                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  if (reply[0] == 'E') throw Error(reply.substr(1));
+  return reply.substr(1);
+}
+
+}  // namespace suiboku

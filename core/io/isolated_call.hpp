@@ -1,0 +1,36 @@
+// Runs a function that may crash or hang on hostile input (a third-party file reader) in a
+// forked child process, so that the caller can abandon it safely: a crash becomes an Error, a
+// Cancel or a time limit kills the child within one poll interval (50 ms), and nothing the child
+// did to its memory reaches the caller. The child's result travels back as bytes over a pipe.
+//
+// Why a process, not a thread: a reader such as assimp cannot be interrupted, and a thread stuck
+// in it (or one that corrupted the heap) cannot be stopped or trusted; a child can be killed.
+// The child runs only the given function and _exit()s; after fork() in a multi-threaded caller it
+// must not need a lock another thread held, which holds for a self-contained reader (malloc is
+// fork-safe in glibc). Should it ever block, the time limit or Cancel still ends it.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace suiboku {
+
+// Thrown when `cancelled` returned true; not an Error: nothing is wrong with the input.
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
+struct IsolatedCallOptions {
+  std::function<bool()> cancelled;  // polled every 50 ms; true kills the child
+  double time_limit_s = 60.0;       // then the child is killed and an Error names `name`
+};
+
+// Returns what `work` returned in the child. An Error (or other exception) thrown there is
+// rethrown here as Error with its message; a crash or the time limit is an Error naming `name`
+// and `what` ("the mesh reader").
+std::string run_isolated(const std::function<std::string()>& work, const std::string& name,
+                         const std::string& what, const IsolatedCallOptions& options = {});
+
+}  // namespace suiboku

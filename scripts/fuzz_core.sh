@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Builds and runs the libFuzzer targets for core's file readers with clang (ASan + UBSan): the
+# mesh loader (PLY, OFF, OBJ, STL), the project, calibration and program parsers and the ONNX
+# model loading path. suiboku_core is built once with the sanitizers into $FUZZ_BUILD_DIR/core.
+#
+#   scripts/fuzz_core.sh [RUNS] [TARGET...]   (default 20000 runs each, every target;
+#                                              CI runs a bounded run, docs report long ones)
+#   targets: mesh_loader project calibration program simplifier
+#
+# Exits non-zero on any crash, sanitizer report, unexpected exception or failed round trip.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+runs=${1:-20000}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(mesh_loader project calibration program simplifier)
+out=${FUZZ_BUILD_DIR:-$root/build/fuzz}
+flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$out/core" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DSUIBOKU_BUILD_TESTS=OFF \
+  -DSUIBOKU_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+cmake --build "$out/core" --target suiboku_core >/dev/null
+libs="$out/core/core/libsuiboku_core.a -lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4)"
+
+declare -A source=(
+  [mesh_loader]=tests/core/mesh/fuzz_mesh_loader.cpp [project]=tests/core/pipeline/fuzz_project.cpp
+  [calibration]=tests/core/robot/fuzz_calibration.cpp [program]=tests/core/robot/fuzz_program.cpp
+  [simplifier]=tests/core/simplify/fuzz_simplifier.cpp)
+cli=${SUIBOKU_CLI:-$root/build/app/suiboku-cli}
+seeds=$(mktemp -d "${TMPDIR:-/tmp}/suiboku-fuzz-core.XXXXXX")
+trap 'rm -rf "$seeds"' EXIT
+/usr/bin/python3 "$root/tests/corpus/make_seeds.py" "$seeds" "$cli"
+for t in "${targets[@]}"; do
+  # shellcheck disable=SC2086
+  clang++ -std=c++20 $flags -fsanitize=fuzzer -I"$root" -isystem /usr/include/eigen3 \
+    -isystem /usr/include/opencv4 "$root/${source[$t]}" $libs -o "$out/fuzz_$t"
+  mkdir -p "$seeds/$t"
+  echo "== fuzz_$t: $runs runs"
+  # -rss_limit_mb: the forked mesh reader and OpenCV count; a leak still shows as a report.
+  status=0
+  ASAN_OPTIONS=detect_leaks=0 "$out/fuzz_$t" -runs="$runs" -seed=1 -max_len=65536 -timeout=20 \
+    -rss_limit_mb=4096 "$seeds/$t" >"$out/fuzz_$t.log" 2>&1 || status=$?
+  grep -E "^(#[0-9]+ +DONE|Done [0-9]+ runs|==[0-9]+==ERROR|SUMMARY)" "$out/fuzz_$t.log" || true
+  [ "$status" -eq 0 ] || { tail -n 40 "$out/fuzz_$t.log" >&2; echo "fuzz_$t: FINDING" >&2; exit 1; }
+done

@@ -1,0 +1,70 @@
+#include "core/io/isolated_call.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include "core/base/error.hpp"
+
+using namespace suiboku;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string error_of(const std::function<std::string()>& work, const IsolatedCallOptions& o = {}) {
+  try {
+    run_isolated(work, "f.ply", "the reader", o);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(IsolatedCall, ReturnsTheChildsBytes) {
+  const std::string big(1 << 20, 'x');  // larger than a pipe's buffer
+  EXPECT_EQ(run_isolated([&] { return big + std::string(1, '\0') + "end"; }, "f", "w"),
+            big + std::string(1, '\0') + "end");
+}
+
+TEST(IsolatedCall, ErrorsInTheChildKeepTheirMessage) {
+  EXPECT_EQ(error_of([]() -> std::string { throw file_error("f.ply", "bad header"); }),
+            "f.ply: bad header");
+}
+
+TEST(IsolatedCall, ACrashIsAnErrorNamingTheFile) {
+  const std::string msg = error_of([]() -> std::string {
+    std::raise(SIGSEGV);
+    return "";
+  });
+  EXPECT_EQ(msg.rfind("f.ply: the reader crashed", 0), 0u) << msg;
+}
+
+TEST(IsolatedCall, AHangEndsAtTheTimeLimit) {
+  IsolatedCallOptions o;
+  o.time_limit_s = 0.3;
+  const auto start = Clock::now();
+  const std::string msg = error_of(
+      []() -> std::string {
+        for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+      },
+      o);
+  EXPECT_LT(Clock::now() - start, std::chrono::seconds(2));
+  EXPECT_NE(msg.find("did not finish"), std::string::npos) << msg;
+}
+
+TEST(IsolatedCall, CancelReturnsWithinASecond) {
+  IsolatedCallOptions o;
+  const auto start = Clock::now();
+  o.cancelled = [&] { return Clock::now() - start > std::chrono::milliseconds(200); };
+  EXPECT_THROW(run_isolated(
+                   []() -> std::string {
+                     for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+                   },
+                   "f", "w", o),
+               Cancelled);
+  EXPECT_LT(Clock::now() - start, std::chrono::milliseconds(1200));
+}

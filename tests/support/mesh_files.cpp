@@ -1,0 +1,66 @@
+#include "tests/support/mesh_files.hpp"
+
+#include <cstdint>
+#include <sstream>
+#include <stdexcept>
+
+namespace suiboku::test {
+namespace {
+
+std::string ply_header(const Mesh& m, const char* format) {
+  std::ostringstream s;
+  s << "ply\nformat " << format << " 1.0\nelement vertex " << m.num_vertices()
+    << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << m.num_faces()
+    << "\nproperty list uchar int vertex_indices\nend_header\n";
+  return s.str();
+}
+
+std::string binary_ply(const Mesh& m) {
+  std::string out = ply_header(m, "binary_little_endian");
+  for (int v = 0; v < m.num_vertices(); ++v)
+    for (int k = 0; k < 3; ++k) {
+      const float x = m.V(v, k);
+      out.append(reinterpret_cast<const char*>(&x), 4);
+    }
+  for (int f = 0; f < m.num_faces(); ++f) {
+    out.push_back(3);
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t id = m.F(f, k);
+      out.append(reinterpret_cast<const char*>(&id), 4);
+    }
+  }
+  return out;
+}
+
+std::string stl(const Mesh& m) {
+  std::ostringstream s;
+  s << "solid mesh\n";
+  for (int f = 0; f < m.num_faces(); ++f) {
+    s << "facet normal " << m.FN.row(f) << "\nouter loop\n";
+    for (int k = 0; k < 3; ++k) s << "vertex " << m.V.row(m.F(f, k)) << '\n';
+    s << "endloop\nendfacet\n";
+  }
+  s << "endsolid mesh\n";
+  return s.str();
+}
+
+}  // namespace
+
+std::string mesh_file_text(const Mesh& m, const std::string& format) {
+  if (format == "ply-binary") return binary_ply(m);
+  if (format == "stl") return stl(m);
+  std::ostringstream s;
+  const bool obj = format == "obj";
+  if (format == "off")
+    s << "OFF\n" << m.num_vertices() << ' ' << m.num_faces() << " 0\n";
+  else if (format == "ply")
+    s << ply_header(m, "ascii");
+  else if (!obj)
+    throw std::invalid_argument("mesh_file_text: unknown format " + format);
+  for (int v = 0; v < m.num_vertices(); ++v) s << (obj ? "v " : "") << m.V.row(v) << '\n';
+  for (int f = 0; f < m.num_faces(); ++f)
+    s << (obj ? "f " : "3 ") << m.F.row(f).array() + (obj ? 1 : 0) << '\n';
+  return s.str();
+}
+
+}  // namespace suiboku::test

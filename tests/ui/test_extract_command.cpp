@@ -1,0 +1,131 @@
+// Issue 16's data-loss paths in the editor (QtTest, offscreen): Extract over edits is one undo
+// step that restores them exactly; the unsaved-changes prompt defaults to Cancel; a slow mesh
+// load is cancelled within a second and the window closes within two while it runs.
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <fstream>
+
+#include "core/strokes/stroke_edits.hpp"
+#include "tests/support/strokes.hpp"
+#include "ui/main_window.hpp"
+
+using namespace suiboku;
+using namespace suiboku::ui;
+
+namespace {
+
+Extraction painting(InkStyle ink, int count) {
+  Extraction e;
+  e.project.camera.width = 1024;
+  e.project.camera.height = 1024;
+  e.project.strokes = test::wavy_strokes(ink, count);
+  return e;
+}
+
+// A plain OBJ grid big enough that reading it takes assimp well over a second.
+QString slow_mesh(const QTemporaryDir& dir) {
+  const QString path = dir.filePath("slow.obj");
+  std::ofstream out(path.toStdString());
+  const int n = 1000;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      const int a = i * n + j + 1;
+      out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
+    }
+  return path;
+}
+
+}  // namespace
+
+class ExtractCommandTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_;
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("SuibokuTest");
+    QCoreApplication::setApplicationName("suiboku-test-extract");
+  }
+
+  void extractOverEditsIsOneStepThatUndoRestoresExactly() {
+    Document doc;
+    doc.set_extraction(painting(InkStyle::NoutanThick, 4));
+    doc.push_edit(edit_delete(doc.strokes(), {doc.strokes().strokes[1].id}));
+    doc.push_edit(edit_set_picked(doc.strokes(), {doc.strokes().strokes[0].id}, false));
+    const Project edited = doc.project();
+    const int steps = doc.undo_stack()->count();
+
+    doc.set_extraction(painting(InkStyle::Kasure, 6));
+    QCOMPARE(doc.strokes().strokes.size(), std::size_t{6});
+    QCOMPARE(doc.undo_stack()->count(), steps + 1);  // one step, the edits kept below it
+    doc.undo_stack()->undo();
+    QVERIFY(doc.strokes() == edited.strokes);
+    QCOMPARE(doc.project().camera.width, edited.camera.width);
+    doc.undo_stack()->undo();  // and the edit before it is still there to undo
+    QVERIFY(doc.strokes() != edited.strokes);
+    doc.undo_stack()->redo();
+    doc.undo_stack()->redo();
+    QCOMPARE(doc.strokes().strokes.size(), std::size_t{6});
+  }
+
+  void theUnsavedChangesPromptDefaultsToCancelAndKeepsTheWindow() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.document().set_extraction(painting(InkStyle::NoutanThick, 2));
+    QVERIFY(w.document().modified());
+    bool saw_cancel_default = false;
+    QTimer::singleShot(100, [&] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      QVERIFY(box != nullptr);
+      saw_cancel_default = box->defaultButton() == box->button(QMessageBox::Cancel);
+      QVERIFY(box->button(QMessageBox::Save) != nullptr);
+      QVERIFY(box->button(QMessageBox::Discard) != nullptr);
+      QTest::keyClick(box, Qt::Key_Return);  // what Ctrl+Q, Enter does
+    });
+    QVERIFY(!w.close());
+    QVERIFY(saw_cancel_default);
+    QVERIFY(w.isVisible());
+    QVERIFY(w.document().modified());
+  }
+
+  void cancellingASlowLoadReturnsWithinASecond() {
+    MainWindow w;
+    QSignalSpy cancelled(w.extract_job(), &ExtractJob::cancelled);
+    QVERIFY(w.open_path(slow_mesh(dir_), true));
+    QVERIFY(w.extract_job()->running());
+    QTest::qWait(300);  // inside the reader by now
+    QElapsedTimer t;
+    t.start();
+    w.extract_job()->cancel();
+    QVERIFY(cancelled.wait(5000));
+    QVERIFY2(t.elapsed() < 1000, qPrintable(QString::number(t.elapsed()) + " ms"));
+  }
+
+  void theWindowClosesWithinTwoSecondsDuringALoad() {
+    auto w = std::make_unique<MainWindow>();
+    w->show();
+    QVERIFY(w->open_path(slow_mesh(dir_), true));
+    QVERIFY(w->extract_job()->running());
+    QTest::qWait(300);
+    QElapsedTimer t;
+    t.start();
+    QVERIFY(w->close());  // nothing to save yet: no prompt
+    w.reset();            // the job is cancelled and joined here
+    QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed()) + " ms"));
+  }
+};
+
+QTEST_MAIN(ExtractCommandTest)
+#include "test_extract_command.moc"

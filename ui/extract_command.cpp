@@ -1,0 +1,8 @@
+#include "ui/extract_command.hpp"
+
+namespace suiboku::ui {
+
+ExtractCommand::ExtractCommand(Document& doc, Extraction before, Extraction after)
+    : QUndoCommand("Extract"), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+
+}  // namespace suiboku::ui
