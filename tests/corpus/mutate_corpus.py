@@ -9,6 +9,7 @@ any crash, hang or unnamed failure.
                                   [--limit SECONDS] [--keep DIR]
 """
 import argparse
+import concurrent.futures
 import os
 import random
 import re
@@ -21,7 +22,8 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXTREMES = [b"1e999", b"-1e999", b"1e308", b"-1e308", b"2147483648", b"-2147483649", b"-1", b"0",
             b"nan", b"inf", b"1e38", b"18446744073709551616", b"3.5", b"\"x\"", b"null", b"[]"]
-NUMBER = re.compile(rb"-?\d+(\.\d+)?([eE][-+]?\d+)?")
+# A number standing alone (not inside a JSON string such as a hash or a path).
+NUMBER = re.compile(rb"(?<=[\s\[,:])-?\d+(\.\d+)?([eE][-+]?\d+)?(?=[\s,\]}])")
 
 
 def mutate_bytes(data, rng):
@@ -49,13 +51,18 @@ def mutate_bytes(data, rng):
 
 
 def mutate_numbers(data, rng):
-    """One to three numbers (a count, an index, a coordinate) replaced by an extreme value."""
+    """One to three numbers (a count, an index, a coordinate) replaced by an extreme value or
+    scaled by a factor in [0.5, 1.5]."""
     spans = [m.span() for m in NUMBER.finditer(data)]
     if not spans:
         return mutate_bytes(data, rng)
     for _ in range(rng.randint(1, 3)):
         a, b = rng.choice(spans)
-        data = data[:a] + rng.choice(EXTREMES) + data[b:]
+        if rng.random() < 0.5:  # a plausible value: the input stays valid more often than not
+            value = ("%.6g" % (float(data[a:b]) * rng.uniform(0.5, 1.5))).encode()
+        else:
+            value = rng.choice(EXTREMES)
+        data = data[:a] + value + data[b:]
         spans = [m.span() for m in NUMBER.finditer(data)]
         if not spans:
             break
@@ -89,6 +96,7 @@ def main():
     ap.add_argument("--seed", type=int, default=16)
     ap.add_argument("--limit", type=float, default=10.0)
     ap.add_argument("--keep", help="keep the failing mutants here")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time")
     a = ap.parse_args()
     rng = random.Random(a.seed)
     work = tempfile.mkdtemp(prefix="suiboku-corpus-")
@@ -98,6 +106,20 @@ def main():
         meshes = sorted(os.listdir(os.path.join(work, "meshes")))
         projects = sorted(os.listdir(os.path.join(work, "projects")))
         out = os.path.join(work, "out.png")
+        # The unmutated seeds must pass every command, so a mutant's error is the mutation's.
+        for name in meshes:
+            path = os.path.join(work, "meshes", name)
+            for args in (["lines", path, "--size", "256", "-o", out], ["info", path]):
+                if run(a.cli, args, path, a.limit)[0] != "ok":
+                    print("seed fails: " + " ".join(args))
+                    return 1
+        for name in projects:
+            path = os.path.join(work, "projects", name)
+            for args in (["info", path], ["preview", path, "--dpi", "20", "-o", out],
+                         ["plan", path, "-o", os.path.join(work, "out.json")]):
+                if run(a.cli, args, path, a.limit)[0] != "ok":
+                    print("seed fails: " + " ".join(args))
+                    return 1
         jobs = []
         for i in range(a.meshes):
             name = meshes[i % len(meshes)]
@@ -115,10 +137,12 @@ def main():
                      (path, ["plan", path, "-o", os.path.join(work, "out.json")])]
         counts, bad, slowest = {}, [], (0.0, "")
         start = time.monotonic()
-        for path, args in jobs:
-            verdict, took = run(a.cli, args, path, a.limit)
+        with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+            verdicts = list(pool.map(lambda j: run(a.cli, j[1], j[0], a.limit), jobs))
+        for (path, args), (verdict, took) in zip(jobs, verdicts):
             kind = verdict.split(":")[0].split(" ")[0]
-            counts[kind] = counts.get(kind, 0) + 1
+            key = "%s %s" % (args[0], kind)
+            counts[key] = counts.get(key, 0) + 1
             slowest = max(slowest, (took, " ".join(args[:1] + [os.path.basename(path)])))
             if kind not in ("ok", "error"):
                 bad.append("%s: %s" % (" ".join(args), verdict))
@@ -126,8 +150,9 @@ def main():
                     os.makedirs(a.keep, exist_ok=True)
                     shutil.copy(path, a.keep)
         total = time.monotonic() - start
-        print("mutation corpus: %d meshes, %d projects, %d runs in %.0f s (seed %d): %s; "
-              "slowest %.2f s (%s)" % (a.meshes, a.projects, len(jobs), total, a.seed,
+        print("mutation corpus: %d meshes, %d projects, %d runs in %.0f s (seed %d, %d at a "
+              "time): %s; slowest %.2f s (%s)" % (a.meshes, a.projects, len(jobs), total, a.seed,
+                                       a.jobs,
                                        ", ".join("%s %d" % kv for kv in sorted(counts.items())),
                                        slowest[0], slowest[1]))
         for line in bad[:20]:
