@@ -11,7 +11,14 @@ target_compile_definitions(suiboku_test_support PUBLIC
   SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   SUIBOKU_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SUIBOKU_CLI="$<TARGET_FILE:suiboku-cli>"
-  SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>")
+  SUIBOKU_DOBOT_SIM="$<TARGET_FILE:dobot-sim>"
+  SUIBOKU_DOBOT_MITM="$<TARGET_FILE:dobot-mitm>")
+
+# The link's man-in-the-middle (byte drops, bit flips, held-back replies), independent of
+# dobot-sim's own faults: the end-to-end link tests and scripts/link_faults.sh run it.
+add_executable(dobot-mitm support/dobot_mitm.cpp)
+target_link_libraries(dobot-mitm PRIVATE suiboku_dobot)
+target_compile_options(dobot-mitm PRIVATE ${SUIBOKU_WARNINGS})
 
 if(SUIBOKU_BUILD_TESTS)
   # Mirrors core/: tests/core/STAGE/test_MODULE.cpp for core/STAGE/MODULE.hpp.
@@ -27,14 +34,14 @@ if(SUIBOKU_BUILD_TESTS)
   add_executable(suiboku_dobot_tests ${SUIBOKU_DOBOT_TEST_SOURCES})
   target_link_libraries(suiboku_dobot_tests PRIVATE suiboku_dobot suiboku_test_support
     GTest::gtest_main nlohmann_json::nlohmann_json)
-  add_dependencies(suiboku_dobot_tests dobot-sim)
+  add_dependencies(suiboku_dobot_tests dobot-sim dobot-mitm)
   target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(suiboku_cli_tests cli/test_cli.cpp)
   target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
-  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim)
+  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim dobot-mitm)
   gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
 
 
@@ -54,6 +61,17 @@ if(SUIBOKU_BUILD_TESTS)
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mutate_corpus.py $<TARGET_FILE:suiboku-cli>
     --meshes 200 --projects 200 --seed 16)
   set_tests_properties(mutation_corpus PROPERTIES TIMEOUT 180)
+
+  # CI checks the code's shape: every tracked source formatted, no production function over 80
+  # lines (the allow-list names the ones still waiting for their owners' split).
+  add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+  add_test(NAME function_length_check
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py
+      --root ${PROJECT_SOURCE_DIR} --allow ${PROJECT_SOURCE_DIR}/scripts/function_length_allow.txt
+      ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/dobot ${PROJECT_SOURCE_DIR}/ui
+      ${PROJECT_SOURCE_DIR}/app)
+  add_test(NAME function_length_check_self_test
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py --self-test)
 
   # The training script must not rot: a few iterations on a tiny generated set, in a temp dir.
   add_test(NAME simplifier_training_smoke
@@ -75,6 +93,7 @@ if(SUIBOKU_BUILD_TESTS)
     add_executable(${target} ${source})
     set_target_properties(${target} PROPERTIES AUTOMOC ON)
     target_link_libraries(${target} PRIVATE suiboku_ui suiboku_test_support Qt6::Test)
+    add_dependencies(${target} suiboku-cli)  # test_extract_job compares the CLI's project file
     target_compile_options(${target} PRIVATE ${SUIBOKU_WARNINGS})
     add_test(NAME ${target} COMMAND ${target})
     set_tests_properties(${target} PROPERTIES TIMEOUT 600

@@ -6,23 +6,15 @@
 
 namespace suiboku {
 
-PaintingFrame program_frame(const StrokeSet& set, const ProgramOptions& o) {
-  if (std::none_of(set.strokes.begin(), set.strokes.end(),
-                   [](const Stroke& s) { return s.picked; }))
-    throw Error("nothing to paint: no picked stroke");
-  if (o.image_width_px > 0 && o.image_height_px > 0)
-    return painting_frame(set, o.image_width_px, o.image_height_px);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-  for (const Stroke& s : set.strokes)
-    if (s.picked)
-      for (const Eigen::Vector2f& p : s.shape.points) {
-        lo = lo.cwiseMin(p.cast<double>());
-        hi = hi.cwiseMax(p.cast<double>());
-      }
-  PaintingFrame f{0.5 * (lo + hi), 0.5 * (hi - lo)};
-  const double longer = f.half_extent_px.maxCoeff();
-  if (!(longer > 0.0)) throw Error("nothing to paint: the picked strokes are a single point");
-  f.half_extent_px = f.half_extent_px.cwiseMax(Eigen::Vector2d::Constant(longer * 1e-3));
+PaintingFrame program_frame(const std::vector<Eigen::Vector2d>& samples, int width_px,
+                            int height_px) {
+  if (samples.empty()) throw Error("nothing to paint: no picked stroke");
+  if (width_px <= 0 || height_px <= 0) throw Error("the image to place on the paper is empty");
+  PaintingFrame f;
+  f.centre_px = {0.5 * width_px, 0.5 * height_px};
+  f.half_extent_px = f.centre_px;
+  for (const Eigen::Vector2d& p : samples)
+    f.half_extent_px = f.half_extent_px.cwiseMax((p - f.centre_px).cwiseAbs());
   return f;
 }
 

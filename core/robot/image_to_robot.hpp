@@ -1,8 +1,12 @@
-// The map phase of planning: where a painting's image pixels go on the calibrated sheet. The
-// frame (core/strokes/stroke_bounds.hpp) is the one the preview fits to its paper, so plan and
-// preview agree; with the paper's axis swap (x' = s(y − y_c) + x_o', y' = s(x − x_c) + y_o',
-// core/robot/robot_program.hpp's ImageToRobot) it is scaled to fill the sheet inside its margin.
+// The map phase of planning, for a painting whose image is known: where its pixels go on the
+// calibrated sheet. The frame is the preview's (core/strokes/stroke_bounds.hpp: centred on the
+// image's centre, the image's half size or a picked curve's reach past it), so plan and preview
+// place the painting alike and the scale never grows past the image's own fit: an 8 px line is
+// drawn at the image's scale, not stretched across the sheet. With the paper's axis swap
+// (x' = s(y − y_c) + x_o', y' = s(x − x_c) + y_o', ImageToRobot in robot_program.hpp).
 #pragma once
+
+#include <vector>
 
 #include "core/robot/calibration.hpp"
 #include "core/robot/robot_program.hpp"
@@ -10,11 +14,12 @@
 
 namespace suiboku {
 
-// The frame of a plan: the image's (painting_frame) when options.image_width_px/height_px are
-// set, as the CLI and the GUI set them from the project's camera; otherwise the picked strokes'
-// own bounding box (a thin one widened to its longer side). Throws Error when no stroke is
-// picked or the picked strokes are one point.
-PaintingFrame program_frame(const StrokeSet& strokes, const ProgramOptions& options);
+// The frame of a width × height image holding the fitted curves' samples (image pixels). The
+// preview takes the strokes' points instead; the two differ only where a curve fitted to a stroke
+// at the image's edge lies a fraction of a pixel farther out. Throws Error when there are no
+// samples (nothing picked).
+PaintingFrame program_frame(const std::vector<Eigen::Vector2d>& samples_px, int width_px,
+                            int height_px);
 
 // Throws Error when the calibration's margin leaves no room on the sheet.
 ImageToRobot fit_frame_to_robot(const PaintingFrame& frame, const Calibration& calibration);

@@ -1,11 +1,12 @@
+#include "core/robot/trapezoid.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
+#include <tuple>
+#include <vector>
 
 #include "core/base/error.hpp"
-#include "core/robot/stroke_order.hpp"
-#include "core/robot/trapezoid.hpp"
 
 using namespace suiboku;
 
@@ -39,31 +40,7 @@ TEST(Trapezoid, TimesMatchTheClosedFormAndAStepIntegration) {
   EXPECT_THROW(trapezoid(-1.0, 80.0, 400.0), Error);
 }
 
-TEST(StrokeOrder, TravelOrderCutsPenUpTravelByFortyPercentOnRandomSets) {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> pos(0.0, 200.0), ang(0.0, 6.283185), len(5.0, 40.0);
-  for (int trial = 0; trial < 10; ++trial) {
-    std::vector<StrokeEnds> strokes;
-    for (int i = 0; i < 60; ++i) {
-      const Eigen::Vector2d a(pos(rng), pos(rng));
-      const double t = ang(rng), l = len(rng);
-      strokes.push_back({a, a + l * Eigen::Vector2d(std::cos(t), std::sin(t))});
-    }
-    const Eigen::Vector2d home(100.0, -20.0);
-    const double artist = travel_length(strokes, artist_order(strokes.size()), home);
-    for (const bool keep : {false, true}) {
-      const auto order = travel_order(strokes, home, keep);
-      // A permutation, every stroke once; kept directions are kept.
-      std::vector<int> seen(strokes.size(), 0);
-      for (const auto& o : order) {
-        ++seen[o.index];
-        if (keep) {
-          EXPECT_FALSE(o.reversed);
-        }
-      }
-      for (const int c : seen) EXPECT_EQ(c, 1);
-      const double travel = travel_length(strokes, order, home);
-      EXPECT_LT(travel, 0.6 * artist) << "trial " << trial << " keep " << keep;
-    }
-  }
+TEST(Trapezoid, PeakSpeedIsTheCruiseOrTheTrianglesApex) {
+  EXPECT_DOUBLE_EQ(trapezoid(100.0, 80.0, 400.0).peak_speed(), 80.0);  // 100 ≥ 80²/400 = 16
+  EXPECT_NEAR(trapezoid(4.0, 80.0, 400.0).peak_speed(), std::sqrt(400.0 * 4.0), 1e-12);
 }
