@@ -41,7 +41,7 @@ void Document::mark_recovered(const std::filesystem::path& original) {
 
 void Document::set_extraction(Extraction e) {
   if (file_.empty()) unsaved_ = true;  // a saved project stays the file Extract re-extracts
-  undo_.push(new ExtractCommand(*this, {project_, layers_, vectorization_}, std::move(e)));
+  undo_.push(new ExtractCommand(*this, {project_, layers_, vectorization_, {}}, std::move(e)));
   emit file_changed();
 }
 

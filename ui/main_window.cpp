@@ -369,10 +369,9 @@ bool MainWindow::confirm_discard() {
   const int answer = box.exec();
   if (answer == QMessageBox::Discard) return true;
   if (answer != QMessageBox::Save) return false;
-  const QString path =
-      doc_.file().empty()
-          ? QFileDialog::getSaveFileName(this, "Save project", {}, "Suiboku (*.suiboku)")
-          : QString::fromStdString(doc_.file().string());
+  const QString path = doc_.file().empty() ? QFileDialog::getSaveFileName(this, "Save project", {},
+                                                                          "Suiboku (*.suiboku)")
+                                           : QString::fromStdString(doc_.file().string());
   return !path.isEmpty() && save_to(path);
 }
 

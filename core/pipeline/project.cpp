@@ -9,8 +9,8 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/file_hash.hpp"
 #include "core/io/json_fields.hpp"
-#include "core/strokes/stroke_bounds.hpp"
 #include "core/io/text_file.hpp"
+#include "core/strokes/stroke_bounds.hpp"
 #include "core/strokes/stroke_edits.hpp"
 #include "core/view/camera_io.hpp"
 

@@ -5,7 +5,8 @@ namespace suiboku {
 std::vector<BrushStroke> painting_strokes(const Project& p) {
   return brush_strokes(
       p.strokes,
-      fit_frame_to_paper(painting_frame(p.strokes, p.camera.width, p.camera.height), p.painting.paper),
+      fit_frame_to_paper(painting_frame(p.strokes, p.camera.width, p.camera.height),
+                         p.painting.paper),
       {}, p.painting.ink);
 }
 

@@ -28,7 +28,7 @@ Eigen::Vector3d read_xyz(const Fields& f, const std::string& key) {
 }
 
 // The actions the planner and the resume writer name (core/robot/robot_program.cpp, resume.cpp).
-const char* const kActions[] = {"A_tran", "A_dip", "A_scrape", "stroke",
+const char* const kActions[] = {"A_tran", "A_dip", "A_scrape",   "stroke",
                                 "lift",   "home",  "resume lift"};
 
 std::optional<MotionKind> parse_kind(const std::string& name) {

@@ -822,7 +822,8 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
   };
   nlohmann::json overflow = project;
   overflow["painting"]["paper"]["width_mm"] = "@@";
-  const std::string overflowing = dir.write("overflow.suiboku", with_raw(overflow, "1e999")).string();
+  const std::string overflowing =
+      dir.write("overflow.suiboku", with_raw(overflow, "1e999")).string();
   const std::string one_point = variant("one_point.suiboku", [](nlohmann::json& j) {
     auto& pts = j["strokes"]["items"][0]["points"];
     pts.erase(pts.begin() + 1, pts.end());
@@ -834,8 +835,8 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
     j["strokes"]["items"][0]["points"][0] = {1e308, 2147483648.0};
   });
 
-  const nlohmann::json calibration =
-      nlohmann::json::parse(read_text(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));
+  const nlohmann::json calibration = nlohmann::json::parse(
+      read_text(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));
   nlohmann::json cal_overflow = calibration;
   cal_overflow["safe_height_mm"] = "@@";
   const std::string cal_big = dir.write("big.json", with_raw(cal_overflow, "1e999")).string();
@@ -854,9 +855,9 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
       R"( "pen_up_travel_artist_order_mm": 0, "pen_up_travel_travel_order_mm": 0,)"
       R"( "estimated_time_s": 0, "scale_mm_per_px": 1}, "image_map": {"scale_mm_per_px": 1,)"
       R"( "centroid_px": [0, 0], "origin_mm": [0, 0]})";
-  const std::string fly =
-      dir.write("fly.json", "{\"suiboku_program\": 1, " + summary + ", \"motions\": [" + motion + "]}")
-          .string();
+  const std::string fly = dir.write("fly.json", "{\"suiboku_program\": 1, " + summary +
+                                                    ", \"motions\": [" + motion + "]}")
+                              .string();
   const std::string unversioned =
       dir.write("unversioned.json", "{" + summary + ", \"motions\": [" + motion + "]}").string();
   const std::string bad_models = std::string(SUIBOKU_TEST_DATA_DIR) + "/onnx/";
@@ -867,7 +868,8 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
     std::string args, named, what;
   };
   const std::vector<Case> cases = {
-      {"lines " + mesh("cut.off", sphere_off.substr(0, sphere_off.rfind('\n', sphere_off.size() / 2))),
+      {"lines " +
+           mesh("cut.off", sphere_off.substr(0, sphere_off.rfind('\n', sphere_off.size() / 2))),
        "cut.off", "ends after"},
       {"lines " + mesh("cut.ply", sphere_ply.substr(0, sphere_ply.size() / 2)), "cut.ply",
        "truncated"},
@@ -893,7 +895,8 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
       {"plan " + p + " --calibration " + cal_big, "big.json: safe_height_mm", "number overflow"},
       {"plan " + p + " --calibration " + cal_flat, "flat.json: descent_table[2]", "increase"},
       {"plan " + p + " --calibration " + cal_far, "far.json: light_ink.centre", "out of the arm"},
-      {"draw " + fly + " --port /dev/null", "fly.json: motions[0].action", "unknown action 'A_fly'"},
+      {"draw " + fly + " --port /dev/null", "fly.json: motions[0].action",
+       "unknown action 'A_fly'"},
       {"draw " + unversioned + " --port /dev/null", "unversioned.json: suiboku_program", "missing"},
       {"simplify " + drawing + " --model " + bad_models + "three_channels_in.onnx",
        "three_channels_in.onnx", "cannot run on a 1-channel"},
@@ -901,9 +904,9 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
        "output is 1x1x8x8"},
   };
   for (const Case& c : cases) {
-    const CliRun r = cli(c.args + (c.args.rfind("info", 0) == 0 || c.args.rfind("draw", 0) == 0
-                                       ? ""
-                                       : " -o " + out));
+    const CliRun r =
+        cli(c.args +
+            (c.args.rfind("info", 0) == 0 || c.args.rfind("draw", 0) == 0 ? "" : " -o " + out));
     EXPECT_EQ(r.status, 1) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.named), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.what), std::string::npos) << c.args << "\n" << r.output;
@@ -923,7 +926,8 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
     const CliRun r = cli(args);
     EXPECT_EQ(r.status, 1) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("refusing to write: is the input file"), std::string::npos)
-        << args << "\n" << r.output;
+        << args << "\n"
+        << r.output;
   }
   EXPECT_EQ(read_text(p), project_text);
   EXPECT_EQ(read_text(dir.file("sphere.off")), mesh_text);

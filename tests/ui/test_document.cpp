@@ -4,6 +4,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/base/error.hpp"
 #include "core/pipeline/extraction.hpp"
 #include "core/pipeline/resplit.hpp"
 #include "ui/document.hpp"

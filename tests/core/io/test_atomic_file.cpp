@@ -66,7 +66,9 @@ TEST(AtomicWriteBatch, WritesAllOrNone) {
   }  // destroyed uncommitted: an error part-way
   EXPECT_EQ(suiboku::test::read_text(a), "old a");
   EXPECT_FALSE(std::filesystem::exists(b));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 1);  // no temps
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
+                          std::filesystem::directory_iterator()),
+            1);  // no temps
   {
     suiboku::AtomicWriteBatch batch;
     suiboku::write_file_atomically(a, "new a");
@@ -93,7 +95,8 @@ TEST(CheckOutputPaths, RefusesInputsByInodeMissingFoldersAndRepeats) {
   EXPECT_NE(error({dir.file("alias.off")}).find("is the input file"), std::string::npos);
   EXPECT_NE(error({dir.path() / "." / "m.off"}).find("is the input file"), std::string::npos);
   EXPECT_NE(error({dir.file("no/x.svg")}).find("folder"), std::string::npos);
-  EXPECT_NE(error({dir.file("o.png"), dir.file("o.png")}).find("another output"), std::string::npos);
+  EXPECT_NE(error({dir.file("o.png"), dir.file("o.png")}).find("another output"),
+            std::string::npos);
   EXPECT_NE(error({dir.path()}).find("is a directory"), std::string::npos);
   EXPECT_EQ(error({dir.file("o.png"), dir.file("o.svg")}), "");
   EXPECT_EQ(suiboku::test::read_text(in), "mesh");

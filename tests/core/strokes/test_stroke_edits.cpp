@@ -41,8 +41,8 @@ void round_trip(const StrokeSet& before, const StrokeEdit& edit, Check check) {
   Project p;
   p.mesh_path = dir.file("mesh.ply");
   p.mesh_sha256 = std::string(64, 'a');
-  p.camera.width = 256;
-  p.camera.height = 256;
+  p.camera.width = 512;  // the strokes' image holds them all (core/strokes/stroke_bounds.hpp)
+  p.camera.height = 512;
   p.strokes = after;
   p.polylines = {line({1, 2}, {3, 4})};
   const auto file = dir.file("p.suiboku");
