@@ -294,8 +294,9 @@ TEST(Cli, PlanWritesAProgramAndRefusesAnUnsafeOne) {
   const CliRun f = cli("plan " + project.string() + " --calibration " + bad.string() + " -o " +
                        refused.string());
   EXPECT_EQ(f.status, 1) << f.output;
-  EXPECT_NE(f.output.find("unreachable"), std::string::npos) << f.output;
-  EXPECT_NE(f.output.find("stroke"), std::string::npos) << f.output;
+  // Named by the calibration's field when it is read, before any motion (issue 16).
+  EXPECT_NE(f.output.find("far.json: paper_rect"), std::string::npos) << f.output;
+  EXPECT_NE(f.output.find("out of the arm's reach"), std::string::npos) << f.output;
   EXPECT_FALSE(std::filesystem::exists(refused));
 }
 
