@@ -5,9 +5,9 @@
 namespace suiboku::cli {
 
 std::vector<Flag> camera_flags() {
-  return {{"--azimuth", true}, {"--elevation", true}, {"--distance", true},
-          {"--fov", true},     {"--margin", true},    {"--ortho", false},
-          {"--camera", true},  {"--size", true},      {"--save-camera", true}};
+  return {{"--azimuth", true},     {"--elevation", true}, {"--distance", true}, {"--fov", true},
+          {"--margin", true},      {"--ortho", false},    {"--camera", true},   {"--size", true},
+          {"--save-camera", true}, {"--up", true}};
 }
 
 ViewRequest view_request_from_arguments(const Arguments& args) {
@@ -16,7 +16,7 @@ ViewRequest view_request_from_arguments(const Arguments& args) {
     std::tie(r.width, r.height) = parse_size(*size, "--size");
   if (const auto file = args.value("--camera")) {
     for (const char* flag :
-         {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho"})
+         {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho", "--up"})
       if (args.has(flag)) throw UsageError(std::string(flag) + " cannot be combined with --camera");
     const CameraFile cf = load_camera_file(*file);
     r.orbit = cf.orbit;
@@ -37,6 +37,14 @@ ViewRequest view_request_from_arguments(const Arguments& args) {
   }
   view.fit_margin = args.number("--margin", 0.0, 0.45).value_or(view.fit_margin);
   if (args.has("--ortho")) view.projection = Projection::Orthographic;
+  const std::string up = args.value("--up").value_or("auto");
+  if (up == "auto") {
+    r.guess_up = true;  // from the mesh, in resolve_view
+  } else if (const auto axis = parse_up_axis(up)) {
+    view.up = *axis;
+  } else {
+    throw UsageError("--up: '" + up + "' is not one of auto, x, -x, y, -y, z, -z");
+  }
   r.orbit = view;
   return r;
 }

@@ -19,10 +19,12 @@ Resplit resplit(const Project& project, const Vectorization& vectorization, cons
     throw Error("re-split: the silhouette mask is not of the project camera's size");
   Resplit r;
   r.mu = mu;
-  r.polylines = vectorization.split(mu);
-  const std::vector<Region> regions =
-      classify_regions(r.polylines, mask, project.options.silhouette);
-  r.edit = edit_split(project.strokes, r.polylines, regions, split_defaults(project.options));
+  // The painter's lines, as `paint` makes them (core/pipeline/paint_pipeline.hpp).
+  RegionPolylines lines =
+      painter_polylines(vectorization, mu, mask,
+                        paper_mm_per_px(project.camera, project.painting.paper), project.options);
+  r.polylines = std::move(lines.polylines);
+  r.edit = edit_split(project.strokes, r.polylines, lines.regions, split_defaults(project.options));
   return r;
 }
 

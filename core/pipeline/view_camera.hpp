@@ -23,6 +23,9 @@ struct ViewRequest {
   double zoom = 1.0;
   int width = 1024, height = 1024;
   std::optional<Camera> camera;  // a fixed camera: used as is (its own size), no pan or zoom
+  // The orbit's up axis is guessed from the mesh (guess_up_axis, core/view/up_axis.hpp) rather
+  // than taken from `orbit`.
+  bool guess_up = false;
 };
 
 struct ViewChoice {

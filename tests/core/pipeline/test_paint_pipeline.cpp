@@ -2,10 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
 #include "core/base/error.hpp"
+#include "core/ink/brush_stroke.hpp"
+#include "core/ink/ink_painting.hpp"
+#include "core/lines/raster.hpp"
+#include "core/lines/visibility.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/strokes/painter_statistics.hpp"
 #include "core/view/silhouette.hpp"
 #include "tests/support/shapes.hpp"
 
@@ -55,13 +63,17 @@ TEST(PaintPipeline, PaintIsItsStagesInOrder) {
   const cv::Mat rough = rough_drawing(t.mesh, t.curv, t.camera, o.lines);
   EXPECT_EQ(cv::countNonZero(r.rough != rough), 0);
   EXPECT_EQ(cv::countNonZero(r.mask != silhouette_mask(t.mesh, t.camera)), 0);
-  const std::vector<Polyline2D> polylines = vectorize(r.simplified, o.vectorize);
-  ASSERT_FALSE(polylines.empty());
-  EXPECT_EQ(r.polylines, polylines);
-  ASSERT_EQ(r.regions.size(), polylines.size());
-  EXPECT_EQ(r.strokes.num_picked(), polylines.size());  // DefaultPick::All
+  const std::vector<Polyline2D> pieces = vectorize(r.simplified, o.vectorize);
+  ASSERT_FALSE(pieces.empty());
   ASSERT_TRUE(r.vectorization);
-  EXPECT_EQ(r.vectorization->split(o.vectorize.mu), polylines);
+  EXPECT_EQ(r.vectorization->split(o.vectorize.mu), pieces);
+  // The pieces as a painter's lines: joined, specks dropped.
+  const RegionPolylines lines = painter_polylines(*r.vectorization, o.vectorize.mu, r.mask,
+                                                  paper_mm_per_px(t.camera, o.paper), o);
+  ASSERT_FALSE(lines.polylines.empty());
+  EXPECT_EQ(r.polylines, lines.polylines);
+  EXPECT_EQ(r.regions, lines.regions);
+  EXPECT_EQ(r.strokes.num_picked(), lines.polylines.size());  // DefaultPick::All
 }
 
 TEST(PaintPipeline, HooksSeeTheStagesAndCanStopBeforeAny) {
@@ -77,4 +89,201 @@ TEST(PaintPipeline, HooksSeeTheStagesAndCanStopBeforeAny) {
   seen.clear();
   EXPECT_FALSE(paint(t.mesh, t.curv, t.camera, o, nullptr, hooks));
   EXPECT_EQ(seen.size(), 1u);
+}
+
+namespace {
+
+Camera default_camera(const Mesh& m) {
+  OrbitView view;
+  view.up = guess_up_axis(m);
+  return orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
+}
+
+// Longest run of consecutive pixels along the mask's outer contour that lie farther than
+// `tol` px from any ink of the drawing.
+int longest_gap_along_silhouette(const cv::Mat& mask, const cv::Mat& drawing, float tol) {
+  cv::Mat distance;
+  cv::distanceTransform(drawing >= 128, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  int longest = 0;
+  for (const auto& c : contours) {
+    int run = 0, first_run = -1;
+    for (const cv::Point& p : c) {
+      if (distance.at<float>(p) > tol) {
+        ++run;
+      } else {
+        if (first_run < 0) first_run = run;
+        longest = std::max(longest, run);
+        run = 0;
+      }
+    }
+    longest = std::max(longest, run + std::max(first_run, 0));  // a run across the start
+  }
+  return longest;
+}
+
+}  // namespace
+
+TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
+  for (const int levels : {1, 2, 3}) {  // 80, 320 and 1280 faces
+    const Mesh m = test::make_icosphere(levels, 1.0f);
+    const Curvature curv = compute_curvature(m);
+    const Camera cam = default_camera(m);
+    // The occluding contour itself: one closed polyline.
+    LineOptions oc;
+    oc.types = LineTypeSet{}.add(LineType::Contour);
+    const LineSet lines = extract_lines(m, curv, cam, oc);
+    ASSERT_EQ(lines.polylines.size(), 1u) << levels;
+    EXPECT_TRUE(lines.polylines[0].closed) << levels;
+  }
+  // And the painting's outline: one closed outside stroke. (On coarser spheres the smooth contour
+  // runs more than the silhouette tolerance, 3 px, inside the faceted mask, and parts of it count
+  // as inside.)
+  for (const int levels : {3, 4}) {
+    const Mesh m = test::make_icosphere(levels, 1.0f);
+    PaintOptions o;
+    o.simplifier = SimplifierMode::None;
+    const PaintResult r = paint(m, compute_curvature(m), default_camera(m), o, nullptr);
+    std::size_t outside = 0;
+    for (const Stroke& s : r.strokes.strokes)
+      if (s.region == Region::Outside) {
+        ++outside;
+        EXPECT_TRUE(s.shape.closed) << levels;
+        EXPECT_TRUE(s.picked);
+      }
+    EXPECT_EQ(outside, 1u) << levels;
+  }
+}
+
+TEST(PaintPipeline, AFacetedMeshDrawsItsSilhouetteEdgesWhenCreasesAreNotDrawn) {
+  const Mesh cube = test::make_cube(1.0f, 2);
+  OrbitView view;
+  view.azimuth_deg = 35.0;
+  view.elevation_deg = 25.0;
+  const Camera cam = orbit_camera(view, cube.center, cube.radius, cube.V, 512, 512);
+  LineOptions oc;
+  oc.types = LineTypeSet{}.add(LineType::Contour);
+  const LineSet lines = extract_lines(cube, compute_curvature(cube), cam, oc);
+  // The six silhouette edges of a cube seen from a corner, chained into one loop.
+  ASSERT_EQ(lines.polylines.size(), 1u);
+  EXPECT_TRUE(lines.polylines[0].closed);
+  EXPECT_EQ(lines.polylines[0].points.size(), 12u);  // 6 edges of 2 segments each
+}
+
+TEST(PaintPipeline, TheElephantsSilhouetteHasNoGapAtItsDefaultView) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "elephant.ply");
+  const Curvature curv = compute_curvature(m);
+  const Camera cam = default_camera(m);
+  const cv::Mat rough = rough_drawing(m, curv, cam, LineOptions{});
+  const cv::Mat mask = silhouette_mask(m, cam);
+  const int gap = longest_gap_along_silhouette(mask, rough, 2.0f);
+  RecordProperty("longest_gap_px", gap);
+  EXPECT_LE(gap, 2);
+}
+
+TEST(PaintPipeline, PainterPolylinesJoinTheOutlineAndDropSpecks) {
+  const Mesh m = test::make_icosphere(3, 1.0f);
+  const Camera cam = default_camera(m);
+  // A circle drawn broken in four with gaps of 5 px, and a speck inside.
+  cv::Mat drawing(1024, 1024, CV_8UC1, cv::Scalar(255));
+  const cv::Mat mask = silhouette_mask(m, cam);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  ASSERT_EQ(contours.size(), 1u);
+  const auto& c = contours[0];
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (i % (c.size() / 4) > 5) cv::circle(drawing, c[i], 1, 0, -1);
+  cv::circle(drawing, {512, 512}, 2, 0, -1);
+  const Vectorization v(drawing);
+  PaintOptions o;
+  const float mm_per_px = paper_mm_per_px(cam, o.paper);
+  EXPECT_NEAR(mm_per_px, 180.0f / 1024.0f, 1e-6);
+  ASSERT_GE(v.split(o.vectorize.mu).size(), 4u);
+  const RegionPolylines lines = painter_polylines(v, o.vectorize.mu, mask, mm_per_px, o);
+  ASSERT_EQ(lines.polylines.size(), 1u);
+  EXPECT_EQ(lines.regions[0], Region::Outside);
+  EXPECT_TRUE(lines.polylines[0].closed);
+}
+
+TEST(PaintPipeline, DefaultPaintOfTheBunnyIsAPaintersDrawing) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  const Curvature curv = compute_curvature(m);
+  const Camera cam = default_camera(m);
+  const Simplifier simplifier(std::filesystem::path(SUIBOKU_MODELS_DIR) / "simplifier.onnx");
+  const PaintOptions o;
+  const PaintResult r = paint(m, curv, cam, o, &simplifier);
+  const PainterStatistics st = painter_statistics(r.strokes, paper_mm_per_px(cam, o.paper));
+  RecordProperty("median_mm", std::to_string(st.median_mm));
+  EXPECT_GE(st.median_mm, 25.0f);
+  EXPECT_LE(st.short_share, 0.10f);
+  EXPECT_GE(st.inside, 3u);
+  EXPECT_EQ(st.side_by_side_pairs, 0u);
+  // Every stroke carries its strength in the rough drawing.
+  for (const Stroke& s : r.strokes.strokes) {
+    EXPECT_GE(s.salience, 0.0f);
+    EXPECT_LE(s.salience, 1.0f);
+  }
+}
+
+namespace {
+
+Stroke picked_line(std::vector<Eigen::Vector2f> corners, std::uint64_t id) {
+  Stroke s;
+  s.id = id;
+  s.picked = true;
+  s.style.ink = InkStyle::NoutanThick;
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    const Eigen::Vector2f a = corners[k - 1], b = corners[k];
+    const int n = static_cast<int>(std::ceil((b - a).norm()));
+    for (int i = k == 1 ? 0 : 1; i <= n; ++i)
+      s.shape.points.push_back(a + (static_cast<float>(i) / n) * (b - a));
+  }
+  return s;
+}
+
+// Darkest value (0 black) of any channel within `r` px of `p` (or anywhere when r < 0).
+int darkest(const cv::Mat& bgr, cv::Point p = {}, int r = -1) {
+  cv::Mat gray;
+  cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
+  cv::Rect box = r < 0 ? cv::Rect(0, 0, gray.cols, gray.rows)
+                       : cv::Rect(p.x - r, p.y - r, 2 * r + 1, 2 * r + 1) &
+                             cv::Rect(0, 0, gray.cols, gray.rows);
+  double lo = 0.0;
+  cv::minMaxLoc(gray(box), &lo);
+  return static_cast<int>(lo);
+}
+
+}  // namespace
+
+TEST(PaintPipeline, NoBlotWhereTwoPickedStrokesMeet) {
+  // End to end at a corner, and a stem ending on a bar (a T), on a 512² image of the default
+  // sheet.
+  const ImageToPaper to_paper = fit_image_to_paper(512, 512, PaperLayout{});
+  PaintingOptions po;
+  po.dpi = 100.0f;
+  const float px_per_image_px = to_paper.scale_mm_per_px * po.dpi / 25.4f;
+  for (const auto& [first, second, joint] :
+       {std::tuple{picked_line({{100, 300}, {250, 300}}, 1),
+                   picked_line({{250, 300}, {250, 150}}, 2), Eigen::Vector2f(250, 300)},
+        std::tuple{picked_line({{100, 300}, {400, 300}}, 1),
+                   picked_line({{250, 300}, {250, 150}}, 2), Eigen::Vector2f(250, 300)}}) {
+    StrokeSet both, one, other;
+    both.strokes = {first, second};
+    one.strokes = {first};
+    other.strokes = {second};
+    const int body = std::min(darkest(render_painting(brush_strokes(one, to_paper), po)),
+                              darkest(render_painting(brush_strokes(other, to_paper), po)));
+    const Eigen::Vector2f j = to_paper.map(joint) * po.dpi / 25.4f;
+    const cv::Point at(static_cast<int>(j.x()), static_cast<int>(j.y()));
+    const int r = static_cast<int>(std::ceil(12.0f * px_per_image_px));
+    const cv::Mat painting = render_painting(brush_strokes(both, to_paper), po);
+    EXPECT_GE(darkest(painting, at, r), body - 2);
+    // The joint is still inked, and the old overlap did make a blot.
+    EXPECT_LT(darkest(painting, at, 2), 200);
+    BrushOptions overlap;
+    overlap.clear_joints = false;
+    EXPECT_LT(darkest(render_painting(brush_strokes(both, to_paper, overlap), po), at, r),
+              body - 10);
+  }
 }
