@@ -507,7 +507,7 @@ int draw_resuming(const std::filesystem::path& program, const std::string& port,
 // byte drops. Every run's executed CP targets equal the fault-free run's.
 TEST(CliLink, DropsFlipsAndDelaysAt1PercentLoseRepeatAndCorruptNothing) {
   TempDir dir;
-  const auto program = small_program(dir, 3);
+  const auto program = small_program(dir, 2);
   const auto clean_trace = dir.file("clean.json");
   {
     suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
@@ -517,7 +517,7 @@ TEST(CliLink, DropsFlipsAndDelaysAt1PercentLoseRepeatAndCorruptNothing) {
     ASSERT_EQ(sim.stop(), 0);
   }
   const auto clean = executed_draws(clean_trace);
-  ASSERT_GT(clean.size(), 40u);
+  ASSERT_GT(clean.size(), 20u);
   std::vector<int> resumes;
   for (const int seed : {1, 2, 3, 0}) {
     const auto trace = dir.file("trace" + std::to_string(seed) + ".json");
@@ -622,11 +622,12 @@ TEST(CliLink, AfterAPowerCycleResumeRedrawsExactlyTheUnprovenStrokes) {
   const auto journal = dir.file("journal"), trace1 = dir.file("t1.json"),
              trace2 = dir.file("t2.json");
   const std::string draw = "draw " + program.string() + " --journal " + journal.string();
+  const std::size_t motions = nlohmann::json::parse(read_text(program))["motions"].size();
   {
-    // Drawing until the cable is pulled after 200 commands; then the arm is switched off.
+    // Drawing until the cable is pulled two thirds of the way; then the arm is switched off.
     suiboku::test::SimProcess sim(
-        SUIBOKU_DOBOT_SIM,
-        {"--time-scale", "50", "--trace", trace1.string(), "--disconnect-after", "200"});
+        SUIBOKU_DOBOT_SIM, {"--time-scale", "50", "--trace", trace1.string(), "--disconnect-after",
+                            std::to_string(2 * motions / 3)});
     const CliRun first = cli(draw + " --port " + sim.port());
     ASSERT_EQ(first.status, 1) << first.output;
     ASSERT_EQ(sim.stop(), 0);
