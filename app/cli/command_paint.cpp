@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
+#include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
 #include "core/pipeline/extraction.hpp"
@@ -68,6 +69,8 @@ int run_paint(int argc, char** argv) {
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("paint needs exactly one MESH file");
   const std::string out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--rough", "--simplified", "--preview", "--save-camera"},
+                         {"--camera", "--model"});
 
   ExtractRequest request;
   request.mesh_path = args.positional()[0];
@@ -83,6 +86,7 @@ int run_paint(int argc, char** argv) {
   if (const auto p = args.value("--simplified")) write_png(*p, e.layers.simplified);
   if (const auto p = args.value("--preview")) write_png(*p, picks_preview(project));
   save_project(out, project);
+  outputs.commit();
 
   std::size_t outside = 0;
   for (const Region r : e.regions) outside += r == Region::Outside;

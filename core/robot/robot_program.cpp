@@ -8,6 +8,7 @@
 
 #include "core/base/error.hpp"
 #include "core/ink/brush_model.hpp"
+#include "core/robot/image_to_robot.hpp"
 #include "core/robot/stroke_order.hpp"
 #include "core/robot/trapezoid.hpp"
 #include "core/strokes/thickness.hpp"
@@ -204,7 +205,9 @@ MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& 
   for (const FittedStroke& f : fitted)
     all.insert(all.end(), f.fit.samples.begin(), f.fit.samples.end());
   MappedStrokes mapped;
-  mapped.map = fit_image_to_robot(all, c);
+  mapped.map = o.image_width_px > 0 && o.image_height_px > 0
+                   ? fit_frame_to_robot(program_frame(all, o.image_width_px, o.image_height_px), c)
+                   : fit_image_to_robot(all, c);
   const ImageToRobot& map = mapped.map;
   const DescentFit descent = fit_descent(c.descent_table);
   for (FittedStroke& f : fitted) {

@@ -55,6 +55,10 @@ struct ProgramOptions {
   double scrape_keep = 0.85;    // share of the ink a scrape leaves (core/ink/brush_model.hpp)
   int resume_overlap_samples = 3;
   InkOptions ink;
+  // The strokes' image (the project's camera: core/pipeline/project_program.hpp sets it), so that
+  // the plan maps it to the sheet as the preview maps it to its paper and the scale never grows
+  // past the image's own fit (core/robot/image_to_robot.hpp); 0: the strokes' own extent.
+  int image_width_px = 0, image_height_px = 0;
 };
 
 struct ProgramSummary {
@@ -84,6 +88,9 @@ struct RobotProgram {
   ImageToRobot image_map;  // where the strokes' image pixels went
 };
 
+// Without an image (ProgramOptions::image_width_px 0): centred on the points' centroid, scaled so
+// the farthest reaches the sheet's margin. With one, map_to_robot uses fit_frame_to_robot
+// (core/robot/image_to_robot.hpp), the preview's frame.
 ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& points_px,
                                 const Calibration& c);
 
