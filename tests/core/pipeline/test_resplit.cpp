@@ -47,7 +47,9 @@ TEST(Resplit, GivesThePolylinesOfTheNewMuAndAnEditToThem) {
   const Project p = project_at(d, v, 400.0f);
   const Resplit r = resplit(p, v, d.mask, 40.0f);
   EXPECT_EQ(r.mu, 40.0f);
-  EXPECT_EQ(r.polylines, v.split(40.0f));
+  EXPECT_EQ(r.polylines, painter_polylines(v, 40.0f, d.mask,
+                                           paper_mm_per_px(p.camera, p.painting.paper), p.options)
+                             .polylines);             // the painter's lines, as paint() makes them
   EXPECT_GT(r.polylines.size(), p.polylines.size());  // a smaller μ splits at more corners
   // Applied, the vectorized strokes are the new polylines, in order; nothing of `p` changed.
   StrokeSet s = p.strokes;
