@@ -255,7 +255,9 @@ void RobotPanel::show_progress(const dobot::DrawProgress& p, int done, int strok
   const Eigen::Vector2f px = program_->image_map.unmap(arm.head<2>()).cast<float>();
   const Project& pr = doc_.project();
   const Eigen::Vector2f mm =
-      fit_image_to_paper(pr.camera.width, pr.camera.height, pr.painting.paper).map(px);
+      fit_frame_to_paper(painting_frame(pr.strokes, pr.camera.width, pr.camera.height),
+                         pr.painting.paper)
+          .map(px);
   preview_.set_arm(QPointF(mm.x(), mm.y()));
 }
 

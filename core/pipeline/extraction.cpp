@@ -31,7 +31,15 @@ std::optional<Extraction> extract(const ExtractRequest& r, const StageHooks& hoo
   if (r.options.simplifier == SimplifierMode::Neural)
     simplifier = std::make_unique<Simplifier>(r.model_path);  // fails fast, never a fallback
   if (!hooks.next(2, "loading the mesh")) return std::nullopt;
-  auto mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path));
+  // The reader runs in a child process that a cancel kills within 50 ms (mesh_io.hpp).
+  MeshLoadOptions load;
+  load.cancelled = hooks.cancelled;
+  std::shared_ptr<const Mesh> mesh;
+  try {
+    mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path, nullptr, load));
+  } catch (const Cancelled&) {
+    return std::nullopt;
+  }
   if (!hooks.next(10, "curvature")) return std::nullopt;
   const Curvature curv = compute_curvature(*mesh);
   const ViewChoice view = resolve_view(*mesh, r.view);
