@@ -43,7 +43,6 @@ TEST(Extraction, EqualsTheStagesRunOneByOne) {
   const Camera camera = orbit_camera(*r.view.orbit, mesh.center, mesh.radius, mesh.V, 256, 256);
   const cv::Mat rough = rough_drawing(mesh, curv, camera, r.options.lines);
   const cv::Mat binary = rough >= 128;
-<<<<<<< HEAD
   // The painter's lines of the vectorization, and their strokes (core/pipeline/paint_pipeline.hpp).
   PaintOptions o = r.options;
   o.paper = r.painting.paper;
@@ -54,15 +53,6 @@ TEST(Extraction, EqualsTheStagesRunOneByOne) {
   const std::vector<Polyline2D>& polylines = lines.polylines;
   const std::vector<Region>& regions = lines.regions;
   const StrokeSet strokes = painter_strokes(lines, rough, mm_per_px, o);
-=======
-  const Vectorization v(binary, r.options.vectorize);
-  const float mm_per_px = paper_mm_per_px(camera, r.options.paper);
-  const RegionPolylines lines = painter_polylines(
-      v, r.options.vectorize.mu, silhouette_mask(mesh, camera), mm_per_px, r.options);
-  const std::vector<Polyline2D>& polylines = lines.polylines;
-  const std::vector<Region>& regions = lines.regions;
-  const StrokeSet strokes = painter_strokes(lines, rough, mm_per_px, r.options);
->>>>>>> refactor
 
   const Project& p = e->project;
   EXPECT_EQ(p.camera.world_to_camera, camera.world_to_camera);
@@ -81,12 +71,8 @@ TEST(Extraction, EqualsTheStagesRunOneByOne) {
   ASSERT_TRUE(e->layers.mesh);
   EXPECT_EQ(e->layers.mesh->F.rows(), mesh.F.rows());
   ASSERT_TRUE(e->vectorization);
-<<<<<<< HEAD
   EXPECT_EQ(e->vectorization->split(r.options.vectorize.mu),
             vectorize(binary, r.options.vectorize));
-=======
-  EXPECT_EQ(e->vectorization->split(r.options.vectorize.mu), v.split(r.options.vectorize.mu));
->>>>>>> refactor
 }
 
 TEST(Extraction, ReportsEachStageAndStopsWhenCancelled) {
