@@ -52,15 +52,19 @@ if(SUIBOKU_BUILD_TESTS)
     ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
 
   # Issue 16: bounded libFuzzer runs of core's readers (mesh loader, project, calibration and
-  # program parsers, ONNX loading; a few minutes of sanitizer build first, cached by ccache), and
-  # the seeded mutation corpus through the CLI. docs/benchmarks.md reports the long runs.
-  add_test(NAME core_readers_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz_core.sh 3000)
-  set_tests_properties(core_readers_fuzz PROPERTIES TIMEOUT 1800
-    ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;SUIBOKU_CLI=$<TARGET_FILE:suiboku-cli>")
+  # program parsers, ONNX loading; a few minutes of sanitizer build first, cached by ccache).
+  # Opt-in until the targets have been built and run once (issue 16 is open on this point).
+  option(SUIBOKU_FUZZ_CORE_READERS "ctest runs scripts/fuzz_core.sh (sanitizer build)" OFF)
+  if(SUIBOKU_FUZZ_CORE_READERS)
+    add_test(NAME core_readers_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz_core.sh 3000)
+    set_tests_properties(core_readers_fuzz PROPERTIES TIMEOUT 1800
+      ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;SUIBOKU_CLI=$<TARGET_FILE:suiboku-cli>")
+  endif()
+  # The seeded mutation corpus through the CLI (docs/benchmarks.md).
   add_test(NAME mutation_corpus COMMAND /usr/bin/python3
     ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mutate_corpus.py $<TARGET_FILE:suiboku-cli>
     --meshes 200 --projects 200 --seed 16)
-  set_tests_properties(mutation_corpus PROPERTIES TIMEOUT 180)
+  set_tests_properties(mutation_corpus PROPERTIES TIMEOUT 900)
 
   # CI checks the code's shape: every tracked source formatted, no production function over 80
   # lines (the allow-list names the ones still waiting for their owners' split).

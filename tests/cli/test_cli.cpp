@@ -375,7 +375,9 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
   const CliRun refused =
       cli("draw " + project.string() + " --calibration " + far.string() + " --port " + sim2.port());
   EXPECT_EQ(refused.status, 1) << refused.output;
-  EXPECT_NE(refused.output.find("unreachable"), std::string::npos) << refused.output;
+  // Refused when the calibration is read, naming its field, before any byte reaches the port.
+  EXPECT_NE(refused.output.find("far.json: paper_rect"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("out of the arm's reach"), std::string::npos) << refused.output;
   ASSERT_EQ(sim2.stop(), 0);
   EXPECT_TRUE(nlohmann::json::parse(read_text(trace2))["commands"].empty());
 }
