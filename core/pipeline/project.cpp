@@ -95,7 +95,9 @@ StrokeStyle read_style(const Fields& f, const std::string& ink_key) {
 }
 
 Thickness read_thickness(const Fields& f) {
-  Thickness t{f.real("t_min", 0.01, 1000.0), f.real("t_max", 0.01, 1000.0)};
+  // The widths the stroke panel offers (core/strokes/strokes.hpp): a wider stroke is no brush's.
+  Thickness t{f.real("t_min", kTMinRange.min, kTMinRange.max),
+              f.real("t_max", kTMaxRange.min, kTMaxRange.max)};
   if (t.t_min > t.t_max) throw f.error("t_min", "must not exceed t_max");
   return t;
 }
