@@ -9,12 +9,10 @@
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
-#include "core/lines/lines.hpp"
 #include "core/lines/lines_io.hpp"
 #include "core/lines/raster.hpp"
-#include "core/lines/visibility.hpp"
-#include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh_io.hpp"
+#include "core/pipeline/line_drawing.hpp"
 
 namespace suiboku::cli {
 namespace {
@@ -65,8 +63,8 @@ int run_lines(int argc, char** argv) {
   const std::string mesh_path = args.positional()[0];
   const Mesh mesh = load_mesh(mesh_path);
   const Camera camera = camera_from_arguments(args, mesh);
-  const Curvature curv = compute_curvature(mesh);
-  const LineSet lines = extract_visible_lines(mesh, curv, camera, options);
+  const LineDrawing drawing = line_drawing(mesh, camera, options);
+  const LineSet& lines = drawing.lines;
 
   RasterOptions raster;
   raster.draw_hidden = args.has("--hidden");
@@ -74,7 +72,7 @@ int run_lines(int argc, char** argv) {
   if (const auto svg = args.value("--svg"))
     save_lines_svg(*svg, lines, camera.width, camera.height, raster);
   if (const auto json = args.value("--json"))
-    save_lines_json(*json, lines, camera, {mesh_path, curv.feature_size});
+    save_lines_json(*json, lines, camera, {mesh_path, drawing.curvature.feature_size});
 
   outputs.commit();
   std::array<int, kLineTypeCount> count{};

@@ -11,6 +11,7 @@
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
+#include "core/base/error.hpp"
 #include "core/ink/brush_stroke.hpp"
 #include "core/ink/ink_painting.hpp"
 #include "core/io/atomic_file.hpp"
@@ -18,6 +19,19 @@
 #include "core/robot/robot_paper.hpp"
 
 namespace suiboku::cli {
+namespace {
+
+// plan_program's errors name the stroke or motion; the user also needs the project's name.
+RobotProgram plan_for_project(const std::string& project_file, const PlanInputs& in,
+                              const ProgramOptions& options) {
+  try {
+    return plan_program(in.project.project.strokes, in.calibration, options);
+  } catch (const Error& e) {
+    throw file_error(project_file, e.what());
+  }
+}
+
+}  // namespace
 
 int run_plan(int argc, char** argv) {
   std::vector<Flag> flags = plan_flags();
@@ -30,7 +44,7 @@ int run_plan(int argc, char** argv) {
   const Calibration& calibration = in.calibration;
   const ProgramOptions& options = in.options;
   const LoadedProject& loaded = in.project;
-  const RobotProgram program = plan_program(loaded.project.strokes, calibration, options);
+  const RobotProgram program = plan_for_project(args.positional()[0], in, options);
   write_file_atomically(out, program_to_json(program));
   if (const auto preview = args.value("--preview")) {
     PaintingOptions po;
@@ -50,8 +64,7 @@ int run_plan(int argc, char** argv) {
   ProgramOptions naive_options = options;
   naive_options.artist_order = true;
   naive_options.dip_every_stroke = true;
-  const ProgramSummary naive =
-      plan_program(loaded.project.strokes, calibration, naive_options).summary;
+  const ProgramSummary naive = plan_for_project(args.positional()[0], in, naive_options).summary;
   const ProgramSummary& s = program.summary;
   std::cout << "wrote " << out << ": " << s.strokes << " strokes, " << s.dips << " dips, drawn "
             << s.drawn_mm << " mm, travel " << s.travel_mm << " mm (pen-up: artist order "

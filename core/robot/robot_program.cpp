@@ -199,6 +199,24 @@ std::vector<FittedStroke> fit_picked_strokes(const StrokeSet& set, const Program
   return fitted;
 }
 
+// Refuses, before sampling, a painting whose drawn length on the sheet would make the program
+// unbounded (kMaxStrokeDrawnMm, kMaxProgramDrawnMm).
+void check_drawn_length(const std::vector<FittedStroke>& fitted, double mm_per_px) {
+  double total_mm = 0.0;
+  for (const FittedStroke& f : fitted) {
+    const double mm = arc_length(f.fit.spline) * mm_per_px;
+    if (!(mm <= kMaxStrokeDrawnMm))
+      throw Error("stroke " + std::to_string(f.id) + ": " + std::to_string(std::lround(mm)) +
+                  " mm long on the sheet; a stroke may be at most " +
+                  std::to_string(std::lround(kMaxStrokeDrawnMm)) + " mm");
+    total_mm += mm;
+  }
+  if (!(total_mm <= kMaxProgramDrawnMm))
+    throw Error("the picked strokes are " + std::to_string(std::lround(total_mm)) +
+                " mm long in all on the sheet; a program may draw at most " +
+                std::to_string(std::lround(kMaxProgramDrawnMm)) + " mm");
+}
+
 MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& c,
                            const PaperPlane& plane, const ProgramOptions& o) {
   std::vector<Eigen::Vector2d> all;
@@ -209,6 +227,7 @@ MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& 
                    ? fit_frame_to_robot(program_frame(all, o.image_width_px, o.image_height_px), c)
                    : fit_image_to_robot(all, c);
   const ImageToRobot& map = mapped.map;
+  check_drawn_length(fitted, map.s);
   const DescentFit descent = fit_descent(c.descent_table);
   for (FittedStroke& f : fitted) {
     // Robot samples every sample_step_mm along the fitted curve: dense enough to follow it, sparse

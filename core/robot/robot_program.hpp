@@ -19,7 +19,9 @@
 // Safety: every target is checked before the program is returned — reachable within the joint
 // limits, on the paper (strokes) or inside an ink stone (dips) or at the safe plane (travel), and
 // never below the lowest allowed brush height. A program that fails is refused whole: Error names
-// the stroke and the point.
+// the stroke and the point. Before any robot sample is made, the drawn length on the sheet is held
+// to kMaxStrokeDrawnMm per stroke and kMaxProgramDrawnMm in all (20000 strokes zigzagging across
+// the image would otherwise be sampled every millimetre into hundreds of millions of moves).
 #pragma once
 
 #include <string>
@@ -32,6 +34,9 @@
 #include "core/strokes/strokes.hpp"
 
 namespace suiboku {
+
+inline constexpr double kMaxStrokeDrawnMm = 5000.0;     // 5 m: 25 widths of an A4 sheet
+inline constexpr double kMaxProgramDrawnMm = 200000.0;  // 200 m: hours of drawing
 
 enum class MotionKind : std::uint8_t { Travel, Lower, Draw, Lift, Dip, Scrape, Dwell };
 std::string_view motion_kind_name(MotionKind k);

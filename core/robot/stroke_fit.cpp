@@ -262,18 +262,37 @@ StrokeFit fit_stroke(const Polyline2D& shape, const Thickness& thickness,
   return fit;
 }
 
-std::vector<Eigen::Vector2d> sample_by_arc_length(const BSpline2& c, double step) {
-  // Dense table of (t, s), then invert.
+namespace {
+
+// (t, s) at a dense set of parameters: s the arc length from t = 0.
+struct ArcLengthTable {
+  std::vector<double> ts, ss;
+};
+
+ArcLengthTable arc_length_table(const BSpline2& c) {
   const int dense = std::max(64, 32 * static_cast<int>(c.control.size()));
-  std::vector<double> ts(static_cast<std::size_t>(dense) + 1), ss(ts.size(), 0.0);
+  ArcLengthTable table{std::vector<double>(static_cast<std::size_t>(dense) + 1), {}};
+  table.ss.assign(table.ts.size(), 0.0);
   Eigen::Vector2d prev = c.at(0.0);
-  for (int i = 0; i <= dense; ++i) {
-    ts[static_cast<std::size_t>(i)] = static_cast<double>(i) / dense;
-    const Eigen::Vector2d p = c.at(ts[static_cast<std::size_t>(i)]);
-    if (i > 0)
-      ss[static_cast<std::size_t>(i)] = ss[static_cast<std::size_t>(i - 1)] + (p - prev).norm();
+  for (std::size_t i = 0; i < table.ts.size(); ++i) {
+    table.ts[i] = static_cast<double>(i) / dense;
+    const Eigen::Vector2d p = c.at(table.ts[i]);
+    if (i > 0) table.ss[i] = table.ss[i - 1] + (p - prev).norm();
     prev = p;
   }
+  return table;
+}
+
+}  // namespace
+
+double arc_length(const BSpline2& c) {
+  return arc_length_table(c).ss.back();
+}
+
+std::vector<Eigen::Vector2d> sample_by_arc_length(const BSpline2& c, double step) {
+  const ArcLengthTable table = arc_length_table(c);  // dense (t, s), then inverted
+  const std::vector<double>& ts = table.ts;
+  const std::vector<double>& ss = table.ss;
   const double total = ss.back();
   std::vector<Eigen::Vector2d> out;
   const int n = std::max(1, static_cast<int>(std::ceil(total / step)));

@@ -64,6 +64,10 @@ struct CurveDistance {
 };
 CurveDistance curve_distance(const BSpline2& curve, const std::vector<Eigen::Vector2d>& points);
 
+// The curve's arc length, from the dense table sample_by_arc_length walks (32 evaluations per
+// control point): what sampling it will cover, known before any sample is made.
+double arc_length(const BSpline2& curve);
+
 // Samples every `step` along the curve's arc length (end point included).
 std::vector<Eigen::Vector2d> sample_by_arc_length(const BSpline2& curve, double step);
 

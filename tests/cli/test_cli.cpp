@@ -914,6 +914,10 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
        "three_channels_in.onnx", "cannot run on a 1-channel"},
       {"simplify " + drawing + " --model " + bad_models + "half_size.onnx", "half_size.onnx",
        "output is 1x1x8x8"},
+      {"simplify " + drawing + " --model " + bad_models + "two_channels.onnx", "two_channels.onnx",
+       "1x2x16x16"},
+      {"simplify " + drawing + " --model " + bad_models + "not_finite.onnx", "not_finite.onnx",
+       "not finite"},
   };
   for (const Case& c : cases) {
     const CliRun r =
@@ -943,4 +947,47 @@ TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
   }
   EXPECT_EQ(read_text(p), project_text);
   EXPECT_EQ(read_text(dir.file("sphere.off")), mesh_text);
+}
+
+// The planner's size: one straight 8 px stroke keeps the image's own scale (it once filled the
+// sheet: 35 dips, 12.6 m of travel, 23 GB), and a zigzag far longer than any painting is refused
+// by stroke before a single robot sample is made.
+TEST(CliErrors, AnEightPixelLinePlansSmallAndAnEndlessZigzagIsRefusedByStroke) {
+  TempDir dir;
+  std::filesystem::path project_file;
+  const nlohmann::json project = sphere_project(dir, project_file);
+  ASSERT_EQ(cli("plan " + project_file.string() + " -o " + dir.file("full.json").string()).status,
+            0);
+  const double image_scale =
+      nlohmann::json::parse(read_text(dir.file("full.json")))["summary"]["scale_mm_per_px"]
+          .get<double>();
+  const auto only_stroke = [&](const std::string& name, const nlohmann::json& points) {
+    nlohmann::json j = project;
+    auto& items = j["strokes"]["items"];
+    items.erase(items.begin() + 1, items.end());
+    items[0]["points"] = points;
+    items[0]["picked"] = true;
+    return dir.write(name, j.dump(1)).string();
+  };
+
+  const std::string line = only_stroke("line.suiboku", {{124.0, 128.0}, {132.0, 128.0}});
+  const std::string program = dir.file("line.json").string();
+  const CliRun r = cli("plan " + line + " -o " + program);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json plan = nlohmann::json::parse(read_text(program));
+  EXPECT_NEAR(plan["summary"]["scale_mm_per_px"].get<double>(), image_scale, 1e-6 * image_scale);
+  EXPECT_LT(plan["summary"]["drawn_mm"].get<double>(), 8.5 * image_scale);
+  EXPECT_LE(plan["summary"]["dips"].get<int>(), 2);
+  EXPECT_LT(plan["motions"].size(), 200u);
+
+  nlohmann::json zigzag = nlohmann::json::array();
+  for (int i = 0; i < 200; ++i)  // one control point per point: the fit follows every zig
+    zigzag.push_back({i % 2 ? 250.0 : 6.0, 6.0 + 244.0 * i / 199.0});
+  const std::string endless = only_stroke("zigzag.suiboku", zigzag);
+  const std::string refused = dir.file("zigzag.json").string();
+  const CliRun z = cli("plan " + endless + " -o " + refused);
+  EXPECT_EQ(z.status, 1) << z.output;
+  EXPECT_NE(z.output.find("zigzag.suiboku"), std::string::npos) << z.output;
+  EXPECT_NE(z.output.find("mm long on the sheet"), std::string::npos) << z.output;
+  EXPECT_FALSE(std::filesystem::exists(refused));
 }

@@ -130,3 +130,54 @@ TEST(ImageToRobot, UnmapInvertsMap) {
        {Eigen::Vector2d(0, 0), Eigen::Vector2d(100, 80), Eigen::Vector2d(412.5, -3.25)})
     EXPECT_LT((p.image_map.unmap(p.image_map.map(px)) - px).norm(), 1e-9);
 }
+
+namespace {
+
+// One picked zigzag of `points` points across a 256 × 256 image, in Kasure (never re-dipped inside
+// the stroke, so the program draws its arc once, without resume overlaps).
+Stroke zigzag_stroke(std::uint64_t id, int points) {
+  Stroke s;
+  s.id = id;
+  s.picked = true;
+  s.style.ink = InkStyle::Kasure;
+  for (int i = 0; i < points; ++i)
+    s.shape.points.emplace_back(i % 2 ? 250.0f : 6.0f,
+                                6.0f + 244.0f * static_cast<float>(i) / (points - 1));
+  return s;
+}
+
+}  // namespace
+
+// The drawn length on the sheet is bounded per stroke and per program before any robot sample
+// is made; a painting just under the program's bound would take many hours to draw.
+TEST(RobotProgram, DrawnLengthIsBoundedPerStrokeAndPerProgram) {
+  const Calibration c;
+  ProgramOptions o;
+  o.image_width_px = o.image_height_px = 256;
+  StrokeSet one;
+  one.strokes.push_back(zigzag_stroke(1, 40));
+  const double mm = plan_program(one, c, o).summary.drawn_mm;
+  ASSERT_GT(mm, 500.0);
+  ASSERT_LT(mm, kMaxStrokeDrawnMm);
+
+  StrokeSet many;
+  const int copies = static_cast<int>(kMaxProgramDrawnMm / mm) + 2;
+  for (int k = 1; k <= copies; ++k) many.strokes.push_back(zigzag_stroke(k, 40));
+  try {
+    plan_program(many, c, o);
+    ADD_FAILURE() << copies << " strokes of " << mm << " mm were planned";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("a program may draw at most 200000 mm"), std::string::npos)
+        << e.what();
+  }
+
+  StrokeSet endless;
+  endless.strokes.push_back(zigzag_stroke(7, 200));
+  try {
+    plan_program(endless, c, o);
+    ADD_FAILURE() << "a 200-point zigzag was planned";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("stroke 7: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a stroke may be at most 5000 mm"), std::string::npos);
+  }
+}

@@ -153,3 +153,23 @@ TEST(StrokeFit, OptimizedSplineBeatsThePlainFitWithTheSameControlPoints) {
   // … and clearly better over all of them.
   EXPECT_LT(sum_after, 0.7 * sum_before);
 }
+
+// Arc length, checked against geometry: a clamped B-spline on collinear control points is the
+// segment between its ends; one on a fine polygon of a circle is close to the circumference; and
+// sampling covers exactly that length.
+TEST(StrokeFit, ArcLengthIsTheCurvesLengthBeforeAnySampleIsMade) {
+  BSpline2 line;
+  for (int i = 0; i <= 6; ++i) line.control.emplace_back(10.0 * i, 5.0 * i);
+  EXPECT_NEAR(arc_length(line), std::hypot(60.0, 30.0), 1e-6);
+
+  BSpline2 circle;
+  const double r = 50.0;
+  for (int i = 0; i <= 360; ++i)
+    circle.control.emplace_back(r * std::cos(i * M_PI / 180.0), r * std::sin(i * M_PI / 180.0));
+  EXPECT_NEAR(arc_length(circle), 2.0 * M_PI * r, 0.01 * 2.0 * M_PI * r);
+
+  const std::vector<Eigen::Vector2d> samples = sample_by_arc_length(circle, 1.0);
+  double walked = 0.0;
+  for (std::size_t i = 1; i < samples.size(); ++i) walked += (samples[i] - samples[i - 1]).norm();
+  EXPECT_NEAR(walked, arc_length(circle), 1e-3 * arc_length(circle));
+}
