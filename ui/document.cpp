@@ -10,7 +10,7 @@ Document::Document(QObject* parent) : QObject(parent) {
   connect(&undo_, &QUndoStack::cleanChanged, this, &Document::file_changed);
 }
 
-void Document::open_project(const std::filesystem::path& path) {
+MeshCheck Document::open_project(const std::filesystem::path& path) {
   LoadedProject loaded = load_project(path);  // throws before anything changes
   project_ = std::move(loaded.project);
   layers_ = {};
@@ -22,6 +22,21 @@ void Document::open_project(const std::filesystem::path& path) {
   emit layers_changed();
   emit strokes_changed();
   emit file_changed();
+  return loaded.mesh;
+}
+
+MeshCheck Document::relocate_mesh(const std::filesystem::path& mesh) {
+  MeshCheck check = check_project_mesh(file_, mesh, project_.mesh_sha256);
+  project_.mesh_path = mesh;
+  unsaved_ = true;
+  emit file_changed();
+  return check;
+}
+
+void Document::set_mesh_layers(std::shared_ptr<const Mesh> mesh, cv::Mat shaded) {
+  layers_.mesh = std::move(mesh);
+  layers_.shaded = std::move(shaded);
+  emit layers_changed();
 }
 
 void Document::save(const std::filesystem::path& path, bool as_autosave) {

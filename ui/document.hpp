@@ -34,8 +34,15 @@ class Document : public QObject {
   bool can_split() const { return vectorization_ != nullptr; }
   bool modified() const { return !undo_.isClean() || unsaved_; }
 
-  // Throws Error (naming the file and field). Clears the undo history.
-  void open_project(const std::filesystem::path& path);
+  // Throws Error (naming the file and field). Clears the undo history. Returns how its mesh was
+  // found (core/pipeline/project.hpp: relative to the project first, checked by SHA-256); the
+  // layers are empty until set_mesh_layers().
+  MeshCheck open_project(const std::filesystem::path& path);
+  // The mesh the user located for a project whose mesh was missing: recorded in the project,
+  // which is then unsaved. Returns its check against the recorded SHA-256.
+  MeshCheck relocate_mesh(const std::filesystem::path& mesh);
+  // The reopened project's mesh and its shaded view (ui/mesh_job.hpp): shown, not an edit.
+  void set_mesh_layers(std::shared_ptr<const Mesh> mesh, cv::Mat shaded);
   // Atomic; the document is clean afterwards. `as_autosave` leaves the file name and state alone.
   void save(const std::filesystem::path& path, bool as_autosave = false);
   // After opening an autosave: the painting is the file's it was saved for, and unsaved.

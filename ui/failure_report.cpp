@@ -12,16 +12,26 @@ QStatusBar* status_bar_of(QWidget* from) {
   return window ? window->statusBar() : nullptr;
 }
 
+// A window-modal box, opened (never exec()ed), deleted when closed.
+void open_box(QWidget* from, const QString& title, const QString& message, const char* name) {
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok,
+                              from ? from->window() : nullptr);
+  box->setObjectName(name);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setWindowModality(from ? Qt::WindowModal : Qt::ApplicationModal);
+  box->open();
+}
+
 }  // namespace
 
 void report_failure(QWidget* from, const QString& action, const QString& message) {
   if (QStatusBar* bar = status_bar_of(from)) bar->showMessage(action + " failed: " + message);
-  auto* box = new QMessageBox(QMessageBox::Warning, action + " failed", message, QMessageBox::Ok,
-                              from ? from->window() : nullptr);
-  box->setObjectName("failure_dialog");
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->setWindowModality(from ? Qt::WindowModal : Qt::ApplicationModal);
-  box->open();
+  open_box(from, action + " failed", message, "failure_dialog");
+}
+
+void report_warning(QWidget* from, const QString& title, const QString& message) {
+  if (QStatusBar* bar = status_bar_of(from)) bar->showMessage(title + ": " + message);
+  open_box(from, title, message, "warning_dialog");
 }
 
 void report_note(QWidget* from, const QString& note, int timeout_ms) {

@@ -3,6 +3,9 @@
 //                   plan): a window-modal message box naming the action and core's Error message
 //                   (opened, not exec()ed: no nested event loop, so a worker's signals and a test
 //                   go on), and the same line in the window's status bar;
+//   report_warning  something the user should know that stops nothing (a reopened project's mesh
+//                   changed since it was saved): the same non-blocking box, titled `title`,
+//                   named "warning_dialog";
 //   report_note     a passing note (a cancelled extract, a hint): the window's status bar only.
 // guarded() is the one try/catch: it runs an action and reports what it throws (core's Error, or
 // any std::exception) as that action's failure. Nothing is swallowed.
@@ -15,6 +18,7 @@
 namespace suiboku::ui {
 
 void report_failure(QWidget* from, const QString& action, const QString& message);
+void report_warning(QWidget* from, const QString& title, const QString& message);
 void report_note(QWidget* from, const QString& note, int timeout_ms = 5000);
 
 // How a failure is told: a dialog (the user started the action) or the status bar (the user

@@ -61,13 +61,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   mdock->setObjectName("model_dock");
   mdock->setWidget(model_);
   addDockWidget(Qt::LeftDockWidgetArea, mdock);
-  connect(&doc_, &Document::layers_changed, this, [this] {
-    if (doc_.layers().mesh && doc_.layers().mesh.get() != model_->mesh_ptr()) {
-      model_->set_mesh(doc_.layers().mesh);
-    }
+  connect(&doc_, &Document::layers_changed, this, &MainWindow::show_document_view);
+  connect(model_, &ModelView::view_changed, this, [this] {
+    use_model_view_ = true;
+    statusBar()->showMessage("New viewpoint: Extract (Ctrl+E) draws it", 3000);
   });
-  connect(model_, &ModelView::view_changed, this,
-          [this] { statusBar()->showMessage("New viewpoint: Extract (Ctrl+E) draws it", 3000); });
 
   robot_ = new RobotPanel(doc_, *preview_);
   robot_->setObjectName("robot_panel");
@@ -84,6 +82,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, hdock);
 
   connect_extract_job();
+  connect_mesh_job();
+  locate_mesh_ = [this](const QString& missing) {
+    return QFileDialog::getOpenFileName(this, "Locate the mesh " + QFileInfo(missing).fileName(),
+                                        {}, "Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)");
+  };
   connect(canvas_, &StrokeCanvas::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 5000); });
   connect(&doc_, &Document::file_changed, this, &MainWindow::update_title);
@@ -111,10 +114,7 @@ void MainWindow::connect_extract_job() {
     progress_->setValue(v);
     statusBar()->showMessage("Extracting: " + stage);
   });
-  const auto job_over = [this] {
-    progress_->setVisible(false);
-    cancel_->setVisible(false);
-  };
+  const auto job_over = [this] { busy(false, 100); };
   connect(&job_, &ExtractJob::done, this, [this, job_over](const std::shared_ptr<Extraction>& e) {
     job_over();
     doc_.set_extraction(std::move(*e));
@@ -133,8 +133,46 @@ void MainWindow::connect_extract_job() {
   });
 }
 
+// The reopened project's mesh, loaded: shown in the model view and as the shaded layer.
+void MainWindow::connect_mesh_job() {
+  connect(cancel_, &QPushButton::clicked, &mesh_job_, &MeshJob::cancel);
+  connect(&mesh_job_, &MeshJob::loaded, this, [this](const std::shared_ptr<LoadedMesh>& m) {
+    busy(false, 100);
+    doc_.set_mesh_layers(m->mesh, m->shaded);
+    report_note(this, "Loaded the mesh " + mesh_path_, 3000);
+  });
+  connect(&mesh_job_, &MeshJob::failed, this, [this](const QString& m) {
+    busy(false, 100);
+    report_failure(this, "Loading the mesh", m);
+  });
+  connect(&mesh_job_, &MeshJob::cancelled, this, [this] {
+    busy(false, 100);
+    report_note(this, "Loading the mesh cancelled");
+  });
+}
+
+// The progress bar and its Cancel button; range 0: a job without steps (busy).
+void MainWindow::busy(bool on, int range) {
+  progress_->setRange(0, range);
+  progress_->setValue(0);
+  progress_->setVisible(on);
+  cancel_->setVisible(on);
+}
+
+// What the document shows changed (an extraction, its undo, a project opened, its mesh loaded):
+// the model view follows — its mesh, the painting's orbit, pan and zoom — and so does Extract.
+void MainWindow::show_document_view() {
+  const Layers& l = doc_.layers();
+  if (l.mesh.get() != model_->mesh_ptr()) model_->set_mesh(l.mesh);
+  const Project& p = doc_.project();
+  if (!p.mesh_path.empty()) mesh_path_ = QString::fromStdString(p.mesh_path.string());
+  if (p.orbit) model_->set_view(*p.orbit, p.pan, p.zoom);
+  use_model_view_ = p.orbit.has_value() || p.strokes.strokes.empty();
+}
+
 MainWindow::~MainWindow() {
   job_.cancel();
+  mesh_job_.cancel();
   qDeleteAll(findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly));
   delete takeCentralWidget();
 }
@@ -244,21 +282,51 @@ void MainWindow::update_title() {
 }
 
 bool MainWindow::open_path(const QString& path, bool quiet) {
+  // A project replaces the painting and its history: unsaved edits are asked about first.
+  if (is_project(path) && !confirm_discard()) return false;
   return guarded(
       this, "Open",
       [&] {
         if (is_project(path)) {
-          doc_.open_project(path.toStdString());
-          mesh_path_ = QString::fromStdString(doc_.project().mesh_path.string());
-          if (doc_.project().orbit) model_->set_view(*doc_.project().orbit);
+          open_project_file(path);
         } else {
           mesh_path_ = path;
+          use_model_view_ = true;
           model_->set_view({});
-          extract();
+          extract();  // one undo step over the painting before (ui/extract_command.hpp)
         }
         add_recent(path);
       },
       quiet ? Report::StatusBar : Report::Dialog);
+}
+
+// Throws Error. The mesh is looked for, then loaded in the background.
+void MainWindow::open_project_file(const QString& path) {
+  mesh_job_.cancel();
+  const MeshCheck check = doc_.open_project(path.toStdString());  // throws before any change
+  find_project_mesh(check);
+}
+
+void MainWindow::find_project_mesh(MeshCheck check) {
+  if (check.status == MeshStatus::Missing) {
+    const QString located = locate_mesh_(QString::fromStdString(doc_.project().mesh_path.string()));
+    if (located.isEmpty()) {
+      report_note(this, QString::fromStdString(check.warning) + " — Extract needs it", 0);
+      return;
+    }
+    check = doc_.relocate_mesh(located.toStdString());
+    mesh_path_ = located;
+  }
+  const QString warning = QString::fromStdString(check.warning);
+  if (check.status == MeshStatus::Missing) {
+    report_failure(this, "Locating the mesh", warning);
+    return;
+  }
+  if (check.status == MeshStatus::Changed)
+    report_warning(this, "The mesh has changed",
+                   warning + "\n\nThe strokes are kept; Extract draws the mesh as it is now.");
+  busy(true, 0);
+  mesh_job_.start(mesh_path_.toStdString(), doc_.project().camera);
 }
 
 void MainWindow::extract() {
@@ -275,9 +343,12 @@ void MainWindow::extract() {
     r.view.width = doc_.project().camera.width;
     r.view.height = doc_.project().camera.height;
   }
-  progress_->setValue(0);
-  progress_->setVisible(true);
-  cancel_->setVisible(true);
+  if (!use_model_view_) {  // the project's fixed camera, until the view is moved
+    r.view.orbit.reset();
+    r.view.camera = doc_.project().camera;
+  }
+  mesh_job_.cancel();  // the extraction brings its own mesh
+  busy(true, 100);
   job_.start(r);
 }
 
@@ -380,6 +451,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
+  // Whatever runs winds down now; the destructor joins it (within a second: each job's reader
+  // runs in a child process that a cancel kills, the drawing stops at once).
+  job_.cancel();
+  mesh_job_.cancel();
+  robot_->stop();
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
   s.remove("autosave/pending");  // a clean exit leaves nothing to recover

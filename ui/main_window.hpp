@@ -4,6 +4,15 @@
 // progress and cancel; files — open a mesh or a project (dialog, command line, drag and drop),
 // save / save as (atomic), recent files, export PNG / SVG — and autosave every 30 s with recovery
 // after a crash. Settings (recent files, geometry) are kept with QSettings.
+//
+// Issue 16's data-loss paths: Extract and Open mesh are one undo step each (ui/extract_command);
+// opening a project over unsaved edits, and closing, ask Save / Discard / Cancel (Cancel the
+// default); a reopened project shows its mesh (found relative to the project first and checked
+// by SHA-256, the user asked to locate it when missing — locate_mesh(), replaceable for tests —
+// and warned, naming the file, when it changed) in the model view at its saved orbit, pan and
+// zoom, loaded in the background (ui/mesh_job.hpp), so Extract re-extracts the saved view; a
+// project with a fixed camera (no orbit) re-extracts that camera until the view is moved.
+// Closing cancels whatever runs (Extract, the mesh load, a drawing) and returns within 2 s.
 #pragma once
 
 #include <QActionGroup>
@@ -14,10 +23,12 @@
 #include <QPushButton>
 #include <QTimer>
 #include <QUndoView>
+#include <functional>
 
 #include "ui/document.hpp"
 #include "ui/extract_job.hpp"
 #include "ui/ink_preview.hpp"
+#include "ui/mesh_job.hpp"
 #include "ui/model_view.hpp"
 #include "ui/robot_panel.hpp"
 #include "ui/stroke_canvas.hpp"
@@ -55,7 +66,13 @@ class MainWindow : public QMainWindow {
   RobotPanel* robot_panel() { return robot_; }
   ModelView* model_view() { return model_; }
   ExtractJob* extract_job() { return &job_; }
+  MeshJob* mesh_job() { return &mesh_job_; }
   QAction* tool_action(Tool t);
+  // Asked for a reopened project's missing mesh (its recorded path): the file the user picks, or
+  // "" to go on without it. A file dialog unless replaced (tests answer without a modal dialog).
+  void set_locate_mesh(std::function<QString(const QString& missing)> locate) {
+    locate_mesh_ = std::move(locate);
+  }
 
  protected:
   void closeEvent(QCloseEvent*) override;
@@ -66,6 +83,11 @@ class MainWindow : public QMainWindow {
   void build_actions();
   void build_tool_bar(const QList<QAction*>& edit_actions);
   void connect_extract_job();
+  void connect_mesh_job();
+  void open_project_file(const QString& path);
+  void find_project_mesh(MeshCheck check);
+  void show_document_view();
+  void busy(bool on, int range);
   void update_title();
   void add_recent(const QString& path);
   void rebuild_recent_menu();
@@ -78,6 +100,9 @@ class MainWindow : public QMainWindow {
   ModelView* model_;
   QUndoView* history_;
   ExtractJob job_;
+  MeshJob mesh_job_;
+  std::function<QString(const QString&)> locate_mesh_;
+  bool use_model_view_ = true;  // false: Extract re-extracts the project's fixed camera
   QProgressBar* progress_;
   QPushButton* cancel_;
   QComboBox* layer_;

@@ -101,7 +101,7 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
 }
 
 RobotPanel::~RobotPanel() {
-  if (auto* c = client_.load()) c->emergency_stop();
+  stop();
   watcher_.waitForFinished();
   stop_sim();
 }
@@ -198,11 +198,15 @@ void RobotPanel::draw(bool resume) {
   o.resume = resume;
   const RobotProgram program = *program_;
   const Calibration c = calibration_data_;
+  stop_asked_ = false;
   status_->setText(resume ? "Resuming…" : "Drawing…");
   progress_->setValue(0);
   watcher_.setFuture(QtConcurrent::run([this, port, o, program, c]() -> QString {
     dobot::DrawSessionEvents ev;
-    ev.client_ready = [this](dobot::DobotClient& cl) { client_ = &cl; };
+    ev.client_ready = [this](dobot::DobotClient& cl) {
+      client_ = &cl;
+      if (stop_asked_) cl.emergency_stop();  // a stop that came before the client
+    };
     ev.note = [this](const std::string& n) {
       QMetaObject::invokeMethod(
           this, [this, n] { status_->setText(QString::fromStdString(n)); }, Qt::QueuedConnection);
@@ -239,6 +243,7 @@ void RobotPanel::pause() {
 }
 
 void RobotPanel::stop() {
+  stop_asked_ = true;
   if (auto* c = client_.load()) c->emergency_stop();
 }
 

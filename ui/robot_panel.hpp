@@ -31,7 +31,7 @@ class RobotPanel : public QWidget {
 
  public:
   RobotPanel(Document& doc, InkPreview& preview, QWidget* parent = nullptr);
-  ~RobotPanel() override;
+  ~RobotPanel() override;  // stops a drawing (an emergency stop) and joins it within a second
   // Plans with the chosen calibration and order; false (with the reason shown) when refused.
   bool plan();
   void draw(bool resume = false);
@@ -69,6 +69,8 @@ class RobotPanel : public QWidget {
   Calibration calibration_data_;
   QFutureWatcher<QString> watcher_;
   std::atomic<dobot::DobotClient*> client_{nullptr};
+  // Stop (or the window closing) asked before the worker's client was ready: it stops at once.
+  std::atomic<bool> stop_asked_{false};
   std::unique_ptr<QProcess> sim_;
   std::unique_ptr<QTemporaryDir> sim_dir_;
   double sim_time_scale_ = 10.0;

@@ -15,6 +15,10 @@ Project project_of(const ExtractRequest& r, const ViewChoice& view, PaintResult&
   p.mesh_sha256 = sha256_file(r.mesh_path);
   p.camera = view.camera;
   p.orbit = view.orbit;
+  if (!r.view.camera) {  // a fixed camera takes no pan or zoom (view_camera.hpp)
+    p.pan = r.view.pan;
+    p.zoom = r.view.zoom;
+  }
   p.simplifier_model = with_model ? r.model_path.string() : "";
   p.options = r.options;
   p.options.paper = r.painting.paper;

@@ -3,7 +3,10 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
@@ -195,23 +198,66 @@ json polyline_json(const Polyline2D& p) {
   return {{"closed", p.closed}, {"points", points_json(p.points)}};
 }
 
-// The stored form of the mesh path: relative to the project's folder when it lies below it.
-std::string stored_mesh_path(const fs::path& mesh, const fs::path& project_file) {
+// The stored form of the mesh path: relative to the project's folder when it lies below it,
+// else absolute with the relative path beside it.
+json stored_mesh(const Project& p, const fs::path& project_file) {
   std::error_code ec;
   const fs::path base = fs::weakly_canonical(fs::absolute(project_file, ec).parent_path(), ec);
-  const fs::path abs = fs::weakly_canonical(fs::absolute(mesh, ec), ec);
+  const fs::path abs = fs::weakly_canonical(fs::absolute(p.mesh_path, ec), ec);
   const fs::path rel = abs.lexically_relative(base);
-  if (!rel.empty() && *rel.begin() != "..") return rel.generic_string();
-  return abs.generic_string();
+  if (!rel.empty() && *rel.begin() != "..")
+    return {{"path", rel.generic_string()}, {"sha256", p.mesh_sha256}};
+  json j = {{"path", abs.generic_string()}, {"sha256", p.mesh_sha256}};
+  if (!rel.empty()) j["relative_path"] = rel.generic_string();
+  return j;
 }
+
+// The mesh's path and where to look for it, relative to the project's folder first.
+std::vector<fs::path> read_mesh(const Fields& root, const fs::path& project_file, Project& p) {
+  const Fields mesh = root.object("mesh");
+  const fs::path stored = mesh.string("path");
+  if (stored.empty()) throw mesh.error("path", "must not be empty");
+  const fs::path folder = fs::absolute(project_file).parent_path();
+  p.mesh_path = stored.is_absolute() ? stored : folder / stored;
+  p.mesh_sha256 = mesh.string("sha256");
+  if (p.mesh_sha256.size() != 64 ||
+      p.mesh_sha256.find_first_not_of("0123456789abcdef") != std::string::npos)
+    throw mesh.error("sha256", "must be 64 lowercase hex digits");
+  std::vector<fs::path> candidates;
+  if (mesh.has("relative_path")) {
+    const fs::path rel = mesh.string("relative_path");
+    if (rel.empty() || rel.is_absolute()) throw mesh.error("relative_path", "must be relative");
+    candidates.push_back(folder / rel);
+  }
+  candidates.push_back(p.mesh_path);
+  if (stored.has_filename()) candidates.push_back(folder / stored.filename());
+  return candidates;
+}
+
+// The model view's pan and zoom; the framed view when the project predates them.
+void read_view(const Fields& root, Project& p) {
+  if (!root.has("view")) return;
+  const Fields view = root.object("view");
+  const json& pan = view.array("pan");
+  if (pan.size() != 2 || !pan[0].is_number() || !pan[1].is_number())
+    throw view.error("pan", "must be two numbers");
+  p.pan = {pan[0].get<double>(), pan[1].get<double>()};
+  if (!p.pan.allFinite() || p.pan.cwiseAbs().maxCoeff() > 100.0)
+    throw view.error("pan", "must be finite, within ±100 image sizes");
+  p.zoom = view.number("zoom", 0.25, 8.0);  // zoom_by_wheel's range
+}
+
+Project parse_project(const std::string& text, const fs::path& project_file,
+                      std::vector<fs::path>& mesh_candidates);
 
 }  // namespace
 
 std::string project_to_json(const Project& p, const fs::path& project_file) {
   json j;
   j["suiboku_project"] = kProjectVersion;
-  j["mesh"] = {{"path", stored_mesh_path(p.mesh_path, project_file)}, {"sha256", p.mesh_sha256}};
+  j["mesh"] = stored_mesh(p, project_file);
   j["camera"] = json::parse(camera_to_json(p.camera, p.orbit));
+  j["view"] = {{"pan", {p.pan.x(), p.pan.y()}}, {"zoom", p.zoom}};
   j["simplifier_model"] = p.simplifier_model;
   j["options"] = options_json(p.options);
   j["painting"] = painting_json(p.painting);
@@ -237,6 +283,14 @@ std::string project_to_json(const Project& p, const fs::path& project_file) {
 }
 
 Project project_from_json(const std::string& text, const fs::path& project_file) {
+  std::vector<fs::path> candidates;
+  return parse_project(text, project_file, candidates);
+}
+
+namespace {
+
+Project parse_project(const std::string& text, const fs::path& project_file,
+                      std::vector<fs::path>& mesh_candidates) {
   const std::string file = project_file.string();
   const json j = parse_json_document(text, file);
   const Fields root(j, file, "");
@@ -249,19 +303,13 @@ Project project_from_json(const std::string& text, const fs::path& project_file)
   if (version.get<long long>() < 1) throw root.error("suiboku_project", "must be at least 1");
 
   Project p;
-  const Fields mesh = root.object("mesh");
-  const fs::path stored = mesh.string("path");
-  if (stored.empty()) throw mesh.error("path", "must not be empty");
-  p.mesh_path = stored.is_absolute() ? stored : fs::absolute(project_file).parent_path() / stored;
-  p.mesh_sha256 = mesh.string("sha256");
-  if (p.mesh_sha256.size() != 64 ||
-      p.mesh_sha256.find_first_not_of("0123456789abcdef") != std::string::npos)
-    throw mesh.error("sha256", "must be 64 lowercase hex digits");
+  mesh_candidates = read_mesh(root, project_file, p);
 
   const CameraFile cam = parse_camera_json(root.get("camera").dump(), file + ": camera");
   if (!cam.camera) throw root.error("camera", "must hold an explicit camera (world_to_camera, …)");
   p.camera = *cam.camera;
   p.orbit = cam.orbit;
+  read_view(root, p);
   p.simplifier_model = root.string("simplifier_model");
   p.options = read_options(root.object("options"));
   p.painting = read_painting(root.object("painting"));
@@ -298,26 +346,48 @@ Project project_from_json(const std::string& text, const fs::path& project_file)
   return p;
 }
 
+}  // namespace
+
 void save_project(const fs::path& path, const Project& project) {
   write_file_atomically(path, project_to_json(project, path));
+}
+
+MeshCheck check_project_mesh(const fs::path& project_file, const fs::path& mesh,
+                             const std::string& sha256) {
+  std::error_code ec;
+  if (!fs::is_regular_file(mesh, ec))
+    return {MeshStatus::Missing, project_file.string() + ": mesh.path: " + mesh.string() +
+                                     " is missing (recorded sha256 " + sha256 + ")"};
+  const std::string now = sha256_file(mesh);
+  if (now == sha256) return {};
+  return {MeshStatus::Changed, project_file.string() + ": mesh.sha256: " + mesh.string() +
+                                   " has changed since the project was saved (recorded " + sha256 +
+                                   ", now " + now + ")"};
 }
 
 LoadedProject load_project(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw file_error(path.string(), "no such file");
   if (fs::is_directory(path, ec)) throw file_error(path.string(), "is a directory, not a project");
-  LoadedProject out{project_from_json(read_text_file(path), path), {}};
-  const Project& p = out.project;
-  if (!fs::exists(p.mesh_path, ec)) {
-    out.warnings.push_back(path.string() + ": mesh.path: " + p.mesh_path.string() +
-                           " is missing (recorded sha256 " + p.mesh_sha256 + ")");
-  } else {
-    const std::string now = sha256_file(p.mesh_path);
-    if (now != p.mesh_sha256)
-      out.warnings.push_back(path.string() + ": mesh.sha256: " + p.mesh_path.string() +
-                             " has changed since the project was saved (recorded " + p.mesh_sha256 +
-                             ", now " + now + ")");
+  std::vector<fs::path> candidates;
+  LoadedProject out{parse_project(read_text_file(path), path, candidates), {}, {}};
+  Project& p = out.project;
+  // The first candidate with the recorded hash; else the first that is there.
+  std::optional<std::pair<fs::path, MeshCheck>> first_there;
+  for (const fs::path& c : candidates) {
+    MeshCheck check = check_project_mesh(path, c, p.mesh_sha256);
+    if (check.status == MeshStatus::Found) {
+      p.mesh_path = c;
+      out.mesh = check;
+      return out;
+    }
+    if (check.status == MeshStatus::Changed && !first_there) first_there.emplace(c, check);
   }
+  if (first_there)
+    std::tie(p.mesh_path, out.mesh) = *first_there;
+  else
+    out.mesh = check_project_mesh(path, p.mesh_path, p.mesh_sha256);  // missing: no hashing
+  out.warnings.push_back(out.mesh.warning);
   return out;
 }
 

@@ -5,6 +5,7 @@
 // polylines and the edited strokes (each with its strength, "salience").
 //
 //   { "suiboku_project": 1, "mesh": {"path": "bunny.ply", "sha256": "…"}, "camera": {…},
+//     "view": {"pan": [x, y], "zoom": z},
 //     "simplifier_model": "…/simplifier.onnx", "options": {…},
 //     "painting": {"paper": {"width_mm", "height_mm", "margin_mm"}, "ink": {"c1", …}, "seed"},
 //     "polylines": [{"closed": false, "points": [[x, y], …]}, …],
@@ -12,10 +13,16 @@
 //                 "origin", "t_min", "t_max", "style", "dipped_ratio", "dip_time_s"}, …]} }
 //
 // The mesh path is stored relative to the project file's folder when the mesh lies under it (so a
-// folder can be moved whole), absolute otherwise. Loading validates every field: a missing field,
-// a wrong type, a value out of range or a newer schema version is an Error naming the file and
-// the field. A mesh whose SHA-256 changed (or that is missing) is a warning naming both hashes —
-// the strokes are still the artist's work. Saving is atomic.
+// folder can be moved whole), absolute otherwise — then with its path relative to the project's
+// folder beside it ("relative_path", "../models/bunny.ply"), so a project and its mesh moved
+// together are found again. Loading looks for the mesh relative to the project first: the
+// relative path, then the stored path, then the mesh's file name beside the project; the first
+// with the recorded SHA-256 wins, else the first that exists. "view" (the model view's pan and
+// zoom over the orbit, core/pipeline/view_camera.hpp) is optional: older projects read as the
+// framed view. Loading validates every field: a missing field, a wrong type, a value out of range
+// or a newer schema version is an Error naming the file and the field. A mesh whose SHA-256
+// changed (or that is missing) is a warning naming the file and both hashes — the strokes are
+// still the artist's work. Saving is atomic.
 #pragma once
 
 #include <filesystem>
@@ -45,6 +52,10 @@ struct Project {
   std::string mesh_sha256;
   Camera camera;
   std::optional<OrbitView> orbit;
+  // The image-plane pan and the zoom over the orbit's framed view (view_camera()): with `orbit`
+  // they give `camera` again.
+  Eigen::Vector2d pan = Eigen::Vector2d::Zero();
+  double zoom = 1.0;
   std::string simplifier_model;  // the .onnx the simplified drawing came from ("" for none)
   PaintOptions options;
   PaintingSettings painting;
@@ -52,9 +63,17 @@ struct Project {
   StrokeSet strokes;
 };
 
+// The mesh a project refers to, as found on disk.
+enum class MeshStatus { Found, Changed, Missing };
+struct MeshCheck {
+  MeshStatus status = MeshStatus::Found;
+  std::string warning;  // names the project, the mesh and both hashes; empty when Found
+};
+
 struct LoadedProject {
-  Project project;
+  Project project;  // mesh_path: the mesh found (the stored path when none was)
   std::vector<std::string> warnings;
+  MeshCheck mesh;  // its warning is also in `warnings`
 };
 
 // `project_file` is where the text lives (or will): the mesh path is made relative to its folder.
@@ -64,5 +83,8 @@ Project project_from_json(const std::string& text, const std::filesystem::path& 
 void save_project(const std::filesystem::path& path, const Project& project);
 // Parses, validates, and checks the mesh's hash.
 LoadedProject load_project(const std::filesystem::path& path);
+// Whether `mesh` is there and has `sha256` (a mesh the user located for `project_file`).
+MeshCheck check_project_mesh(const std::filesystem::path& project_file,
+                             const std::filesystem::path& mesh, const std::string& sha256);
 
 }  // namespace suiboku

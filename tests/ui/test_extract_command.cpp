@@ -1,6 +1,7 @@
 // Issue 16's data-loss paths in the editor (QtTest, offscreen): Extract over edits is one undo
-// step that restores them exactly; the unsaved-changes prompt defaults to Cancel; a slow mesh
-// load is cancelled within a second and the window closes within two while it runs.
+// step that restores them exactly; the unsaved-changes prompt defaults to Cancel, on closing and
+// on opening a project over edits; a slow mesh load is cancelled within a second and the window
+// closes within two while it runs.
 #include <QElapsedTimer>
 #include <QMessageBox>
 #include <QPushButton>
@@ -11,7 +12,9 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <fstream>
+#include <optional>
 
+#include "core/io/file_hash.hpp"
 #include "core/strokes/stroke_edits.hpp"
 #include "tests/support/strokes.hpp"
 #include "ui/main_window.hpp"
@@ -42,6 +45,21 @@ QString slow_mesh(const QTemporaryDir& dir) {
       out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
     }
   return path;
+}
+
+// Answers the next modal prompt with `key` (Return: its default) or a click on `button`, and
+// records whether Cancel was its default.
+void answer_prompt(bool& saw_cancel_default, std::optional<QMessageBox::StandardButton> button) {
+  QTimer::singleShot(100, [&saw_cancel_default, button] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    QVERIFY(box != nullptr);
+    QCOMPARE(box->objectName(), QString("unsaved_changes"));
+    saw_cancel_default = box->defaultButton() == box->button(QMessageBox::Cancel);
+    if (button)
+      box->button(*button)->click();
+    else
+      QTest::keyClick(box, Qt::Key_Return);
+  });
 }
 
 }  // namespace
@@ -98,6 +116,43 @@ class ExtractCommandTest : public QObject {
     QVERIFY(saw_cancel_default);
     QVERIFY(w.isVisible());
     QVERIFY(w.document().modified());
+  }
+
+  void openingAProjectOverUnsavedEditsAsksFirst() {
+    // A project on disk (three strokes over a one-triangle mesh).
+    std::ofstream(dir_.filePath("tri.obj").toStdString()) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    Extraction other = painting(InkStyle::Kasure, 3);
+    other.project.mesh_path = dir_.filePath("tri.obj").toStdString();
+    other.project.mesh_sha256 = sha256_file(other.project.mesh_path);
+    other.project.orbit = OrbitView{};
+    for (const Stroke& s : other.project.strokes.strokes)  // wavy_strokes leaves next_id alone
+      other.project.strokes.next_id = std::max(other.project.strokes.next_id, s.id + 1);
+    const QString file = dir_.filePath("other.suiboku");
+    save_project(file.toStdString(), other.project);
+
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.document().set_extraction(painting(InkStyle::NoutanThick, 5));
+    w.document().push_edit(
+        edit_delete(w.document().strokes(), {w.document().strokes().strokes[0].id}));
+    const StrokeSet edited = w.document().strokes();
+    // Enter: Cancel, the default — nothing is opened, the edits and their history stay.
+    bool saw_cancel_default = false;
+    answer_prompt(saw_cancel_default, std::nullopt);
+    QVERIFY(!w.open_path(file, true));
+    QVERIFY(saw_cancel_default);
+    QVERIFY(w.document().strokes() == edited);
+    QVERIFY(w.document().modified());
+    QCOMPARE(w.document().undo_stack()->count(), 2);
+    // Discard: the project opens.
+    answer_prompt(saw_cancel_default, QMessageBox::Discard);
+    QVERIFY(w.open_path(file, true));
+    QCOMPARE(w.document().strokes().strokes.size(), std::size_t{3});
+    QVERIFY(!w.document().modified());
+    // Nothing unsaved: no prompt at all (a prompt would block here).
+    QVERIFY(w.open_path(file, true));
+    w.mesh_job()->cancel();
   }
 
   void cancellingASlowLoadReturnsWithinASecond() {

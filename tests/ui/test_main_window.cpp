@@ -1,5 +1,7 @@
-// The main window (ui/main_window.hpp): a dropped project opens, save / reopen / export, and an
-// autosave recovered after a "crash".
+// The main window (ui/main_window.hpp): a dropped project opens, save / reopen / export, an
+// autosave recovered after a "crash"; and issue 16's reopening: a saved project comes back with
+// its model shown at the saved orbit, pan and zoom, and Extract reproduces the saved view; a
+// project moved with its mesh reopens; a missing mesh is asked for, a changed one warned about.
 #include <QComboBox>
 #include <QDropEvent>
 #include <QMessageBox>
@@ -11,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <fstream>
 
 #include "tests/ui/window_fixture.hpp"
 
@@ -20,6 +23,13 @@ using namespace suiboku::ui::testing;
 
 class MainWindowTest : public BunnyWindowTest {
   Q_OBJECT
+
+  // Runs `start` and waits for the extraction it starts.
+  template <class Start>
+  static bool extracted(MainWindow& w, Start&& start) {
+    QSignalSpy done(w.extract_job(), &ExtractJob::done);
+    return start() && done.wait(180000);
+  }
 
  private slots:
   void initTestCase() { QVERIFY(open_bunny()); }
@@ -78,6 +88,114 @@ class MainWindowTest : public BunnyWindowTest {
     QVERIFY(box->isVisible());
     QVERIFY2(box->text().contains("painting.png"), qPrintable(box->text()));
     box->close();
+  }
+
+  void aSavedProjectReopensWithItsModelAndExtractReproducesTheSavedView() {
+    // The teapot in a folder of its own, extracted at a moved, panned and zoomed view, saved.
+    QVERIFY(QDir(dir_.path()).mkpath("a"));
+    QVERIFY(QFile::copy(SUIBOKU_MODELS_DIR "/teapot.ply", dir_.filePath("a/teapot.ply")));
+    auto first = shown_window();
+    QVERIFY(first);
+    QVERIFY(
+        extracted(*first, [&] { return first->open_path(dir_.filePath("a/teapot.ply"), true); }));
+    OrbitView view;
+    view.azimuth_deg = 70;
+    view.elevation_deg = 25;
+    first->model_view()->set_view(view, {0.06, -0.04}, 1.3);
+    QVERIFY(extracted(*first, [&] {
+      first->extract();
+      return true;
+    }));
+    QCOMPARE(first->document().project().zoom, 1.3);
+    QVERIFY(first->save_to(dir_.filePath("a/teapot.suiboku")));
+    const Project saved = first->document().project();
+    close_window(first);
+    // The folder moves whole: the mesh is found relative to the project.
+    QVERIFY(QDir(dir_.path()).rename("a", "b"));
+    MainWindow again;
+    QSignalSpy loaded(again.mesh_job(), &MeshJob::loaded);
+    QVERIFY(again.open_path(dir_.filePath("b/teapot.suiboku"), true));
+    QVERIFY(loaded.wait(60000));
+    QVERIFY(again.model_view()->has_mesh());  // the original model, at the saved view
+    QCOMPARE(again.model_view()->view().azimuth_deg, 70.0);
+    QCOMPARE(again.model_view()->view().elevation_deg, 25.0);
+    QVERIFY(again.model_view()->pan() == Eigen::Vector2d(0.06, -0.04));
+    QCOMPARE(again.model_view()->zoom(), 1.3);
+    QCOMPARE(again.document().layers().shaded.cols, saved.camera.width);
+    QVERIFY(!again.document().modified());
+    // Extract re-extracts the saved view: the same camera and, nothing edited, the same strokes.
+    QVERIFY(extracted(again, [&] {
+      again.extract();
+      return true;
+    }));
+    const Project& re = again.document().project();
+    QVERIFY(re.camera.world_to_camera == saved.camera.world_to_camera);
+    QCOMPARE(re.camera.focal_px, saved.camera.focal_px);
+    QVERIFY(re.camera.principal_px == saved.camera.principal_px);
+    QCOMPARE(re.camera.width, saved.camera.width);
+    QCOMPARE(re.camera.height, saved.camera.height);
+    QVERIFY(re.pan == saved.pan);
+    QCOMPARE(re.zoom, saved.zoom);
+    QVERIFY(re.strokes == saved.strokes);
+    QVERIFY(!saved.strokes.strokes.empty());
+    QCOMPARE(std::filesystem::path(re.mesh_path).filename().string(), std::string("teapot.ply"));
+    again.document().undo_stack()->setClean();
+  }
+
+  void aMissingMeshIsAskedForAndAChangedOneIsWarnedAboutNamingTheFile() {
+    QVERIFY(QDir(dir_.path()).mkpath("c"));
+    const QString mesh = dir_.filePath("c/pot.ply"), project = dir_.filePath("c/pot.suiboku");
+    QVERIFY(QFile::copy(SUIBOKU_MODELS_DIR "/teapot.ply", mesh));
+    QVERIFY(QFile::copy(SUIBOKU_MODELS_DIR "/teapot.ply", dir_.filePath("located.ply")));
+    {
+      auto w = shown_window();
+      QVERIFY(w);
+      QVERIFY(extracted(*w, [&] { return w->open_path(mesh, true); }));
+      QVERIFY(w->save_to(project));
+      close_window(w);
+    }
+    // Missing: the hook is asked with the recorded path, and the located mesh is loaded.
+    QVERIFY(QFile::remove(mesh));
+    {
+      MainWindow w;
+      QStringList asked;
+      w.set_locate_mesh([&](const QString& missing) {
+        asked << missing;
+        return dir_.filePath("located.ply");
+      });
+      QSignalSpy loaded(w.mesh_job(), &MeshJob::loaded);
+      QVERIFY(w.open_path(project, true));
+      QCOMPARE(asked.size(), 1);
+      QVERIFY2(asked[0].endsWith("pot.ply"), qPrintable(asked[0]));
+      QVERIFY(loaded.wait(60000));
+      QVERIFY(w.model_view()->has_mesh());
+      QCOMPARE(QString::fromStdString(w.document().project().mesh_path.string()),
+               dir_.filePath("located.ply"));
+      QVERIFY(w.document().modified());  // the new place is worth saving
+      w.document().undo_stack()->setClean();
+      w.document().save(project.toStdString());
+    }
+    // Changed since it was saved: a warning box naming the file; the strokes are kept.
+    {
+      std::ofstream(dir_.filePath("located.ply").toStdString(), std::ios::app) << "\n";
+      MainWindow w;
+      w.show();
+      int asked = 0;
+      w.set_locate_mesh([&](const QString&) {
+        ++asked;
+        return QString();
+      });
+      QVERIFY(w.open_path(project, true));
+      QCOMPARE(asked, 0);
+      auto* box = w.findChild<QMessageBox*>("warning_dialog");
+      QVERIFY(box);
+      QVERIFY(box->isVisible());
+      QVERIFY2(box->text().contains("located.ply") && box->text().contains("changed"),
+               qPrintable(box->text()));
+      QVERIFY(!w.document().strokes().strokes.empty());
+      box->close();
+      w.mesh_job()->cancel();
+    }
   }
 
   void cleanupTestCase() { close(); }

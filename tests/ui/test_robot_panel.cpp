@@ -1,6 +1,8 @@
 // The robot panel (ui/robot_panel.hpp) on the simulated Dobot: plan, draw, pause at a stroke end,
-// resume from the journal to the end, the arm over the preview, ink on the simulated paper.
+// resume from the journal to the end, the arm over the preview, ink on the simulated paper; and
+// the window closing within 2 s while a drawing runs (issue 16).
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStyle>
@@ -9,6 +11,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include "tests/support/strokes.hpp"
 #include "tests/ui/window_fixture.hpp"
 
 using namespace suiboku;
@@ -54,6 +57,43 @@ class RobotPanelTest : public BunnyWindowTest {
     for (int y = 0; y < paper.height(); ++y)
       for (int x = 0; x < paper.width(); ++x) ink += qGray(paper.pixel(x, y)) < 150;
     QVERIFY(ink > 1000);
+  }
+
+  void theWindowClosesWithinTwoSecondsDuringADrawing() {
+    RobotPanel* r = w_->robot_panel();
+    r->set_sim_time_scale(1);  // real time: the drawing would take minutes
+    QVERIFY(w_->save_to(dir_.filePath("closing.suiboku")));  // nothing to ask on closing
+    QVERIFY(r->plan());
+    r->draw();
+    QVERIFY(r->drawing());
+    for (int waited = 0; !w_->preview()->arm() && waited < 60000; waited += 20) QTest::qWait(20);
+    QVERIFY(w_->preview()->arm());  // the arm is under way
+    QVERIFY(r->drawing());
+    QElapsedTimer t;
+    t.start();
+    QVERIFY(w_->close());
+    w_.reset();  // the drawing is stopped and joined, dobot-sim ended
+    QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed()) + " ms"));
+  }
+
+  void theWindowClosesWithinTwoSecondsWhenADrawingHasJustStarted() {
+    auto w = shown_window();
+    QVERIFY(w);
+    Extraction e;
+    e.project.camera.width = e.project.camera.height = 1024;
+    e.project.strokes = test::wavy_strokes(InkStyle::NoutanThick, 4);
+    w->document().set_extraction(std::move(e));
+    w->document().save(dir_.filePath("started.suiboku").toStdString());  // nothing to ask
+    RobotPanel* r = w->robot_panel();
+    r->set_sim_time_scale(1);
+    QVERIFY(r->plan());
+    r->draw();  // closed at once: a stop asked before the worker has its client is kept
+    QVERIFY(r->drawing());
+    QElapsedTimer t;
+    t.start();
+    QVERIFY(w->close());
+    w.reset();
+    QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed()) + " ms"));
   }
 
   void cleanupTestCase() { close(); }

@@ -22,6 +22,8 @@ Project sample_project(const test::TempDir& dir) {
   OrbitView view;
   view.azimuth_deg = 30;
   p.orbit = view;
+  p.pan = {0.125, -0.0625};
+  p.zoom = 1.75;
   p.camera.width = 640;
   p.camera.height = 480;
   p.camera.focal_px = 900.0;
@@ -69,6 +71,9 @@ TEST(Project, SavesAndLoadsEveryField) {
   EXPECT_EQ(q.camera.focal_px, 900.0);
   ASSERT_TRUE(q.orbit.has_value());
   EXPECT_EQ(q.orbit->azimuth_deg, 30.0);
+  EXPECT_EQ(q.pan, p.pan);  // the model view's pan and zoom (issue 16)
+  EXPECT_EQ(q.zoom, 1.75);
+  EXPECT_EQ(loaded.mesh.status, MeshStatus::Found);
   EXPECT_EQ(q.simplifier_model, p.simplifier_model);
   EXPECT_EQ(q.options.vectorize.mu, 80.0f);
   EXPECT_EQ(q.options.lines.sc_threshold, 0.02f);
@@ -99,9 +104,69 @@ TEST(Project, ChangedOrMissingMeshIsAWarningNamingBothHashes) {
   EXPECT_NE(w.find(sha256_file(dir.file("mesh.obj"))), std::string::npos) << w;
   EXPECT_NE(w.find("mesh.sha256"), std::string::npos) << w;
   std::filesystem::remove(dir.file("mesh.obj"));
+  EXPECT_EQ(changed.mesh.status, MeshStatus::Changed);
   const LoadedProject missing = load_project(file);
+  EXPECT_EQ(missing.mesh.status, MeshStatus::Missing);
   ASSERT_EQ(missing.warnings.size(), 1u);
   EXPECT_NE(missing.warnings[0].find("missing"), std::string::npos);
+}
+
+TEST(Project, OlderProjectsWithoutTheViewReadAsTheFramedView) {
+  const test::TempDir dir;
+  save_project(dir.file("p.suiboku"), sample_project(dir));
+  json j = json::parse(test::read_text(dir.file("p.suiboku")));
+  ASSERT_TRUE(j.contains("view"));
+  j.erase("view");
+  const Project q = load_project(dir.write("old.suiboku", j.dump())).project;
+  EXPECT_EQ(q.pan, Eigen::Vector2d::Zero());
+  EXPECT_EQ(q.zoom, 1.0);
+}
+
+// A mesh outside the project's folder is stored absolute with its relative path beside it: the
+// two moved together are found again, relative to the project first.
+TEST(Project, AMeshMovedAlongWithItsProjectIsFoundRelativeToTheProject) {
+  const test::TempDir dir;
+  namespace fs = std::filesystem;
+  fs::create_directories(dir.file("a/models"));
+  fs::create_directories(dir.file("a/projects"));
+  const std::string mesh_text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const auto mesh = dir.write("a/models/m.obj", mesh_text);
+  Project p = sample_project(dir);
+  p.mesh_path = mesh;
+  p.mesh_sha256 = sha256_file(mesh);
+  save_project(dir.file("a/projects/p.suiboku"), p);
+  const json j = json::parse(test::read_text(dir.file("a/projects/p.suiboku")));
+  EXPECT_EQ(j["mesh"]["relative_path"], "../models/m.obj");
+  EXPECT_TRUE(fs::path(j["mesh"]["path"].get<std::string>()).is_absolute());
+  fs::rename(dir.file("a"), dir.file("b"));
+  const LoadedProject moved = load_project(dir.file("b/projects/p.suiboku"));
+  EXPECT_EQ(moved.mesh.status, MeshStatus::Found);
+  EXPECT_TRUE(moved.warnings.empty());
+  EXPECT_EQ(fs::weakly_canonical(moved.project.mesh_path),
+            fs::weakly_canonical(dir.file("b/models/m.obj")));
+  // The project alone, its mesh beside it: found by the file name.
+  fs::rename(dir.file("b/models/m.obj"), dir.file("b/projects/m.obj"));
+  const LoadedProject beside = load_project(dir.file("b/projects/p.suiboku"));
+  EXPECT_EQ(beside.mesh.status, MeshStatus::Found);
+  EXPECT_EQ(beside.project.mesh_path.filename(), "m.obj");
+  // A changed copy at the relative path loses to the recorded one beside the project.
+  dir.write("b/models/m.obj", "v 0 0 0\nv 3 0 0\nv 0 1 0\nf 1 2 3\n");
+  const LoadedProject preferred = load_project(dir.file("b/projects/p.suiboku"));
+  EXPECT_EQ(preferred.mesh.status, MeshStatus::Found);
+  EXPECT_EQ(fs::weakly_canonical(preferred.project.mesh_path),
+            fs::weakly_canonical(dir.file("b/projects/m.obj")));
+  // Only the changed one left: Changed, with a warning naming it.
+  fs::remove(dir.file("b/projects/m.obj"));
+  const LoadedProject changed = load_project(dir.file("b/projects/p.suiboku"));
+  EXPECT_EQ(changed.mesh.status, MeshStatus::Changed);
+  EXPECT_NE(changed.mesh.warning.find("m.obj"), std::string::npos) << changed.mesh.warning;
+  EXPECT_EQ(changed.warnings, std::vector<std::string>{changed.mesh.warning});
+  // A mesh the user locates is checked the same way.
+  const auto copy = dir.write("elsewhere.obj", mesh_text);
+  EXPECT_EQ(check_project_mesh(dir.file("p"), copy, p.mesh_sha256).status, MeshStatus::Found);
+  const MeshCheck gone = check_project_mesh(dir.file("p"), dir.file("none.obj"), p.mesh_sha256);
+  EXPECT_EQ(gone.status, MeshStatus::Missing);
+  EXPECT_NE(gone.warning.find("none.obj"), std::string::npos);
 }
 
 TEST(Project, MalformedFilesAreErrorsNamingTheField) {
@@ -126,6 +191,14 @@ TEST(Project, MalformedFilesAreErrorsNamingTheField) {
       {with([](json& j) { j["mesh"].erase("sha256"); }), "mesh.sha256", "missing"},
       {with([](json& j) { j["mesh"]["sha256"] = "xyz"; }), "mesh.sha256", "hex"},
       {with([](json& j) { j["mesh"]["path"] = 3; }), "mesh.path", "string"},
+      {with([](json& j) { j["mesh"]["relative_path"] = "/abs.ply"; }), "mesh.relative_path",
+       "relative"},
+      {with([](json& j) { j["view"]["zoom"] = 100; }), "view.zoom", "lie in"},
+      {with([](json& j) { j["view"]["pan"] = {0.5}; }), "view.pan", "two numbers"},
+      {with([](json& j) {
+         j["view"]["pan"] = {1e300, 0};
+       }),
+       "view.pan", "finite"},
       {with([](json& j) { j["camera"].erase("focal_px"); }), "camera", "focal_px"},
       {with([](json& j) { j["options"]["vectorize"]["mu"] = "high"; }), "options.vectorize.mu",
        "number"},

@@ -1,0 +1,57 @@
+#include "ui/mesh_job.hpp"
+
+#include <QPromise>
+#include <QtConcurrent>
+
+#include "core/io/isolated_call.hpp"
+#include "core/mesh/mesh_io.hpp"
+#include "core/view/shading.hpp"
+
+namespace suiboku::ui {
+
+MeshJob::MeshJob(QObject* parent) : QObject(parent) {
+  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
+    if (watcher_.isCanceled() || watcher_.future().resultCount() == 0) {
+      if (!error_.isEmpty())
+        emit failed(error_);
+      else
+        emit cancelled();
+      return;
+    }
+    emit loaded(watcher_.result());
+  });
+}
+
+MeshJob::~MeshJob() {
+  watcher_.disconnect(this);
+  watcher_.cancel();
+  watcher_.waitForFinished();
+}
+
+void MeshJob::start(const std::filesystem::path& mesh, const Camera& camera) {
+  cancel();
+  watcher_.waitForFinished();  // within 50 ms of the cancel (mesh_io.hpp)
+  error_.clear();
+  watcher_.setFuture(
+      QtConcurrent::run([this, mesh, camera](QPromise<std::shared_ptr<LoadedMesh>>& p) {
+        try {
+          MeshLoadOptions load;
+          load.cancelled = [&] { return p.isCanceled(); };
+          auto out = std::make_shared<LoadedMesh>();
+          out->mesh = std::make_shared<const Mesh>(load_mesh(mesh, nullptr, load));
+          if (p.isCanceled()) return;
+          out->shaded = render_shaded(*out->mesh, camera);
+          p.addResult(std::move(out));
+        } catch (const Cancelled&) {
+          // nothing: the watcher reports the cancel
+        } catch (const std::exception& ex) {
+          error_ = QString::fromStdString(ex.what());  // read on the UI thread after finished
+        }
+      }));
+}
+
+void MeshJob::cancel() {
+  watcher_.cancel();
+}
+
+}  // namespace suiboku::ui
