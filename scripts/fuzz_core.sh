@@ -4,8 +4,12 @@
 # model loading path. suiboku_core is built once with the sanitizers into $FUZZ_BUILD_DIR/core.
 #
 #   scripts/fuzz_core.sh [RUNS] [TARGET...]   (default 20000 runs each, every target;
-#                                              CI runs a bounded run, docs report long ones)
-#   targets: mesh_loader project calibration program simplifier
+#                                              CI runs a bounded run, docs report long ones;
+#                                              FUZZ_MESH_LOADER_RUNS overrides RUNS for the
+#                                              forked loader, the slow one)
+#   targets: mesh_checks mesh_loader project calibration program simplifier
+#   (mesh_checks: the loader's in-process checks, fast; mesh_loader: the whole load through the
+#   forked reader, a few dozen runs a second)
 #
 # Exits non-zero on any crash, sanitizer report, unexpected exception or failed round trip.
 set -euo pipefail
@@ -13,7 +17,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 runs=${1:-20000}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(mesh_loader project calibration program simplifier)
+[ ${#targets[@]} -gt 0 ] || targets=(mesh_checks mesh_loader project calibration program simplifier)
 out=${FUZZ_BUILD_DIR:-$root/build/fuzz}
 flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all"
 launcher=()
@@ -25,6 +29,7 @@ cmake --build "$out/core" --target suiboku_core >/dev/null
 libs="$out/core/core/libsuiboku_core.a -lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4)"
 
 declare -A source=(
+  [mesh_checks]=tests/core/mesh/fuzz_mesh_file_checks.cpp
   [mesh_loader]=tests/core/mesh/fuzz_mesh_loader.cpp [project]=tests/core/pipeline/fuzz_project.cpp
   [calibration]=tests/core/robot/fuzz_calibration.cpp [program]=tests/core/robot/fuzz_program.cpp
   [simplifier]=tests/core/simplify/fuzz_simplifier.cpp)
@@ -37,10 +42,16 @@ for t in "${targets[@]}"; do
   clang++ -std=c++20 $flags -fsanitize=fuzzer -I"$root" -isystem /usr/include/eigen3 \
     -isystem /usr/include/opencv4 "$root/${source[$t]}" $libs -o "$out/fuzz_$t"
   mkdir -p "$seeds/$t"
-  echo "== fuzz_$t: $runs runs"
+  if [ "$t" = mesh_checks ]; then cp "$seeds/mesh_loader/"* "$seeds/$t/"; fi
+  target_runs=$runs
+  if [ "$t" = mesh_loader ]; then target_runs=${FUZZ_MESH_LOADER_RUNS:-$runs}; fi
+  # The JSON parsers' cost grows with the input; short inputs (make_seeds.py writes short seeds
+  # with every field) keep them at thousands of runs a second.
+  case $t in project | calibration | program) max_len=8192 ;; *) max_len=65536 ;; esac
+  echo "== fuzz_$t: $target_runs runs"
   # -rss_limit_mb: the forked mesh reader and OpenCV count; a leak still shows as a report.
   status=0
-  ASAN_OPTIONS=detect_leaks=0 "$out/fuzz_$t" -runs="$runs" -seed=1 -max_len=65536 -timeout=20 \
+  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "$out/fuzz_$t" -runs="$target_runs" -seed=1 -max_len=$max_len -timeout=20 \
     -rss_limit_mb=4096 "$seeds/$t" >"$out/fuzz_$t.log" 2>&1 || status=$?
   grep -E "^(#[0-9]+ +DONE|Done [0-9]+ runs|==[0-9]+==ERROR|SUMMARY)" "$out/fuzz_$t.log" || true
   [ "$status" -eq 0 ] || { tail -n 40 "$out/fuzz_$t.log" >&2; echo "fuzz_$t: FINDING" >&2; exit 1; }

@@ -51,14 +51,15 @@ if(SUIBOKU_BUILD_TESTS)
   set_tests_properties(dobot_parser_fuzz PROPERTIES TIMEOUT 300
     ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
 
-  # Issue 16: bounded libFuzzer runs of core's readers (mesh loader, project, calibration and
-  # program parsers, ONNX loading; a few minutes of sanitizer build first, cached by ccache).
-  # Opt-in until the targets have been built and run once (issue 16 is open on this point).
-  option(SUIBOKU_FUZZ_CORE_READERS "ctest runs scripts/fuzz_core.sh (sanitizer build)" OFF)
+  # Issue 16: bounded libFuzzer runs of core's readers (the mesh loader's checks and the whole
+  # forked load, project, calibration and program parsers, ONNX loading): about a minute of
+  # fuzzing after a few minutes of sanitizer build (cached by ccache); docs/benchmarks.md
+  # reports the long runs.
+  option(SUIBOKU_FUZZ_CORE_READERS "ctest runs scripts/fuzz_core.sh (sanitizer build)" ON)
   if(SUIBOKU_FUZZ_CORE_READERS)
     add_test(NAME core_readers_fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz_core.sh 3000)
     set_tests_properties(core_readers_fuzz PROPERTIES TIMEOUT 1800
-      ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;SUIBOKU_CLI=$<TARGET_FILE:suiboku-cli>")
+      ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz;SUIBOKU_CLI=$<TARGET_FILE:suiboku-cli>;FUZZ_MESH_LOADER_RUNS=300")
   endif()
   # The seeded mutation corpus through the CLI (docs/benchmarks.md).
   add_test(NAME mutation_corpus COMMAND /usr/bin/python3
@@ -103,6 +104,10 @@ if(SUIBOKU_BUILD_TESTS)
     set_tests_properties(${target} PROPERTIES TIMEOUT 600
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
   endforeach()
+  # Closing the window while an extraction of 2 million faces runs ends the process within 2 s.
+  add_test(NAME suiboku_gui_exits_while_extracting COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/app/exit_while_extracting.py $<TARGET_FILE:suiboku>)
+  set_tests_properties(suiboku_gui_exits_while_extracting PROPERTIES TIMEOUT 120)
   # --help and --version print and exit without a display (and without opening a window).
   add_test(NAME suiboku_gui_version COMMAND env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM
     $<TARGET_FILE:suiboku> --version)

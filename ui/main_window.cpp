@@ -103,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 // The progress bar, its Cancel button and what the window does when Extract ends.
 void MainWindow::connect_extract_job() {
   progress_ = new QProgressBar;
+  progress_->setObjectName("extract_progress");
   progress_->setRange(0, 100);
   progress_->setVisible(false);
   cancel_ = new QPushButton("Cancel");

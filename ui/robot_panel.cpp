@@ -1,5 +1,9 @@
 #include "ui/robot_panel.hpp"
 
+#include <sys/prctl.h>
+
+#include <csignal>
+
 #include <QCoreApplication>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -164,6 +168,9 @@ bool RobotPanel::start_sim(QString& port) {
   }
   sim_dir_ = std::make_unique<QTemporaryDir>();
   sim_ = std::make_unique<QProcess>();
+  // Should this process end without its destructors (main's watchdog), the simulated arm ends
+  // too, writing its paper on SIGTERM as on a normal stop.
+  sim_->setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGTERM); });
   sim_->start(
       dobot_sim_binary(),
       {"--link", sim_dir_->filePath("port"), "--paper", sim_dir_->filePath("paper.png"),

@@ -2,12 +2,15 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <new>
 
 #include "core/base/error.hpp"
@@ -27,14 +30,50 @@ void write_all(int fd, const std::string& bytes) {
   }
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// The process's address space now, bytes (/proc/self/statm's first field, in pages).
+std::size_t address_space_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  statm >> pages;
+  return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// In the child, before the work: crashes kill it by their signal, allocation is bounded.
+void confine_child(const IsolatedCallOptions& o) {
+  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGTRAP}) ::signal(sig, SIG_DFL);
+  if (kAddressSanitizer) return;
+  std::size_t growth = o.memory_limit_bytes;
+  if (growth == 0)
+    growth = static_cast<std::size_t>(::sysconf(_SC_PHYS_PAGES)) *
+             static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) / 2;
+  const rlim_t limit = static_cast<rlim_t>(address_space_bytes() + growth);
+  const rlimit r{limit, limit};
+  ::setrlimit(RLIMIT_AS, &r);
+}
+
 // In the child: 'O' + result, or 'E' + message; never returns.
-[[noreturn]] void run_child(int fd, const std::function<std::string()>& work) {
+[[noreturn]] void run_child(int fd, const std::function<std::string()>& work,
+                            const IsolatedCallOptions& o, const std::string& name,
+                            const std::string& what) {
+  confine_child(o);
   std::string reply;
   try {
     reply = work();
     reply.insert(reply.begin(), 'O');
   } catch (const std::bad_alloc&) {
-    reply = "Eout of memory";
+    reply = "E" + name + ": " + what + " ran out of memory (malformed or far too large)";
   } catch (const std::exception& e) {
     reply = std::string("E") + e.what();
   } catch (...) {
@@ -98,7 +137,7 @@ std::string run_isolated(const std::function<std::string()>& work, const std::st
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], work);
+    run_child(fds[1], work, options, name, what);
   }
   ::close(fds[1]);
   std::string reply;

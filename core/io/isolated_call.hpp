@@ -8,8 +8,14 @@
 // The child runs only the given function and _exit()s; after fork() in a multi-threaded caller it
 // must not need a lock another thread held, which holds for a self-contained reader (malloc is
 // fork-safe in glibc). Should it ever block, the time limit or Cancel still ends it.
+//
+// The child dies by the signal of its crash (handlers the caller installed — a sanitizer's, a
+// fuzzer's — are reset), and its address space may grow by memory_limit_bytes at most, so a file
+// that makes the reader allocate without bound is an "out of memory" Error, not the machine's
+// OOM killer at work (not under AddressSanitizer, whose shadow memory needs the whole space).
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -25,6 +31,8 @@ class Cancelled : public std::runtime_error {
 struct IsolatedCallOptions {
   std::function<bool()> cancelled;  // polled every 50 ms; true kills the child
   double time_limit_s = 60.0;       // then the child is killed and an Error names `name`
+  // Growth of the child's address space over the caller's; 0: half the physical memory.
+  std::size_t memory_limit_bytes = 0;
 };
 
 // Returns what `work` returned in the child. An Error (or other exception) thrown there is

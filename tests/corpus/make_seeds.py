@@ -8,6 +8,7 @@ one of them, the shipped calibration and a program planned from the project.
 OUT_DIR/meshes/*   OUT_DIR/projects/*.suiboku   OUT_DIR/calibration.json   OUT_DIR/program.json
 and, for the fuzzers, OUT_DIR/{mesh_loader,project,calibration,program,simplifier}/ seeds.
 """
+import json
 import math
 import os
 import shutil
@@ -57,6 +58,27 @@ def files(verts, faces):
     return out
 
 
+def write_small_seeds(out):
+    """Seeds of a few kilobytes beside the full ones: the JSON fuzzers run with a small -max_len
+    (scripts/fuzz_core.sh), so every field of the format must appear in a short input."""
+    with open(os.path.join(out, "projects", "torus_0.suiboku")) as f:
+        project = json.load(f)
+    items = project["strokes"]["items"][:2]
+    for item in items:
+        item["points"] = item["points"][:6]
+    project["strokes"]["items"] = items
+    project["polylines"] = project["polylines"][:2]
+    for line in project["polylines"]:
+        line["points"] = line["points"][:6]
+    with open(os.path.join(out, "project", "torus_small.suiboku"), "w") as f:
+        json.dump(project, f, indent=1)
+    with open(os.path.join(out, "program.json")) as f:
+        program = json.load(f)
+    program["motions"] = program["motions"][:30]
+    with open(os.path.join(out, "program", "program_small.json"), "w") as f:
+        json.dump(program, f, indent=1)
+
+
 def main():
     out, cli = sys.argv[1], sys.argv[2]
     for d in ("meshes", "projects", "mesh_loader", "project", "calibration", "program", "simplifier"):
@@ -81,6 +103,7 @@ def main():
     subprocess.run([cli, "plan", os.path.join(out, "projects", "torus_0.suiboku"), "-o", program],
                    check=True, stdout=subprocess.DEVNULL)
     shutil.copy(program, os.path.join(out, "program"))
+    write_small_seeds(out)
     for name in ("half_size", "two_channels"):
         shutil.copy(os.path.join(ROOT, "tests", "data", "onnx", name + ".onnx"),
                     os.path.join(out, "simplifier"))

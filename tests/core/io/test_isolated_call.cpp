@@ -4,7 +4,10 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "core/base/error.hpp"
 
@@ -67,4 +70,31 @@ TEST(IsolatedCall, CancelReturnsWithinASecond) {
                    "f", "w", o),
                Cancelled);
   EXPECT_LT(Clock::now() - start, std::chrono::milliseconds(1200));
+}
+
+// A reader that allocates (and touches) without bound meets the child's address-space limit and
+// becomes an "out of memory" Error; the caller's own memory is untouched.
+TEST(IsolatedCall, AnUnboundedAllocationIsOutOfMemoryNotTheMachinesOomKiller) {
+  IsolatedCallOptions o;
+  o.memory_limit_bytes = std::size_t{256} << 20;
+  const std::string msg = error_of(
+      []() -> std::string {
+        std::vector<std::unique_ptr<char[]>> blocks;
+        for (int i = 0; i < 64; ++i) {  // 64 × 64 MiB = 4 GiB, touched page by page
+          blocks.emplace_back(new char[std::size_t{64} << 20]);
+          for (std::size_t k = 0; k < (std::size_t{64} << 20); k += 4096) blocks.back()[k] = 1;
+        }
+        return "";
+      },
+      o);
+  EXPECT_EQ(msg, "f.ply: the reader ran out of memory (malformed or far too large)");
+}
+
+// A handler the caller installed (a sanitizer's or a fuzzer's) does not run in the child: the
+// crash is reported as the signal that ended it.
+TEST(IsolatedCall, TheChildDiesByItsCrashsSignalWhateverTheCallerHandles) {
+  static_cast<void>(std::signal(SIGABRT, [](int) { std::_Exit(0); }));
+  const std::string msg = error_of([]() -> std::string { std::abort(); });
+  static_cast<void>(std::signal(SIGABRT, SIG_DFL));
+  EXPECT_NE(msg.find("crashed on this file (Aborted)"), std::string::npos) << msg;
 }
