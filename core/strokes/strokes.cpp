@@ -1,52 +1,10 @@
 #include "core/strokes/strokes.hpp"
 
 #include <algorithm>
-#include <array>
 
 #include "core/base/error.hpp"
 
 namespace suiboku {
-namespace {
-
-template <typename E, std::size_t N>
-std::optional<E> parse_name(std::string_view name, const std::array<std::string_view, N>& names) {
-  for (std::size_t i = 0; i < N; ++i)
-    if (names[i] == name) return static_cast<E>(i);
-  return std::nullopt;
-}
-
-constexpr std::array<std::string_view, 2> kRegions{"outside", "inside"};
-constexpr std::array<std::string_view, 4> kInks{"noutan-gradient", "noutan-thick", "noutan-light",
-                                                "kasure"};
-constexpr std::array<std::string_view, 2> kOrigins{"vectorized", "drawn"};
-constexpr std::array<std::string_view, 4> kPicks{"outside", "all", "none", "auto"};
-
-}  // namespace
-
-std::string_view region_name(Region r) {
-  return kRegions[static_cast<std::size_t>(r)];
-}
-std::optional<Region> parse_region(std::string_view n) {
-  return parse_name<Region>(n, kRegions);
-}
-std::string_view ink_style_name(InkStyle s) {
-  return kInks[static_cast<std::size_t>(s)];
-}
-std::optional<InkStyle> parse_ink_style(std::string_view n) {
-  return parse_name<InkStyle>(n, kInks);
-}
-std::string_view stroke_origin_name(StrokeOrigin o) {
-  return kOrigins[static_cast<std::size_t>(o)];
-}
-std::optional<StrokeOrigin> parse_stroke_origin(std::string_view n) {
-  return parse_name<StrokeOrigin>(n, kOrigins);
-}
-std::string_view default_pick_name(DefaultPick p) {
-  return kPicks[static_cast<std::size_t>(p)];
-}
-std::optional<DefaultPick> parse_default_pick(std::string_view n) {
-  return parse_name<DefaultPick>(n, kPicks);
-}
 
 const Stroke* StrokeSet::find(std::uint64_t id) const {
   const auto it =

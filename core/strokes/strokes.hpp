@@ -13,11 +13,13 @@
 // Every stroke has an id that stays with it through edits; StrokeSet.next_id hands out new ones.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 #include <vector>
 
+#include "core/base/enum_names.hpp"
 #include "core/base/option_range.hpp"
 #include "core/base/polyline2d.hpp"
 
@@ -29,12 +31,22 @@ enum class InkStyle : std::uint8_t { NoutanGradient, NoutanThick, NoutanLight, K
 // the artist's strokes), which Split keeps.
 enum class StrokeOrigin : std::uint8_t { Vectorized, Drawn };
 
-std::string_view region_name(Region r);  // "outside", "inside"
-std::optional<Region> parse_region(std::string_view name);
-std::string_view ink_style_name(InkStyle s);  // "noutan-gradient", "noutan-thick", …, "kasure"
-std::optional<InkStyle> parse_ink_style(std::string_view name);
-std::string_view stroke_origin_name(StrokeOrigin o);  // "vectorized", "drawn"
-std::optional<StrokeOrigin> parse_stroke_origin(std::string_view name);
+// The names project files and flags use (core/base/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(Region) {
+  return {"outside", "inside"};
+}
+constexpr std::array<std::string_view, 4> enum_names(InkStyle) {
+  return {"noutan-gradient", "noutan-thick", "noutan-light", "kasure"};
+}
+constexpr std::array<std::string_view, 2> enum_names(StrokeOrigin) {
+  return {"vectorized", "drawn"};
+}
+inline constexpr auto& region_name = enum_name<Region>;
+inline constexpr auto& parse_region = parse_enum<Region>;
+inline constexpr auto& ink_style_name = enum_name<InkStyle>;
+inline constexpr auto& parse_ink_style = parse_enum<InkStyle>;
+inline constexpr auto& stroke_origin_name = enum_name<StrokeOrigin>;
+inline constexpr auto& parse_stroke_origin = parse_enum<StrokeOrigin>;
 
 // The editable ranges and defaults (core/base/option_range.hpp): widths t_min, t_max in
 // simulation pixels (the paper's 4 and 25), λ = L_dip / L_brush in twelfths within [1/12, 7/12],
@@ -89,8 +101,11 @@ struct StrokeSet {
 // Auto: the automatic selection at a detail (core/strokes/stroke_selection.hpp); make_strokes
 // picks the outside strokes for it, the selection the rest.
 enum class DefaultPick : std::uint8_t { Outside, All, None, Auto };
-std::string_view default_pick_name(DefaultPick p);  // "outside", "all", "none", "auto"
-std::optional<DefaultPick> parse_default_pick(std::string_view name);
+constexpr std::array<std::string_view, 4> enum_names(DefaultPick) {
+  return {"outside", "all", "none", "auto"};
+}
+inline constexpr auto& default_pick_name = enum_name<DefaultPick>;
+inline constexpr auto& parse_default_pick = parse_enum<DefaultPick>;
 StrokeSet make_strokes(const std::vector<Polyline2D>& polylines, const std::vector<Region>& regions,
                        DefaultPick pick, const Thickness& thickness = {},
                        const StrokeStyle& style = {});
