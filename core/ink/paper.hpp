@@ -9,14 +9,20 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
+#include "core/base/option_range.hpp"
 #include "core/strokes/stroke_bounds.hpp"
 
 namespace suiboku {
 
+// The sheet's sides and margin in millimetres (core/base/option_range.hpp): the defaults, and
+// the ranges a project file is held to (a margin must also leave room to paint).
+inline constexpr OptionRange kPaperSideRange{10.0f, 5000.0f, 200.0f, 1.0f};
+inline constexpr OptionRange kPaperMarginRange{0.0f, 1000.0f, 10.0f, 1.0f};
+
 struct PaperLayout {
-  float width_mm = 200.0f;
-  float height_mm = 200.0f;
-  float margin_mm = 10.0f;
+  float width_mm = kPaperSideRange.default_value;
+  float height_mm = kPaperSideRange.default_value;
+  float margin_mm = kPaperMarginRange.default_value;
   bool operator==(const PaperLayout&) const = default;
 };
 

@@ -107,9 +107,12 @@ Thickness read_thickness(const Fields& f) {
 void read_painter_options(const Fields& f, PaintOptions& o) {
   o.selection.detail = f.real("detail", kMinDetail, kMaxDetail);
   o.min_fragment_mm = f.real("min_fragment_mm", 0.0, 1000.0);
-  o.outline_join.max_gap_px = o.inner_join.max_gap_px = f.real("join_max_gap_px", 0.0, 1000.0);
-  o.outline_join.max_turn_deg = f.real("outline_max_turn_deg", 0.0, 180.0);
-  o.inner_join.max_turn_deg = f.real("inner_max_turn_deg", 0.0, 180.0);
+  o.outline_join.max_gap_px = o.inner_join.max_gap_px =
+      f.real("join_max_gap_px", JoinOptions::kGapRange.min, JoinOptions::kGapRange.max);
+  o.outline_join.max_turn_deg =
+      f.real("outline_max_turn_deg", JoinOptions::kTurnRange.min, JoinOptions::kTurnRange.max);
+  o.inner_join.max_turn_deg =
+      f.real("inner_max_turn_deg", JoinOptions::kTurnRange.min, JoinOptions::kTurnRange.max);
 }
 
 PaintOptions read_options(const Fields& f) {
@@ -173,9 +176,9 @@ json painting_json(const PaintingSettings& p) {
 PaintingSettings read_painting(const Fields& f) {
   PaintingSettings p;
   const Fields paper = f.object("paper");
-  p.paper.width_mm = paper.real("width_mm", 10.0, 5000.0);
-  p.paper.height_mm = paper.real("height_mm", 10.0, 5000.0);
-  p.paper.margin_mm = paper.real("margin_mm", 0.0, 1000.0);
+  p.paper.width_mm = paper.real("width_mm", kPaperSideRange.min, kPaperSideRange.max);
+  p.paper.height_mm = paper.real("height_mm", kPaperSideRange.min, kPaperSideRange.max);
+  p.paper.margin_mm = paper.real("margin_mm", kPaperMarginRange.min, kPaperMarginRange.max);
   if (2.0f * p.paper.margin_mm >= std::min(p.paper.width_mm, p.paper.height_mm))
     throw paper.error("margin_mm", "leaves no room to paint");
   const Fields ink = f.object("ink");

@@ -19,13 +19,19 @@
 
 #include <vector>
 
+#include "core/base/option_range.hpp"
 #include "core/base/polyline2d.hpp"
 
 namespace suiboku {
 
 struct JoinOptions {
-  float max_gap_px = 12.0f;
-  float max_turn_deg = 35.0f;
+  // The gap and the turn a joint may bridge (core/base/option_range.hpp): the defaults, and the
+  // ranges a project file's painter options are held to.
+  static constexpr OptionRange kGapRange{0.0f, 1000.0f, 12.0f, 1.0f};
+  static constexpr OptionRange kTurnRange{0.0f, 180.0f, 35.0f, 1.0f};
+
+  float max_gap_px = kGapRange.default_value;
+  float max_turn_deg = kTurnRange.default_value;
   float tangent_px = 8.0f;
   float fragment_px = 0.0f;  // 0: no fragment rule
   float fragment_max_turn_deg = 120.0f;

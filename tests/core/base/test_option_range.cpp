@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ink/paper.hpp"
 #include "core/strokes/strokes.hpp"
+#include "core/vectorize/polyline_joining.hpp"
 #include "core/vectorize/vectorize.hpp"
 
 using namespace suiboku;
@@ -32,7 +34,13 @@ TEST(OptionRange, TheOptionStructsStartAtTheirPublishedDefaults) {
   EXPECT_FLOAT_EQ(StrokeStyle{}.dipped_ratio, 4.0f / 12.0f);
   EXPECT_EQ(StrokeStyle{}.dip_time_s, 1.5f);
   // Every default lies in its range, and λ's and T_dip's ranges are the paper's.
-  for (const OptionRange& r : {kMuRange, kTMinRange, kTMaxRange, kDippedRatioRange, kDipTimeRange})
+  // The sheet (200 mm square, 10 mm margin) and the joints (12 px, 35°) start there too.
+  EXPECT_EQ(PaperLayout{}, (PaperLayout{200.0f, 200.0f, 10.0f}));
+  EXPECT_EQ(JoinOptions{}.max_gap_px, 12.0f);
+  EXPECT_EQ(JoinOptions{}.max_turn_deg, 35.0f);
+  for (const OptionRange& r :
+       {kMuRange, kTMinRange, kTMaxRange, kDippedRatioRange, kDipTimeRange, kPaperSideRange,
+        kPaperMarginRange, JoinOptions::kGapRange, JoinOptions::kTurnRange})
     EXPECT_TRUE(r.contains(r.default_value));
   EXPECT_FLOAT_EQ(kDippedRatioRange.min, 1.0f / 12.0f);
   EXPECT_FLOAT_EQ(kDippedRatioRange.max, 7.0f / 12.0f);

@@ -156,6 +156,17 @@ TEST(Project, MalformedFilesAreErrorsNamingTheField) {
       {with([](json& j) { j["strokes"]["next_id"] = 2; }), "strokes.next_id", "exceed"},
       {with([](json& j) { j["strokes"]["items"][0]["points"][0][0] = "x"; }),
        "strokes.items[0].points[0]", "pair"},
+      // The published ranges (core/ink/paper.hpp, core/vectorize/polyline_joining.hpp).
+      {with([](json& j) { j["painting"]["paper"]["width_mm"] = 9.5; }), "painting.paper.width_mm",
+       "lie in"},
+      {with([](json& j) { j["painting"]["paper"]["height_mm"] = 5001; }),
+       "painting.paper.height_mm", "lie in"},
+      {with([](json& j) { j["painting"]["paper"]["margin_mm"] = -1; }), "painting.paper.margin_mm",
+       "lie in"},
+      {with([](json& j) { j["options"]["painter"]["join_max_gap_px"] = 1001; }),
+       "options.painter.join_max_gap_px", "lie in"},
+      {with([](json& j) { j["options"]["painter"]["inner_max_turn_deg"] = 181; }),
+       "options.painter.inner_max_turn_deg", "lie in"},
   };
   for (const Case& c : cases) {
     const std::string msg = expect_load_error(dir, c.text);
