@@ -17,22 +17,12 @@
 # is removed on exit.
 set -euo pipefail
 
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cli=${1:-$root/build/app/suiboku-cli}
-if [[ ! -f $cli || ! -x $cli ]]; then
-  echo "make_docs_figures.sh: suiboku-cli not found or not executable at '$cli'." >&2
-  echo "  Build it first (scripts/build.sh) or pass its path: $0 PATH/TO/suiboku-cli" >&2
-  exit 1
-fi
+source "$(dirname "${BASH_SOURCE[0]}")/figures_setup.sh" "$@"
 if [[ -x /usr/bin/python3 ]]; then python=/usr/bin/python3; else python=python3; fi
 command -v "$python" >/dev/null || { echo "make_docs_figures.sh: python3 is required" >&2; exit 1; }
 
 size=512
-images=$root/docs/images
 page=$root/docs/line-drawings.md
-mkdir -p "$images"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/suiboku-docs.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
 
 # model  view-name  azimuth  elevation  description
 views=(

@@ -5,13 +5,7 @@
 #
 #   scripts/make_ink_figures.sh [PATH/TO/suiboku-cli]
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cli=${1:-$root/build/app/suiboku-cli}
-[[ -x $cli ]] || { echo "make_ink_figures.sh: no suiboku-cli at '$cli' (run scripts/build.sh)" >&2; exit 1; }
-images=$root/docs/images
-mkdir -p "$images"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/suiboku-ink.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/figures_setup.sh" "$@"
 "$cli" style-sheet -o "$images" --dpi 100
 "$cli" paint "$root/models/bunny.ply" -o "$tmp/bunny.suiboku"
 "$cli" preview "$tmp/bunny.suiboku" -o "$images/bunny_painting.png" --dpi 100

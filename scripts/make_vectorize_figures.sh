@@ -7,13 +7,7 @@
 #
 # Never builds: run scripts/build.sh first. Uses the shipped simplifier model.
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-cli=${1:-$root/build/app/suiboku-cli}
-[[ -x $cli ]] || { echo "make_vectorize_figures.sh: no suiboku-cli at '$cli' (run scripts/build.sh)" >&2; exit 1; }
-images=$root/docs/images
-mkdir -p "$images"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/suiboku-vec.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/figures_setup.sh" "$@"
 
 paint=$("$cli" paint "$root/models/bunny.ply" -o "$tmp/bunny.suiboku" \
   --rough "$images/bunny_default_rough.png" --simplified "$images/bunny_default_simplified.png" \

@@ -16,13 +16,13 @@ import os
 import re
 import subprocess
 import sys
-import tarfile
 
 import cv2
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CGAL_DATA = "/usr/share/doc/libcgal-dev/data.tar.gz"
+sys.path.insert(0, os.path.join(ROOT, "models", "tools"))
+from mesh_names import resolve_mesh  # noqa: E402
 MESHES = [("bunny", "models/bunny.ply"), ("teapot", "models/teapot.ply"),
           ("elephant", "models/elephant.ply"), ("cow", "cgal:cow.off"),
           ("triceratops", "cgal:triceratops.off"), ("bull", "cgal:bull.off"),
@@ -31,17 +31,6 @@ GALLERY = ["bunny", "teapot", "elephant", "cow", "triceratops", "bull"]
 VIEWS = [(0, 0), (60, 20)]
 DETAILS = [0.0, 0.5, 1.0]
 MODEL = os.path.join(ROOT, "models", "simplifier.onnx")
-
-
-def mesh_path(name, work):
-    if not name.startswith("cgal:"):
-        return os.path.join(ROOT, name)
-    member = "data/meshes/" + name[len("cgal:"):]
-    target = os.path.join(work, member)
-    if not os.path.exists(target):
-        with tarfile.open(CGAL_DATA) as tar:
-            tar.extract(member, work)
-    return target
 
 
 def run(cmd):
@@ -101,7 +90,7 @@ def main():
     os.makedirs(os.path.join(args.out, "gallery"), exist_ok=True)
     runs = {key: [] for key in ["before"] + DETAILS}
     for mesh, name in MESHES:
-        path = mesh_path(name, args.work)
+        path = resolve_mesh(name, args.work)
         for az, el in VIEWS:
             base = os.path.join(args.work, f"{mesh}_a{az}_e{el}")
             variants = []

@@ -23,7 +23,6 @@ import os
 import random
 import subprocess
 import sys
-import tarfile
 import time
 
 import cv2
@@ -33,7 +32,8 @@ import torch.nn as nn
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-CGAL_DATA = "/usr/share/doc/libcgal-dev/data.tar.gz"
+sys.path.insert(0, os.path.join(ROOT, "models", "tools"))
+from mesh_names import resolve_mesh  # noqa: E402
 RESERVED = {"armadillo", "ChineseDragon-10kv", "mannequin-devil", "lion-head", "homer", "man"}
 
 # ---------------------------------------------------------------------------------------------
@@ -120,19 +120,6 @@ def read_meshes(path):
             sys.exit(f"{path}: {name} is reserved for independent evaluation")
         meshes.append((split, name))
     return meshes
-
-
-def resolve_mesh(name, cache):
-    if not name.startswith("cgal:"):
-        return os.path.join(ROOT, name)
-    member = "data/meshes/" + name[len("cgal:"):]
-    target = os.path.join(cache, member)
-    if not os.path.exists(target):
-        if not os.path.exists(CGAL_DATA):
-            sys.exit(f"{CGAL_DATA} is missing: install libcgal-demo (scripts/bootstrap.sh does)")
-        with tarfile.open(CGAL_DATA) as tar:
-            tar.extract(member, cache)
-    return target
 
 
 def generate(cli, meshes, views, size, data_dir, seed):
