@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.hpp"
@@ -49,7 +50,24 @@ struct Fixture {
   DrawJournal journal() const {
     return parse_journal(read_text_file(dir.file("journal")), "journal");
   }
+  // Events that ask the session's client to pause once `due(progress, strokes done)` holds.
+  DrawSessionEvents pausing_when(std::function<bool(const DrawProgress&, int)> due) {
+    DrawSessionEvents ev;
+    ev.client_ready = [this](DobotClient& c) { client = &c; };
+    ev.progress = [this, due](const DrawProgress& g, int done, int, const Eigen::Vector3d&) {
+      if (due(g, done)) client->request_pause();
+    };
+    return ev;
+  }
+  DobotClient* client = nullptr;
 };
+
+// Events that collect the session's notes into `notes`, a line each.
+DrawSessionEvents noting(std::string& notes) {
+  DrawSessionEvents ev;
+  ev.note = [&notes](const std::string& n) { notes += n + "\n"; };
+  return ev;
+}
 
 }  // namespace
 
@@ -57,12 +75,8 @@ TEST(DrawSession, APowerCycledArmProvesNothingAndTheUnprovenStrokesAreRedrawn) {
   Fixture f;
   SimulatedDobot first;
   test::EngineLink link1(first);
-  DrawSessionEvents pause_after_first;
-  DobotClient* client = nullptr;
-  pause_after_first.client_ready = [&](DobotClient& c) { client = &c; };
-  pause_after_first.progress = [&](const DrawProgress&, int done, int, const Eigen::Vector3d&) {
-    if (done >= 1) client->request_pause();
-  };
+  const DrawSessionEvents pause_after_first =
+      f.pausing_when([](const DrawProgress&, int done) { return done >= 1; });
   const DrawSessionResult r1 =
       run_draw_session(link1, f.program, f.c, f.options(), pause_after_first);
   ASSERT_EQ(r1.outcome, DrawOutcome::Paused);
@@ -80,9 +94,7 @@ TEST(DrawSession, APowerCycledArmProvesNothingAndTheUnprovenStrokesAreRedrawn) {
   DrawSessionOptions o = f.options();
   o.resume = true;
   std::string notes;
-  DrawSessionEvents ev;
-  ev.note = [&](const std::string& n) { notes += n + "\n"; };
-  const DrawSessionResult r2 = run_draw_session(link2, f.program, f.c, o, ev);
+  const DrawSessionResult r2 = run_draw_session(link2, f.program, f.c, o, noting(notes));
   EXPECT_EQ(r2.outcome, DrawOutcome::Finished);
   EXPECT_FALSE(r2.already_complete);
   EXPECT_NE(notes.find("per the journal: the Dobot restarted since"), std::string::npos) << notes;
@@ -106,9 +118,7 @@ TEST(DrawSession, AStuckQueueIsForceStoppedClearedAndContinuedFromTheFirstUnprov
     return b;
   };
   std::string notes;
-  DrawSessionEvents ev;
-  ev.note = [&](const std::string& n) { notes += n + "\n"; };
-  const DrawSessionResult r = run_draw_session(link, f.program, f.c, f.options(), ev);
+  const DrawSessionResult r = run_draw_session(link, f.program, f.c, f.options(), noting(notes));
   ASSERT_TRUE(slowed);
   EXPECT_EQ(r.outcome, DrawOutcome::Finished);
   EXPECT_EQ(r.recoveries, 1);
@@ -120,12 +130,8 @@ TEST(DrawSession, APauseDuringTheResumeWaitSendsNothing) {
   Fixture f;
   SimulatedDobot sim;
   test::EngineLink link(sim);
-  DrawSessionEvents stop_early;
-  DobotClient* client = nullptr;
-  stop_early.client_ready = [&](DobotClient& c) { client = &c; };
-  stop_early.progress = [&](const DrawProgress& g, int, int, const Eigen::Vector3d&) {
-    if (g.motions_done >= 5) client->request_pause();
-  };
+  const DrawSessionEvents stop_early =
+      f.pausing_when([](const DrawProgress& g, int) { return g.motions_done >= 5; });
   ASSERT_EQ(run_draw_session(link, f.program, f.c, f.options(), stop_early).outcome,
             DrawOutcome::Paused);
   const std::uint64_t taken = sim.taken_index();

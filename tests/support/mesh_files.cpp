@@ -1,8 +1,13 @@
 #include "tests/support/mesh_files.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/base/error.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 namespace suiboku::test {
 namespace {
@@ -61,6 +66,22 @@ std::string mesh_file_text(const Mesh& m, const std::string& format) {
   for (int f = 0; f < m.num_faces(); ++f)
     s << (obj ? "f " : "3 ") << m.F.row(f).array() + (obj ? 1 : 0) << '\n';
   return s.str();
+}
+
+std::string mesh_load_error(const std::filesystem::path& path) {
+  try {
+    load_mesh(path);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_mesh_refused(const std::filesystem::path& path, const std::string& fault) {
+  const std::string msg = mesh_load_error(path);
+  ASSERT_FALSE(msg.empty()) << "no error for " << path;
+  EXPECT_EQ(msg.rfind(path.string(), 0), 0u) << msg;
+  EXPECT_NE(msg.find(fault), std::string::npos) << msg;
 }
 
 }  // namespace suiboku::test

@@ -1,7 +1,8 @@
 // A Mesh written out as the text (or bytes) of a mesh file, for loader tests, fuzzer seeds and
-// the mutation corpus.
+// the mutation corpus; and the loader's refusals, as the loader tests check them.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "core/mesh/mesh.hpp"
@@ -10,5 +11,10 @@ namespace suiboku::test {
 
 // format: "off", "obj", "stl" (ASCII), "ply" (ASCII), "ply-binary" (little endian).
 std::string mesh_file_text(const Mesh& mesh, const std::string& format);
+
+// The message of the Error load_mesh throws for `path`; empty when the file loads.
+std::string mesh_load_error(const std::filesystem::path& path);
+// Expects load_mesh to refuse `path` with an Error that starts with the path and says `fault`.
+void expect_mesh_refused(const std::filesystem::path& path, const std::string& fault);
 
 }  // namespace suiboku::test

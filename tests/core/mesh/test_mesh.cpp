@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/base/error.hpp"
 #include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "tests/support/shapes.hpp"
@@ -103,17 +102,6 @@ std::string cube_gltf() {
   return s.str();
 }
 
-void expect_error_naming(const std::filesystem::path& path, const std::string& fragment) {
-  try {
-    load_mesh(path);
-    FAIL() << "no error for " << path;
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
-  }
-}
-
 }  // namespace
 
 class MeshFormats : public ::testing::TestWithParam<std::string> {};
@@ -193,53 +181,6 @@ TEST(Mesh, SphereNormalsAreRadialAndAreasSumToTheSurface) {
 TEST(Mesh, OpenCylinderHasTwoBoundaryLoops) {
   const Mesh m = test::make_cylinder(1.0f, 2.0f, 24, 4);
   EXPECT_EQ(m.boundary_edges.size(), 48u);
-}
-
-TEST(MeshErrors, MissingFile) {
-  TempDir dir;
-  expect_error_naming(dir.file("nope.obj"), "no such file");
-}
-
-TEST(MeshErrors, Directory) {
-  TempDir dir;
-  expect_error_naming(dir.path(), "directory");
-}
-
-TEST(MeshErrors, UnsupportedFormat) {
-  TempDir dir;
-  expect_error_naming(dir.write("noise.xyz123", std::string("\x01\x02garbage\xff\xfe", 12)),
-                      "not a mesh assimp can read");
-}
-
-TEST(MeshErrors, MalformedPly) {
-  TempDir dir;
-  expect_error_naming(
-      dir.write("broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2\n"),
-      "element vertex: has a count but no properties");
-}
-
-TEST(MeshErrors, NoTriangles) {
-  TempDir dir;
-  expect_error_naming(dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n"),
-                      "no triangles");
-}
-
-TEST(MeshErrors, OnlyDegenerateTriangles) {
-  TempDir dir;
-  expect_error_naming(dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"),
-                      "no triangles");
-}
-
-TEST(MeshErrors, NanCoordinate) {
-  TempDir dir;
-  expect_error_naming(dir.write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"),
-                      "not a finite number");
-}
-
-TEST(MeshErrors, InfiniteCoordinate) {
-  TempDir dir;
-  expect_error_naming(dir.write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n"),
-                      "not a finite number");
 }
 
 TEST(Mesh, ShippedModelsLoad) {

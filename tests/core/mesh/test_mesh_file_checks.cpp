@@ -25,22 +25,11 @@ const Mesh& sphere() {
   return m;
 }
 
-std::string load_error(const std::filesystem::path& path) {
-  try {
-    load_mesh(path);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expect_refused(const std::filesystem::path& path, const std::string& fragment) {
+// Refused, and quickly: a hostile file must not make the reader spin.
+void expect_refused(const std::filesystem::path& path, const std::string& fault) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string msg = load_error(path);
+  test::expect_mesh_refused(path, fault);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
-  ASSERT_FALSE(msg.empty()) << "no error for " << path;
-  EXPECT_EQ(msg.rfind(path.string(), 0), 0u) << msg;
-  EXPECT_NE(msg.find(fragment), std::string::npos) << msg;
 }
 
 }  // namespace
@@ -110,7 +99,7 @@ TEST(MeshFileChecks, PlyFaceIdsOutOfRangeAreRefused) {
   std::string ply = test::mesh_file_text(sphere(), "ply");
   const std::size_t last = ply.rfind("\n3 ", ply.size() - 2);
   ply = ply.substr(0, last) + "\n3 0 1 99999\n";
-  const std::string msg = load_error(dir.write("beyond.ply", ply));
+  const std::string msg = test::mesh_load_error(dir.write("beyond.ply", ply));
   EXPECT_NE(msg.find("beyond.ply"), std::string::npos) << msg;
   EXPECT_NE(msg.find("range"), std::string::npos) << msg;
 }
