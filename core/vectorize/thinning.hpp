@@ -7,8 +7,8 @@
 //
 // Why not call OpenCV's: in 4.6 it scans every pixel of the image in each sub-iteration
 // (120–240 ms on a 1024² drawing here); this visits only the ink, whose pixels are a few percent
-// of the image, and so meets the vectorizer's 30 ms budget. tests/core/test_thinning.cpp checks
-// the two agree pixel for pixel.
+// of the image, and so meets the vectorizer's 30 ms budget. tests/core/vectorize/test_thinning.cpp
+// checks the two agree pixel for pixel.
 #pragma once
 
 #include <opencv2/core.hpp>

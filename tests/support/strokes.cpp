@@ -20,4 +20,12 @@ StrokeSet wavy_strokes(InkStyle ink, int count) {
   return set;
 }
 
+Extraction wavy_painting(InkStyle ink, int count) {
+  Extraction e;
+  e.project.camera.width = 1024;
+  e.project.camera.height = 1024;
+  e.project.strokes = wavy_strokes(ink, count);
+  return e;
+}
+
 }  // namespace suiboku::test

@@ -21,14 +21,6 @@ using namespace suiboku::ui;
 
 namespace {
 
-Extraction painting(InkStyle ink, int count) {
-  Extraction e;
-  e.project.camera.width = 1024;
-  e.project.camera.height = 1024;
-  e.project.strokes = test::wavy_strokes(ink, count);
-  return e;
-}
-
 // A plain OBJ grid big enough that reading it takes assimp well over a second.
 QString slow_mesh(const QTemporaryDir& dir) {
   const QString path = dir.filePath("slow.obj");
@@ -60,13 +52,13 @@ class ExtractCommandTest : public QObject {
 
   void extractOverEditsIsOneStepThatUndoRestoresExactly() {
     Document doc;
-    doc.set_extraction(painting(InkStyle::NoutanThick, 4));
+    doc.set_extraction(test::wavy_painting(InkStyle::NoutanThick, 4));
     doc.push_edit(edit_delete(doc.strokes(), {doc.strokes().strokes[1].id}));
     doc.push_edit(edit_set_picked(doc.strokes(), {doc.strokes().strokes[0].id}, false));
     const Project edited = doc.project();
     const int steps = doc.undo_stack()->count();
 
-    doc.set_extraction(painting(InkStyle::Kasure, 6));
+    doc.set_extraction(test::wavy_painting(InkStyle::Kasure, 6));
     QCOMPARE(doc.strokes().strokes.size(), std::size_t{6});
     QCOMPARE(doc.undo_stack()->count(), steps + 1);  // one step, the edits kept below it
     doc.undo_stack()->undo();
@@ -83,7 +75,7 @@ class ExtractCommandTest : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.document().set_extraction(painting(InkStyle::NoutanThick, 2));
+    w.document().set_extraction(test::wavy_painting(InkStyle::NoutanThick, 2));
     QVERIFY(w.document().modified());
     bool saw_cancel_default = false;
     QTimer::singleShot(100, [&] {

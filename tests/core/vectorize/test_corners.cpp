@@ -3,9 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <set>
-
-#include "core/vectorize/skeleton_chains.hpp"
 
 using namespace suiboku;
 
@@ -58,34 +55,4 @@ TEST(Corners, CandidatesOfAnLShapeAndTheRoleOfMu) {
     bend.emplace_back(150.0f + static_cast<float>(i) * std::cos(a),
                       static_cast<float>(i) * std::sin(a));
   EXPECT_TRUE(corner_candidates(bend, false).empty());
-}
-
-TEST(SkeletonChains, StaircasePixelsAreDroppedAndJunctionsSplit) {
-  // An L-shaped staircase step (three mutually adjacent pixels) must not become a tiny loop.
-  cv::Mat s(20, 20, CV_8UC1, cv::Scalar(0));
-  for (int x = 2; x <= 9; ++x) s.at<uchar>(5, x) = 255;
-  s.at<uchar>(6, 9) = 255;  // the step: (9,5), (9,6), (10,6) are mutually adjacent
-  for (int x = 10; x <= 17; ++x) s.at<uchar>(6, x) = 255;
-  const auto chains = trace_skeleton(s);
-  ASSERT_EQ(chains.size(), 1u);
-  EXPECT_FALSE(chains[0].closed);
-  EXPECT_EQ(chains[0].pixels.front(), Eigen::Vector2i(2, 5));
-  EXPECT_EQ(chains[0].pixels.back(), Eigen::Vector2i(17, 6));
-  // A plus sign: four arms from the junction at (15, 15) — its pixels, to the arm's free end.
-  cv::Mat plus(31, 31, CV_8UC1, cv::Scalar(0));
-  for (int i = 2; i <= 28; ++i) plus.at<uchar>(15, i) = plus.at<uchar>(i, 15) = 255;
-  const auto arms = trace_skeleton(plus);
-  ASSERT_EQ(arms.size(), 4u);
-  std::set<std::pair<int, int>> free_ends;
-  for (const auto& c : arms) {
-    const Eigen::Vector2i a = c.pixels.front(), b = c.pixels.back();
-    const auto at_junction = [](const Eigen::Vector2i& p) {
-      return (p - Eigen::Vector2i(15, 15)).cwiseAbs().maxCoeff() <= 1;
-    };
-    EXPECT_TRUE(at_junction(a) != at_junction(b));
-    const Eigen::Vector2i end = at_junction(a) ? b : a;
-    free_ends.insert({end.x(), end.y()});
-    EXPECT_GE(c.pixels.size(), 13u);
-  }
-  EXPECT_EQ(free_ends, (std::set<std::pair<int, int>>{{2, 15}, {28, 15}, {15, 2}, {15, 28}}));
 }

@@ -3,10 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 
 #include "core/base/error.hpp"
-#include "core/vectorize/thinning.hpp"
 
 using namespace suiboku;
 
@@ -27,21 +25,6 @@ bool has_end_near(const Polyline2D& line, const Eigen::Vector2f& p, float tol) {
 }
 
 }  // namespace
-
-TEST(Thinning, AgreesWithOpenCvPixelForPixel) {
-  cv::Mat img = paper();
-  cv::rectangle(img, {60, 60}, {300, 250}, 0, 5);
-  cv::circle(img, {360, 330}, 110, 0, 7, cv::LINE_AA);
-  cv::line(img, {20, 480}, {490, 400}, 0, 4, cv::LINE_AA);
-  cv::ellipse(img, {200, 380}, {120, 40}, 25, 0, 300, 0, 3);
-  const cv::Mat ink = img < 128;
-  cv::Mat reference;
-  cv::ximgproc::thinning(ink, reference, cv::ximgproc::THINNING_ZHANGSUEN);
-  const cv::Mat ours = thin_zhang_suen(ink);
-  EXPECT_EQ(cv::countNonZero(ours != reference), 0);
-  EXPECT_GT(cv::countNonZero(ours), 1500);
-  EXPECT_LT(cv::countNonZero(ours), cv::countNonZero(ink) / 2);
-}
 
 TEST(Vectorize, SquareOutlineSplitsAtItsFourCorners) {
   cv::Mat img = paper();

@@ -1,0 +1,15 @@
+#include "tests/support/line_sets.hpp"
+
+namespace suiboku::test {
+
+Polyline image_polyline(LineType type, const std::vector<Eigen::Vector2f>& image, bool closed) {
+  Polyline p;
+  p.type = type;
+  p.image = image;
+  for (const Eigen::Vector2f& q : image) p.points.emplace_back(q.x(), q.y(), 0.0f);
+  p.strength.assign(image.size(), 1.0f);
+  p.closed = closed;
+  return p;
+}
+
+}  // namespace suiboku::test
