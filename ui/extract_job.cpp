@@ -3,27 +3,18 @@
 #include <QPromise>
 #include <QtConcurrent>
 
+#include "ui/job_watch.hpp"
+
 namespace suiboku::ui {
 
 ExtractJob::ExtractJob(QObject* parent) : QObject(parent) {
   connect(&watcher_, &QFutureWatcherBase::progressValueChanged, this,
           [this](int v) { emit progress(v, watcher_.progressText()); });
-  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
-    if (watcher_.isCanceled() || watcher_.future().resultCount() == 0) {
-      if (!error_.isEmpty())
-        emit failed(error_);
-      else
-        emit cancelled();
-      return;
-    }
-    emit done(watcher_.result());
-  });
+  report_job_end(watcher_, error_, this, &ExtractJob::done);
 }
 
 ExtractJob::~ExtractJob() {
-  watcher_.disconnect(this);
-  watcher_.cancel();
-  watcher_.waitForFinished();
+  stop_job(watcher_, this);
 }
 
 void ExtractJob::start(const ExtractRequest& request) {

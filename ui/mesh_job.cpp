@@ -6,26 +6,16 @@
 #include "core/io/isolated_call.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/view/shading.hpp"
+#include "ui/job_watch.hpp"
 
 namespace suiboku::ui {
 
 MeshJob::MeshJob(QObject* parent) : QObject(parent) {
-  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
-    if (watcher_.isCanceled() || watcher_.future().resultCount() == 0) {
-      if (!error_.isEmpty())
-        emit failed(error_);
-      else
-        emit cancelled();
-      return;
-    }
-    emit loaded(watcher_.result());
-  });
+  report_job_end(watcher_, error_, this, &MeshJob::loaded);
 }
 
 MeshJob::~MeshJob() {
-  watcher_.disconnect(this);
-  watcher_.cancel();
-  watcher_.waitForFinished();
+  stop_job(watcher_, this);
 }
 
 void MeshJob::start(const std::filesystem::path& mesh, const Camera& camera) {
