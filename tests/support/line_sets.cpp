@@ -12,4 +12,14 @@ Polyline image_polyline(LineType type, const std::vector<Eigen::Vector2f>& image
   return p;
 }
 
+LineOptions only_lines(LineType type) {
+  LineOptions o;
+  o.types = LineTypeSet{}.add(type);
+  return o;
+}
+
+Camera square_camera(const Mesh& mesh, const OrbitView& view, int size) {
+  return orbit_camera(view, mesh.center, mesh.radius, mesh.V, size, size);
+}
+
 }  // namespace suiboku::test

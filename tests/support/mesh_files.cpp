@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,6 +67,20 @@ std::string mesh_file_text(const Mesh& m, const std::string& format) {
   for (int f = 0; f < m.num_faces(); ++f)
     s << (obj ? "f " : "3 ") << m.F.row(f).array() + (obj ? 1 : 0) << '\n';
   return s.str();
+}
+
+std::filesystem::path write_slow_obj(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / "slow.obj";
+  std::ofstream out(path);
+  const int n = 1000;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      const int a = i * n + j + 1;
+      out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
+    }
+  return path;
 }
 
 std::string mesh_load_error(const std::filesystem::path& path) {

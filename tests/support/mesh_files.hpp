@@ -12,6 +12,10 @@ namespace suiboku::test {
 // format: "off", "obj", "stl" (ASCII), "ply" (ASCII), "ply-binary" (little endian).
 std::string mesh_file_text(const Mesh& mesh, const std::string& format);
 
+// A plain OBJ grid big enough that reading it takes assimp well over a second, written to
+// dir/slow.obj: for cancelling a load in flight.
+std::filesystem::path write_slow_obj(const std::filesystem::path& dir);
+
 // The message of the Error load_mesh throws for `path`; empty when the file loads.
 std::string mesh_load_error(const std::filesystem::path& path);
 // Expects load_mesh to refuse `path` with an Error that starts with the path and says `fault`.

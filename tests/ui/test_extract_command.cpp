@@ -16,6 +16,7 @@
 
 #include "core/io/file_hash.hpp"
 #include "core/strokes/stroke_edits.hpp"
+#include "tests/support/mesh_files.hpp"
 #include "tests/support/strokes.hpp"
 #include "ui/main_window.hpp"
 
@@ -24,19 +25,8 @@ using namespace suiboku::ui;
 
 namespace {
 
-// A plain OBJ grid big enough that reading it takes assimp well over a second.
 QString slow_mesh(const QTemporaryDir& dir) {
-  const QString path = dir.filePath("slow.obj");
-  std::ofstream out(path.toStdString());
-  const int n = 1000;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
-  for (int i = 0; i + 1 < n; ++i)
-    for (int j = 0; j + 1 < n; ++j) {
-      const int a = i * n + j + 1;
-      out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
-    }
-  return path;
+  return QString::fromStdString(test::write_slow_obj(dir.path().toStdString()).string());
 }
 
 // Answers the next modal prompt with `key` (Return: its default) or a click on `button`, and
@@ -113,7 +103,7 @@ class ExtractCommandTest : public QObject {
   void openingAProjectOverUnsavedEditsAsksFirst() {
     // A project on disk (three strokes over a one-triangle mesh).
     std::ofstream(dir_.filePath("tri.obj").toStdString()) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    Extraction other = painting(InkStyle::Kasure, 3);
+    Extraction other = test::wavy_painting(InkStyle::Kasure, 3);
     other.project.mesh_path = dir_.filePath("tri.obj").toStdString();
     other.project.mesh_sha256 = sha256_file(other.project.mesh_path);
     other.project.orbit = OrbitView{};
@@ -125,7 +115,7 @@ class ExtractCommandTest : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.document().set_extraction(painting(InkStyle::NoutanThick, 5));
+    w.document().set_extraction(test::wavy_painting(InkStyle::NoutanThick, 5));
     w.document().push_edit(
         edit_delete(w.document().strokes(), {w.document().strokes().strokes[0].id}));
     const StrokeSet edited = w.document().strokes();

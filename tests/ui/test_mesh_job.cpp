@@ -7,11 +7,11 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
-#include <fstream>
 #include <opencv2/core.hpp>
 
 #include "core/io/file_hash.hpp"
 #include "core/pipeline/project.hpp"
+#include "tests/support/mesh_files.hpp"
 #include "tests/support/strokes.hpp"
 #include "ui/main_window.hpp"
 
@@ -19,21 +19,6 @@ using namespace suiboku;
 using namespace suiboku::ui;
 
 namespace {
-
-// A plain OBJ grid big enough that reading it takes assimp well over a second.
-std::filesystem::path slow_mesh(const QTemporaryDir& dir) {
-  const std::filesystem::path path = dir.filePath("slow.obj").toStdString();
-  std::ofstream out(path);
-  const int n = 1000;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
-  for (int i = 0; i + 1 < n; ++i)
-    for (int j = 0; j + 1 < n; ++j) {
-      const int a = i * n + j + 1;
-      out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
-    }
-  return path;
-}
 
 // A project of test strokes over `mesh`, saved in `dir`.
 QString project_over(const QTemporaryDir& dir, const std::filesystem::path& mesh) {
@@ -63,7 +48,7 @@ class MeshJobTest : public QObject {
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName("SuibokuTest");
     QCoreApplication::setApplicationName("suiboku-test-mesh-job");
-    slow_project_ = project_over(dir_, slow_mesh(dir_));
+    slow_project_ = project_over(dir_, test::write_slow_obj(dir_.path().toStdString()));
   }
 
   void loadsTheMeshAndItsShadedViewAtTheCamera() {

@@ -8,37 +8,26 @@
 #include "core/lines/visibility.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/view/depth_buffer.hpp"
+#include "tests/support/line_sets.hpp"
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;
 
-namespace {
-
-LineOptions only(LineType t) {
-  LineOptions o;
-  o.types = LineTypeSet{}.add(t);
-  return o;
-}
-
-// The camera of `view` on the orbit around `m`, for a square image of `size` pixels.
-Camera camera_of(const Mesh& m, const OrbitView& view, int size) {
-  return orbit_camera(view, m.center, m.radius, m.V, size, size);
-}
-
-}  // namespace
+using test::only_lines;
+using test::square_camera;
 
 TEST(Lines, SphereContourIsACircleOfTheExpectedRadiusOrthographic) {
   const float R = 1.0f;
   const Mesh m = test::make_icosphere(5, R);
   const Curvature c = compute_curvature(m);
-  Camera cam = camera_of(m,
-                         {.azimuth_deg = 23.0,
-                          .elevation_deg = 17.0,
-                          .projection = Projection::Orthographic,
-                          .fit_margin = -1.0},
-                         1024);
+  Camera cam = square_camera(m,
+                             {.azimuth_deg = 23.0,
+                              .elevation_deg = 17.0,
+                              .projection = Projection::Orthographic,
+                              .fit_margin = -1.0},
+                             1024);
   cam.focal_px = 450.0;  // pixels per unit: the circle's radius is 450 px
-  const LineSet lines = extract_visible_lines(m, c, cam, only(LineType::Contour));
+  const LineSet lines = extract_visible_lines(m, c, cam, only_lines(LineType::Contour));
   ASSERT_EQ(lines.polylines.size(), 1u);  // one chain, all visible
   const Polyline& oc = lines.polylines[0];
   EXPECT_TRUE(oc.closed);
@@ -54,7 +43,7 @@ TEST(Lines, SphereContourIsACircleOfTheExpectedRadiusOrthographic) {
 TEST(Lines, SphereHasNoSuggestiveContoursOrCreases) {
   const Mesh m = test::make_icosphere(4, 1.0f);
   const Curvature c = compute_curvature(m);
-  const Camera cam = camera_of(m, {.azimuth_deg = 40.0}, 512);
+  const Camera cam = square_camera(m, {.azimuth_deg = 40.0}, 512);
   LineOptions opt;
   opt.types = LineTypeSet{}.add(LineType::Suggestive).add(LineType::Crease).add(LineType::Boundary);
   EXPECT_TRUE(extract_lines(m, c, cam, opt).polylines.empty());
@@ -64,8 +53,8 @@ TEST(Lines, CubeBackEdgesAreHiddenAndFrontCreasesDrawn) {
   const Mesh m =
       test::make_cube(1.0f, 4);  // subdivided faces: interior edges are flat, not creases
   const Curvature c = compute_curvature(m);
-  const Camera cam = camera_of(m, {.azimuth_deg = 35.0, .elevation_deg = 25.0}, 1024);
-  const LineSet lines = extract_visible_lines(m, c, cam, only(LineType::Crease));
+  const Camera cam = square_camera(m, {.azimuth_deg = 35.0, .elevation_deg = 25.0}, 1024);
+  const LineSet lines = extract_visible_lines(m, c, cam, only_lines(LineType::Crease));
 
   // Expected by another route: on a convex solid an edge is seen iff one of its two faces faces
   // the eye. Classify each of the 12 cube edges by its two face normals.
@@ -126,7 +115,7 @@ TEST(Lines, ACubeWithEveryLineTypeDrawsOnlyItsCreases) {
   // creases carry no smooth-surface lines.
   for (int n : {1, 4}) {
     const Mesh m = test::make_cube(1.0f, n);
-    const Camera cam = camera_of(m, {.azimuth_deg = 35.0, .elevation_deg = 25.0}, 512);
+    const Camera cam = square_camera(m, {.azimuth_deg = 35.0, .elevation_deg = 25.0}, 512);
     const LineSet lines = extract_lines(m, compute_curvature(m), cam);
     ASSERT_FALSE(lines.polylines.empty());
     for (const Polyline& p : lines.polylines) EXPECT_EQ(p.type, LineType::Crease) << n;
@@ -138,10 +127,10 @@ TEST(Lines, SharpEdgesWhoseNormalsFitTheirFacesKeepTheirContours) {
   // lengthwise edge is a crease, yet each vertex normal is only 15° off its faces. The surface
   // is still smooth enough for contours, and they are drawn (two silhouette lines down its sides).
   const Mesh m = test::make_cylinder(0.5f, 2.0f, 12, 8);
-  LineOptions oc = only(LineType::Contour);
+  LineOptions oc = only_lines(LineType::Contour);
   oc.crease_angle_deg = 25.0f;
   ASSERT_EQ(crease_edges(m, oc.crease_angle_deg).size(), 12u * 8u);
-  const Camera cam = camera_of(m, {.azimuth_deg = 7.0}, 512);
+  const Camera cam = square_camera(m, {.azimuth_deg = 7.0}, 512);
   float length = 0.0f;
   for (const Polyline& p : extract_lines(m, compute_curvature(m), cam, oc).polylines)
     length += image_length(p);
@@ -154,8 +143,9 @@ TEST(Lines, TorusHasSuggestiveContoursOnItsInnerSide) {
   const float R = 1.0f, r = 0.4f;
   const Mesh m = test::make_torus(R, r, 256, 128);
   const Curvature c = compute_curvature(m);
-  const Camera cam = camera_of(m, {.azimuth_deg = 10.0, .elevation_deg = 35.0}, 1024);  // oblique
-  const LineSet lines = extract_visible_lines(m, c, cam, only(LineType::Suggestive));
+  const Camera cam =
+      square_camera(m, {.azimuth_deg = 10.0, .elevation_deg = 35.0}, 1024);  // oblique
+  const LineSet lines = extract_visible_lines(m, c, cam, only_lines(LineType::Suggestive));
   float inner = 0.0f, outer = 0.0f;
   for (const Polyline& p : lines.polylines) {
     if (!p.visible) continue;
@@ -175,11 +165,11 @@ TEST(Lines, TorusHasSuggestiveContoursOnItsInnerSide) {
 TEST(Lines, RaisingTheSuggestiveContourThresholdOnlyRemovesLines) {
   const Mesh m = test::make_torus(1.0f, 0.4f, 192, 96);
   const Curvature c = compute_curvature(m);
-  const Camera cam = camera_of(m, {.elevation_deg = 35.0}, 1024);
+  const Camera cam = square_camera(m, {.elevation_deg = 35.0}, 1024);
   // tanθ·D_wκr − threshold only falls as the threshold rises, so the kept set shrinks.
   float previous = 1e30f;
   for (float threshold : {0.0f, 0.01f, 0.05f, 0.2f}) {
-    LineOptions opt = only(LineType::Suggestive);
+    LineOptions opt = only_lines(LineType::Suggestive);
     opt.sc_threshold = threshold;
     float length = 0.0f;
     for (const Polyline& p : extract_lines(m, c, cam, opt).polylines) length += image_length(p);
@@ -193,8 +183,8 @@ TEST(Lines, ApparentRidgesReproduceTheCylinderOutline) {
   // n·v → 0), so apparent ridges appear along both vertical outlines.
   const Mesh m = test::make_cylinder(0.5f, 2.0f, 128, 32);
   const Curvature c = compute_curvature(m);
-  const Camera cam = camera_of(m, {.fit_margin = 0.1}, 512);
-  const LineSet lines = extract_lines(m, c, cam, only(LineType::ApparentRidge));
+  const Camera cam = square_camera(m, {.fit_margin = 0.1}, 512);
+  const LineSet lines = extract_lines(m, c, cam, only_lines(LineType::ApparentRidge));
   ASSERT_FALSE(lines.polylines.empty());
   const float cx = static_cast<float>(cam.project(Eigen::Vector3d::Zero()).x());
   float left = 0.0f, right = 0.0f;
@@ -208,7 +198,7 @@ TEST(Lines, ApparentRidgesReproduceTheCylinderOutline) {
 TEST(Lines, BunnyLinesAreStableFromRunToRun) {
   const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
   const Curvature c1 = compute_curvature(m), c2 = compute_curvature(m);
-  const Camera cam = camera_of(m, {.azimuth_deg = 30.0, .elevation_deg = 10.0}, 1024);
+  const Camera cam = square_camera(m, {.azimuth_deg = 30.0, .elevation_deg = 10.0}, 1024);
   const LineSet a = extract_visible_lines(m, c1, cam, {}),
                 b = extract_visible_lines(m, c2, cam, {});
   ASSERT_EQ(a.polylines.size(), b.polylines.size());

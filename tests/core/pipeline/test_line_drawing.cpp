@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/support/line_sets.hpp"
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;
@@ -15,13 +16,9 @@ using namespace suiboku;
 TEST(LineDrawing, ASphereIsItsSilhouetteCircleAndCurvatureOneOverR) {
   const float r = 2.0f;
   const Mesh sphere = test::make_icosphere(4, r);
-  OrbitView view;
-  view.azimuth_deg = 30.0;
-  view.elevation_deg = 20.0;
-  const Camera camera = orbit_camera(view, sphere.center, sphere.radius, sphere.V, 400, 400);
-  LineOptions contours;
-  contours.types = LineTypeSet{}.add(LineType::Contour);
-  const LineDrawing drawing = line_drawing(sphere, camera, contours);
+  const Camera camera =
+      test::square_camera(sphere, {.azimuth_deg = 30.0, .elevation_deg = 20.0}, 400);
+  const LineDrawing drawing = line_drawing(sphere, camera, test::only_lines(LineType::Contour));
 
   EXPECT_NEAR(drawing.curvature.k1.cwiseAbs().mean(), 1.0f / r, 0.05f / r);
   EXPECT_NEAR(drawing.curvature.k2.cwiseAbs().mean(), 1.0f / r, 0.05f / r);

@@ -15,6 +15,7 @@
 #include "core/mesh/mesh_io.hpp"
 #include "core/strokes/painter_statistics.hpp"
 #include "core/view/silhouette.hpp"
+#include "tests/support/line_sets.hpp"
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;
@@ -94,9 +95,7 @@ TEST(PaintPipeline, HooksSeeTheStagesAndCanStopBeforeAny) {
 namespace {
 
 Camera default_camera(const Mesh& m) {
-  OrbitView view;
-  view.up = guess_up_axis(m);
-  return orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
+  return test::square_camera(m, {.up = guess_up_axis(m)}, 1024);
 }
 
 // Longest run of consecutive pixels along the mask's outer contour that lie farther than
@@ -131,9 +130,7 @@ TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
     const Curvature curv = compute_curvature(m);
     const Camera cam = default_camera(m);
     // The occluding contour itself: one closed polyline.
-    LineOptions oc;
-    oc.types = LineTypeSet{}.add(LineType::Contour);
-    const LineSet lines = extract_lines(m, curv, cam, oc);
+    const LineSet lines = extract_lines(m, curv, cam, test::only_lines(LineType::Contour));
     ASSERT_EQ(lines.polylines.size(), 1u) << levels;
     EXPECT_TRUE(lines.polylines[0].closed) << levels;
   }
@@ -158,13 +155,9 @@ TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
 
 TEST(PaintPipeline, AFacetedMeshDrawsItsSilhouetteEdgesWhenCreasesAreNotDrawn) {
   const Mesh cube = test::make_cube(1.0f, 2);
-  OrbitView view;
-  view.azimuth_deg = 35.0;
-  view.elevation_deg = 25.0;
-  const Camera cam = orbit_camera(view, cube.center, cube.radius, cube.V, 512, 512);
-  LineOptions oc;
-  oc.types = LineTypeSet{}.add(LineType::Contour);
-  const LineSet lines = extract_lines(cube, compute_curvature(cube), cam, oc);
+  const Camera cam = test::square_camera(cube, {.azimuth_deg = 35.0, .elevation_deg = 25.0}, 512);
+  const LineSet lines =
+      extract_lines(cube, compute_curvature(cube), cam, test::only_lines(LineType::Contour));
   // The six silhouette edges of a cube seen from a corner, chained into one loop.
   ASSERT_EQ(lines.polylines.size(), 1u);
   EXPECT_TRUE(lines.polylines[0].closed);
