@@ -51,7 +51,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t: $target_runs runs"
   # -rss_limit_mb: the forked mesh reader and OpenCV count; a leak still shows as a report.
   status=0
-  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "$out/fuzz_$t" -runs="$target_runs" -seed=1 -max_len=$max_len -timeout=20 \
+  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "$out/fuzz_$t" -runs="$target_runs" -seed=1 -max_len=$max_len -timeout=20 -artifact_prefix="$out/fuzz_$t-" \
     -rss_limit_mb=4096 "$seeds/$t" >"$out/fuzz_$t.log" 2>&1 || status=$?
   grep -E "^(#[0-9]+ +DONE|Done [0-9]+ runs|==[0-9]+==ERROR|SUMMARY)" "$out/fuzz_$t.log" || true
   [ "$status" -eq 0 ] || { tail -n 40 "$out/fuzz_$t.log" >&2; echo "fuzz_$t: FINDING" >&2; exit 1; }
