@@ -198,6 +198,27 @@ Frame set_cp_cmd(bool absolute, float x, float y, float z, float velocity) {
   return make(id::kCpCmd, kQueuedSet,
               Params().u8(absolute ? 1 : 0).f32(x).f32(y).f32(z).f32(velocity));
 }
+namespace {
+Frame jog_axes(std::uint8_t id, const float velocity[4], const float acceleration[4], bool q) {
+  Params p;
+  for (int i = 0; i < 4; ++i) p.f32(velocity[i]);
+  for (int i = 0; i < 4; ++i) p.f32(acceleration[i]);
+  return make(id, set_ctrl(q), std::move(p));
+}
+}  // namespace
+Frame set_jog_joint_params(const float velocity[4], const float acceleration[4], bool q) {
+  return jog_axes(id::kJogJointParams, velocity, acceleration, q);
+}
+Frame set_jog_coordinate_params(const float velocity[4], const float acceleration[4], bool q) {
+  return jog_axes(id::kJogCoordinateParams, velocity, acceleration, q);
+}
+Frame set_jog_common_params(float velocity_ratio, float acceleration_ratio, bool q) {
+  return make(id::kJogCommonParams, set_ctrl(q),
+              Params().f32(velocity_ratio).f32(acceleration_ratio));
+}
+Frame set_jog_cmd(bool joint, std::uint8_t cmd) {
+  return make(id::kJogCmd, set_ctrl(false), Params().u8(joint ? 1 : 0).u8(cmd));
+}
 Frame set_arc_params(float xv, float rv, float xa, float ra, bool q) {
   return make(id::kArcParams, set_ctrl(q), Params().f32(xv).f32(rv).f32(xa).f32(ra));
 }

@@ -85,12 +85,13 @@ class Reader {
 namespace id {
 inline constexpr std::uint8_t kDeviceSN = 0, kDeviceName = 1, kDeviceVersion = 2, kDeviceTime = 4,
                               kPose = 10, kAlarms = 20, kClearAlarmsDoc = 21, kHomeParams = 30,
-                              kHomeCmd = 31, kEndEffectorParams = 60, kPtpJointParams = 80,
-                              kPtpCoordinateParams = 81, kPtpJumpParams = 82, kPtpCommonParams = 83,
-                              kPtpCmd = 84, kCpParams = 90, kCpCmd = 91, kArcParams = 100,
-                              kArcCmd = 101, kWaitCmd = 110, kQueueStart = 240, kQueueStop = 241,
-                              kQueueForceStop = 242, kQueueClear = 245, kQueueCurrentIndex = 246,
-                              kQueueLeftSpace = 247;
+                              kHomeCmd = 31, kEndEffectorParams = 60, kJogJointParams = 70,
+                              kJogCoordinateParams = 71, kJogCommonParams = 72, kJogCmd = 73,
+                              kPtpJointParams = 80, kPtpCoordinateParams = 81, kPtpJumpParams = 82,
+                              kPtpCommonParams = 83, kPtpCmd = 84, kCpParams = 90, kCpCmd = 91,
+                              kArcParams = 100, kArcCmd = 101, kWaitCmd = 110, kQueueStart = 240,
+                              kQueueStop = 241, kQueueForceStop = 242, kQueueClear = 245,
+                              kQueueCurrentIndex = 246, kQueueLeftSpace = 247;
 }  // namespace id
 
 enum class PtpMode : std::uint8_t {
@@ -131,6 +132,12 @@ Frame set_arc_params(float xyz_velocity, float r_velocity, float xyz_acceleratio
                      float r_acceleration, bool queued);
 Frame set_arc_cmd(const float via[4], const float to[4]);
 Frame set_wait_cmd(std::uint32_t milliseconds);
+// JOG (IDs 70–73): velocities and accelerations per axis (X, Y, Z, R or J1–J4), the common
+// ratios in %, and the jog itself: cmd 0 stops, 1/2 axis A + / −, … 7/8 axis D + / − (immediate).
+Frame set_jog_joint_params(const float velocity[4], const float acceleration[4], bool queued);
+Frame set_jog_coordinate_params(const float velocity[4], const float acceleration[4], bool queued);
+Frame set_jog_common_params(float velocity_ratio, float acceleration_ratio, bool queued);
+Frame set_jog_cmd(bool joint, std::uint8_t cmd);
 Frame queue_start();
 Frame queue_stop();
 Frame queue_force_stop();

@@ -47,6 +47,9 @@ const std::vector<Setting>& settings_table() {
   static const std::vector<Setting> table = {
       {id::kHomeParams, {200, 0, 0, 0}},
       {id::kEndEffectorParams, {0, 0, 0}},
+      {id::kJogJointParams, {15, 15, 15, 30, 50, 50, 50, 50}},
+      {id::kJogCoordinateParams, {15, 15, 15, 30, 50, 50, 50, 50}},
+      {id::kJogCommonParams, {100, 100}},
       {id::kPtpJointParams, {200, 200, 200, 200, 200, 200, 200, 200}},
       {id::kPtpCoordinateParams, {100, 100, 100, 100}},
       {id::kPtpJumpParams, {10, 200}},
@@ -92,6 +95,10 @@ std::vector<std::uint8_t> SimulatedDobot::receive(std::span<const std::uint8_t> 
 }
 
 std::vector<std::uint8_t> SimulatedDobot::answer(const Frame& f) {
+  if (f.id == id::kJogCmd && f.rw()) {
+    start_jog(f);
+    return encode(reply(f));
+  }
   if (f.rw() && f.queued()) return answer_queued(f);
   if (!f.rw()) return answer_get(f);
   answer_immediate_set(f);
@@ -398,7 +405,75 @@ void SimulatedDobot::advance(double seconds) {
     now_ = std::max(now_, current_.end_s);
     finish_current();
   }
+  if (jog_.active && !current_.active) jog_until(until);
   now_ = until;
+}
+
+void SimulatedDobot::start_jog(const Frame& f) {
+  if (f.params.size() < 2) {
+    ++malformed_;
+    return;
+  }
+  const int cmd = f.params[1];
+  jog_ = {};
+  if (cmd < 1 || cmd > 8) return;  // 0 stops; 9, 10 are the rail, which this arm lacks
+  jog_ = {true, f.params[0] != 0, (cmd - 1) / 2, cmd % 2 == 1 ? 1 : -1};
+}
+
+void SimulatedDobot::jog_until(double until) {
+  while (jog_.active && now_ < until - 1e-12) {
+    const double dt = std::min(0.02, until - now_);
+    if (!jog_step(dt)) {
+      jog_.active = false;  // the edge of the workspace: the jog stops there
+      break;
+    }
+    now_ += dt;
+  }
+}
+
+bool SimulatedDobot::jog_step(double dt) {
+  const int k = jog_.axis;
+  const double ratio = setting(id::kJogCommonParams, 0) / 100.0;
+  const double v =
+      setting(jog_.joint ? id::kJogJointParams : id::kJogCoordinateParams, k) * ratio * jog_.sign;
+  const Eigen::Vector3d from = position();
+  Joints next = joints_;
+  double servo = j4_;
+  if (k == 3) {
+    servo += v * dt;  // R and J4 both turn the servo
+  } else if (jog_.joint) {
+    (k == 0 ? next.j1 : k == 1 ? next.j2 : next.j3) += v * dt;
+    if (!inverse_kinematics(forward_kinematics(next, arm_), arm_, options_.limits).joints)
+      return false;
+  } else {
+    Eigen::Vector3d to = from;
+    to[k] += v * dt;
+    const IkResult ik = inverse_kinematics(to, arm_, options_.limits);
+    if (!ik.joints) return false;
+    next = *ik.joints;
+  }
+  if (std::abs(servo) > 150.0) return false;
+  joints_ = next;
+  j4_ = servo;
+  const Eigen::Vector3d to = position();
+  ExecutedCommand* last = trace_.empty() ? nullptr : &trace_.back();
+  const bool extend = last && last->id == id::kJogCmd && !jog_.joint &&
+                      std::abs(last->end_s - now_) < 1e-9 &&
+                      (last->to - last->from).normalized().dot((to - from).normalized()) > 0.999;
+  if (extend) {
+    last->to = to;
+    last->end_s = now_ + dt;
+    return true;
+  }
+  ExecutedCommand rec;
+  rec.id = id::kJogCmd;
+  rec.start_s = now_;
+  rec.end_s = now_ + dt;
+  rec.from = from;
+  rec.to = to;
+  rec.moved = true;
+  trace_.push_back(rec);
+  return true;
 }
 
 double SimulatedDobot::run_until_idle(double limit_s) {

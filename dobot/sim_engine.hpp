@@ -18,7 +18,12 @@
 //     by the matching get; a set whose params are too short for its command changes nothing and is
 //     counted (malformed_frames());
 //   - GetDeviceTime is the milliseconds since power-on (simulated time);
-//   - tolerated variants: a 14-byte SetCPCmd, an empty SetHOMECmd, clear alarms as ID 21.
+//   - tolerated variants: a 14-byte SetCPCmd, an empty SetHOMECmd, clear alarms as ID 21;
+//   - SetJOGCmd (73) is immediate, whatever its isQueued bit: cmd 1–8 moves axis A–D (X, Y, Z, R,
+//     or J1–J4 with isJoint) + / − at the JOG coordinate (71) or joint (72) velocity × the JOG
+//     common ratio (72) until cmd 0, while no queued motion runs; a jog that would leave the
+//     workspace or the joint limits stops where it is (no alarm). Its moves are in the trace
+//     (id 73, index 0), so a jog down onto the paper paints.
 // Motions run in simulated time (advance()) with the trapezoidal model of core/robot/trapezoid.hpp:
 // PTP moves at the PTP coordinate velocity × common ratio; consecutive CP commands in the queue
 // blend into one run timed as one trapezoid over its length (the controller's look-ahead), at the
@@ -137,6 +142,14 @@ class SimulatedDobot {
     Eigen::Vector3d end = Eigen::Vector3d::Zero();  // target of the last segment counted
   } run_;
   void extend_run();
+  // The jog in progress (SetJOGCmd): axis 0–3 (X, Y, Z, R or J1–J4), direction ±1.
+  struct Jog {
+    bool active = false, joint = false;
+    int axis = 0, sign = 0;
+  } jog_;
+  void start_jog(const Frame& f);
+  void jog_until(double until);
+  bool jog_step(double dt);
   std::vector<ExecutedCommand> trace_;
 };
 

@@ -8,11 +8,10 @@
 namespace suiboku::dobot {
 
 SimPainter::SimPainter(const Calibration& c, const SimPainterOptions& o)
-    : c_(c),
-      o_(o),
-      plane_(fit_paper_plane(c.paper_probes)),
-      fit_(fit_descent(c.descent_table)),
-      model_(o.ink, o.scrape_keep) {}
+    : SimPainter(c, truth_from_calibration(c), o) {}
+
+SimPainter::SimPainter(const Calibration& c, const BrushTruth& truth, const SimPainterOptions& o)
+    : c_(c), o_(o), truth_(truth), plane_(truth.touch_plane()), model_(o.ink, o.scrape_keep) {}
 
 void SimPainter::move(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double t0,
                       double t1) {
@@ -29,8 +28,8 @@ void SimPainter::step(const Eigen::Vector3d& p, double dt) {
   const Eigen::Vector2d xy = p.head<2>();
   // Ink stones.
   bool in_ink = false;
-  for (const auto& [stone, kind] :
-       {std::pair{&c_.light, InkStoneKind::Light}, std::pair{&c_.thick, InkStoneKind::Thick}}) {
+  for (const auto& [stone, kind] : {std::pair{&truth_.light, InkStoneKind::Light},
+                                    std::pair{&truth_.thick, InkStoneKind::Thick}}) {
     if ((xy - stone->centre).norm() > stone->radius_mm || p.z() >= stone->surface_z_mm) continue;
     in_ink = true;
     const double lambda = std::min((stone->surface_z_mm - p.z()) / c_.brush_length_mm, 1.0);
@@ -49,7 +48,7 @@ void SimPainter::step(const Eigen::Vector3d& p, double dt) {
     end_stroke();
     return;
   }
-  const double width = std::max((std::max(descent, 0.0) - fit_.b) / fit_.w, 0.0);
+  const double width = truth_.width_at(std::max(descent, 0.0));
   const Eigen::Vector2f at = robot_to_paper_mm(xy, c_);
   if (!current_.centre_mm.empty()) {
     const float seg = (at - current_.centre_mm.back()).norm();

@@ -9,6 +9,9 @@
 //   - on the paper (tip at or below the paper plane, inside the sheet) it paints a line whose
 //     width is Table I's fit inverted: t = (descent − b) / w, at the brush's tone and dryness,
 //     spending ink by the area painted.
+// Given a BrushTruth (core/robot/brush_truth.hpp) the stones, the touch plane and the width come
+// from it instead of the calibration: the arm paints as its brush is, not as it was calibrated;
+// the calibration still places the sheet.
 // The path is followed in steps of at most step_mm and step_s, straight between a command's end
 // points and at uniform speed within it (the trapezoid changes when, not where).
 //
@@ -20,6 +23,7 @@
 
 #include "core/ink/brush_model.hpp"
 #include "core/ink/brush_stroke.hpp"
+#include "core/robot/brush_truth.hpp"
 #include "core/robot/calibration.hpp"
 #include "core/robot/descent_fit.hpp"
 
@@ -35,6 +39,8 @@ struct SimPainterOptions {
 class SimPainter {
  public:
   explicit SimPainter(const Calibration& calibration, const SimPainterOptions& options = {});
+  SimPainter(const Calibration& calibration, const BrushTruth& truth,
+             const SimPainterOptions& options = {});
   // The tip moved from `from` to `to` between t0 and t1 (a dwell when they are equal).
   void move(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double t0, double t1);
   // Strokes on the paper so far (the one in progress included), in the order painted.
@@ -47,8 +53,8 @@ class SimPainter {
   void end_stroke();
   Calibration c_;
   SimPainterOptions o_;
-  PaperPlane plane_;
-  DescentFit fit_;
+  BrushTruth truth_;
+  PaperPlane plane_;  // where the tip touches the paper
   BrushModel model_;
   BrushState brush_;
   bool in_ink_ = false;

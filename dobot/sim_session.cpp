@@ -28,6 +28,26 @@ void point_link_at(const std::string& link, const std::string& target) {
 
 }  // namespace
 
+void write_paper(const SimSessionOptions& o, const std::vector<ExecutedCommand>& trace) {
+  if (o.paper_png.empty() && o.photo_jpg.empty()) return;
+  const BrushTruth truth = o.brush ? *o.brush : truth_from_calibration(o.calibration);
+  const std::vector<BrushStroke> strokes = paint_trace(trace, o.calibration, truth, o.painter);
+  PaintingOptions po;
+  po.paper = robot_paper_layout(o.calibration);
+  po.seed = o.seed;
+  if (!o.paper_png.empty()) {
+    po.dpi = o.dpi;
+    write_png(o.paper_png, render_painting(strokes, po));
+  }
+  if (!o.photo_jpg.empty()) {
+    po.dpi = o.photo_dpi;
+    PhonePhotoOptions photo = o.photo;
+    photo.seed = o.seed;
+    write_jpeg(o.photo_jpg, phone_photo(render_painting(strokes, po), photo).image,
+               o.photo_quality);
+  }
+}
+
 std::string trace_to_json(const std::vector<ExecutedCommand>& trace) {
   nlohmann::json t = nlohmann::json::array();
   for (const auto& e : trace)
@@ -45,7 +65,13 @@ std::string trace_to_json(const std::vector<ExecutedCommand>& trace) {
 
 std::vector<BrushStroke> paint_trace(const std::vector<ExecutedCommand>& trace,
                                      const Calibration& c, const SimPainterOptions& o) {
-  SimPainter painter(c, o);
+  return paint_trace(trace, c, truth_from_calibration(c), o);
+}
+
+std::vector<BrushStroke> paint_trace(const std::vector<ExecutedCommand>& trace,
+                                     const Calibration& c, const BrushTruth& truth,
+                                     const SimPainterOptions& o) {
+  SimPainter painter(c, truth, o);
   for (const ExecutedCommand& e : trace) {
     if (e.alarm >= 0) continue;  // refused: the arm did not move
     painter.move(e.from, e.to, e.start_s, e.end_s);
@@ -87,13 +113,7 @@ void run_sim_session(const SimSessionOptions& o, const std::atomic<bool>& stop, 
     }
   }
   if (!o.trace_json.empty()) write_file_atomically(o.trace_json, trace_to_json(sim.trace()));
-  if (!o.paper_png.empty()) {
-    PaintingOptions po;
-    po.paper = robot_paper_layout(o.calibration);
-    po.dpi = o.dpi;
-    po.seed = o.seed;
-    write_png(o.paper_png, render_painting(paint_trace(sim.trace(), o.calibration, o.painter), po));
-  }
+  write_paper(o, sim.trace());
   pty.reset();
   if (!o.link.empty()) std::filesystem::remove(o.link);
 }

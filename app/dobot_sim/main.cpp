@@ -1,10 +1,15 @@
-// dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D] [--trace OUT.json]
+// dobot-sim [--link PATH] [--calibration FILE] [--brush FILE] [--paper OUT.png] [--dpi D]
+//   [--photo OUT.jpg] [--photo-tilt DEG] [--trace OUT.json]
 //   [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop] [--drop-rate P]
 //   [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]] [--disconnect-after N]
 //   [--alarm-after N] [--alarm-code C] [--seed S]
 // The simulated Dobot Magician on a pseudo-terminal (dobot/sim_session.hpp): prints the port's
 // path, answers the Dobot protocol like the device, runs its queue in simulated time, paints the
 // calibrated paper with the brush, and on SIGINT / SIGTERM writes the paper and the trace.
+// --brush: the arm's own truth (core/robot/brush_truth.hpp) — its brush's width curve, the tip's
+// touch height, the true paper plane and ink stones — painted with instead of the calibration.
+// --photo: the paper as a phone photographs it (core/ink/phone_photo.hpp), JPEG, on exit too;
+// --photo-tilt DEG (default 12) tilts the camera from straight above.
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -12,6 +17,7 @@
 #include <string>
 
 #include "core/base/error.hpp"
+#include "core/robot/brush_truth.hpp"
 #include "core/robot/calibration.hpp"
 #include "dobot/sim_session.hpp"
 
@@ -25,7 +31,8 @@ void on_signal(int) {
 [[noreturn]] void usage_error(const std::string& message) {
   std::cerr
       << "dobot-sim: " << message
-      << "\nusage: dobot-sim [--link PATH] [--calibration FILE] [--paper OUT.png] [--dpi D]"
+      << "\nusage: dobot-sim [--link PATH] [--calibration FILE] [--brush FILE] [--paper OUT.png]"
+         " [--dpi D] [--photo OUT.jpg] [--photo-tilt DEG]"
          " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
          " [--drop-rate P] [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]]"
          " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
@@ -46,7 +53,7 @@ double number(const std::string& flag, const std::string& text, double lo, doubl
 int main(int argc, char** argv) {
   using namespace suiboku;
   dobot::SimSessionOptions o;
-  std::string calibration;
+  std::string calibration, brush;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto value = [&]() -> std::string {
@@ -58,10 +65,16 @@ int main(int argc, char** argv) {
       o.link = value();
     else if (a == "--calibration")
       calibration = value();
+    else if (a == "--brush")
+      brush = value();
     else if (a == "--paper")
       o.paper_png = value();
     else if (a == "--dpi")
       o.dpi = static_cast<float>(number(a, value(), 10, 1200));
+    else if (a == "--photo")
+      o.photo_jpg = value();
+    else if (a == "--photo-tilt")
+      o.photo.tilt_deg = number(a, value(), 0.0, 60.0);
     else if (a == "--trace")
       o.trace_json = value();
     else if (a == "--time-scale")
@@ -104,6 +117,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (!calibration.empty()) o.calibration = load_calibration(calibration);
+    if (!brush.empty()) o.brush = load_brush_truth(brush, o.calibration);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     std::signal(SIGPIPE, SIG_IGN);  // a reader that stopped listening to the printed paths

@@ -1,4 +1,4 @@
-// PNG images in and out. Writes are atomic (core/io/atomic_file.hpp).
+// PNG (and JPEG) images in and out. Writes are atomic (core/io/atomic_file.hpp).
 #pragma once
 
 #include <filesystem>
@@ -8,6 +8,10 @@ namespace suiboku {
 
 // Throws Error naming the file when the image cannot be encoded or written.
 void write_png(const std::filesystem::path& path, const cv::Mat& image);
+// JPEG at `quality` (0–100), as a phone stores a photo.
+void write_jpeg(const std::filesystem::path& path, const cv::Mat& image, int quality = 85);
+// Reads an 8-bit BGR image (a photo); throws Error naming the file when it is not one.
+cv::Mat read_color_image(const std::filesystem::path& path);
 // Reads an 8-bit grayscale image; throws Error naming the file when it is missing or not an image.
 cv::Mat read_gray_image(const std::filesystem::path& path);
 

@@ -205,3 +205,51 @@ TEST(SimulatedDobot, StoresParameterSetsAsSentAndIgnoresShortOnes) {
   sim.advance(2.5);
   EXPECT_EQ(Reader(one(sim, Frame{id::kDeviceTime, kGet, {}}).params).u32(), 2500u);
 }
+
+TEST(SimulatedDobot, JogsAtTheJogVelocityUntilStoppedAndTracksR) {
+  SimulatedDobot sim;
+  const float v[4] = {20, 10, 5, 30}, a[4] = {50, 50, 50, 50};
+  one(sim, set_jog_coordinate_params(v, a, false));
+  one(sim, set_jog_common_params(50, 100, false));  // half speed
+  const Eigen::Vector3d start = sim.position();
+  one(sim, set_jog_cmd(false, 5));  // Z +
+  sim.advance(2.0);
+  EXPECT_NEAR(sim.position().z() - start.z(), 2.0 * 5.0 * 0.5, 1e-6);
+  EXPECT_NEAR((sim.position() - start).head<2>().norm(), 0.0, 1e-6);
+  one(sim, set_jog_cmd(false, 0));  // stop
+  const Eigen::Vector3d stopped = sim.position();
+  sim.advance(1.0);
+  EXPECT_NEAR((sim.position() - stopped).norm(), 0.0, 1e-9);
+  one(sim, set_jog_cmd(false, 2));  // X −, for 1 s: 10 mm
+  sim.advance(1.0);
+  one(sim, set_jog_cmd(false, 0));
+  EXPECT_NEAR(sim.position().x() - stopped.x(), -10.0, 1e-6);
+  // The jogs are in the trace as straight moves (id 73): one record per straight jog.
+  ASSERT_EQ(sim.trace().size(), 2u);
+  EXPECT_EQ(sim.trace()[0].id, id::kJogCmd);
+  EXPECT_NEAR(sim.trace()[0].to.z() - sim.trace()[0].from.z(), 5.0, 1e-6);
+  // R turns the servo: r = J1 + J4 grows at 15 °/s.
+  const double r0 = decode_pose(one(sim, get_pose())).r;
+  one(sim, set_jog_cmd(false, 7));
+  sim.advance(2.0);
+  one(sim, set_jog_cmd(false, 0));
+  const Pose p = decode_pose(one(sim, get_pose()));
+  EXPECT_NEAR(p.r - r0, 30.0, 1e-3);
+  EXPECT_NEAR(p.r, p.j1 + p.j4, 1e-3);
+  // A joint jog turns J1 alone, and a jog out of the workspace stops at its edge.
+  const float jv[4] = {10, 10, 10, 10};
+  one(sim, set_jog_joint_params(jv, a, false));
+  const double j1 = decode_pose(one(sim, get_pose())).j1;
+  one(sim, set_jog_cmd(true, 1));
+  sim.advance(1.0);
+  one(sim, set_jog_cmd(true, 0));
+  EXPECT_NEAR(decode_pose(one(sim, get_pose())).j1 - j1, 5.0, 1e-3);
+  one(sim, set_jog_cmd(false, 1));  // X + at 10 mm/s for a minute: far beyond reach
+  sim.advance(60.0);
+  const Eigen::Vector3d edge = sim.position();
+  EXPECT_LT(edge.norm(), 345.0);  // the arm's reach: 135 + 147 + 59.7 mm
+  EXPECT_GT(edge.x(), stopped.x() + 30.0);
+  sim.advance(5.0);
+  EXPECT_NEAR((sim.position() - edge).norm(), 0.0, 1e-9);
+  EXPECT_TRUE(sim.alarms().empty());
+}

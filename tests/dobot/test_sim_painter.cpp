@@ -48,3 +48,32 @@ TEST(SimPainter, WidthFollowsTheDescentInkFollowsTheDips) {
   EXPECT_GT(s.dryness.back(), s.dryness.front());
   EXPECT_LE(s.tone.back(), s.tone.front());
 }
+
+TEST(SimPainter, PaintsWithTheBrushsOwnTruthNotTheCalibration) {
+  const Calibration c;  // what the planner believes: Table I, paper at z = −20
+  BrushTruth truth = truth_from_calibration(c);
+  truth.width_table = {{0.0, 1.0}, {4.0, 3.0}, {8.0, 5.0}};  // saturates at 5 mm
+  truth.tip_mm = 3.0;                                        // the tip touches 3 mm higher
+  SimPainter painter(c, truth);
+  const double paper_z = c.paper_probes[0].z();
+  // 2 mm below the calibrated paper is 5 mm below where this tip touches: width 3.5 mm.
+  const Eigen::Vector3d a(200.0, 0.0, paper_z - 2.0), b(240.0, 0.0, paper_z - 2.0);
+  painter.move(a + Eigen::Vector3d(0, 0, 10), a, 0.0, 0.1);
+  painter.move(a, b, 0.1, 0.6);
+  painter.move(b, b + Eigen::Vector3d(0, 0, 10), 0.6, 0.7);
+  // Deeper than the table: saturated.
+  const Eigen::Vector3d d(200.0, 20.0, paper_z - 20.0), e(240.0, 20.0, paper_z - 20.0);
+  painter.move(d + Eigen::Vector3d(0, 0, 30), d, 1.0, 1.1);
+  painter.move(d, e, 1.1, 1.6);
+  painter.move(e, e + Eigen::Vector3d(0, 0, 30), 1.6, 1.7);
+  // 1 mm above the calibrated paper still touches this brush's tip (2 mm descent: 2 mm wide).
+  const Eigen::Vector3d f(200.0, -20.0, paper_z + 1.0), g(240.0, -20.0, paper_z + 1.0);
+  painter.move(f + Eigen::Vector3d(0, 0, 10), f, 2.0, 2.1);
+  painter.move(f, g, 2.1, 2.6);
+  painter.move(g, g + Eigen::Vector3d(0, 0, 10), 2.6, 2.7);
+  const auto strokes = painter.strokes();
+  ASSERT_EQ(strokes.size(), 3u);
+  EXPECT_NEAR(strokes[0].width_mm[strokes[0].width_mm.size() / 2], 3.5, 1e-4);
+  EXPECT_NEAR(strokes[1].width_mm[strokes[1].width_mm.size() / 2], 5.0, 1e-4);
+  EXPECT_NEAR(strokes[2].width_mm[strokes[2].width_mm.size() / 2], 2.0, 1e-4);
+}
