@@ -59,13 +59,16 @@ cv::Mat light_field(const PhonePhotoOptions& o) {
   cv::Mat gain(o.size, CV_32F);
   const double dx = std::cos(o.light_direction_deg * kDegree),
                dy = std::sin(o.light_direction_deg * kDegree);
-  for (int y = 0; y < gain.rows; ++y)
+  for (int y = 0; y < gain.rows; ++y) {
+    float* row = gain.ptr<float>(y);
+    const double v = 2.0 * y / gain.rows - 1.0;
     for (int x = 0; x < gain.cols; ++x) {
-      const double u = 2.0 * x / gain.cols - 1.0, v = 2.0 * y / gain.rows - 1.0;
+      const double u = 2.0 * x / gain.cols - 1.0;
       const double along = 0.5 + 0.25 * (u * dx + v * dy);  // 0 … 1 across the frame
-      gain.at<float>(y, x) =
+      row[x] =
           static_cast<float>(1.0 - o.light_gradient * along - o.vignette * 0.5 * (u * u + v * v));
     }
+  }
   return gain;
 }
 

@@ -1,0 +1,66 @@
+// The calibration test sheet (issue 14; paper §VI.B, Table I): one straight stroke per descent
+// (2 to 18 mm in 2 mm steps by default) below the calibrated touch plane, four registration
+// marks at known places, and the paper's test curve with six turning points — the layout, the
+// program that paints it, and its description (JSON) for the measuring step
+// (core/robot/sheet_measure.hpp).
+//
+// Everything is in the sheet's paper millimetres (core/robot/robot_paper.hpp: u = y − y_min to
+// the right, v = x − x_min down), the way the sheet is photographed: upright, its "top-left"
+// mark at the photo's top left.
+//   marks    dabs — the brush pressed to mark_descent_mm on one spot — 6 mm in from each corner
+//   strokes  two rows across the sheet, each stroke straight down (along v), stroke_mm long
+//   curve    a sine of three periods (six turning points) across the bottom, at curve_descent_mm
+// The description holds the calibration that painted it: its plane is the one the descents are
+// measured from, and the measured fit belongs to it.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/robot/calibration.hpp"
+#include "core/robot/robot_program.hpp"
+
+namespace suiboku {
+
+struct SheetMark {
+  std::string name;  // "top-left", "top-right", "bottom-right", "bottom-left"
+  Eigen::Vector2d centre_mm = Eigen::Vector2d::Zero();
+};
+
+struct SheetStroke {
+  double descent_mm = 0.0;
+  Eigen::Vector2d from_mm = Eigen::Vector2d::Zero(), to_mm = Eigen::Vector2d::Zero();
+};
+
+struct SheetOptions {
+  std::vector<double> descents_mm{2, 4, 6, 8, 10, 12, 14, 16, 18};
+  double stroke_mm = 24.0;
+  double mark_descent_mm = 6.0;
+  double curve_descent_mm = 2.0;
+};
+
+struct CalibrationSheet {
+  double width_mm = 0.0, height_mm = 0.0;  // the paper (u, v)
+  std::vector<SheetMark> marks;
+  std::vector<SheetStroke> strokes;
+  std::vector<Eigen::Vector2d> curve_mm;
+  double mark_descent_mm = 0.0, curve_descent_mm = 0.0;
+  Calibration calibration;  // the one that painted it
+};
+
+// Throws Error when the paper is too small for the layout (under 80 × 80 mm), a descent is not in
+// (0, max_descent_mm] or there are not 2 … 12 of them.
+CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptions& o = {});
+// The motions that paint it (thick ink loaded before each stroke, the marks first), timed and
+// checked like any program (core/robot/robot_program.hpp).
+RobotProgram calibration_sheet_program(const CalibrationSheet& sheet);
+
+std::string sheet_to_json(const CalibrationSheet& sheet);
+// Throws Error naming the file and the field.
+CalibrationSheet parse_sheet(const std::string& text, const std::string& source);
+
+// Paper millimetres ↔ robot x, y on the sheet's calibration.
+Eigen::Vector2d sheet_to_robot(const Eigen::Vector2d& paper_mm, const Calibration& c);
+
+}  // namespace suiboku

@@ -1,0 +1,488 @@
+#include "core/robot/sheet_measure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+#include <optional>
+#include <sstream>
+
+#include "core/base/error.hpp"
+
+namespace suiboku {
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+// Grey levels divided by the paper's brightness there (a smoothed maximum filter): paper ≈ 1, ink
+// well below, whatever the light.
+cv::Mat normalised(const cv::Mat& photo) {
+  cv::Mat gray;
+  if (photo.channels() == 3)
+    cv::cvtColor(photo, gray, cv::COLOR_BGR2GRAY);
+  else
+    gray = photo;
+  cv::Mat g;
+  gray.convertTo(g, CV_32F);
+  const int down = 4;
+  cv::Mat small;
+  cv::resize(g, small, cv::Size(std::max(1, g.cols / down), std::max(1, g.rows / down)), 0, 0,
+             cv::INTER_AREA);
+  const int k = std::max(3, std::min(small.rows, small.cols) / 10) | 1;
+  cv::dilate(small, small, cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k}));
+  cv::GaussianBlur(small, small, cv::Size(), k / 4.0);
+  cv::Mat bg;
+  cv::resize(small, bg, g.size(), 0, 0, cv::INTER_LINEAR);
+  cv::max(bg, 1.0, bg);
+  return g / bg;
+}
+
+struct Blob {
+  cv::Point2d centre;
+  double radius_px = 0.0, area = 0.0;
+  bool touches_border = false, round = false;
+  cv::Rect box;
+};
+
+// Connected ink components with their inscribed radius; round ones may be marks.
+std::vector<Blob> ink_blobs(const cv::Mat& norm) {
+  cv::Mat ink = norm < 0.55, labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
+  cv::Mat dist;
+  cv::distanceTransform(ink, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<Blob> blobs;
+  const double image_area = static_cast<double>(norm.total());
+  for (int i = 1; i < n; ++i) {
+    Blob b;
+    b.area = stats.at<int>(i, cv::CC_STAT_AREA);
+    b.box = {stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
+             stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT)};
+    if (b.area < 30 || b.area > 0.05 * image_area) continue;  // fibres; the table round the sheet
+    b.touches_border =
+        b.box.x == 0 || b.box.y == 0 || b.box.br().x >= norm.cols || b.box.br().y >= norm.rows;
+    double peak = 0.0;
+    cv::Mat mask = labels(b.box) == i;
+    cv::minMaxLoc(dist(b.box), nullptr, &peak, nullptr, nullptr, mask);
+    b.radius_px = peak;
+    // The centre of the disc, not of the brush's tail: the pixels deep inside it.
+    const cv::Mat core = mask & (dist(b.box) >= 0.5 * peak);
+    const cv::Moments m = cv::moments(core, true);
+    b.centre = m.m00 > 0 ? cv::Point2d(b.box.x + m.m10 / m.m00, b.box.y + m.m01 / m.m00)
+                         : cv::Point2d(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+    const double ratio = b.area / (M_PI * peak * peak);
+    b.round = peak >= 3.0 && ratio > 0.7 && ratio < 2.5;  // a dab, its tail, seen aslant
+    blobs.push_back(b);
+  }
+  return blobs;
+}
+
+// The 10 %–90 % width of the mark's edge, in photo pixels (the mean over 16 rays).
+double edge_width_px(const cv::Mat& norm, const Blob& b) {
+  double sum = 0.0;
+  int rays = 0;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2.0 * M_PI * k / 16.0;
+    std::vector<float> profile;
+    for (double r = 0.3 * b.radius_px; r <= 2.0 * b.radius_px + 8.0; r += 0.25) {
+      const cv::Point2f p(static_cast<float>(b.centre.x + r * std::cos(a)),
+                          static_cast<float>(b.centre.y + r * std::sin(a)));
+      if (p.x < 0 || p.y < 0 || p.x >= norm.cols - 1 || p.y >= norm.rows - 1) break;
+      cv::Mat v;
+      cv::getRectSubPix(norm, {1, 1}, p, v);
+      profile.push_back(v.at<float>(0, 0));
+    }
+    if (profile.size() < 8) continue;
+    const float lo = *std::min_element(profile.begin(), profile.end()),
+                hi = *std::max_element(profile.begin(), profile.end());
+    const auto first_above = [&](float level) {
+      for (std::size_t i = 0; i < profile.size(); ++i)
+        if (profile[i] >= level) return static_cast<double>(i) * 0.25;
+      return static_cast<double>(profile.size()) * 0.25;
+    };
+    sum += first_above(lo + 0.9f * (hi - lo)) - first_above(lo + 0.1f * (hi - lo));
+    ++rays;
+  }
+  return rays ? sum / rays : 0.0;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+std::string mm(double v) {
+  std::ostringstream s;
+  s.precision(2);
+  s << std::fixed << v;
+  return s.str();
+}
+
+// Where the one missing mark would be: the parallelogram the other three span.
+cv::Point2d predicted(const std::vector<std::optional<Blob>>& found, std::size_t i) {
+  const auto at = [&](std::size_t k) { return found[(i + k) % 4]->centre; };
+  return at(1) + at(3) - at(2);
+}
+
+[[noreturn]] void refuse_missing(const std::vector<std::optional<Blob>>& found,
+                                 const std::vector<Blob>& blobs, const CalibrationSheet& sheet,
+                                 const cv::Size& size, double tol) {
+  std::vector<std::string> missing;
+  std::size_t which = 0;
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!found[i]) {
+      missing.push_back(sheet.marks[i].name);
+      which = i;
+    }
+  if (missing.size() > 1)
+    throw Error("registration marks " + joined(missing) +
+                " not found (a blank photo, the marks covered or cut off, or not a calibration "
+                "sheet?)");
+  const std::string& name = missing.front();
+  const cv::Point2d p = predicted(found, which);
+  if (p.x < 0 || p.y < 0 || p.x >= size.width || p.y >= size.height)
+    throw Error("registration mark " + name +
+                " is outside the photo (cut off): take the whole "
+                "sheet in");
+  for (const Blob& b : blobs)
+    if (b.touches_border && cv::norm(b.centre - p) < tol + b.radius_px)
+      throw Error("registration mark " + name + " is cut off by the photo's edge");
+  throw Error("registration mark " + name + " not found where the other three put it (covered?)");
+}
+
+std::vector<FoundMark> find_marks(const cv::Mat& norm, const CalibrationSheet& sheet,
+                                  const MeasureOptions& o) {
+  const std::vector<Blob> blobs = ink_blobs(norm);
+  // The ink's extreme points towards the four corners: the marks, where they are.
+  const cv::Point2d dir[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  cv::Point2d extreme[4];
+  double reach[4] = {-1e300, -1e300, -1e300, -1e300};
+  cv::Rect extent;
+  for (const Blob& b : blobs) {
+    if (b.touches_border) continue;
+    extent = extent.area() ? (extent | b.box) : b.box;
+    for (int i = 0; i < 4; ++i)
+      if (const double r = dir[i].dot(b.centre) + std::sqrt(2.0) * b.radius_px; r > reach[i]) {
+        reach[i] = r;
+        extreme[i] = b.centre;
+      }
+  }
+  std::vector<std::optional<Blob>> found(4);
+  const double tol = 0.1 * std::hypot(extent.width, extent.height);
+  for (std::size_t i = 0; extent.area() && i < 4; ++i) {
+    double best = tol;
+    for (const Blob& b : blobs) {
+      const double d = cv::norm(b.centre - extreme[i]);
+      if (b.round && !b.touches_border && d < best) {
+        best = d;
+        found[i] = b;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j)
+      if (found[i] && found[j] && cv::norm(found[i]->centre - found[j]->centre) < 1e-9)
+        found[j].reset();  // one blob near two corners: a sliver of a sheet
+  if (std::any_of(found.begin(), found.end(), [](const auto& f) { return !f; }))
+    refuse_missing(found, blobs, sheet, norm.size(), tol);
+  // Photo pixels per sheet millimetre, from the marks' spacing.
+  double scale = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t j = (i + 1) % 4;
+    scale += 0.25 * cv::norm(found[i]->centre - found[j]->centre) /
+             (sheet.marks[i].centre_mm - sheet.marks[j].centre_mm).norm();
+  }
+  std::vector<FoundMark> marks;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Blob& b = *found[i];
+    FoundMark m{sheet.marks[i].name, b.centre, b.radius_px / scale, edge_width_px(norm, b) / scale};
+    if (m.edge_mm > o.max_edge_mm)
+      throw Error("registration mark " + m.name + " is blurred: its edge is " + mm(m.edge_mm) +
+                  " mm wide (at most " + mm(o.max_edge_mm) + "); hold the phone still and focus");
+    marks.push_back(m);
+  }
+  return marks;
+}
+
+}  // namespace
+
+double homography_tilt_deg(const cv::Matx33d& h, const cv::Point2d& centre) {
+  const cv::Matx33d t(1, 0, -centre.x, 0, 1, -centre.y, 0, 0, 1);
+  const cv::Matx33d g = t * h;
+  const double a1 = g(0, 0), b1 = g(1, 0), c1 = g(2, 0), a2 = g(0, 1), b2 = g(1, 1), c2 = g(2, 1);
+  // r1 ⟂ r2 and |r1| = |r2| for r = K⁻¹h with K = diag(f, f, 1): linear in u = 1 / f².
+  const double p1 = a1 * a2 + b1 * b2, q1 = -c1 * c2;
+  const double p2 = a1 * a1 + b1 * b1 - a2 * a2 - b2 * b2, q2 = c2 * c2 - c1 * c1;
+  const double u = (p1 * q1 + p2 * q2) / (p1 * p1 + p2 * p2);
+  if (!(u > 0.0) || !std::isfinite(u)) return 0.0;  // affine: seen from straight above
+  const double f = 1.0 / std::sqrt(u);
+  const cv::Vec3d r1 = cv::normalize(cv::Vec3d(a1 / f, b1 / f, c1)),
+                  r2 = cv::normalize(cv::Vec3d(a2 / f, b2 / f, c2));
+  const cv::Vec3d n = r1.cross(r2);
+  return std::acos(std::min(1.0, std::abs(n[2]) / cv::norm(n))) / kDegree;
+}
+
+std::vector<DescentSample> monotone_widths(std::vector<DescentSample> s) {
+  std::sort(s.begin(), s.end(),
+            [](const auto& a, const auto& b) { return a.descent_mm < b.descent_mm; });
+  std::vector<std::pair<double, int>> pools;  // mean width, count
+  for (const DescentSample& d : s) {
+    pools.emplace_back(d.width_mm, 1);
+    while (pools.size() > 1 && pools[pools.size() - 2].first > pools.back().first) {
+      const auto b = pools.back();
+      pools.pop_back();
+      auto& a = pools.back();
+      a.first = (a.first * a.second + b.first * b.second) / (a.second + b.second);
+      a.second += b.second;
+    }
+  }
+  std::size_t k = 0;
+  for (const auto& [w, n] : pools)
+    for (int i = 0; i < n; ++i) s[k++].width_mm = w;
+  return s;
+}
+
+namespace {
+
+float sample(const cv::Mat& m, cv::Point2d p) {
+  const int x = static_cast<int>(std::floor(p.x)), y = static_cast<int>(std::floor(p.y));
+  if (x < 0 || y < 0 || x + 1 >= m.cols || y + 1 >= m.rows) return 1.0f;  // off the sheet: paper
+  const double fx = p.x - x, fy = p.y - y;
+  const float* r0 = m.ptr<float>(y);
+  const float* r1 = m.ptr<float>(y + 1);
+  return static_cast<float>((1 - fy) * ((1 - fx) * r0[x] + fx * r0[x + 1]) +
+                            fy * ((1 - fx) * r1[x] + fx * r1[x + 1]));
+}
+
+// From `p` along `step` (a unit vector) to where the ink ends (the level crosses `thr`), in px.
+double run_to_edge(const cv::Mat& m, cv::Point2d p, cv::Point2d step, float thr, double limit) {
+  const double dt = 0.1;
+  float prev = sample(m, p);
+  for (double t = dt; t < limit; t += dt) {
+    const float v = sample(m, p + step * t);
+    if (v >= thr) return t - dt + dt * (thr - prev) / std::max(v - prev, 1e-6f);
+    prev = v;
+  }
+  return limit;
+}
+
+std::string stroke_name(const SheetStroke& s, std::size_t i) {
+  return "stroke " + std::to_string(i + 1) + " (descent " + mm(s.descent_mm) + " mm)";
+}
+
+// The widest point of the stroke's skeleton by the distance transform (rectified pixels).
+cv::Point2d widest_on_skeleton(const cv::Mat& ink, cv::Point2d a, cv::Point2d b, double ppm) {
+  cv::Mat labels;
+  cv::connectedComponents(ink, labels, 8, CV_32S);
+  const cv::Point2d mid = 0.5 * (a + b);
+  const int id = labels.at<int>(cv::Point(mid));
+  const cv::Mat blob = labels == id;
+  cv::Mat dist, coarse, skeleton;
+  cv::distanceTransform(blob, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // The skeleton at about 5 px/mm (thinning takes as many passes as the stroke is wide), its
+  // points taken back to full resolution.
+  const int k = std::max(1, static_cast<int>(ppm / 5.0));
+  cv::resize(blob, coarse, cv::Size(blob.cols / k, blob.rows / k), 0, 0, cv::INTER_AREA);
+  cv::ximgproc::thinning(coarse > 127, skeleton);
+  const cv::Point2d along = (b - a) / cv::norm(b - a);
+  const double length = cv::norm(b - a);
+  double best = -1.0;
+  cv::Point2d widest = mid;
+  for (int y = 0; y < skeleton.rows; ++y)
+    for (int x = 0; x < skeleton.cols; ++x) {
+      if (!skeleton.at<std::uint8_t>(y, x)) continue;
+      const cv::Point full(std::min(x * k + k / 2, dist.cols - 1),
+                           std::min(y * k + k / 2, dist.rows - 1));
+      const cv::Point2d d = cv::Point2d(full) - a;
+      const double t = d.dot(along), off = std::abs(d.cross(along));
+      if (t < 0.2 * length || t > 0.8 * length || off > 2.0 * ppm) continue;
+      if (dist.at<float>(full) > best) {
+        best = dist.at<float>(full);
+        widest = cv::Point2d(full);
+      }
+    }
+  return widest;
+}
+
+StrokeMeasure measure_stroke(const cv::Mat& rect, const SheetStroke& st, std::size_t index,
+                             float paper, double ppm, const MeasureOptions& o) {
+  const cv::Point2d a(st.from_mm.x() * ppm, st.from_mm.y() * ppm),
+      b(st.to_mm.x() * ppm, st.to_mm.y() * ppm);
+  const cv::Point2d along = (b - a) / std::max(cv::norm(b - a), 1e-9), across(-along.y, along.x);
+  // The ink on the middle of its centre line: there, and how dark.
+  std::vector<float> centre;
+  for (double t = 0.2; t <= 0.8; t += 0.02) centre.push_back(sample(rect, a + (b - a) * t));
+  const auto inked =
+      std::count_if(centre.begin(), centre.end(), [&](float v) { return v < 0.7f * paper; });
+  if (static_cast<double>(inked) < o.ink_share_expected * static_cast<double>(centre.size()))
+    throw Error(stroke_name(st, index) +
+                " is not where the sheet's description puts it: a photo of another sheet?");
+  std::nth_element(centre.begin(), centre.begin() + centre.size() / 2, centre.end());
+  const float thr = 0.5f * (paper + centre[centre.size() / 2]);
+  // The stroke's neighbourhood, the widest point of its skeleton there.
+  const double pad = 12.0 * ppm;
+  cv::Rect box(cv::Point(static_cast<int>(std::min(a.x, b.x) - pad),
+                         static_cast<int>(std::min(a.y, b.y) - pad)),
+               cv::Point(static_cast<int>(std::max(a.x, b.x) + pad),
+                         static_cast<int>(std::max(a.y, b.y) + pad)));
+  box &= cv::Rect(0, 0, rect.cols, rect.rows);
+  const cv::Point2d origin = box.tl();
+  const cv::Point2d widest =
+      origin + widest_on_skeleton(rect(box) < thr, a - origin, b - origin, ppm);
+  // Its width there: the cross-sections within a millimetre, edges interpolated to the level.
+  std::vector<double> widths;
+  const double limit = 30.0 * ppm;
+  for (double s = -ppm; s <= ppm; s += 0.25 * ppm) {
+    const cv::Point2d p = widest + along * s;
+    widths.push_back(run_to_edge(rect, p, across, thr, limit) +
+                     run_to_edge(rect, p, -across, thr, limit));
+  }
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  return {st.descent_mm, widths[widths.size() / 2] / ppm, widest / ppm};
+}
+
+void check_curve(const cv::Mat& rect, const CalibrationSheet& sheet, float paper, double ppm,
+                 const MeasureOptions& o) {
+  int inked = 0, n = 0;
+  for (std::size_t i = 0; i < sheet.curve_mm.size(); i += 4, ++n) {
+    const Eigen::Vector2d& p = sheet.curve_mm[i];
+    inked += sample(rect, {p.x() * ppm, p.y() * ppm}) < 0.7f * paper ? 1 : 0;
+  }
+  if (n && inked < o.ink_share_expected * n)
+    throw Error(
+        "the test curve is not where the sheet's description puts it: a photo of "
+        "another sheet?");
+}
+
+float median_level(const cv::Mat& m) {
+  std::vector<float> v;
+  for (int y = 0; y < m.rows; y += 5)
+    for (int x = 0; x < m.cols; x += 5) v.push_back(m.at<float>(y, x));
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& sheet,
+                               const MeasureOptions& o) {
+  if (photo.empty()) throw Error("the photo is empty");
+  const cv::Mat norm = normalised(photo);
+  SheetMeasurement m;
+  m.marks = find_marks(norm, sheet, o);
+  std::vector<cv::Point2f> on_sheet, in_photo;
+  for (std::size_t i = 0; i < 4; ++i) {
+    on_sheet.emplace_back(static_cast<float>(sheet.marks[i].centre_mm.x()),
+                          static_cast<float>(sheet.marks[i].centre_mm.y()));
+    in_photo.emplace_back(m.marks[i].photo_px);
+  }
+  m.sheet_to_photo = cv::Matx33d(cv::getPerspectiveTransform(on_sheet, in_photo));
+  m.tilt_deg = homography_tilt_deg(m.sheet_to_photo, {0.5 * photo.cols, 0.5 * photo.rows});
+  if (m.tilt_deg > o.max_tilt_deg)
+    throw Error("the photo sees the sheet " + mm(m.tilt_deg) + "° off straight above (the marks " +
+                joined({m.marks[0].name, m.marks[1].name, m.marks[2].name, m.marks[3].name}) +
+                " give that perspective; at most " + mm(o.max_tilt_deg) + "°): take it from above");
+  const double ppm = o.px_per_mm;
+  const cv::Matx33d to_px(ppm, 0, 0, 0, ppm, 0, 0, 0, 1);
+  cv::Mat rect;
+  cv::warpPerspective(norm, rect, cv::Mat(m.sheet_to_photo * to_px.inv()),
+                      cv::Size(static_cast<int>(std::lround(sheet.width_mm * ppm)),
+                               static_cast<int>(std::lround(sheet.height_mm * ppm))),
+                      cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, 1.0);
+  const float paper = median_level(rect);
+  std::vector<DescentSample> samples;
+  for (std::size_t i = 0; i < sheet.strokes.size(); ++i) {
+    m.strokes.push_back(measure_stroke(rect, sheet.strokes[i], i, paper, ppm, o));
+    samples.push_back({m.strokes.back().descent_mm, m.strokes.back().width_mm});
+  }
+  check_curve(rect, sheet, paper, ppm, o);
+  m.fit = fit_descent(samples);
+  for (const DescentSample& s : samples)
+    m.residuals_mm.push_back(s.descent_mm - m.fit.descent_for(s.width_mm));
+  m.monotone = monotone_widths(samples);
+  rect.convertTo(m.rectified, CV_8U, 230.0 / std::max(paper, 1e-3f));
+  return m;
+}
+
+cv::Mat fit_plot(const SheetMeasurement& m, cv::Size size) {
+  cv::Mat img(size, CV_8UC3, cv::Scalar(255, 255, 255));
+  double max_t = 1.0, max_d = 1.0;
+  for (const StrokeMeasure& s : m.strokes) {
+    max_t = std::max(max_t, s.width_mm);
+    max_d = std::max(max_d, s.descent_mm);
+  }
+  max_t = std::ceil(max_t * 1.15);
+  max_d = std::ceil(max_d * 1.15);
+  const int l = 80, r = 30, t = 50, b = 60;
+  const auto at = [&](double width, double descent) {
+    return cv::Point(static_cast<int>(l + width / max_t * (size.width - l - r)),
+                     static_cast<int>(size.height - b - descent / max_d * (size.height - t - b)));
+  };
+  const cv::Scalar axis(60, 60, 60), line(40, 40, 200), table(0, 150, 230), dot(30, 30, 30);
+  cv::line(img, at(0, 0), at(max_t, 0), axis, 1, cv::LINE_AA);
+  cv::line(img, at(0, 0), at(0, max_d), axis, 1, cv::LINE_AA);
+  for (int k = 0; k <= static_cast<int>(max_t); k += 2) {
+    cv::line(img, at(k, 0), at(k, 0) + cv::Point(0, 5), axis);
+    cv::putText(img, std::to_string(k), at(k, 0) + cv::Point(-6, 22), cv::FONT_HERSHEY_SIMPLEX,
+                0.45, axis, 1, cv::LINE_AA);
+  }
+  for (int k = 0; k <= static_cast<int>(max_d); k += 2) {
+    cv::line(img, at(0, k), at(0, k) - cv::Point(5, 0), axis);
+    cv::putText(img, std::to_string(k), at(0, k) + cv::Point(-30, 5), cv::FONT_HERSHEY_SIMPLEX,
+                0.45, axis, 1, cv::LINE_AA);
+  }
+  cv::putText(img, "stroke width t (mm)", {size.width / 2 - 80, size.height - 15},
+              cv::FONT_HERSHEY_SIMPLEX, 0.55, axis, 1, cv::LINE_AA);
+  cv::putText(img, "descent h - h_tip (mm)", {10, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.55, axis, 1,
+              cv::LINE_AA);
+  const double t0 = std::max(0.0, -m.fit.b / m.fit.w);
+  cv::line(img, at(t0, m.fit.descent_for(t0)), at(max_t, m.fit.descent_for(max_t)), line, 2,
+           cv::LINE_AA);
+  for (std::size_t i = 1; i < m.monotone.size(); ++i)
+    cv::line(img, at(m.monotone[i - 1].width_mm, m.monotone[i - 1].descent_mm),
+             at(m.monotone[i].width_mm, m.monotone[i].descent_mm), table, 1, cv::LINE_AA);
+  for (const StrokeMeasure& s : m.strokes)
+    cv::circle(img, at(s.width_mm, s.descent_mm), 5, dot, cv::FILLED, cv::LINE_AA);
+  std::ostringstream text;
+  text.precision(3);
+  text << std::fixed << "w = " << m.fit.w << "   b = " << m.fit.b << "   R^2 = " << m.fit.r2;
+  cv::putText(img, text.str(), {l + 20, t + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, line, 1,
+              cv::LINE_AA);
+  cv::putText(img, "monotone table", {l + 20, t + 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, table, 1,
+              cv::LINE_AA);
+  return img;
+}
+
+cv::Mat marks_overlay(const cv::Mat& photo, const SheetMeasurement& m,
+                      const CalibrationSheet& sheet) {
+  cv::Mat img;
+  if (photo.channels() == 1)
+    cv::cvtColor(photo, img, cv::COLOR_GRAY2BGR);
+  else
+    img = photo.clone();
+  const auto to_photo = [&](double u, double v) {
+    const cv::Vec3d q = m.sheet_to_photo * cv::Vec3d(u, v, 1.0);
+    return cv::Point(static_cast<int>(q[0] / q[2]), static_cast<int>(q[1] / q[2]));
+  };
+  const double w = sheet.width_mm, h = sheet.height_mm;
+  const std::vector<cv::Point> outline{to_photo(0, 0), to_photo(w, 0), to_photo(w, h),
+                                       to_photo(0, h)};
+  cv::polylines(img, outline, true, cv::Scalar(0, 200, 0), 2, cv::LINE_AA);
+  const double px_per_mm = cv::norm(to_photo(w, 0) - to_photo(0, 0)) / w;
+  for (const FoundMark& f : m.marks) {
+    cv::circle(img, f.photo_px, static_cast<int>(f.radius_mm * px_per_mm) + 6,
+               cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
+    cv::putText(img, f.name, cv::Point(f.photo_px) + cv::Point(12, -12), cv::FONT_HERSHEY_SIMPLEX,
+                0.8, cv::Scalar(0, 0, 255), 2, cv::LINE_AA);
+  }
+  for (const StrokeMeasure& s : m.strokes)
+    cv::drawMarker(img, to_photo(s.widest_mm.x, s.widest_mm.y), cv::Scalar(255, 80, 0),
+                   cv::MARKER_CROSS, 16, 2);
+  return img;
+}
+
+}  // namespace suiboku

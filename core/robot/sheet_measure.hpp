@@ -1,0 +1,74 @@
+// Measuring a photograph of the calibration sheet (issue 14; paper §VI.B, Table I): the four
+// registration marks found, the photo rectified by their homography onto the sheet's
+// millimetres, each stroke's width measured at its widest part (twice the distance transform's
+// largest value on the stroke's skeleton, in its middle), and the least-squares fit
+// h − h_tip = w·t + b with R² (core/robot/descent_fit.hpp), its residuals, and a monotone
+// (isotonic) table of the widths.
+//
+// The photo is taken roughly from above, the sheet upright (its "top-left" mark at the photo's
+// top left). Refused, with Error naming the mark where there is one:
+//   - a mark missing (covered, or no ink at all), cut off by the photo's edge, or blurred (its
+//     edge wider than max_edge_mm from 10 % to 90 %);
+//   - a perspective steeper than max_tilt_deg (the camera's tilt from the sheet's normal, from the
+//     homography with the focal length it implies);
+//   - a photo of another sheet: a stroke, or the curve, not where the description puts it.
+//
+//   photo  CV_8UC3 (BGR) or CV_8UC1, any size; the rectified sheet at px_per_mm
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/robot/calibration_sheet.hpp"
+#include "core/robot/descent_fit.hpp"
+
+namespace suiboku {
+
+struct MeasureOptions {
+  double px_per_mm = 20.0;  // the rectified sheet
+  double max_tilt_deg = 25.0;
+  double max_edge_mm = 0.8;
+  double ink_share_expected = 0.6;  // of a stroke's centre line that must be ink
+};
+
+struct FoundMark {
+  std::string name;
+  cv::Point2d photo_px;
+  double radius_mm = 0.0, edge_mm = 0.0;
+};
+
+struct StrokeMeasure {
+  double descent_mm = 0.0, width_mm = 0.0;
+  cv::Point2d widest_mm;  // where on the sheet
+};
+
+struct SheetMeasurement {
+  std::vector<FoundMark> marks;  // in the sheet's order
+  cv::Matx33d sheet_to_photo;    // sheet mm → photo px
+  double tilt_deg = 0.0;
+  cv::Mat rectified;  // CV_8UC1, the sheet at px_per_mm
+  std::vector<StrokeMeasure> strokes;
+  DescentFit fit;
+  std::vector<double> residuals_mm;     // descent − (w·t + b), per stroke
+  std::vector<DescentSample> monotone;  // widths made non-decreasing in descent (pool adjacent)
+};
+
+SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& sheet,
+                               const MeasureOptions& options = {});
+
+// Pool-adjacent-violators: the least-squares non-decreasing widths over increasing descents.
+std::vector<DescentSample> monotone_widths(std::vector<DescentSample> samples);
+
+// The camera's tilt from the plane's normal for a homography plane → photo (principal point at
+// `centre`), from the focal length the homography implies; 0 for an affine one.
+double homography_tilt_deg(const cv::Matx33d& plane_to_photo, const cv::Point2d& centre);
+
+// The fit plot: the measured (width, descent) points, the fitted line, the monotone table, with
+// w, b and R² written on it. CV_8UC3.
+cv::Mat fit_plot(const SheetMeasurement& m, cv::Size size = {800, 600});
+// The photo with the marks found drawn over it (and the sheet's outline). CV_8UC3.
+cv::Mat marks_overlay(const cv::Mat& photo, const SheetMeasurement& m,
+                      const CalibrationSheet& sheet);
+
+}  // namespace suiboku
