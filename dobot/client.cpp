@@ -359,6 +359,24 @@ bool DobotClient::home(const Eigen::Vector3d& at) {
   return wait_for(index, 60.0 + options_.stall_s, "while homing");
 }
 
+bool DobotClient::move_to(const Eigen::Vector3d& target) {
+  const Pose now = pose();
+  const std::uint64_t index = send_queued(
+      set_ptp_cmd(PtpMode::MovlXyz, static_cast<float>(target.x()), static_cast<float>(target.y()),
+                  static_cast<float>(target.z()), now.r));
+  const bool done = wait_for(index, 60.0 + options_.stall_s, "while moving");
+  throw_if_alarm("while moving");
+  return done;
+}
+
+void DobotClient::jog(bool joint, std::uint8_t cmd) {
+  request(set_jog_cmd(joint, cmd));
+}
+
+Pose DobotClient::pose() {
+  return decode_pose(request(get_pose()));
+}
+
 std::uint64_t DobotClient::executed_index() {
   const std::uint64_t v = read_index();
   // The lesser of two successive reads: a single forged reply can never advance it.

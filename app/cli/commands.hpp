@@ -16,5 +16,7 @@ int run_style_sheet(int argc, char** argv);     // suiboku-cli style-sheet -o DI
 int run_plan(int argc, char** argv);            // suiboku-cli plan PROJECT -o PROGRAM.json
 int run_draw(int argc, char** argv);            // suiboku-cli draw PROJECT --port PATH
 int run_ports(int argc, char** argv);           // suiboku-cli ports
+int run_calibrate(int argc, char** argv);       // suiboku-cli calibrate sheet|measure|probe
+int run_probe(int argc, char** argv);           // suiboku-cli calibrate probe --port PATH
 
 }  // namespace suiboku::cli

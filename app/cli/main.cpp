@@ -31,6 +31,10 @@ constexpr const char* kUsage =
     "  draw PROJECT --port PATH [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
     "        [--in-flight N]   (a Dobot's serial port, or dobot-sim's pseudo-terminal)\n"
     "  ports   (serial ports; likely Dobot Magicians flagged)\n"
+    "  calibrate probe --port PATH -o CALIBRATION.json [--calibration FILE] [--script FILE]\n"
+    "  calibrate sheet --port PATH -o SHEET.json [--calibration FILE] [--descents 2,4,...]\n"
+    "  calibrate measure PHOTO.jpg --sheet SHEET.json -o CALIBRATION.json [--plot FIT.png]\n"
+    "        [--marks MARKS.png]   (the width <-> descent fit from a photo of the test sheet)\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        [--up auto|x|-x|y|-y|z|-z]\n"
@@ -53,6 +57,7 @@ int main(int argc, char** argv) {
     if (command == "plan") return suiboku::cli::run_plan(argc, argv);
     if (command == "draw") return suiboku::cli::run_draw(argc, argv);
     if (command == "ports") return suiboku::cli::run_ports(argc, argv);
+    if (command == "calibrate") return suiboku::cli::run_calibrate(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

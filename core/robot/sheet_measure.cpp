@@ -156,7 +156,13 @@ cv::Point2d predicted(const std::vector<std::optional<Blob>>& found, std::size_t
 
 std::vector<FoundMark> find_marks(const cv::Mat& norm, const CalibrationSheet& sheet,
                                   const MeasureOptions& o) {
-  const std::vector<Blob> blobs = ink_blobs(norm);
+  std::vector<Blob> blobs = ink_blobs(norm);
+  // Specks (a probe's touch, paper fibres) are not marks and do not bound the sheet: a sixth of
+  // the largest round blob's radius at least (a mark's is a third of the widest stroke's or more).
+  double largest = 0.0;
+  for (const Blob& b : blobs)
+    if (b.round && !b.touches_border) largest = std::max(largest, b.radius_px);
+  std::erase_if(blobs, [&](const Blob& b) { return b.radius_px < largest / 6.0; });
   // The ink's extreme points towards the four corners: the marks, where they are.
   const cv::Point2d dir[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   cv::Point2d extreme[4];

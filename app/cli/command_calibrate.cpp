@@ -1,0 +1,149 @@
+// suiboku-cli calibrate sheet --port PATH -o SHEET.json [--calibration FILE] [--descents LIST]
+//   [--program OUT.json] [--home]
+// suiboku-cli calibrate measure PHOTO --sheet SHEET.json -o CALIBRATION.json [--plot FIT.png]
+//   [--marks MARKS.png] [--max-tilt DEG]
+// Issue 14, the width ↔ descent calibration of paper §VI.B (Table I) on an arm: `sheet` paints the
+// test sheet (core/robot/calibration_sheet.hpp) and writes its description once it is painted;
+// `measure` reads a phone's photo of it (core/robot/sheet_measure.hpp), prints each stroke's
+// width and residual, the fit w, b, R² and the monotone table, and writes the calibration that
+// painted the sheet with the measured descent table (and the fit plot, the detected marks).
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/command_outputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/image_io.hpp"
+#include "core/io/text_file.hpp"
+#include "core/robot/calibration_sheet.hpp"
+#include "core/robot/sheet_measure.hpp"
+#include "dobot/draw_session.hpp"
+
+namespace suiboku::cli {
+namespace {
+
+std::vector<double> descents(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !std::isfinite(v))
+      throw UsageError("--descents: '" + text + "' must be numbers separated by commas");
+    out.push_back(v);
+  }
+  return out;
+}
+
+int run_sheet(int argc, char** argv) {
+  const Arguments args(argc, argv, 3,
+                       {{"--port", true},
+                        {"-o", true},
+                        {"--calibration", true},
+                        {"--descents", true},
+                        {"--program", true},
+                        {"--home", false}});
+  if (!args.positional().empty()) throw UsageError("calibrate sheet takes no file");
+  const std::string port = args.required("--port"), out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--program"}, {"--calibration"});
+  const Calibration c =
+      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+  SheetOptions o;
+  if (const auto d = args.value("--descents")) o.descents_mm = descents(*d);
+  const CalibrationSheet sheet = layout_calibration_sheet(c, o);
+  const RobotProgram program = calibration_sheet_program(sheet);
+  if (const auto p = args.value("--program")) write_file_atomically(*p, program_to_json(program));
+  dobot::DrawSessionOptions options;
+  options.journal = out + ".journal";
+  options.home = args.has("--home");
+  const auto link = dobot::open_link(port);
+  const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, options);
+  if (r.outcome != dobot::DrawOutcome::Finished)
+    throw Error("the test sheet was not finished on " + port + "; nothing written");
+  write_file_atomically(out, sheet_to_json(sheet));
+  outputs.commit();
+  std::cout << "painted the test sheet on " << port << ": " << sheet.strokes.size()
+            << " strokes at descents";
+  for (const SheetStroke& s : sheet.strokes) std::cout << ' ' << s.descent_mm;
+  std::cout << " mm, 4 marks, the test curve (" << program.summary.time_s << " s); wrote " << out
+            << "\nphotograph it from above, upright, then: suiboku-cli calibrate measure "
+               "PHOTO.jpg --sheet "
+            << out << " -o calibration.json --plot fit.png\n";
+  return 0;
+}
+
+// The measured table as a calibration accepts it: descents and widths both increasing.
+std::vector<DescentSample> increasing(const std::vector<StrokeMeasure>& strokes) {
+  std::vector<DescentSample> t;
+  for (const StrokeMeasure& s : strokes)
+    if (t.empty() || (s.descent_mm > t.back().descent_mm && s.width_mm > t.back().width_mm))
+      t.push_back({s.descent_mm, s.width_mm});
+  return t;
+}
+
+void print_measurement(const SheetMeasurement& m, std::size_t kept) {
+  std::cout << std::fixed << std::setprecision(3) << "marks:";
+  for (const FoundMark& f : m.marks)
+    std::cout << ' ' << f.name << " (" << std::setprecision(0) << f.photo_px.x << ", "
+              << f.photo_px.y << ")" << std::setprecision(3);
+  std::cout << "; perspective " << std::setprecision(1) << m.tilt_deg << " deg\n"
+            << std::setprecision(3) << "descent_mm  width_mm  residual_mm  monotone_width_mm\n";
+  for (std::size_t i = 0; i < m.strokes.size(); ++i)
+    std::cout << std::setw(10) << m.strokes[i].descent_mm << std::setw(10) << m.strokes[i].width_mm
+              << std::setw(13) << m.residuals_mm[i] << std::setw(19) << m.monotone[i].width_mm
+              << '\n';
+  std::cout << "fit h - h_tip = w t + b: w = " << m.fit.w << ", b = " << m.fit.b
+            << ", R2 = " << m.fit.r2 << '\n';
+  if (kept < m.strokes.size())
+    std::cout << "the calibration keeps " << kept << " of " << m.strokes.size()
+              << " pairs (a deeper stroke no wider than the one before is dropped: the brush "
+                 "saturates there)\n";
+}
+
+int run_measure(int argc, char** argv) {
+  const Arguments args(
+      argc, argv, 3,
+      {{"--sheet", true}, {"-o", true}, {"--plot", true}, {"--marks", true}, {"--max-tilt", true}});
+  if (args.positional().size() != 1) throw UsageError("calibrate measure needs one PHOTO");
+  const std::string photo_path = args.positional()[0], sheet_path = args.required("--sheet"),
+                    out = args.required("-o");
+  CommandOutputs outputs(args, {"-o", "--plot", "--marks"}, {"--sheet"});
+  const CalibrationSheet sheet = parse_sheet(read_text_file(sheet_path), sheet_path);
+  const cv::Mat photo = read_color_image(photo_path);
+  MeasureOptions o;
+  o.max_tilt_deg = args.number("--max-tilt", 0.0, 60.0).value_or(o.max_tilt_deg);
+  SheetMeasurement m;
+  try {
+    m = measure_sheet(photo, sheet, o);
+  } catch (const Error& e) {
+    throw file_error(photo_path, e.what());
+  }
+  Calibration c = sheet.calibration;
+  c.descent_table = increasing(m.strokes);
+  if (c.descent_table.size() < 2)
+    throw file_error(photo_path, "fewer than two strokes grow wider with the descent: no fit");
+  write_file_atomically(out, calibration_to_json(c));
+  if (const auto plot = args.value("--plot")) write_png(*plot, fit_plot(m));
+  if (const auto marks = args.value("--marks")) write_png(*marks, marks_overlay(photo, m, sheet));
+  outputs.commit();
+  print_measurement(m, c.descent_table.size());
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_calibrate(int argc, char** argv) {
+  const std::string what = argc > 2 ? argv[2] : "";
+  if (what == "sheet") return run_sheet(argc, argv);
+  if (what == "measure") return run_measure(argc, argv);
+  if (what == "probe") return run_probe(argc, argv);
+  throw UsageError(what.empty() ? "calibrate needs sheet, measure or probe"
+                                : "calibrate: unknown step '" + what + "'");
+}
+
+}  // namespace suiboku::cli

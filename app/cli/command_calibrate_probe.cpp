@@ -1,0 +1,163 @@
+// suiboku-cli calibrate probe --port PATH -o CALIBRATION.json [--calibration FILE] [--script FILE]
+// Issue 14's probing, line by line from stdin (or --script): the user jogs the arm and says what
+// the tip is on. Commands:
+//   jog x|y|z|r MM       a fixed step (r: degrees)       down    the tip 0.5 mm lower
+//   hold x|y|z|r +|- S   a continuous jog for S seconds (a held key)
+//   goto X Y Z           straight there                  home    the arm's homing
+//   pose                 prints where the tip is
+//   corner | tip | light | thick   the tip is on a paper corner / just touches the paper / is on
+//                        the light or thick stone's ink surface over its centre
+//   done                 fits (core/robot/probe_fit.hpp) and writes the calibration
+// Implausible probes (not on a plane, a tilt over 5°, a stone out of reach) are refused naming the
+// probe; nothing is written then.
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/command_outputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/robot/kinematics.hpp"
+#include "core/robot/probe_fit.hpp"
+#include "dobot/client.hpp"
+#include "dobot/transport.hpp"
+
+namespace suiboku::cli {
+namespace {
+
+int axis_of(const std::string& a) {
+  if (a == "x") return 0;
+  if (a == "y") return 1;
+  if (a == "z") return 2;
+  if (a == "r") return 3;
+  throw Error("axis '" + a + "' must be x, y, z or r");
+}
+
+struct ProbeSession {
+  dobot::DobotClient& client;
+  const Calibration& base;
+  Probes probes;
+
+  Eigen::Vector3d at() { return client.position(); }
+  void go(const Eigen::Vector3d& target) {
+    if (!inverse_kinematics(target, base.arm, base.limits).joints)
+      throw Error("(" + std::to_string(target.x()) + ", " + std::to_string(target.y()) + ", " +
+                  std::to_string(target.z()) + ") is out of the arm's reach");
+    client.move_to(target);
+  }
+  void step(int axis, double amount) {
+    if (axis == 3) {  // the servo: a continuous jog long enough for the step at the default speed
+      const double speed = 30.0;
+      client.jog(false, static_cast<std::uint8_t>(amount > 0 ? 7 : 8));
+      std::this_thread::sleep_for(std::chrono::duration<double>(std::abs(amount) / speed));
+      client.jog(false, 0);
+      return;
+    }
+    Eigen::Vector3d t = at();
+    t[axis] += amount;
+    go(t);
+  }
+  void hold(int axis, bool plus, double seconds) {
+    client.jog(false, static_cast<std::uint8_t>(2 * axis + (plus ? 1 : 2)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    client.jog(false, 0);
+  }
+};
+
+// One command; false at "done".
+bool run_command(ProbeSession& s, const std::string& line, std::ostream& out) {
+  std::istringstream in(line);
+  std::string cmd;
+  if (!(in >> cmd) || cmd[0] == '#') return true;
+  const auto number = [&](const char* what) {
+    double v = 0.0;
+    if (!(in >> v) || !std::isfinite(v)) throw Error("'" + line + "': " + what + " expected");
+    return v;
+  };
+  if (cmd == "done") return false;
+  if (cmd == "jog") {
+    std::string a;
+    in >> a;
+    s.step(axis_of(a), number("a distance"));
+  } else if (cmd == "down") {
+    s.step(2, -0.5);
+  } else if (cmd == "hold") {
+    std::string a, sign;
+    in >> a >> sign;
+    if (sign != "+" && sign != "-") throw Error("'" + line + "': + or - expected");
+    s.hold(axis_of(a), sign == "+", std::clamp(number("seconds"), 0.0, 30.0));
+  } else if (cmd == "goto") {
+    const double x = number("X"), y = number("Y"), z = number("Z");
+    s.go({x, y, z});
+  } else if (cmd == "home") {
+    s.client.home({s.base.paper.x_min, 0.0, s.base.safe_height_mm});
+  } else if (cmd == "pose" || cmd == "corner" || cmd == "tip" || cmd == "light" || cmd == "thick") {
+    const Eigen::Vector3d p = s.at();
+    out << std::fixed << std::setprecision(2) << cmd << " at (" << p.x() << ", " << p.y() << ", "
+        << p.z() << ")\n";
+    if (cmd == "corner") s.probes.corners.push_back(p);
+    if (cmd == "tip") s.probes.tip = p;
+    if (cmd == "light") s.probes.light = p;
+    if (cmd == "thick") s.probes.thick = p;
+  } else {
+    throw Error("'" + line +
+                "': unknown command (jog, down, hold, goto, home, pose, corner, tip, "
+                "light, thick, done)");
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_probe(int argc, char** argv) {
+  const Arguments args(
+      argc, argv, 3, {{"--port", true}, {"-o", true}, {"--calibration", true}, {"--script", true}});
+  if (!args.positional().empty()) throw UsageError("calibrate probe takes no file");
+  const std::string port = args.required("--port"), out = args.required("-o");
+  CommandOutputs outputs(args, {"-o"}, {"--calibration", "--script"});
+  const Calibration base =
+      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+  std::ifstream script;
+  if (const auto f = args.value("--script")) {
+    script.open(*f);
+    if (!script) throw file_error(*f, "cannot be opened for reading");
+  }
+  std::istream& in = args.has("--script") ? static_cast<std::istream&>(script) : std::cin;
+  const auto link = dobot::open_link(port);
+  dobot::DobotClient client(*link);
+  client.connect(base);
+  ProbeSession s{client, base, {}};
+  std::cout << "probe: jog the tip onto 3 or 4 paper corners ('corner' at each), step it down onto "
+               "the paper ('down' … 'tip'), onto each ink stone's surface ('light', 'thick'); "
+               "'done' to fit\n";
+  std::string line;
+  bool finished = false;
+  while (std::getline(in, line))
+    if (!run_command(s, line, std::cout)) {
+      finished = true;
+      break;
+    }
+  if (!finished) throw Error("the probing ended without 'done': nothing written");
+  const Calibration c = calibration_from_probes(base, s.probes);
+  if (!s.probes.corners.empty()) {
+    const ProbedPlane fit = fit_probed_plane(s.probes.corners);
+    std::cout << std::fixed << std::setprecision(3) << "paper plane from "
+              << s.probes.corners.size() << " corners: largest residual " << fit.max_residual_mm
+              << " mm, tilt " << fit.tilt_deg << " deg\n";
+  }
+  const PaperPlane plane = fit_paper_plane(c.paper_probes);
+  const Eigen::Vector2d centre(0.5 * (c.paper.x_min + c.paper.x_max),
+                               0.5 * (c.paper.y_min + c.paper.y_max));
+  std::cout << "tip touches the paper at z = " << plane.z(centre) << " mm at its centre\n";
+  write_file_atomically(out, calibration_to_json(c));
+  outputs.commit();
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
+}  // namespace suiboku::cli
