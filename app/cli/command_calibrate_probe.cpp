@@ -1,7 +1,8 @@
 // suiboku-cli calibrate probe --port PATH -o CALIBRATION.json [--calibration FILE] [--script FILE]
 // Issue 14's probing, line by line from stdin (or --script): the user jogs the arm and says what
 // the tip is on. Commands:
-//   jog x|y|z|r MM       a fixed step (r: degrees)       down    the tip 0.5 mm lower
+//   jog x|y|z|r MM       a fixed step (r: degrees)
+//   down [MM], up [MM]   the tip 0.5 mm (or MM) lower / higher
 //   hold x|y|z|r +|- S   a continuous jog for S seconds (a held key)
 //   goto X Y Z           straight there                  home    the arm's homing
 //   pose                 prints where the tip is
@@ -84,8 +85,10 @@ bool run_command(ProbeSession& s, const std::string& line, std::ostream& out) {
     std::string a;
     in >> a;
     s.step(axis_of(a), number("a distance"));
-  } else if (cmd == "down") {
-    s.step(2, -0.5);
+  } else if (cmd == "down" || cmd == "up") {
+    double mm = 0.5;  // the default step; a finer one to close in on the touch
+    if (in >> mm; !(mm > 0.0 && mm <= 10.0)) throw Error("'" + line + "': a step in (0, 10] mm");
+    s.step(2, cmd == "down" ? -mm : mm);
   } else if (cmd == "hold") {
     std::string a, sign;
     in >> a >> sign;
