@@ -16,6 +16,7 @@
 
 #include "core/io/file_hash.hpp"
 #include "core/strokes/stroke_edits.hpp"
+#include "tests/support/mesh_files.hpp"
 #include "tests/support/strokes.hpp"
 #include "ui/main_window.hpp"
 
@@ -24,27 +25,8 @@ using namespace suiboku::ui;
 
 namespace {
 
-Extraction painting(InkStyle ink, int count) {
-  Extraction e;
-  e.project.camera.width = 1024;
-  e.project.camera.height = 1024;
-  e.project.strokes = test::wavy_strokes(ink, count);
-  return e;
-}
-
-// A plain OBJ grid big enough that reading it takes assimp well over a second.
 QString slow_mesh(const QTemporaryDir& dir) {
-  const QString path = dir.filePath("slow.obj");
-  std::ofstream out(path.toStdString());
-  const int n = 1000;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
-  for (int i = 0; i + 1 < n; ++i)
-    for (int j = 0; j + 1 < n; ++j) {
-      const int a = i * n + j + 1;
-      out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
-    }
-  return path;
+  return QString::fromStdString(test::write_slow_obj(dir.path().toStdString()).string());
 }
 
 // Answers the next modal prompt with `key` (Return: its default) or a click on `button`, and
@@ -78,13 +60,13 @@ class ExtractCommandTest : public QObject {
 
   void extractOverEditsIsOneStepThatUndoRestoresExactly() {
     Document doc;
-    doc.set_extraction(painting(InkStyle::NoutanThick, 4));
+    doc.set_extraction(test::wavy_painting(InkStyle::NoutanThick, 4));
     doc.push_edit(edit_delete(doc.strokes(), {doc.strokes().strokes[1].id}));
     doc.push_edit(edit_set_picked(doc.strokes(), {doc.strokes().strokes[0].id}, false));
     const Project edited = doc.project();
     const int steps = doc.undo_stack()->count();
 
-    doc.set_extraction(painting(InkStyle::Kasure, 6));
+    doc.set_extraction(test::wavy_painting(InkStyle::Kasure, 6));
     QCOMPARE(doc.strokes().strokes.size(), std::size_t{6});
     QCOMPARE(doc.undo_stack()->count(), steps + 1);  // one step, the edits kept below it
     doc.undo_stack()->undo();
@@ -101,7 +83,7 @@ class ExtractCommandTest : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.document().set_extraction(painting(InkStyle::NoutanThick, 2));
+    w.document().set_extraction(test::wavy_painting(InkStyle::NoutanThick, 2));
     QVERIFY(w.document().modified());
     bool saw_cancel_default = false;
     QTimer::singleShot(100, [&] {
@@ -121,7 +103,7 @@ class ExtractCommandTest : public QObject {
   void openingAProjectOverUnsavedEditsAsksFirst() {
     // A project on disk (three strokes over a one-triangle mesh).
     std::ofstream(dir_.filePath("tri.obj").toStdString()) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    Extraction other = painting(InkStyle::Kasure, 3);
+    Extraction other = test::wavy_painting(InkStyle::Kasure, 3);
     other.project.mesh_path = dir_.filePath("tri.obj").toStdString();
     other.project.mesh_sha256 = sha256_file(other.project.mesh_path);
     other.project.orbit = OrbitView{};
@@ -133,7 +115,7 @@ class ExtractCommandTest : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.document().set_extraction(painting(InkStyle::NoutanThick, 5));
+    w.document().set_extraction(test::wavy_painting(InkStyle::NoutanThick, 5));
     w.document().push_edit(
         edit_delete(w.document().strokes(), {w.document().strokes().strokes[0].id}));
     const StrokeSet edited = w.document().strokes();
