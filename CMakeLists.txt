@@ -25,10 +25,19 @@ pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn ximgproc)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test)
 
+# Install layout (GNUInstallDirs): executables in bin/, the shipped data (models/, resources/) in
+# share/suiboku/, found relative to the executable (core/io/data_files.hpp).
+include(GNUInstallDirs)
+set(SUIBOKU_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/suiboku)
+set(SUIBOKU_INSTALL_DOCDIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/suiboku)
+file(RELATIVE_PATH SUIBOKU_INSTALL_DATA_DIR_FROM_BIN
+  ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/suiboku)
+
 add_subdirectory(core)
 add_subdirectory(dobot)
 add_subdirectory(ui)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(SUIBOKU_BUILD_TESTS OR SUIBOKU_BUILD_BENCHMARKS)
   enable_testing()

@@ -1,9 +1,6 @@
 file(GLOB SUIBOKU_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(suiboku-cli ${SUIBOKU_CLI_SOURCES})
 target_link_libraries(suiboku-cli PRIVATE suiboku_core suiboku_dobot)
-target_compile_definitions(suiboku-cli PRIVATE
-  SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"
-  SUIBOKU_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/resources/calibration.json")
 target_compile_options(suiboku-cli PRIVATE ${SUIBOKU_WARNINGS})
 
 # The figures of docs/planning.md (scripts/make_planning_figures.sh).

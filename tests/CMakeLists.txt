@@ -112,4 +112,12 @@ if(SUIBOKU_BUILD_TESTS)
     $<TARGET_FILE:suiboku> --help)
   set_tests_properties(suiboku_gui_help PROPERTIES
     PASS_REGULAR_EXPRESSION "Usage: .*suiboku \\[options\\] \\[FILE\\]" TIMEOUT 30)
+  # The desktop install (cmake/install.cmake): the installed programs run from a temporary,
+  # moved prefix; cpack builds the Debian package and dpkg reads it.
+  add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
+    ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install_tree PROPERTIES TIMEOUT 300)
+  add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
+    ${CMAKE_BINARY_DIR})
+  set_tests_properties(debian_package PROPERTIES TIMEOUT 300)
 endif()

@@ -5,8 +5,6 @@ set_target_properties(suiboku_ui PROPERTIES AUTOMOC ON)
 target_include_directories(suiboku_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_ui PUBLIC suiboku_core suiboku_dobot Qt6::Widgets Qt6::Concurrent)
 target_compile_definitions(suiboku_ui PUBLIC
-  SUIBOKU_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/models/simplifier.onnx"
-  SUIBOKU_DEFAULT_CALIBRATION="${PROJECT_SOURCE_DIR}/resources/calibration.json"
   SUIBOKU_VERSION="${PROJECT_VERSION}"
   SUIBOKU_DOBOT_SIM_PATH="$<TARGET_FILE:dobot-sim>")
 add_dependencies(suiboku_ui dobot-sim)

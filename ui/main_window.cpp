@@ -17,6 +17,7 @@
 #include "core/base/error.hpp"
 #include "core/ink/ink_painting.hpp"
 #include "core/ink/painting_svg.hpp"
+#include "core/io/data_files.hpp"
 #include "core/io/image_io.hpp"
 #include "core/pipeline/project_painting.hpp"
 #include "ui/failure_report.hpp"
@@ -336,7 +337,7 @@ void MainWindow::extract() {
   r.view.orbit = model_->view();
   r.view.pan = model_->pan();
   r.view.zoom = model_->zoom();
-  r.model_path = SUIBOKU_DEFAULT_MODEL;
+  r.model_path = default_model_path();
   if (!doc_.file().empty() || !doc_.strokes().strokes.empty()) {
     r.options = doc_.project().options;
     r.painting = doc_.project().painting;

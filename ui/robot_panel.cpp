@@ -8,6 +8,7 @@
 #include <QStandardPaths>
 #include <QtConcurrent>
 
+#include "core/io/data_files.hpp"
 #include "core/pipeline/project_program.hpp"
 #include "dobot/transport.hpp"
 #include "ui/failure_report.hpp"
@@ -36,7 +37,7 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   port_row->addWidget(ports_, 1);
   port_row->addWidget(refresh);
   form->addRow("Port", port_row);
-  calibration_ = new QLineEdit(SUIBOKU_DEFAULT_CALIBRATION);
+  calibration_ = new QLineEdit(QString::fromStdString(default_calibration_path()));
   calibration_->setObjectName("calibration");
   auto* browse = new QPushButton("…");
   auto* cal_row = new QHBoxLayout;

@@ -19,6 +19,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
 #include "core/base/error.hpp"
+#include "core/io/data_files.hpp"
 #include "core/io/text_file.hpp"
 #include "dobot/draw_session.hpp"
 
@@ -54,7 +55,7 @@ DrawInput draw_input(const Arguments& args) {
   if (has("\"suiboku_program\"") || (has("\"motions\"") && !has("\"suiboku_project\""))) {
     DrawInput in;
     in.calibration =
-        load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+        load_calibration(args.value("--calibration").value_or(default_calibration_path()));
     in.program = parse_program(text, path);
     for (std::size_t k = 0; k < in.program.motions.size(); ++k) {
       const Motion& m = in.program.motions[k];

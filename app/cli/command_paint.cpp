@@ -9,6 +9,7 @@
 #include "app/cli/camera_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
+#include "core/io/data_files.hpp"
 #include "core/io/image_io.hpp"
 #include "core/pipeline/extraction.hpp"
 #include "core/vectorize/polylines_io.hpp"
@@ -76,7 +77,7 @@ int run_paint(int argc, char** argv) {
   request.mesh_path = args.positional()[0];
   request.view = view_request_from_arguments(args);
   request.options = paint_options_from_arguments(args);
-  request.model_path = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
+  request.model_path = args.value("--model").value_or(default_model_path());
   request.shade = false;
   const Extraction e = *extract(request);  // never cancelled here
   const Project& project = e.project;

@@ -6,6 +6,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
+#include "core/io/data_files.hpp"
 #include "core/io/image_io.hpp"
 #include "core/simplify/simplifier.hpp"
 
@@ -18,7 +19,7 @@ int run_simplify(int argc, char** argv) {
   const std::string out = args.required("-o");
   CommandOutputs outputs(args, {"-o", "--compare"}, {"--model"});
   const auto threshold = args.number("--threshold", 0.0, 1.0);
-  const std::string model = args.value("--model").value_or(SUIBOKU_DEFAULT_MODEL);
+  const std::string model = args.value("--model").value_or(default_model_path());
   const cv::Mat input = read_gray_image(args.positional()[0]);
   const Simplifier simplifier(model);
   const cv::Mat simplified = threshold ? simplifier.simplify(input, static_cast<float>(*threshold))

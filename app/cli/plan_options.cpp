@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "core/io/data_files.hpp"
 #include "core/pipeline/project_program.hpp"
 
 namespace suiboku::cli {
@@ -20,7 +21,7 @@ PlanInputs plan_inputs_from_arguments(const Arguments& args) {
   }
   choices.keep_direction = args.has("--keep-direction");
   in.calibration =
-      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+      load_calibration(args.value("--calibration").value_or(default_calibration_path()));
   in.project = load_project(args.positional()[0]);
   for (const std::string& w : in.project.warnings)
     std::cerr << "suiboku-cli: warning: " << w << '\n';

@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/io/data_files.hpp"
 #include "tests/ui/window_fixture.hpp"
 
 using namespace suiboku;
@@ -26,7 +27,7 @@ class ExtractJobTest : public BunnyWindowTest {
     QProcess cli;
     cli.setProcessChannelMode(QProcess::MergedChannels);
     cli.start(SUIBOKU_CLI, QStringList{"paint", SUIBOKU_MODELS_DIR "/bunny.ply", "-o", out,
-                                       "--model", SUIBOKU_DEFAULT_MODEL} +
+                                       "--model", QString::fromStdString(default_model_path())} +
                                view_flags);
     const bool ok = cli.waitForFinished(300000) && cli.exitCode() == 0;
     if (!ok) qWarning("%s", cli.readAll().constData());
