@@ -11,4 +11,4 @@ set_target_properties(suiboku_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Where the shipped data lies (installed, relative to the executable; else the source tree): set
 # on this one file so that moving the install layout recompiles nothing else.
 set_source_files_properties(io/data_files.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SUIBOKU_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\";SUIBOKU_INSTALL_DATA_DIR_FROM_BIN=\"${SUIBOKU_INSTALL_DATA_DIR_FROM_BIN}\"")
+  "SUIBOKU_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\";SUIBOKU_INSTALL_DATA_DIR_FROM_BIN=\"${SUIBOKU_INSTALL_DATA_DIR_FROM_BIN}\";SUIBOKU_INSTALL_DOC_DIR_FROM_BIN=\"${SUIBOKU_INSTALL_DOC_DIR_FROM_BIN}\"")

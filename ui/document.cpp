@@ -25,6 +25,19 @@ MeshCheck Document::open_project(const std::filesystem::path& path) {
   return loaded.mesh;
 }
 
+void Document::close_painting() {
+  project_ = {};
+  layers_ = {};
+  vectorization_.reset();
+  file_.clear();
+  unsaved_ = false;
+  undo_.clear();
+  undo_.setClean();
+  emit layers_changed();
+  emit strokes_changed();
+  emit file_changed();
+}
+
 MeshCheck Document::relocate_mesh(const std::filesystem::path& mesh) {
   MeshCheck check = check_project_mesh(file_, mesh, project_.mesh_sha256);
   project_.mesh_path = mesh;

@@ -38,6 +38,9 @@ class Document : public QObject {
   // found (core/pipeline/project.hpp: relative to the project first, checked by SHA-256); the
   // layers are empty until set_mesh_layers().
   MeshCheck open_project(const std::filesystem::path& path);
+  // File → New / Close: an empty, untitled painting without history (the caller asked about
+  // unsaved edits first).
+  void close_painting();
   // The mesh the user located for a project whose mesh was missing: recorded in the project,
   // which is then unsaved. Returns its check against the recorded SHA-256.
   MeshCheck relocate_mesh(const std::filesystem::path& mesh);

@@ -8,7 +8,7 @@
 namespace suiboku::ui {
 
 InkPreview::InkPreview(Document& doc, QWidget* parent) : QWidget(parent), doc_(doc) {
-  setMinimumSize(240, 240);
+  setMinimumSize(200, 200);
   connect(&doc_, &Document::strokes_changed, this, &InkPreview::render);
   render();
 }

@@ -8,10 +8,12 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QStyle>
 #include <QToolBar>
 
 #include "core/base/error.hpp"
@@ -35,6 +37,20 @@ QString untitled_autosave() {
   return dir + "/untitled.suiboku.autosave";
 }
 
+// A dock's panel in a scroll area: on a small screen the docks shrink (and scroll) instead of
+// making the window taller than the screen; as wide as the panel needs, never scrolled sideways.
+QWidget* scrolled(QWidget* panel) {
+  auto* area = new QScrollArea;
+  area->setObjectName(panel->objectName() + "_scroll");
+  area->setWidget(panel);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  area->setMinimumWidth(panel->minimumSizeHint().width() +
+                        area->style()->pixelMetric(QStyle::PM_ScrollBarExtent));
+  return area;
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -50,34 +66,34 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(split);
 
   panel_ = new StylePanel(doc_, [this] { return canvas_->selection(); });
-  auto* dock = new QDockWidget("Strokes", this);
+  auto* dock = new QDockWidget(tr("Strokes"), this);
   dock->setObjectName("strokes_dock");
-  dock->setWidget(panel_);
+  dock->setWidget(scrolled(panel_));
   addDockWidget(Qt::RightDockWidgetArea, dock);
   connect(canvas_, &StrokeCanvas::selection_changed, panel_, &StylePanel::refresh);
 
   model_ = new ModelView;
   model_->setObjectName("model_view");
-  auto* mdock = new QDockWidget("Model", this);
+  auto* mdock = new QDockWidget(tr("Model"), this);
   mdock->setObjectName("model_dock");
   mdock->setWidget(model_);
   addDockWidget(Qt::LeftDockWidgetArea, mdock);
   connect(&doc_, &Document::layers_changed, this, &MainWindow::show_document_view);
   connect(model_, &ModelView::view_changed, this, [this] {
     use_model_view_ = true;
-    statusBar()->showMessage("New viewpoint: Extract (Ctrl+E) draws it", 3000);
+    statusBar()->showMessage(tr("New viewpoint: Extract (Ctrl+E) draws it"), 3000);
   });
 
   robot_ = new RobotPanel(doc_, *preview_);
   robot_->setObjectName("robot_panel");
-  auto* rdock = new QDockWidget("Robot", this);
+  auto* rdock = new QDockWidget(tr("Robot"), this);
   rdock->setObjectName("robot_dock");
-  rdock->setWidget(robot_);
+  rdock->setWidget(scrolled(robot_));
   addDockWidget(Qt::RightDockWidgetArea, rdock);
 
   history_ = new QUndoView(doc_.undo_stack());
   history_->setObjectName("history");
-  auto* hdock = new QDockWidget("History", this);
+  auto* hdock = new QDockWidget(tr("History"), this);
   hdock->setObjectName("history_dock");
   hdock->setWidget(history_);
   addDockWidget(Qt::RightDockWidgetArea, hdock);
@@ -85,8 +101,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect_extract_job();
   connect_mesh_job();
   locate_mesh_ = [this](const QString& missing) {
-    return QFileDialog::getOpenFileName(this, "Locate the mesh " + QFileInfo(missing).fileName(),
-                                        {}, "Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)");
+    return QFileDialog::getOpenFileName(this,
+                                        tr("Locate the mesh %1").arg(QFileInfo(missing).fileName()),
+                                        {}, tr("Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)"));
   };
   connect(canvas_, &StrokeCanvas::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 5000); });
@@ -96,8 +113,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   autosave_timer_.setInterval(30000);
   connect(&autosave_timer_, &QTimer::timeout, this, &MainWindow::autosave_now);
   autosave_timer_.start();
+  default_state_ = saveState();
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
   update_title();
 }
 
@@ -106,31 +125,34 @@ void MainWindow::connect_extract_job() {
   progress_ = new QProgressBar;
   progress_->setRange(0, 100);
   progress_->setVisible(false);
-  cancel_ = new QPushButton("Cancel");
+  cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setVisible(false);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   connect(cancel_, &QPushButton::clicked, &job_, &ExtractJob::cancel);
   connect(&job_, &ExtractJob::progress, this, [this](int v, const QString& stage) {
     progress_->setValue(v);
-    statusBar()->showMessage("Extracting: " + stage);
+    statusBar()->showMessage(tr("Extracting: %1").arg(stage));
   });
   const auto job_over = [this] { busy(false, 100); };
   connect(&job_, &ExtractJob::done, this, [this, job_over](const std::shared_ptr<Extraction>& e) {
     job_over();
+    if (!opening_mesh_.isEmpty()) add_recent(std::exchange(opening_mesh_, QString()));
     doc_.set_extraction(std::move(*e));
-    statusBar()->showMessage(QString("Extracted %1 polylines, %2 strokes picked")
+    statusBar()->showMessage(tr("Extracted %1 polylines, %2 strokes picked")
                                  .arg(doc_.project().polylines.size())
                                  .arg(doc_.strokes().num_picked()),
                              5000);
   });
   connect(&job_, &ExtractJob::failed, this, [this, job_over](const QString& m) {
     job_over();
-    report_failure(this, "Extract", m);
+    remove_recent(std::exchange(opening_mesh_, QString()));
+    report_failure(this, tr("Extract"), m);
   });
   connect(&job_, &ExtractJob::cancelled, this, [this, job_over] {
     job_over();
-    report_note(this, "Extract cancelled");
+    opening_mesh_.clear();
+    report_note(this, tr("Extract cancelled"));
   });
 }
 
@@ -140,15 +162,15 @@ void MainWindow::connect_mesh_job() {
   connect(&mesh_job_, &MeshJob::loaded, this, [this](const std::shared_ptr<LoadedMesh>& m) {
     busy(false, 100);
     doc_.set_mesh_layers(m->mesh, m->shaded);
-    report_note(this, "Loaded the mesh " + mesh_path_, 3000);
+    report_note(this, tr("Loaded the mesh %1").arg(mesh_path_), 3000);
   });
   connect(&mesh_job_, &MeshJob::failed, this, [this](const QString& m) {
     busy(false, 100);
-    report_failure(this, "Loading the mesh", m);
+    report_failure(this, tr("Loading the mesh"), m);
   });
   connect(&mesh_job_, &MeshJob::cancelled, this, [this] {
     busy(false, 100);
-    report_note(this, "Loading the mesh cancelled");
+    report_note(this, tr("Loading the mesh cancelled"));
   });
 }
 
@@ -184,97 +206,6 @@ QAction* MainWindow::tool_action(Tool t) {
   return nullptr;
 }
 
-void MainWindow::build_actions() {
-  QMenu* file = menuBar()->addMenu("&File");
-  QAction* open_mesh = file->addAction("Open &mesh…", this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Open mesh", {},
-                                                   "Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)");
-    if (!p.isEmpty()) open_path(p);
-  });
-  open_mesh->setShortcut(QKeySequence("Ctrl+Shift+O"));
-  file->addAction("&Open project…", QKeySequence::Open, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Open project", {}, "Suiboku (*.suiboku)");
-    if (!p.isEmpty()) open_path(p);
-  });
-  recent_menu_ = file->addMenu("Open &recent");
-  rebuild_recent_menu();
-  file->addAction("&Save", QKeySequence::Save, this, [this] {
-    if (doc_.file().empty()) {
-      const QString p =
-          QFileDialog::getSaveFileName(this, "Save project", {}, "Suiboku (*.suiboku)");
-      if (!p.isEmpty()) save_to(p);
-    } else {
-      save_to(QString::fromStdString(doc_.file().string()));
-    }
-  });
-  file->addAction("Save &as…", QKeySequence::SaveAs, this, [this] {
-    const QString p =
-        QFileDialog::getSaveFileName(this, "Save project as", {}, "Suiboku (*.suiboku)");
-    if (!p.isEmpty()) save_to(p);
-  });
-  file->addAction("Export &PNG…", this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Export PNG", {}, "PNG (*.png)");
-    if (!p.isEmpty()) export_png(p);
-  });
-  file->addAction("Export &SVG…", this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, "Export SVG", {}, "SVG (*.svg)");
-    if (!p.isEmpty()) export_svg(p);
-  });
-  file->addSeparator();
-  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
-
-  QMenu* edit = menuBar()->addMenu("&Edit");
-  QAction* undo = doc_.undo_stack()->createUndoAction(this);
-  undo->setShortcut(QKeySequence::Undo);
-  undo->setObjectName("undo");
-  QAction* redo = doc_.undo_stack()->createRedoAction(this);
-  redo->setShortcut(QKeySequence::Redo);
-  redo->setObjectName("redo");
-  edit->addAction(undo);
-  edit->addAction(redo);
-  QAction* extract_action =
-      edit->addAction("E&xtract", QKeySequence("Ctrl+E"), this, &MainWindow::extract);
-  extract_action->setObjectName("extract");
-
-  build_tool_bar({undo, redo, extract_action});
-}
-
-// The tools (one checkable action each, in a group), the edit actions, the layer shown.
-void MainWindow::build_tool_bar(const QList<QAction*>& edit_actions) {
-  QToolBar* bar = addToolBar("Tools");
-  bar->setObjectName("tools");
-  tools_ = new QActionGroup(this);
-  const struct {
-    Tool tool;
-    const char* name;
-    const char* key;
-  } tools[] = {{Tool::Select, "Select", "S"}, {Tool::Pick, "Pick", "P"},
-               {Tool::Delete, "Delete", "D"}, {Tool::Merge, "Merge", "M"},
-               {Tool::Insert, "Insert", "I"}, {Tool::Extend, "Extend", "E"}};
-  QMenu* tool_menu = menuBar()->addMenu("&Tools");
-  for (const auto& t : tools) {
-    QAction* a = tools_->addAction(t.name);
-    a->setCheckable(true);
-    a->setShortcut(QKeySequence(t.key));
-    a->setData(static_cast<int>(t.tool));
-    a->setObjectName(QString("tool_") + t.name);
-    connect(a, &QAction::triggered, this, [this, tool = t.tool] { canvas_->set_tool(tool); });
-    bar->addAction(a);
-    tool_menu->addAction(a);
-  }
-  tool_action(Tool::Pick)->setChecked(true);
-  canvas_->set_tool(Tool::Pick);
-  bar->addSeparator();
-  bar->addActions(edit_actions);
-  layer_ = new QComboBox;
-  layer_->setObjectName("layer");
-  layer_->addItems({"No layer", "Shaded model", "Rough contours", "Simplified contours"});
-  layer_->setCurrentIndex(1);
-  connect(layer_, &QComboBox::currentIndexChanged, this,
-          [this](int i) { canvas_->set_layer(static_cast<Layer>(i)); });
-  bar->addWidget(layer_);
-}
-
 void MainWindow::update_title() {
   const QString name = doc_.file().empty()
                            ? QString("untitled")
@@ -286,7 +217,7 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
   // A project replaces the painting and its history: unsaved edits are asked about first.
   if (is_project(path) && !confirm_discard()) return false;
   return guarded(
-      this, "Open",
+      this, tr("Open"),
       [&] {
         if (is_project(path)) {
           open_project_file(path);
@@ -294,7 +225,10 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
           mesh_path_ = path;
           use_model_view_ = true;
           model_->set_view({});
-          extract();  // one undo step over the painting before (ui/extract_command.hpp)
+          canvas_->fit();
+          opening_mesh_ = path;  // a recent file once it extracted
+          extract();             // one undo step over the painting before (ui/extract_command.hpp)
+          return;
         }
         add_recent(path);
       },
@@ -305,6 +239,7 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
 void MainWindow::open_project_file(const QString& path) {
   mesh_job_.cancel();
   const MeshCheck check = doc_.open_project(path.toStdString());  // throws before any change
+  canvas_->fit();
   find_project_mesh(check);
 }
 
@@ -320,18 +255,25 @@ void MainWindow::find_project_mesh(MeshCheck check) {
   }
   const QString warning = QString::fromStdString(check.warning);
   if (check.status == MeshStatus::Missing) {
-    report_failure(this, "Locating the mesh", warning);
+    report_failure(this, tr("Locating the mesh"), warning);
     return;
   }
   if (check.status == MeshStatus::Changed)
-    report_warning(this, "The mesh has changed",
+    report_warning(this, tr("The mesh has changed"),
                    warning + "\n\nThe strokes are kept; Extract draws the mesh as it is now.");
   busy(true, 0);
   mesh_job_.start(mesh_path_.toStdString(), doc_.project().camera);
 }
 
 void MainWindow::extract() {
-  if (mesh_path_.isEmpty() || job_.running()) return;
+  if (mesh_path_.isEmpty()) {
+    report_note(this, tr("Nothing to extract: open a mesh first (File → Open mesh, Ctrl+Shift+O)"));
+    return;
+  }
+  if (job_.running()) {
+    report_note(this, tr("Extract is already running"));
+    return;
+  }
   ExtractRequest r;
   r.mesh_path = mesh_path_.toStdString();
   r.view.orbit = model_->view();
@@ -354,24 +296,24 @@ void MainWindow::extract() {
 }
 
 bool MainWindow::save_to(const QString& path) {
-  return guarded(this, "Save", [&] {
+  return guarded(this, tr("Save"), [&] {
     doc_.save(path.toStdString());
     QFile::remove(autosave_path());
     QFile::remove(untitled_autosave());
     add_recent(path);
-    report_note(this, "Saved " + path, 3000);
+    report_note(this, tr("Saved %1").arg(path), 3000);
   });
 }
 
 bool MainWindow::export_png(const QString& path) {
-  return guarded(this, "Export PNG", [&] {
+  return guarded(this, tr("Export PNG"), [&] {
     const Project& p = doc_.project();
     write_png(path.toStdString(), render_painting(painting_strokes(p), painting_options(p)));
   });
 }
 
 bool MainWindow::export_svg(const QString& path) {
-  return guarded(this, "Export SVG", [&] {
+  return guarded(this, tr("Export SVG"), [&] {
     const Project& p = doc_.project();
     save_painting_svg(path.toStdString(), painting_strokes(p), painting_options(p));
   });
@@ -387,7 +329,7 @@ void MainWindow::autosave_now() {
   const QString path = autosave_path();
   QDir().mkpath(QFileInfo(path).absolutePath());
   guarded(
-      this, "Autosave",
+      this, tr("Autosave"),
       [&] {
         doc_.save(path.toStdString(), true);
         QSettings().setValue("autosave/pending", path);
@@ -409,11 +351,13 @@ bool MainWindow::recover(const QString& autosave) {
                           ? std::filesystem::path()
                           : std::filesystem::path(original.toStdString()));
   QSettings().remove("autosave/pending");
-  statusBar()->showMessage("Recovered " + autosave + "; save it under a name to keep it");
+  statusBar()->showMessage(tr("Recovered %1; save it under a name to keep it").arg(autosave));
   return true;
 }
 
+// Only files that opened, never an autosave (recover() opens those).
 void MainWindow::add_recent(const QString& path) {
+  if (path.endsWith(".autosave", Qt::CaseInsensitive)) return;
   QSettings s;
   QStringList recent = s.value("files/recent").toStringList();
   recent.removeAll(path);
@@ -423,17 +367,90 @@ void MainWindow::add_recent(const QString& path) {
   rebuild_recent_menu();
 }
 
+void MainWindow::remove_recent(const QString& path) {
+  if (path.isEmpty()) return;
+  QSettings s;
+  QStringList recent = s.value("files/recent").toStringList();
+  if (recent.removeAll(path) == 0) return;
+  s.setValue("files/recent", recent);
+  rebuild_recent_menu();
+}
+
+QStringList MainWindow::recent_files() const {
+  return QSettings().value("files/recent").toStringList();
+}
+
 void MainWindow::rebuild_recent_menu() {
   recent_menu_->clear();
-  for (const QString& p : QSettings().value("files/recent").toStringList())
-    recent_menu_->addAction(p, this, [this, p] { open_path(p); });
+  const QStringList recent = recent_files();
+  for (const QString& p : recent) {
+    QAction* a = recent_menu_->addAction(QFileInfo(p).fileName(), this, [this, p] {
+      if (!open_path(p)) remove_recent(p);  // a file that no longer opens leaves the list
+    });
+    a->setToolTip(p);
+    a->setStatusTip(p);
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+// File → New and Close: the painting, asked about first, gives way to an empty one.
+void MainWindow::close_painting() {
+  if (!confirm_discard()) return;
+  job_.cancel();
+  mesh_job_.cancel();
+  QFile::remove(autosave_path());
+  doc_.close_painting();
+  canvas_->clear_selection();
+  canvas_->fit();
+  mesh_path_.clear();
+  opening_mesh_.clear();
+  model_->set_view({});
+}
+
+// The project's name (or "untitled") with the given suffix, beside the project.
+QString MainWindow::suggested_name(const QString& suffix) const {
+  if (doc_.file().empty()) {
+    const QString base = mesh_path_.isEmpty() ? tr("untitled") : QFileInfo(mesh_path_).baseName();
+    return QDir::home().filePath(base + "." + suffix);
+  }
+  const QFileInfo f(QString::fromStdString(doc_.file().string()));
+  return f.dir().filePath(f.completeBaseName() + "." + suffix);
+}
+
+bool MainWindow::save_as() {
+  const QString p = QFileDialog::getSaveFileName(
+      this, tr("Save project as"), suggested_name("suiboku"), tr("Suiboku (*.suiboku)"));
+  return !p.isEmpty() && save_to(p);
+}
+
+void MainWindow::export_asked(const QString& format) {
+  if (doc_.strokes().strokes.empty()) {
+    report_note(this, tr("Nothing to export: open a mesh or a project first"));
+    return;
+  }
+  const QString p = QFileDialog::getSaveFileName(this, tr("Export %1").arg(format.toUpper()),
+                                                 suggested_name(format),
+                                                 tr("%1 (*.%2)").arg(format.toUpper(), format));
+  if (p.isEmpty()) return;
+  if (format == "png" ? export_png(p) : export_svg(p)) report_note(this, tr("Exported %1").arg(p));
+}
+
+// Edit → Delete: the selected strokes, as one undo step.
+void MainWindow::delete_selection() {
+  const std::set<std::uint64_t>& sel = canvas_->selection();
+  if (sel.empty()) {
+    report_note(this, tr("Nothing selected: select strokes with the Select tool (S) first"));
+    return;
+  }
+  const std::vector<std::uint64_t> ids(sel.begin(), sel.end());
+  guarded(this, tr("Delete"), [&] { doc_.push_edit(edit_delete(doc_.strokes(), ids)); });
 }
 
 bool MainWindow::confirm_discard() {
   if (!doc_.modified()) return true;
   // Cancel is the default: Enter (or Escape) after Ctrl+Q keeps the window and the work.
-  QMessageBox box(QMessageBox::Warning, "Unsaved changes",
-                  "The painting has unsaved changes. Save them first?",
+  QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                  tr("The painting has unsaved changes. Save them first?"),
                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
   box.setObjectName("unsaved_changes");
   box.setDefaultButton(QMessageBox::Cancel);
@@ -441,9 +458,10 @@ bool MainWindow::confirm_discard() {
   const int answer = box.exec();
   if (answer == QMessageBox::Discard) return true;
   if (answer != QMessageBox::Save) return false;
-  const QString path = doc_.file().empty() ? QFileDialog::getSaveFileName(this, "Save project", {},
-                                                                          "Suiboku (*.suiboku)")
-                                           : QString::fromStdString(doc_.file().string());
+  const QString path =
+      doc_.file().empty()
+          ? QFileDialog::getSaveFileName(this, tr("Save project"), {}, tr("Suiboku (*.suiboku)"))
+          : QString::fromStdString(doc_.file().string());
   return !path.isEmpty() && save_to(path);
 }
 
@@ -459,6 +477,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   robot_->stop();
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
   s.remove("autosave/pending");  // a clean exit leaves nothing to recover
   QFile::remove(autosave_path());
   e->accept();

@@ -3,7 +3,8 @@
 // (ui/style_panel.hpp); the undo history; Extract in the background (ui/extract_job.hpp) with
 // progress and cancel; files — open a mesh or a project (dialog, command line, drag and drop),
 // save / save as (atomic), recent files, export PNG / SVG — and autosave every 30 s with recovery
-// after a crash. Settings (recent files, geometry) are kept with QSettings.
+// after a crash. Settings (recent files that opened, geometry, dock state) are kept with
+// QSettings. The menus and the tool bar: ui/main_window_actions.cpp.
 //
 // Issue 16's data-loss paths: Extract and Open mesh are one undo step each (ui/extract_command);
 // opening a project over unsaved edits, and closing, ask Save / Discard / Cancel (Cancel the
@@ -17,6 +18,7 @@
 
 #include <QActionGroup>
 #include <QComboBox>
+#include <QDialog>
 #include <QMainWindow>
 #include <QMimeData>
 #include <QProgressBar>
@@ -68,6 +70,15 @@ class MainWindow : public QMainWindow {
   ExtractJob* extract_job() { return &job_; }
   MeshJob* mesh_job() { return &mesh_job_; }
   QAction* tool_action(Tool t);
+  // File → New / Close (asks about unsaved edits first), Edit → Delete (the selection).
+  void close_painting();
+  void delete_selection();
+  // Files that opened, newest first (QSettings "files/recent"); never an autosave.
+  QStringList recent_files() const;
+  // Help → Keyboard shortcuts: every menu action with its keys (not shown; the caller opens it).
+  QDialog* shortcuts_dialog();
+  // "TIP (Ctrl+Z)": a tooltip that gives the action's shortcut.
+  static QString with_shortcut(const QString& tip, const QAction* a);
   // Asked for a reopened project's missing mesh (its recorded path): the file the user picks, or
   // "" to go on without it. A file dialog unless replaced (tests answer without a modal dialog).
   void set_locate_mesh(std::function<QString(const QString& missing)> locate) {
@@ -81,7 +92,15 @@ class MainWindow : public QMainWindow {
 
  private:
   void build_actions();
+  void build_file_menu();
   void build_tool_bar(const QList<QAction*>& edit_actions);
+  void build_view_menu();
+  void build_help_menu();
+  void reset_layout();
+  bool save_as();
+  void export_asked(const QString& format);
+  QString suggested_name(const QString& suffix) const;
+  void remove_recent(const QString& path);
   void connect_extract_job();
   void connect_mesh_job();
   void open_project_file(const QString& path);
@@ -110,6 +129,8 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_;
   QTimer autosave_timer_;
   QString mesh_path_;
+  QString opening_mesh_;      // a mesh being opened: a recent file once extracted
+  QByteArray default_state_;  // the docks as built: View → Reset layout
 };
 
 }  // namespace suiboku::ui

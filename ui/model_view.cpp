@@ -48,7 +48,7 @@ void ModelView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), Qt::white);
   if (image_.isNull()) {
-    p.drawText(rect(), Qt::AlignCenter, "Open a mesh");
+    p.drawText(rect(), Qt::AlignCenter, tr("Open a mesh"));
     return;
   }
   const QSizeF s = QSizeF(image_.size()).scaled(size(), Qt::KeepAspectRatio);

@@ -25,6 +25,15 @@ QString dobot_sim_binary() {
   return QFileInfo::exists(beside) ? beside : QString(SUIBOKU_DOBOT_SIM_PATH);
 }
 
+// A label of `lines` wrapped lines, whatever its text: the buttons below it never move (the whole
+// text is in its tooltip too).
+void fix_lines(QLabel* label, int lines) {
+  label->setWordWrap(true);
+  label->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  label->setFixedHeight(label->fontMetrics().lineSpacing() * lines + 2 * label->margin() + 2);
+  label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+}
+
 }  // namespace
 
 RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
@@ -32,32 +41,33 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   auto* form = new QFormLayout(this);
   ports_ = new QComboBox;
   ports_->setObjectName("ports");
-  auto* refresh = new QPushButton("Refresh");
+  auto* refresh = new QPushButton(tr("Refresh"));
   auto* port_row = new QHBoxLayout;
   port_row->addWidget(ports_, 1);
   port_row->addWidget(refresh);
-  form->addRow("Port", port_row);
+  form->addRow(tr("Port"), port_row);
   calibration_ = new QLineEdit(QString::fromStdString(default_calibration_path()));
   calibration_->setObjectName("calibration");
   auto* browse = new QPushButton("…");
   auto* cal_row = new QHBoxLayout;
   cal_row->addWidget(calibration_, 1);
   cal_row->addWidget(browse);
-  form->addRow("Calibration", cal_row);
+  form->addRow(tr("Calibration"), cal_row);
   order_ = new QComboBox;
-  order_->addItems({"Travel order", "Artist order"});
-  form->addRow("Order", order_);
-  plan_ = new QPushButton("Plan");
+  order_->addItems({tr("Travel order"), tr("Artist order")});
+  form->addRow(tr("Order"), order_);
+  plan_ = new QPushButton(tr("Plan"));
   form->addRow(plan_);
-  summary_ = new QLabel("Not planned");
-  summary_->setWordWrap(true);
+  summary_ = new QLabel(tr("Not planned"));
+  summary_->setObjectName("summary");
+  fix_lines(summary_, 3);
   form->addRow(summary_);
-  draw_ = new QPushButton("Draw");
+  draw_ = new QPushButton(tr("Draw"));
   draw_->setObjectName("draw");
-  pause_ = new QPushButton("Pause");
-  resume_ = new QPushButton("Resume");
+  pause_ = new QPushButton(tr("Pause"));
+  resume_ = new QPushButton(tr("Resume"));
   resume_->setObjectName("resume");
-  stop_ = new QPushButton("Stop");
+  stop_ = new QPushButton(tr("Stop"));
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {draw_, pause_, resume_, stop_}) buttons->addWidget(b);
   form->addRow(buttons);
@@ -66,7 +76,7 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   form->addRow(progress_);
   status_ = new QLabel;
   status_->setObjectName("robot_status");
-  status_->setWordWrap(true);
+  fix_lines(status_, 3);
   form->addRow(status_);
   paper_view_ = new QLabel;
   paper_view_->setMinimumHeight(160);
@@ -75,7 +85,8 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
 
   connect(refresh, &QPushButton::clicked, this, &RobotPanel::refresh_ports);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, "Calibration", {}, "JSON (*.json)");
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Calibration"), {}, tr("JSON (*.json)"));
     if (!p.isEmpty()) calibration_->setText(p);
   });
   connect(plan_, &QPushButton::clicked, this, [this] { plan(); });
@@ -85,13 +96,13 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   connect(stop_, &QPushButton::clicked, this, &RobotPanel::stop);
   connect(&doc_, &Document::strokes_changed, this, [this] {
     program_.reset();  // the plan is of strokes that changed
-    summary_->setText("Not planned");
+    summary_->setText(tr("Not planned"));
     update_buttons();
   });
   connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
     const QString how = watcher_.result();
     status_->setText(how);
-    if (how.startsWith(kFailed)) report_failure(this, "Draw", how.mid(kFailed.size()));
+    if (how.startsWith(kFailed)) report_failure(this, tr("Draw"), how.mid(kFailed.size()));
     preview_.set_arm(std::nullopt);
     if (!how.startsWith("paused")) stop_sim();
     update_buttons();
@@ -109,9 +120,9 @@ RobotPanel::~RobotPanel() {
 
 void RobotPanel::refresh_ports() {
   ports_->clear();
-  ports_->addItem("Simulated Dobot", kSim);
+  ports_->addItem(tr("Simulated Dobot"), kSim);
   guarded(
-      this, "Listing the serial ports",
+      this, tr("Listing the serial ports"),
       [&] {
         for (const dobot::PortInfo& p : dobot::list_ports())
           ports_->addItem(
@@ -131,28 +142,28 @@ std::filesystem::path RobotPanel::journal_path() const {
 
 bool RobotPanel::plan() {
   program_.reset();
-  const bool planned = guarded(this, "Plan", [&] {
+  const bool planned = guarded(this, tr("Plan"), [&] {
     calibration_data_ = load_calibration(calibration_->text().toStdString());
     PlanChoices choices;
     choices.artist_order = order_->currentIndex() == 1;
     program_ =
         plan_program(doc_.strokes(), calibration_data_, program_options(doc_.project(), choices));
     const ProgramSummary& s = program_->summary;
-    summary_->setText(QString("%1 strokes, %2 dips, drawn %3 mm, travel %4 mm, about %5 s")
+    summary_->setText(tr("%1 strokes, %2 dips, drawn %3 mm, travel %4 mm, about %5 s")
                           .arg(s.strokes)
                           .arg(s.dips)
                           .arg(s.drawn_mm, 0, 'f', 0)
                           .arg(s.travel_mm, 0, 'f', 0)
                           .arg(s.time_s, 0, 'f', 0));
     if (const auto r = dobot::resumable_drawing(journal_path(), *program_))
-      status_->setText(QString("An unfinished drawing of this plan: %1 of %2 strokes done — Resume "
-                               "continues it")
+      status_->setText(tr("An unfinished drawing of this plan: %1 of %2 strokes done — Resume "
+                          "continues it")
                            .arg(r->strokes_done)
                            .arg(r->strokes));
   });
   if (!planned) {
     program_.reset();
-    summary_->setText("Refused: see the message");
+    summary_->setText(tr("Refused: see the message"));
   }
   update_buttons();
   return program_.has_value();
@@ -200,8 +211,10 @@ void RobotPanel::draw(bool resume) {
   const RobotProgram program = *program_;
   const Calibration c = calibration_data_;
   stop_asked_ = false;
-  status_->setText(resume ? "Resuming…" : "Drawing…");
-  progress_->setValue(0);
+  status_->setText(resume ? tr("Resuming…") : tr("Drawing…"));
+  // Right from the start: a resume continues from the strokes already drawn.
+  const auto left = resume ? dobot::resumable_drawing(o.journal, program) : std::nullopt;
+  progress_->setValue(left ? 1000 * left->strokes_done / std::max(left->strokes, 1) : 0);
   watcher_.setFuture(QtConcurrent::run([this, port, o, program, c]() -> QString {
     dobot::DrawSessionEvents ev;
     ev.client_ready = [this](dobot::DobotClient& cl) {
@@ -250,9 +263,9 @@ void RobotPanel::stop() {
 
 void RobotPanel::show_progress(const dobot::DrawProgress& p, int done, int strokes,
                                const Eigen::Vector3d& arm) {
-  progress_->setValue(
-      static_cast<int>(1000 * p.motions_done / std::max<std::size_t>(p.motions, 1)));
-  status_->setText(QString("%1 of %2 strokes, about %3 s left")
+  // Strokes of the whole program (a resumed session's motions count only what is left).
+  progress_->setValue(1000 * done / std::max(strokes, 1));
+  status_->setText(tr("%1 of %2 strokes, about %3 s left")
                        .arg(done)
                        .arg(strokes)
                        .arg(static_cast<int>(std::ceil(p.estimated_left_s))));

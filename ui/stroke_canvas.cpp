@@ -7,6 +7,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 
+#include "core/strokes/stroke_picking.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/image_convert.hpp"
 
@@ -17,8 +18,11 @@ constexpr float kHitPx = 6.0f;
 
 // The action a click of a tool starts, as a failure names it.
 QString tool_name(Tool t) {
-  static const char* const names[] = {"Select", "Pick", "Delete", "Merge", "Insert", "Extend"};
-  return names[static_cast<int>(t)];
+  static const char* const names[] = {
+      QT_TRANSLATE_NOOP("StrokeCanvas", "Select"), QT_TRANSLATE_NOOP("StrokeCanvas", "Pick"),
+      QT_TRANSLATE_NOOP("StrokeCanvas", "Delete"), QT_TRANSLATE_NOOP("StrokeCanvas", "Merge"),
+      QT_TRANSLATE_NOOP("StrokeCanvas", "Insert"), QT_TRANSLATE_NOOP("StrokeCanvas", "Extend")};
+  return StrokeCanvas::tr(names[static_cast<int>(t)]);
 }
 
 QColor stroke_colour(const Stroke& s) {
@@ -32,8 +36,9 @@ QColor stroke_colour(const Stroke& s) {
 StrokeCanvas::StrokeCanvas(Document& doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(true);
-  setMinimumSize(240, 240);
+  setMinimumSize(200, 200);
   connect(&doc_, &Document::strokes_changed, this, [this] {
+    if (hovered_ && !doc_.strokes().find(*hovered_)) hovered_.reset();
     std::erase_if(selection_, [this](std::uint64_t id) {
       return std::none_of(doc_.strokes().strokes.begin(), doc_.strokes().strokes.end(),
                           [id](const Stroke& s) { return s.id == id; });
@@ -91,7 +96,7 @@ Eigen::Vector2f StrokeCanvas::to_image(const QPointF& w) const {
 }
 
 std::optional<std::uint64_t> StrokeCanvas::hit(const QPointF& w) const {
-  return hit_test(doc_.strokes(), to_image(w), kHitPx / static_cast<float>(scale()));
+  return preferred_hit(doc_.strokes(), to_image(w), kHitPx / static_cast<float>(scale()));
 }
 
 Eigen::Vector2f StrokeCanvas::snapped(const Eigen::Vector2f& p) const {
@@ -104,7 +109,7 @@ void StrokeCanvas::reset_gesture() {
 }
 
 void StrokeCanvas::finish_points() {
-  guarded(this, tool_ == Tool::Insert ? "Insert" : "Extend", [&] {
+  guarded(this, tool_ == Tool::Insert ? tr("Insert") : tr("Extend"), [&] {
     if (tool_ == Tool::Insert && points_.size() >= 2) {
       Polyline2D shape{points_, false};
       doc_.push_edit(edit_insert(doc_.strokes(), shape, doc_.project().options.thickness,
@@ -147,7 +152,7 @@ void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
         if (!id) break;
         if (!first_) {
           first_ = id;
-          emit message("Merge: now click the stroke to join to it");
+          emit message(tr("Merge: now click the stroke to join to it"));
         } else if (*first_ != *id) {
           doc_.push_edit(edit_merge(doc_.strokes(), *first_, *id));
           first_.reset();
@@ -166,7 +171,7 @@ void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
           const Eigen::Vector2f p = to_image(at);
           extend_at_end_ =
               (s.shape.points.back() - p).norm() <= (s.shape.points.front() - p).norm();
-          emit message("Extend: click the new points, Enter to finish");
+          emit message(tr("Extend: click the new points, Enter to finish"));
         } else {
           points_.push_back(snapped(to_image(at)));
         }
@@ -181,7 +186,26 @@ void StrokeCanvas::mouseMoveEvent(QMouseEvent* e) {
   if (pan_from_) {
     pan_ = e->position() - *pan_from_;
     update();
+    return;
   }
+  set_hovered(hit(e->position()));
+}
+
+void StrokeCanvas::leaveEvent(QEvent*) {
+  set_hovered(std::nullopt);
+}
+
+void StrokeCanvas::set_hovered(std::optional<std::uint64_t> id) {
+  if (id == hovered_) return;
+  hovered_ = id;
+  update();
+  const Stroke* s = id ? doc_.strokes().find(*id) : nullptr;
+  if (!s) return;
+  emit message(tr("Stroke %1: %2 px, %3, %4")
+                   .arg(s->id)
+                   .arg(static_cast<double>(polyline_length(s->shape)), 0, 'f', 0)
+                   .arg(s->region == Region::Outside ? tr("outside") : tr("inside"))
+                   .arg(s->picked ? tr("picked") : tr("not picked")));
 }
 
 void StrokeCanvas::mouseReleaseEvent(QMouseEvent* e) {
@@ -204,6 +228,20 @@ void StrokeCanvas::keyPressEvent(QKeyEvent* e) {
   } else {
     QWidget::keyPressEvent(e);
   }
+}
+
+void StrokeCanvas::zoom_by(double factor) {
+  const QPointF centre(width() / 2.0, height() / 2.0);
+  const Eigen::Vector2f under = to_image(centre);
+  zoom_ = std::clamp(zoom_ * factor, 0.2, 40.0);
+  pan_ += centre - to_widget(under);
+  update();
+}
+
+void StrokeCanvas::fit() {
+  zoom_ = 1.0;
+  pan_ = {};
+  update();
 }
 
 void StrokeCanvas::wheelEvent(QWheelEvent* e) {
@@ -236,6 +274,9 @@ void StrokeCanvas::paintEvent(QPaintEvent*) {
     const QPainterPath path = path_of(k.shape.points, k.shape.closed);
     if (selection_.count(k.id) || (first_ && *first_ == k.id)) {
       p.setPen(QPen(QColor(255, 200, 0), 7.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+      p.drawPath(path);
+    } else if (hovered_ && *hovered_ == k.id) {
+      p.setPen(QPen(QColor(90, 200, 255, 170), 6.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
       p.drawPath(path);
     }
     p.setPen(

@@ -29,6 +29,14 @@ class StrokeCanvas : public QWidget {
   Tool tool() const { return tool_; }
   void set_layer(Layer layer);
   const std::set<std::uint64_t>& selection() const { return selection_; }
+  // View → Zoom in / out (about the centre) and Fit (the whole image in the pane, centred; also
+  // on every new mesh). zoom() is 1 when fitted.
+  void zoom_by(double factor);
+  void fit();
+  double zoom() const { return zoom_; }
+  // The stroke under the cursor (core/strokes/stroke_picking.hpp: picked and long strokes over
+  // specks, within a few screen pixels): highlighted, told in the status bar, what a click takes.
+  std::optional<std::uint64_t> hovered() const { return hovered_; }
   void clear_selection();
   // Image pixels ↔ widget coordinates (for tests and the robot overlay).
   QPointF to_widget(const Eigen::Vector2f& image_px) const;
@@ -47,6 +55,7 @@ class StrokeCanvas : public QWidget {
   void mouseDoubleClickEvent(QMouseEvent*) override;
   void wheelEvent(QWheelEvent*) override;
   void keyPressEvent(QKeyEvent*) override;
+  void leaveEvent(QEvent*) override;
 
  private:
   std::optional<std::uint64_t> hit(const QPointF& widget) const;
@@ -68,6 +77,8 @@ class StrokeCanvas : public QWidget {
   double zoom_ = 1.0;
   QPointF pan_;
   std::optional<QPointF> pan_from_;
+  std::optional<std::uint64_t> hovered_;
+  void set_hovered(std::optional<std::uint64_t> id);
 };
 
 }  // namespace suiboku::ui

@@ -1,6 +1,7 @@
 #include "ui/style_panel.hpp"
 
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 
 #include "ui/failure_report.hpp"
@@ -20,24 +21,42 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   t_min_->setObjectName("t_min");
   ink_ = new QComboBox;
   ink_->setObjectName("ink");
-  for (const InkStyle s :
-       {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight, InkStyle::Kasure})
-    ink_->addItem(QString::fromUtf8(std::string(ink_style_name(s)).c_str()), static_cast<int>(s));
+  // Readable names; the project file keeps core's ids (ink_style_name).
+  const std::pair<InkStyle, QString> inks[] = {
+      {InkStyle::NoutanGradient, tr("Noutan, light to dark")},
+      {InkStyle::NoutanThick, tr("Noutan, dark ink")},
+      {InkStyle::NoutanLight, tr("Noutan, light ink")},
+      {InkStyle::Kasure, tr("Kasure (dry brush)")}};
+  for (const auto& [style, name] : inks) {
+    ink_->addItem(name, static_cast<int>(style));
+    ink_->setItemData(ink_->count() - 1,
+                      QString::fromUtf8(ink_style_name(style).data(),
+                                        static_cast<qsizetype>(ink_style_name(style).size())),
+                      Qt::ToolTipRole);
+  }
   lambda_ = option_slider(kDippedRatioRange);
   lambda_->setObjectName("lambda");
   t_dip_ = option_slider(kDipTimeRange);
   t_dip_->setObjectName("t_dip");
+  mu_value_ = new QLabel;
+  mu_value_->setObjectName("mu_value");
+  // Wide enough for the largest μ: the slider does not move as the value changes.
+  mu_value_->setMinimumWidth(mu_value_->fontMetrics().horizontalAdvance("0000.0"));
+  mu_value_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  auto* mu_row = new QHBoxLayout;
+  mu_row->addWidget(mu_, 1);
+  mu_row->addWidget(mu_value_);
   mu_label_ = new QLabel;
   t_label_ = new QLabel;
   style_label_ = new QLabel;
-  form->addRow("Splitting ratio μ", mu_);
+  form->addRow(tr("Splitting ratio μ"), mu_row);
   form->addRow("", mu_label_);
-  form->addRow("Max width t_max", t_max_);
-  form->addRow("Min width t_min", t_min_);
+  form->addRow(tr("Max width t_max"), t_max_);
+  form->addRow(tr("Min width t_min"), t_min_);
   form->addRow("", t_label_);
-  form->addRow("Ink", ink_);
-  form->addRow("Dipped ratio λ", lambda_);
-  form->addRow("Dip time T_dip", t_dip_);
+  form->addRow(tr("Ink"), ink_);
+  form->addRow(tr("Dipped ratio λ"), lambda_);
+  form->addRow(tr("Dip time T_dip"), t_dip_);
   form->addRow("", style_label_);
 
   for (QSlider* s : {mu_, t_max_, t_min_, lambda_, t_dip_})
@@ -45,6 +64,7 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   for (QSlider* s : {mu_, t_max_, t_min_, lambda_, t_dip_})
     connect(s, &QSlider::sliderReleased, this, [this] { drag_ = 0; });
   connect(mu_, &QSlider::valueChanged, this, [this](int v) {
+    mu_value_->setText(QString::number(static_cast<double>(kMuRange.value(v)), 'g', 4));
     if (refreshing_) return;
     doc_.set_mu(kMuRange.value(v), drag_);
   });
@@ -72,7 +92,7 @@ void StylePanel::apply_thickness() {
   if (ids.empty()) return;
   const float t_max = option_value(*t_max_, kTMaxRange);
   const Thickness t{std::min(option_value(*t_min_, kTMinRange), t_max), t_max};
-  guarded(this, "Width", [&] {
+  guarded(this, tr("Width"), [&] {
     StrokeEdit e = edit_set_thickness(doc_.strokes(), ids, t);
     e.name = "Width";
     doc_.push_edit(std::move(e), drag_);
@@ -87,7 +107,7 @@ void StylePanel::apply_style() {
   st.ink = static_cast<InkStyle>(ink_->currentData().toInt());
   st.dipped_ratio = option_value(*lambda_, kDippedRatioRange);
   st.dip_time_s = option_value(*t_dip_, kDipTimeRange);
-  guarded(this, "Style", [&] {
+  guarded(this, tr("Style"), [&] {
     StrokeEdit e = edit_set_style(doc_.strokes(), ids, st);
     e.name = "Style";
     doc_.push_edit(std::move(e), drag_);
@@ -98,8 +118,9 @@ void StylePanel::refresh() {
   refreshing_ = true;
   mu_->setEnabled(doc_.can_split());
   set_option_value(*mu_, kMuRange, doc_.project().options.vectorize.mu);
-  mu_label_->setText(doc_.can_split() ? QString("%1 polylines").arg(doc_.project().polylines.size())
-                                      : "extract to split again");
+  mu_value_->setText(QString::number(static_cast<double>(option_value(*mu_, kMuRange)), 'g', 4));
+  mu_label_->setText(doc_.can_split() ? tr("%1 polylines").arg(doc_.project().polylines.size())
+                                      : tr("extract to split again"));
   const auto ids = targets();
   if (!ids.empty()) {
     const Stroke* s = nullptr;
@@ -117,11 +138,11 @@ void StylePanel::refresh() {
   }
   const float t_max = option_value(*t_max_, kTMaxRange);
   t_label_->setText(
-      QString("t_max %1 px, t_min %2 px on %3 strokes")
+      tr("t_max %1 px, t_min %2 px on %3 strokes")
           .arg(static_cast<double>(t_max))
           .arg(static_cast<double>(std::min(option_value(*t_min_, kTMinRange), t_max)))
           .arg(ids.size()));
-  style_label_->setText(QString("λ %1/%2, T_dip %3 s")
+  style_label_->setText(tr("λ %1/%2, T_dip %3 s")
                             .arg(lambda_->value())
                             .arg(static_cast<double>(kDippedRatioRange.steps_per_unit))
                             .arg(static_cast<double>(option_value(*t_dip_, kDipTimeRange))));

@@ -39,7 +39,7 @@ class StylePanel : public QWidget {
   Document& doc_;
   std::function<std::set<std::uint64_t>()> selection_;
   QSlider *mu_, *t_max_, *t_min_, *lambda_, *t_dip_;
-  QLabel *mu_label_, *t_label_, *style_label_;
+  QLabel *mu_value_, *mu_label_, *t_label_, *style_label_;
   QComboBox* ink_;
   int drag_ = 0;
   bool refreshing_ = false;

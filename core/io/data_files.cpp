@@ -6,8 +6,8 @@
 #ifndef SUIBOKU_SOURCE_DATA_DIR
 #error "SUIBOKU_SOURCE_DATA_DIR must be defined"
 #endif
-#ifndef SUIBOKU_INSTALL_DATA_DIR_FROM_BIN
-#error "SUIBOKU_INSTALL_DATA_DIR_FROM_BIN must be defined"
+#if !defined(SUIBOKU_INSTALL_DATA_DIR_FROM_BIN) || !defined(SUIBOKU_INSTALL_DOC_DIR_FROM_BIN)
+#error "SUIBOKU_INSTALL_DATA_DIR_FROM_BIN and SUIBOKU_INSTALL_DOC_DIR_FROM_BIN must be defined"
 #endif
 
 namespace suiboku {
@@ -19,23 +19,35 @@ std::filesystem::path executable_dir() {
   return ec ? std::filesystem::path() : exe.parent_path();
 }
 
-}  // namespace
-
-std::vector<std::filesystem::path> data_file_candidates(const std::filesystem::path& relative) {
+std::vector<std::filesystem::path> candidates(const char* installed_from_bin,
+                                              const std::filesystem::path& relative) {
   std::vector<std::filesystem::path> out;
   if (const std::filesystem::path dir = executable_dir(); !dir.empty())
-    out.push_back((dir / SUIBOKU_INSTALL_DATA_DIR_FROM_BIN / relative).lexically_normal());
+    out.push_back((dir / installed_from_bin / relative).lexically_normal());
   out.push_back(std::filesystem::path(SUIBOKU_SOURCE_DATA_DIR) / relative);
   return out;
 }
 
-std::filesystem::path data_file(const std::filesystem::path& relative) {
-  const std::vector<std::filesystem::path> candidates = data_file_candidates(relative);
+std::filesystem::path first_existing(const std::vector<std::filesystem::path>& candidates) {
   for (const std::filesystem::path& p : candidates) {
     std::error_code ec;
     if (std::filesystem::exists(p, ec)) return p;
   }
   return candidates.front();
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> data_file_candidates(const std::filesystem::path& relative) {
+  return candidates(SUIBOKU_INSTALL_DATA_DIR_FROM_BIN, relative);
+}
+
+std::filesystem::path data_file(const std::filesystem::path& relative) {
+  return first_existing(data_file_candidates(relative));
+}
+
+std::filesystem::path doc_file(const std::filesystem::path& relative) {
+  return first_existing(candidates(SUIBOKU_INSTALL_DOC_DIR_FROM_BIN, relative));
 }
 
 std::string default_model_path() {

@@ -16,6 +16,10 @@ namespace suiboku {
 std::vector<std::filesystem::path> data_file_candidates(const std::filesystem::path& relative);
 std::filesystem::path data_file(const std::filesystem::path& relative);
 
+// The documentation (README.md, docs/…): PREFIX/share/doc/suiboku/ when installed, else the
+// source tree.
+std::filesystem::path doc_file(const std::filesystem::path& relative);
+
 // The shipped simplifier and calibration (the CLI's and the GUI's defaults).
 std::string default_model_path();
 std::string default_calibration_path();

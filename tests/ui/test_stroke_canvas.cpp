@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QTemporaryDir>
@@ -104,6 +105,46 @@ class StrokeCanvasTest : public BunnyWindowTest {
       undo->redo();
       QVERIFY(strokes() == states[k]);
     }
+  }
+
+  // Issue 18: the stroke under the cursor is highlighted and told in the status bar, and where a
+  // speck lies on a long picked stroke the click takes the long one.
+  void hoverHighlightsAndAClickPrefersTheLongStrokeOverASpeck() {
+    use(Tool::Pick);
+    const Stroke* longest = nullptr;
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked && clear_point(strokes(), s, 12) &&
+          (!longest || polyline_length(s.shape) > polyline_length(longest->shape)))
+        longest = &s;
+    QVERIFY(longest);
+    const std::uint64_t long_id = longest->id;
+    const Eigen::Vector2f at = *clear_point(strokes(), *longest, 12);
+    // A 4 px speck right on it (inserted as the artist would, unpicked).
+    StrokeEdit add = edit_insert(strokes(), Polyline2D{{at, at + Eigen::Vector2f(4, 0)}, false},
+                                 w_->document().project().options.thickness,
+                                 w_->document().project().options.style);
+    w_->document().push_edit(std::move(add));
+    const std::uint64_t speck = strokes().next_id - 1;
+    QVERIFY(find(strokes(), speck));
+    w_->document().push_edit(edit_set_picked(strokes(), {speck}, false));
+    const QPoint px = w_->canvas()->to_widget(at).toPoint();
+    QTest::mouseMove(w_->canvas(), px + QPoint(40, 40));
+    QTest::mouseMove(w_->canvas(), px);
+    QCOMPARE(w_->canvas()->hovered(), std::optional<std::uint64_t>(long_id));
+    QVERIFY2(w_->statusBar()->currentMessage().contains(QString("Stroke %1:").arg(long_id)) &&
+                 w_->statusBar()->currentMessage().contains(" px"),
+             qPrintable(w_->statusBar()->currentMessage()));
+    // The highlight is drawn: the canvas under the cursor differs from an unhovered render.
+    const QImage hovered = w_->canvas()->grab().toImage();
+    QTest::mouseMove(w_->canvas(), QPoint(2, 2));
+    QVERIFY(w_->canvas()->hovered() != std::optional<std::uint64_t>(long_id));
+    QVERIFY(w_->canvas()->grab().toImage() != hovered);
+    click(at);  // Pick toggles the long stroke, not the speck
+    QVERIFY(!find(strokes(), long_id)->picked);
+    QVERIFY(!find(strokes(), speck)->picked);
+    for (int i = 0; i < 3; ++i) w_->document().undo_stack()->undo();
+    QVERIFY(!find(strokes(), speck));
+    QVERIFY(find(strokes(), long_id)->picked);
   }
 
   void cleanupTestCase() { close(); }

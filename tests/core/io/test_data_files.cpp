@@ -30,3 +30,8 @@ TEST(DataFiles, MissingEverywhereNamesTheInstalledPath) {
   const auto candidates = data_file_candidates("models/no-such-model.onnx");
   EXPECT_EQ(data_file("models/no-such-model.onnx"), candidates.front());
 }
+
+TEST(DataFiles, FindsTheUserGuideInTheSourceTree) {
+  EXPECT_EQ(doc_file("docs/user-guide.md"),
+            std::filesystem::path(SUIBOKU_MODELS_DIR).parent_path() / "docs" / "user-guide.md");
+}

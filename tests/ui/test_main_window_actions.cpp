@@ -1,0 +1,300 @@
+// The main window's menus and tool bar (ui/main_window_actions.cpp), issue 18: every standard key
+// works (New, Open, Save, Save As, Close, Quit, Undo, Redo — Ctrl+Y too —, Delete on the selection,
+// Zoom, Fit on Ctrl+0 and on a new mesh); tooltips give the shortcut; the View menu toggles every
+// dock and resets the layout; Help lists the shortcuts; geometry and docks survive a restart;
+// recent files are only files that opened; nothing moves under the mouse: the tool bar's buttons
+// across an edit, the robot panel's across a Plan; the window fits 1000 × 640 and fills
+// 2560 × 1440; the μ value beside its slider; readable ink style names; a status message when
+// Ctrl+E has nothing to extract.
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTest>
+#include <QToolBar>
+#include <QToolButton>
+#include <QUndoStack>
+
+#include "tests/ui/window_fixture.hpp"
+
+using namespace suiboku;
+using namespace suiboku::ui;
+using namespace suiboku::ui::testing;
+
+namespace {
+
+QAction* action(QWidget* w, const char* name) {
+  return w->findChild<QAction*>(name);
+}
+
+bool has_key(const QAction* a, const char* key) {
+  return a && a->shortcuts().contains(QKeySequence(key));
+}
+
+QMap<QString, QRect> button_geometry(QWidget* root) {
+  QMap<QString, QRect> out;
+  for (QToolBar* bar : root->findChildren<QToolBar*>())
+    for (QAction* a : bar->actions())
+      if (QWidget* b = bar->widgetForAction(a))
+        out[a->objectName() + a->text()] = QRect(b->mapTo(root, QPoint()), b->size());
+  return out;
+}
+
+}  // namespace
+
+class MainWindowActionsTest : public BunnyWindowTest {
+  Q_OBJECT
+
+  void press(const char* keys) {
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    w_->canvas()->setFocus();
+    QTest::keySequence(w_.get(), QKeySequence(keys));
+  }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("SuibokuTest");
+    QCoreApplication::setApplicationName("suiboku-test");
+    QSettings().remove("files/recent");  // other tests' runs
+    QVERIFY(open_bunny());
+    // A previous run's layout must not leak in.
+    for (QDockWidget* d : w_->findChildren<QDockWidget*>()) d->show();
+  }
+
+  void everyStandardActionHasItsKeysAndATooltipGivingThem() {
+    QVERIFY(has_key(action(w_.get(), "new"), "Ctrl+N"));
+    QVERIFY(has_key(action(w_.get(), "open"), "Ctrl+O"));
+    QVERIFY(has_key(action(w_.get(), "save"), "Ctrl+S"));
+    QVERIFY(has_key(action(w_.get(), "save_as"), "Ctrl+Shift+S"));
+    QVERIFY(has_key(action(w_.get(), "close"), "Ctrl+W"));
+    QVERIFY(has_key(action(w_.get(), "quit"), "Ctrl+Q"));
+    QVERIFY(has_key(action(w_.get(), "undo"), "Ctrl+Z"));
+    QVERIFY(has_key(action(w_.get(), "redo"), "Ctrl+Y"));
+    QVERIFY(has_key(action(w_.get(), "redo"), "Ctrl+Shift+Z"));
+    QVERIFY(has_key(action(w_.get(), "delete_selection"), "Del"));
+    QVERIFY(has_key(action(w_.get(), "zoom_in"), "Ctrl++"));
+    QVERIFY(has_key(action(w_.get(), "zoom_out"), "Ctrl+-"));
+    QVERIFY(has_key(action(w_.get(), "fit"), "Ctrl+0"));
+    for (const char* name : {"save_as", "undo", "redo", "extract", "tool_Pick", "fit"}) {
+      const QAction* a = action(w_.get(), name);
+      QVERIFY2(a->toolTip().contains(a->shortcut().toString(QKeySequence::NativeText)),
+               qPrintable(QString(name) + ": " + a->toolTip()));
+    }
+    // No two actions share a key.
+    QMap<QKeySequence, QString> seen;
+    for (const QAction* a : w_->findChildren<QAction*>())
+      for (const QKeySequence& k : a->shortcuts()) {
+        QVERIFY2(!seen.contains(k) || seen[k] == a->objectName(),
+                 qPrintable(k.toString() + ": " + seen[k] + " and " + a->objectName()));
+        seen[k] = a->objectName();
+      }
+  }
+
+  void undoRedoKeepTheirTextAndTheToolBarDoesNotMove() {
+    const QMap<QString, QRect> before = button_geometry(w_.get());
+    const std::size_t picked = strokes().num_picked();
+    use(Tool::Pick);
+    std::optional<Eigen::Vector2f> at;
+    for (const Stroke& s : strokes().strokes)
+      if (s.picked && (at = clear_point(strokes(), s, 10))) break;
+    QVERIFY(at);
+    click(*at);
+    QCOMPARE(strokes().num_picked(), picked - 1);
+    QCOMPARE(action(w_.get(), "undo")->text(), QString("Undo"));
+    QVERIFY2(action(w_.get(), "undo")->toolTip().startsWith("Undo ") &&
+                 action(w_.get(), "undo")->toolTip().size() > QString("Undo (Ctrl+Z)").size(),
+             qPrintable(action(w_.get(), "undo")->toolTip()));
+    QCOMPARE(button_geometry(w_.get()), before);
+    press("Ctrl+Z");
+    QCOMPARE(strokes().num_picked(), picked);
+    QCOMPARE(action(w_.get(), "redo")->text(), QString("Redo"));
+    press("Ctrl+Y");
+    QCOMPARE(strokes().num_picked(), picked - 1);
+    press("Ctrl+Shift+Z");  // nothing left to redo
+    QCOMPARE(strokes().num_picked(), picked - 1);
+    press("Ctrl+Z");
+    QCOMPARE(strokes().num_picked(), picked);
+    QCOMPARE(button_geometry(w_.get()), before);
+  }
+
+  void theDeleteKeyDeletesTheSelection() {
+    use(Tool::Select);
+    const std::size_t n = strokes().strokes.size();
+    press("Del");  // nothing selected: said so, nothing deleted
+    QCOMPARE(strokes().strokes.size(), n);
+    QVERIFY2(w_->statusBar()->currentMessage().contains("Nothing selected"),
+             qPrintable(w_->statusBar()->currentMessage()));
+    std::optional<Eigen::Vector2f> at;
+    std::uint64_t id = 0;
+    for (const Stroke& s : strokes().strokes)
+      if ((at = clear_point(strokes(), s, 10))) {
+        id = s.id;
+        break;
+      }
+    QVERIFY(at);
+    click(*at);
+    QCOMPARE(w_->canvas()->selection(), std::set<std::uint64_t>{id});
+    press("Del");
+    QCOMPARE(strokes().strokes.size(), n - 1);
+    QVERIFY(!find(strokes(), id));
+    press("Ctrl+Z");
+    QCOMPARE(strokes().strokes.size(), n);
+    use(Tool::Pick);
+  }
+
+  void zoomKeysAndFit() {
+    QCOMPARE(w_->canvas()->zoom(), 1.0);
+    press("Ctrl++");
+    QVERIFY(w_->canvas()->zoom() > 1.0);
+    press("Ctrl+-");
+    press("Ctrl+-");
+    QVERIFY(w_->canvas()->zoom() < 1.0);
+    press("Ctrl+0");
+    QCOMPARE(w_->canvas()->zoom(), 1.0);
+  }
+
+  void theRobotPanelsButtonsStayPutAcrossAPlan() {
+    RobotPanel* r = w_->robot_panel();
+    QList<QPushButton*> buttons = r->findChildren<QPushButton*>();
+    QVERIFY(buttons.size() >= 5);
+    const auto geometry = [&] {
+      QList<QRect> g;
+      for (QPushButton* b : buttons) g << QRect(b->mapTo(w_.get(), QPoint()), b->size());
+      return g;
+    };
+    const QList<QRect> before = geometry();
+    QVERIFY(r->plan());
+    QApplication::processEvents();
+    const auto* summary = r->findChild<QLabel*>("summary");
+    QVERIFY(summary->text().contains("strokes"));
+    QCOMPARE(geometry(), before);
+    QCOMPARE(button_geometry(w_.get()).size(), button_geometry(w_.get()).size());
+  }
+
+  void theViewMenuTogglesEveryDockAndResetsTheLayout() {
+    const QList<QDockWidget*> docks = w_->findChildren<QDockWidget*>();
+    QCOMPARE(docks.size(), 4);
+    for (QDockWidget* d : docks) {
+      QAction* toggle = action(w_.get(), qPrintable("show_" + d->objectName()));
+      QVERIFY2(toggle, qPrintable(d->objectName()));
+      QVERIFY(d->isVisible());
+      toggle->trigger();
+      QVERIFY(!d->isVisible());
+    }
+    action(w_.get(), "reset_layout")->trigger();
+    for (QDockWidget* d : docks) QVERIFY(d->isVisible());
+  }
+
+  void helpListsEveryShortcut() {
+    std::unique_ptr<QDialog> d(w_->shortcuts_dialog());
+    const auto* table = d->findChild<QTableWidget*>("shortcuts_table");
+    QStringList rows;
+    for (int i = 0; i < table->rowCount(); ++i)
+      rows << table->item(i, 0)->text() + " = " + table->item(i, 1)->text();
+    const QString all = rows.join("\n");
+    for (const char* want : {"Save as = Ctrl+Shift+S", "Redo = Ctrl+Y", "Fit = Ctrl+0",
+                             "Extend = E", "Extract = Ctrl+E"})
+      QVERIFY2(all.contains(want), qPrintable(want + QString(" not in\n") + all));
+    QVERIFY(action(w_.get(), "user_guide"));
+  }
+
+  void theStylePanelShowsMuAndReadableInkNames() {
+    const auto* mu = w_->style_panel()->findChild<QLabel*>("mu_value");
+    QVERIFY(mu);
+    QCOMPARE(mu->text().toDouble(),
+             static_cast<double>(w_->document().project().options.vectorize.mu));
+    const auto* ink = w_->style_panel()->findChild<QComboBox*>("ink");
+    for (int i = 0; i < ink->count(); ++i)
+      QVERIFY2(!ink->itemText(i).contains('-') && ink->itemText(i).contains(' '),
+               qPrintable(ink->itemText(i)));
+  }
+
+  void fitsASmallScreenAndFillsALargeOne() {
+    QVERIFY2(w_->minimumSizeHint().width() <= 1000 && w_->minimumSizeHint().height() <= 640,
+             qPrintable(QString("%1 x %2")
+                            .arg(w_->minimumSizeHint().width())
+                            .arg(w_->minimumSizeHint().height())));
+    for (const QSize size : {QSize(1000, 640), QSize(2560, 1440)}) {
+      w_->resize(size);
+      QTest::qWait(50);
+      QCOMPARE(w_->size(), size);
+      for (QWidget* c : {static_cast<QWidget*>(w_->canvas()), static_cast<QWidget*>(w_->preview())})
+        QVERIFY(c->isVisible() && c->width() >= 200 && c->height() >= 200);
+      for (QPushButton* b : w_->robot_panel()->findChildren<QPushButton*>())
+        QVERIFY2(b->isVisible() && b->width() > 0, qPrintable(b->text()));
+    }
+    // At 2560 × 1440 the canvas has grown with the window.
+    QVERIFY(w_->canvas()->height() > 900);
+    w_->resize(1500, 900);
+  }
+
+  void recentFilesAreFilesThatOpened() {
+    const QStringList recent = w_->recent_files();
+    QVERIFY2(!recent.isEmpty() && recent.front().endsWith("bunny.ply"),
+             qPrintable(recent.join(",")));
+    MainWindow other;
+    QSignalSpy failed(other.extract_job(), &ExtractJob::failed);
+    const QString missing = dir_.filePath("missing.ply");
+    other.open_path(missing, true);
+    QVERIFY(failed.wait(60000));
+    QVERIFY(!other.recent_files().contains(missing));
+    for (const QString& p : other.recent_files()) QVERIFY(!p.endsWith(".autosave"));
+  }
+
+  void ctrlENewAndCloseOnAnEmptyOrCleanWindow() {
+    MainWindow other;
+    other.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&other));
+    other.extract();
+    QVERIFY2(other.statusBar()->currentMessage().contains("open a mesh"),
+             qPrintable(other.statusBar()->currentMessage()));
+    // New on the (clean, saved) bunny: an empty untitled painting, zoom fitted.
+    const QString file = dir_.filePath("saved.suiboku");
+    QVERIFY(w_->save_to(file));
+    w_->canvas()->zoom_by(2.0);
+    QVERIFY(other.open_path(file, true));
+    other.canvas()->zoom_by(2.0);
+    action(&other, "new")->trigger();
+    QVERIFY(other.document().strokes().strokes.empty());
+    QVERIFY(other.document().file().empty());
+    QCOMPARE(other.canvas()->zoom(), 1.0);
+    other.mesh_job()->cancel();
+    // A new mesh is fitted too.
+    QSignalSpy done(w_->extract_job(), &ExtractJob::done);
+    QVERIFY(w_->open_path(SUIBOKU_MODELS_DIR "/teapot.ply", true));
+    QCOMPARE(w_->canvas()->zoom(), 1.0);
+    QVERIFY(done.wait(180000));
+  }
+
+  void geometryAndDocksSurviveARestart() {
+    {
+      MainWindow a;
+      a.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&a));
+      a.resize(1111, 677);
+      a.findChild<QDockWidget*>("history_dock")->hide();
+      QVERIFY(a.close());
+    }
+    MainWindow b;
+    b.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&b));
+    QCOMPARE(b.size(), QSize(1111, 677));
+    QVERIFY(!b.findChild<QDockWidget*>("history_dock")->isVisible());
+    QVERIFY(b.findChild<QDockWidget*>("robot_dock")->isVisible());
+    action(&b, "reset_layout")->trigger();
+    QVERIFY(b.findChild<QDockWidget*>("history_dock")->isVisible());
+    QVERIFY(b.close());
+  }
+
+  void cleanupTestCase() { close(); }
+};
+
+QTEST_MAIN(MainWindowActionsTest)
+#include "test_main_window_actions.moc"
