@@ -7,4 +7,4 @@ bin=$root/build/app/suiboku-screenshots
 [[ -x $bin ]] || { echo "make_user_guide_figures.sh: no $bin (run scripts/build.sh)" >&2; exit 1; }
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 chmod 700 "$XDG_RUNTIME_DIR"
-QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1000x24" "$bin" "$root/docs/images/guide"
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 2600x1500x24" "$bin" "$root/docs/images/guide"

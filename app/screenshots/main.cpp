@@ -46,6 +46,15 @@ int main(int argc, char** argv) {
   if (!w.open_path(SUIBOKU_MODELS_DIR "/bunny.ply", true) || !done.wait(300000)) return 1;
   QTest::qWait(200);
   shoot(w, out.filePath("window.png"));
+  // Any screen (issue 18): the smallest window, and a 2560 × 1440 one.
+  for (const auto& [size, name] : {std::pair{QSize(1000, 640), "window_1000x640.png"},
+                                   std::pair{QSize(2560, 1440), "window_2560x1440.png"}}) {
+    w.resize(size);
+    QTest::qWait(300);
+    shoot(w, out.filePath(name));
+  }
+  w.resize(1600, 1000);
+  QTest::qWait(300);
   StrokeCanvas& canvas = *w.canvas();
   const auto click = [&](const Eigen::Vector2f& p) {
     QTest::mouseClick(&canvas, Qt::LeftButton, {}, canvas.to_widget(p).toPoint());
@@ -55,6 +64,10 @@ int main(int argc, char** argv) {
   w.tool_action(Tool::Select)->trigger();
   click(middle(*longest(w.document().strokes(), true)));
   shoot(w, out.filePath("tool_select.png"));
+  // Hover: the stroke under the cursor highlighted, told in the status bar.
+  QTest::mouseMove(&canvas,
+                   canvas.to_widget(middle(*longest(w.document().strokes(), false))).toPoint());
+  shoot(w, out.filePath("hover.png"));
   // Pick: an inside stroke picked.
   w.tool_action(Tool::Pick)->trigger();
   click(middle(*longest(w.document().strokes(), false)));

@@ -3,6 +3,7 @@
 // the window closing within 2 s while a drawing runs (issue 16).
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QProgressBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStyle>
@@ -46,9 +47,24 @@ class RobotPanelTest : public BunnyWindowTest {
     QVERIFY2(ended[0][0].toString().startsWith("paused"), qPrintable(ended[0][0].toString()));
     QVERIFY(saw_arm);                          // the arm's position was drawn over the preview
     QVERIFY(r->resume_button()->isEnabled());  // the journal holds an unfinished drawing
+    // Issue 18: the progress bar counts the whole plan's strokes: K of N at the pause, K of N
+    // again right after Resume, never less while it goes on, all of it at the end.
+    const auto* bar = r->findChild<QProgressBar*>();
+    QVERIFY(bar);
+    const QStringList words = ended[0][0].toString().split(' ');  // "paused after K of N strokes"
+    const int k = words.value(2).toInt(), n = words.value(4).toInt();
+    QVERIFY2(n > 0 && k > 0 && k < n, qPrintable(ended[0][0].toString()));
+    const int at_pause = bar->maximum() * k / n;
+    QTRY_COMPARE(bar->value(), at_pause);
     r->draw(true);
-    QVERIFY(ended.wait(120000));
+    QCOMPARE(bar->value(), at_pause);
+    for (int waited = 0; ended.count() == 1 && waited < 120000; waited += 20) {
+      QTest::qWait(20);
+      QVERIFY2(bar->value() >= at_pause, qPrintable(QString::number(bar->value())));
+    }
+    QCOMPARE(ended.count(), 2);
     QVERIFY2(ended[1][0].toString().startsWith("finished"), qPrintable(ended[1][0].toString()));
+    QTRY_COMPARE(bar->value(), bar->maximum());
     QVERIFY(!r->resume_button()->isEnabled());
     // The simulated arm's paper, shown in the panel, has ink on it.
     const QImage paper = r->sim_paper().convertToFormat(QImage::Format_Grayscale8);
