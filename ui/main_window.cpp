@@ -96,7 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* hdock = new QDockWidget(tr("History"), this);
   hdock->setObjectName("history_dock");
   hdock->setWidget(history_);
-  addDockWidget(Qt::RightDockWidgetArea, hdock);
+  addDockWidget(Qt::LeftDockWidgetArea, hdock);  // under the model: the right side keeps its height
 
   connect_extract_job();
   connect_mesh_job();

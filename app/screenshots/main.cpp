@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   // Hover: the stroke under the cursor highlighted, told in the status bar.
   QTest::mouseMove(&canvas,
                    canvas.to_widget(middle(*longest(w.document().strokes(), false))).toPoint());
+  QTest::qWait(300);  // the pointer's motion event comes back from the X server
   shoot(w, out.filePath("hover.png"));
   // Pick: an inside stroke picked.
   w.tool_action(Tool::Pick)->trigger();
