@@ -226,8 +226,10 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
           use_model_view_ = true;
           model_->set_view({});
           canvas_->fit();
+          const bool was_running = job_.running();
           opening_mesh_ = path;  // a recent file once it extracted
           extract();             // one undo step over the painting before (ui/extract_command.hpp)
+          if (was_running) opening_mesh_.clear();  // refused: Extract was already running
           return;
         }
         add_recent(path);
