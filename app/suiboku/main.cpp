@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
   name_application();
   suiboku::ui::MainWindow window;
   window.show();
+  if (const QByteArray at = qgetenv("SUIBOKU_CLOSE_AT_PROGRESS"); !at.isEmpty())
+    close_at_progress(window, at.toInt());
   if (!files.isEmpty()) {
     window.open_path(files.front());
   } else if (const QString left = suiboku::ui::MainWindow::pending_recovery(); !left.isEmpty()) {
@@ -74,8 +76,6 @@ int main(int argc, char** argv) {
                                   left + "?") == QMessageBox::Yes)
       window.recover(left);
   }
-  if (const QByteArray at = qgetenv("SUIBOKU_CLOSE_AT_PROGRESS"); !at.isEmpty())
-    close_at_progress(window, at.toInt());
   const int status = QApplication::exec();
   std::thread([status] {
     std::this_thread::sleep_for(std::chrono::milliseconds(1000));
