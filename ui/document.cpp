@@ -12,24 +12,19 @@ Document::Document(QObject* parent) : QObject(parent) {
 
 MeshCheck Document::open_project(const std::filesystem::path& path) {
   LoadedProject loaded = load_project(path);  // throws before anything changes
-  project_ = std::move(loaded.project);
-  layers_ = {};
-  vectorization_.reset();
-  file_ = path;
-  unsaved_ = false;
-  undo_.clear();
-  undo_.setClean();
-  emit layers_changed();
-  emit strokes_changed();
-  emit file_changed();
+  replace_painting(std::move(loaded.project), path);
   return loaded.mesh;
 }
 
 void Document::close_painting() {
-  project_ = {};
+  replace_painting({}, {});
+}
+
+void Document::replace_painting(Project project, const std::filesystem::path& file) {
+  project_ = std::move(project);
   layers_ = {};
   vectorization_.reset();
-  file_.clear();
+  file_ = file;
   unsaved_ = false;
   undo_.clear();
   undo_.setClean();

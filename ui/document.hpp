@@ -73,6 +73,9 @@ class Document : public QObject {
   void file_changed();
 
  private:
+  // The painting and its file replaced, without layers or history, clean.
+  void replace_painting(Project project, const std::filesystem::path& file);
+
   Project project_;
   Layers layers_;
   std::shared_ptr<const Vectorization> vectorization_;

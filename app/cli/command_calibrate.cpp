@@ -16,6 +16,7 @@
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/data_files.hpp"
 #include "core/io/image_io.hpp"
 #include "core/io/text_file.hpp"
 #include "core/robot/calibration_sheet.hpp"
@@ -51,7 +52,7 @@ int run_sheet(int argc, char** argv) {
   const std::string port = args.required("--port"), out = args.required("-o");
   CommandOutputs outputs(args, {"-o", "--program"}, {"--calibration"});
   const Calibration c =
-      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+      load_calibration(args.value("--calibration").value_or(default_calibration_path()));
   SheetOptions o;
   if (const auto d = args.value("--descents")) o.descents_mm = descents(*d);
   const CalibrationSheet sheet = layout_calibration_sheet(c, o);

@@ -23,6 +23,7 @@
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
+#include "core/io/data_files.hpp"
 #include "core/robot/kinematics.hpp"
 #include "core/robot/probe_fit.hpp"
 #include "dobot/client.hpp"
@@ -124,7 +125,7 @@ int run_probe(int argc, char** argv) {
   const std::string port = args.required("--port"), out = args.required("-o");
   CommandOutputs outputs(args, {"-o"}, {"--calibration", "--script"});
   const Calibration base =
-      load_calibration(args.value("--calibration").value_or(SUIBOKU_DEFAULT_CALIBRATION));
+      load_calibration(args.value("--calibration").value_or(default_calibration_path()));
   std::ifstream script;
   if (const auto f = args.value("--script")) {
     script.open(*f);

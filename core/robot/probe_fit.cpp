@@ -4,16 +4,10 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/fixed_text.hpp"
 
 namespace suiboku {
 namespace {
-
-std::string mm(double v) {
-  std::ostringstream s;
-  s.precision(2);
-  s << std::fixed << v;
-  return s.str();
-}
 
 std::string corner_name(std::size_t i) {
   return "paper corner " + std::to_string(i + 1);
@@ -55,13 +49,14 @@ ProbedPlane fit_probed_plane(const std::vector<Eigen::Vector3d>& corners, const 
         std::max(r.max_residual_mm, std::abs(corners[i].z() - r.plane.z(corners[i].head<2>())));
   }
   if (worst > l.max_residual_mm)
-    throw Error(corner_name(worst_i) + " is " + mm(worst) + " mm off the plane of the others (at " +
-                "most " + mm(l.max_residual_mm) + "): the probes are not on one plane — probe it " +
-                "again");
+    throw Error(corner_name(worst_i) + " is " + fixed_text(worst) +
+                " mm off the plane of the others (at " + "most " + fixed_text(l.max_residual_mm) +
+                "): the probes are not on one plane — probe it " + "again");
   r.tilt_deg = std::atan(std::hypot(r.plane.a, r.plane.b)) * 180.0 / M_PI;
   if (r.tilt_deg > l.max_tilt_deg)
-    throw Error("paper corners: the plane through them tilts " + mm(r.tilt_deg) + "° (at most " +
-                mm(l.max_tilt_deg) + "°): level the table, or probe the corners again");
+    throw Error("paper corners: the plane through them tilts " + fixed_text(r.tilt_deg) +
+                "° (at most " + fixed_text(l.max_tilt_deg) +
+                "°): level the table, or probe the corners again");
   return r;
 }
 
@@ -74,10 +69,10 @@ Calibration calibration_from_probes(const Calibration& base, const Probes& p,
     if (p.tip) {
       const double jump = p.tip->z() - plane.z(p.tip->head<2>());
       if (std::abs(jump) > l.max_tip_jump_mm)
-        throw Error("tip touch: " + mm(std::abs(jump)) +
+        throw Error("tip touch: " + fixed_text(std::abs(jump)) +
                     " mm from the plane the corners give (at "
                     "most " +
-                    mm(l.max_tip_jump_mm) + "): was the tip on the paper?");
+                    fixed_text(l.max_tip_jump_mm) + "): was the tip on the paper?");
       plane.c += jump;
     }
     c.paper_probes.clear();
@@ -93,7 +88,8 @@ Calibration calibration_from_probes(const Calibration& base, const Probes& p,
     PaperPlane plane = fit_paper_plane(c.paper_probes);
     const double jump = p.tip->z() - plane.z(p.tip->head<2>());
     if (std::abs(jump) > l.max_tip_jump_mm)
-      throw Error("tip touch: " + mm(std::abs(jump)) + " mm from the calibrated paper plane");
+      throw Error("tip touch: " + fixed_text(std::abs(jump)) +
+                  " mm from the calibrated paper plane");
     for (Eigen::Vector3d& q : c.paper_probes) q.z() += jump;
   }
   if (p.light) c.light = {p.light->head<2>(), c.light.radius_mm, p.light->z()};

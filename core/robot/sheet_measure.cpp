@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/fixed_text.hpp"
 
 namespace suiboku {
 namespace {
@@ -115,13 +116,6 @@ std::string joined(const std::vector<std::string>& names) {
 
 namespace {
 
-std::string mm(double v) {
-  std::ostringstream s;
-  s.precision(2);
-  s << std::fixed << v;
-  return s.str();
-}
-
 // Where the one missing mark would be: the parallelogram the other three span.
 cv::Point2d predicted(const std::vector<std::optional<Blob>>& found, std::size_t i) {
   const auto at = [&](std::size_t k) { return found[(i + k) % 4]->centre; };
@@ -207,8 +201,9 @@ std::vector<FoundMark> find_marks(const cv::Mat& norm, const CalibrationSheet& s
     const Blob& b = *found[i];
     FoundMark m{sheet.marks[i].name, b.centre, b.radius_px / scale, edge_width_px(norm, b) / scale};
     if (m.edge_mm > o.max_edge_mm)
-      throw Error("registration mark " + m.name + " is blurred: its edge is " + mm(m.edge_mm) +
-                  " mm wide (at most " + mm(o.max_edge_mm) + "); hold the phone still and focus");
+      throw Error("registration mark " + m.name + " is blurred: its edge is " +
+                  fixed_text(m.edge_mm) + " mm wide (at most " + fixed_text(o.max_edge_mm) +
+                  "); hold the phone still and focus");
     marks.push_back(m);
   }
   return marks;
@@ -277,7 +272,7 @@ double run_to_edge(const cv::Mat& m, cv::Point2d p, cv::Point2d step, float thr,
 }
 
 std::string stroke_name(const SheetStroke& s, std::size_t i) {
-  return "stroke " + std::to_string(i + 1) + " (descent " + mm(s.descent_mm) + " mm)";
+  return "stroke " + std::to_string(i + 1) + " (descent " + fixed_text(s.descent_mm) + " mm)";
 }
 
 // The widest point of the stroke's skeleton by the distance transform (rectified pixels).
@@ -389,9 +384,10 @@ SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& she
   m.sheet_to_photo = cv::Matx33d(cv::getPerspectiveTransform(on_sheet, in_photo));
   m.tilt_deg = homography_tilt_deg(m.sheet_to_photo, {0.5 * photo.cols, 0.5 * photo.rows});
   if (m.tilt_deg > o.max_tilt_deg)
-    throw Error("the photo sees the sheet " + mm(m.tilt_deg) + "° off straight above (the marks " +
-                joined({m.marks[0].name, m.marks[1].name, m.marks[2].name, m.marks[3].name}) +
-                " give that perspective; at most " + mm(o.max_tilt_deg) + "°): take it from above");
+    throw Error(
+        "the photo sees the sheet " + fixed_text(m.tilt_deg) + "° off straight above (the marks " +
+        joined({m.marks[0].name, m.marks[1].name, m.marks[2].name, m.marks[3].name}) +
+        " give that perspective; at most " + fixed_text(o.max_tilt_deg) + "°): take it from above");
   const double ppm = o.px_per_mm;
   const cv::Matx33d to_px(ppm, 0, 0, 0, ppm, 0, 0, 0, 1);
   cv::Mat rect;

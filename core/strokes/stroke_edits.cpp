@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/base/error.hpp"
+#include "core/strokes/stroke_picking.hpp"
 
 namespace suiboku {
 namespace {
@@ -43,24 +44,6 @@ StrokeEdit modify(const StrokeSet& set, const std::vector<std::uint64_t>& ids, s
     e.inserted.emplace_back(p, std::move(after));
   }
   return e;
-}
-
-float segment_distance(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
-                       const Eigen::Vector2f& b) {
-  const Eigen::Vector2f ab = b - a;
-  const float len2 = ab.squaredNorm();
-  const float t = len2 > 0.0f ? std::clamp((p - a).dot(ab) / len2, 0.0f, 1.0f) : 0.0f;
-  return (a + t * ab - p).norm();
-}
-
-float distance_to_shape(const Polyline2D& shape, const Eigen::Vector2f& p) {
-  const auto& q = shape.points;
-  if (q.size() == 1) return (q[0] - p).norm();
-  float best = std::numeric_limits<float>::infinity();
-  for (std::size_t i = 1; i < q.size(); ++i)
-    best = std::min(best, segment_distance(p, q[i - 1], q[i]));
-  if (shape.closed && q.size() > 2) best = std::min(best, segment_distance(p, q.back(), q.front()));
-  return best;
 }
 
 void check_points(const std::vector<Eigen::Vector2f>& points, std::size_t min_count,
@@ -219,7 +202,7 @@ std::optional<std::uint64_t> hit_test(const StrokeSet& set, const Eigen::Vector2
   std::optional<std::uint64_t> hit;
   float best = tolerance_px;
   for (const Stroke& s : set.strokes) {
-    const float d = distance_to_shape(s.shape, point);
+    const float d = distance_to_stroke(s.shape, point);
     if (d <= best) {
       best = d;
       hit = s.id;

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "core/view/camera_io.hpp"
+#include "tests/cli/cli_run.hpp"
 #include "tests/support/mesh_files.hpp"
 #include "tests/support/shapes.hpp"
 #include "tests/support/sim_process.hpp"
@@ -24,23 +25,8 @@ using suiboku::test::TempDir;
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun cli(const std::string& args) {
-  const std::string cmd = std::string(SUIBOKU_CLI) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  CliRun r{-1, ""};
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using suiboku::test::cli;
+using suiboku::test::CliRun;
 
 const std::string kBunny = std::string(SUIBOKU_MODELS_DIR) + "/bunny.ply";
 const std::string kTeapot = std::string(SUIBOKU_MODELS_DIR) + "/teapot.ply";
