@@ -1,18 +1,24 @@
 // Issue 14's round trip, headless, through the command line and dobot-sim: an arm whose brush,
 // tip and paper differ from the default calibration is probed, paints the test sheet, is
 // "photographed" by the simulator, and the photo is measured; then the bunny is painted on that
-// arm with the new calibration and with the default one.
+// arm with the new calibration and with the default one: ink IoU with the preview, and each
+// stroke's width on the simulated paper against the preview's along its centreline.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/robot/calibration.hpp"
+#include "core/robot/robot_paper.hpp"
+#include "core/robot/robot_program.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -78,15 +84,102 @@ std::string probe_script(double tip, double tilt_deg) {
   return s.str();
 }
 
+// Ink: darker than 85 % of the preview's median (its bare paper).
+double ink_threshold(const cv::Mat& preview) {
+  std::vector<std::uint8_t> v(preview.begin<std::uint8_t>(), preview.end<std::uint8_t>());
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return 0.85 * v[v.size() / 2];
+}
+
 double ink_iou(const std::string& a_png, const std::string& b_png) {
   const cv::Mat a = cv::imread(a_png, cv::IMREAD_GRAYSCALE),
                 b = cv::imread(b_png, cv::IMREAD_GRAYSCALE);
   if (a.empty() || a.size() != b.size()) return -1.0;
-  std::vector<std::uint8_t> v(b.begin<std::uint8_t>(), b.end<std::uint8_t>());
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  const double thr = 0.85 * v[v.size() / 2];
+  const double thr = ink_threshold(b);
   const cv::Mat ia = a < thr, ib = b < thr;
   return cv::countNonZero(ia & ib) / std::max(1.0, double(cv::countNonZero(ia | ib)));
+}
+
+// Each stroke's centreline on the sheet in pixels at `dpi`: the program's Lower and Draw targets
+// of that stroke (what the arm was told to trace, not what either renderer drew), robot x, y
+// mapped onto the paper the calibration describes (core/robot/robot_paper.hpp).
+std::map<std::uint64_t, std::vector<cv::Point>> stroke_centrelines(const std::string& program_json,
+                                                                   const suiboku::Calibration& c,
+                                                                   double dpi) {
+  const suiboku::RobotProgram program =
+      suiboku::parse_program(read_text(program_json), program_json);
+  std::map<std::uint64_t, std::vector<cv::Point>> lines;
+  for (const suiboku::Motion& m : program.motions) {
+    if (m.stroke_id == 0 ||
+        (m.kind != suiboku::MotionKind::Lower && m.kind != suiboku::MotionKind::Draw))
+      continue;
+    const Eigen::Vector2f mm = suiboku::robot_to_paper_mm(m.target.head<2>(), c);
+    lines[m.stroke_id].emplace_back(static_cast<int>(std::lround(mm.x() * dpi / 25.4)),
+                                    static_cast<int>(std::lround(mm.y() * dpi / 25.4)));
+  }
+  return lines;
+}
+
+// The ink's width in mm at every pixel: twice the distance to the nearest bare pixel, less the
+// pixel the centre stands on (a line n pixels wide is n pixels from edge to edge, its centre
+// (n + 1) / 2 from the first bare pixel).
+cv::Mat ink_width_mm(const cv::Mat& gray, double threshold, double dpi) {
+  const cv::Mat ink = gray < threshold;
+  cv::Mat d;
+  cv::distanceTransform(ink, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::Mat w = cv::max(2.0 * d - 1.0, 0.0);
+  return w * (25.4 / dpi);
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// Per stroke, the median along its centreline of (width on the simulated paper − width on the
+// preview). The median and not the 90th percentile: where a stroke crosses or runs beside another
+// the ink merges and the distance transform measures both (on both images, but not equally where
+// one is wider), and its tapered ends are narrower than its body; those are a minority of a
+// stroke's samples, which the median ignores and a 90th percentile would report. Strokes of
+// fewer than 5 samples (5 mm) are all ends and are left out.
+std::vector<double> stroke_width_errors(const std::string& paper_png,
+                                        const std::string& preview_png,
+                                        const std::string& program_json,
+                                        const suiboku::Calibration& c, double dpi) {
+  const cv::Mat paper = cv::imread(paper_png, cv::IMREAD_GRAYSCALE),
+                preview = cv::imread(preview_png, cv::IMREAD_GRAYSCALE);
+  if (paper.empty() || paper.size() != preview.size()) return {};
+  const double thr = ink_threshold(preview);
+  const cv::Mat wp = ink_width_mm(paper, thr, dpi), wv = ink_width_mm(preview, thr, dpi);
+  const cv::Rect inside({0, 0}, paper.size());
+  std::vector<double> errors;
+  for (const auto& [id, line] : stroke_centrelines(program_json, c, dpi)) {
+    std::vector<double> diff;
+    for (const cv::Point& p : line)
+      if (inside.contains(p)) diff.push_back(wp.at<float>(p) - wv.at<float>(p));
+    if (diff.size() >= 5) errors.push_back(median(diff));
+  }
+  return errors;
+}
+
+struct WidthFigures {
+  std::size_t strokes = 0, within = 0;
+  double worst = 0.0, p90 = 0.0, mean = 0.0;
+};
+WidthFigures width_figures(const std::vector<double>& errors) {
+  WidthFigures f;
+  f.strokes = errors.size();
+  std::vector<double> a;
+  for (const double e : errors) {
+    a.push_back(std::abs(e));
+    f.mean += e / std::max<std::size_t>(1, errors.size());
+    if (std::abs(e) <= 0.5) ++f.within;
+  }
+  if (a.empty()) return f;
+  std::sort(a.begin(), a.end());
+  f.worst = a.back();
+  f.p90 = a[std::min(a.size() - 1, a.size() * 9 / 10)];
+  return f;
 }
 
 }  // namespace
@@ -143,6 +236,10 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
                 .status,
             0);
   double iou[2] = {0.0, 0.0};
+  WidthFigures widths[2];
+  const suiboku::Calibration calibrations[2] = {
+      c, suiboku::load_calibration(std::string(SUIBOKU_MODELS_DIR) +
+                                   "/../resources/calibration.json")};
   for (int k = 0; k < 2; ++k) {
     std::string calibration;
     if (k == 0) calibration.append(" --calibration ").append(cal);
@@ -161,6 +258,8 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
     ASSERT_EQ(d.status, 0) << d.output;
     ASSERT_EQ(sim.stop(), 0);
     iou[k] = ink_iou(paper, preview);
+    widths[k] = width_figures(
+        stroke_width_errors(paper, preview, dir.file("p.json").string(), calibrations[k], 150.0));
   }
   std::printf(
       "bunny on the hidden arm vs its preview: ink IoU %.3f with the measured calibration, "
@@ -168,6 +267,18 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
       iou[0], iou[1]);
   EXPECT_GE(iou[0], 0.9);
   EXPECT_GT(iou[0], iou[1]);
+  const char* names[2] = {"measured", "default"};
+  for (int k = 0; k < 2; ++k)
+    std::printf(
+        "stroke widths on the paper - preview (per-stroke median along the centreline), %s "
+        "calibration: %zu strokes, %zu within 0.5 mm, |error| 90th percentile %.3f mm, worst "
+        "%.3f mm, mean %+.3f mm\n",
+        names[k], widths[k].strokes, widths[k].within, widths[k].p90, widths[k].worst,
+        widths[k].mean);
+  // The bunny's plan at --size 512 has 11 strokes, all long enough to measure.
+  ASSERT_GE(widths[0].strokes, 10u);
+  EXPECT_EQ(widths[0].within, widths[0].strokes) << "worst " << widths[0].worst << " mm";
+  EXPECT_GT(widths[1].p90, widths[0].p90);
 }
 
 TEST(CliCalibrate, TableIPaintedByTheSimulatorMeasuresAsThePaper) {
