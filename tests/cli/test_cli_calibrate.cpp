@@ -19,6 +19,7 @@
 #include "core/robot/calibration.hpp"
 #include "core/robot/robot_paper.hpp"
 #include "core/robot/robot_program.hpp"
+#include "tests/cli/cli_run.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -27,23 +28,8 @@ using suiboku::test::TempDir;
 
 namespace {
 
-struct CliRun {
-  int status;
-  std::string output;
-};
-
-CliRun cli(const std::string& args) {
-  const std::string cmd = std::string(SUIBOKU_CLI) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  CliRun r{-1, ""};
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int st = ::pclose(pipe);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using suiboku::test::cli;
+using suiboku::test::CliRun;
 
 // The hidden arm: Table I's slope +30 % (w = 1.531 mm of descent per mm of width), the tip
 // touching 3 mm higher than the default paper, the paper tilted 1° along x.
