@@ -71,12 +71,19 @@ RegionPolylines painter_polylines(const Vectorization& vectorization, float mu, 
     std::vector<Polyline2D> own;
     for (std::size_t i = 0; i < pieces.size(); ++i)
       if (piece_regions[i] == region) own.push_back(pieces[i]);
+    // An outside stroke is always picked, so on the outline a piece shorter than a picked line
+    // may be (the selection's min_length_mm) is a speck of it: it joins its neighbour at a
+    // fragment's turn, and what stays that short is not the outline's own stroke.
+    const float speck_mm = region == Region::Outside
+                               ? std::max(options.min_fragment_mm, options.selection.min_length_mm)
+                               : options.min_fragment_mm;
     JoinOptions join = region == Region::Outside ? options.outline_join : options.inner_join;
-    join.fragment_px = options.min_fragment_mm / mm_per_px;
+    join.fragment_px = speck_mm / mm_per_px;
     for (Polyline2D& line : join_polylines(own, join)) {
-      if (polyline_length(line) * mm_per_px < options.min_fragment_mm) continue;
+      const float length_mm = polyline_length(line) * mm_per_px;
+      if (length_mm < options.min_fragment_mm) continue;
       out.polylines.push_back(std::move(line));
-      out.regions.push_back(region);
+      out.regions.push_back(length_mm < speck_mm ? Region::Inside : region);
     }
   }
   demote_doubled_outline(out, mm_per_px, options.selection);

@@ -65,9 +65,12 @@ float paper_mm_per_px(const Camera& camera, const PaperLayout& paper);
 
 // The vectorization at μ as a painter's lines: pieces classified inside / outside, each region's
 // pieces joined where one line continues (core/vectorize/polyline_joining.hpp, fragments under
-// min_fragment_mm to their neighbour), joined polylines still shorter than that dropped, and an
-// outside polyline that runs beside a longer outside one (within the selection's clearance: a
-// doubled silhouette) counted inside. One region per polyline.
+// min_fragment_mm to their neighbour; on the outline, pieces under the selection's min_length_mm,
+// as an outside stroke is always picked), joined polylines still shorter than min_fragment_mm
+// dropped, an outside one still shorter than min_length_mm counted inside (a speck of the
+// outline: never auto-picked, still there for the Pick tool), and an outside polyline that runs
+// beside a longer outside one (within the selection's clearance: a doubled silhouette) counted
+// inside. One region per polyline.
 struct RegionPolylines {
   std::vector<Polyline2D> polylines;
   std::vector<Region> regions;

@@ -199,6 +199,38 @@ TEST(PaintPipeline, PainterPolylinesJoinTheOutlineAndDropSpecks) {
   EXPECT_TRUE(lines.polylines[0].closed);
 }
 
+TEST(PaintPipeline, AnOutlinePieceShorterThanAPickedLineIsNoOutsideStroke) {
+  // On a 1024² image of the 200 mm sheet (0.176 mm per px): a 600 × 45 px slab drawn whole, its
+  // 45 px (7.9 mm) ends turning 90° from the long sides, and apart from it the top edge alone
+  // of a 45 px square. Each short piece is longer than a fragment (6 mm) but shorter than a
+  // picked line may be (10 mm).
+  cv::Mat mask(1024, 1024, CV_8UC1, cv::Scalar(0)), drawing(1024, 1024, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(mask, cv::Rect(200, 300, 600, 45), 255, -1);
+  cv::rectangle(drawing, cv::Rect(200, 300, 600, 45), 0, 2);
+  cv::rectangle(mask, cv::Rect(450, 700, 45, 45), 255, -1);
+  cv::line(drawing, {450, 700}, {494, 700}, 0, 2);
+  const Vectorization v(drawing);
+  const PaintOptions o;
+  const float mm_per_px = 180.0f / 1024.0f;
+  const RegionPolylines lines = painter_polylines(v, o.vectorize.mu, mask, mm_per_px, o);
+  float outside_mm = 0.0f;
+  bool speck_kept = false;
+  for (std::size_t i = 0; i < lines.polylines.size(); ++i) {
+    const float mm = polyline_length(lines.polylines[i]) * mm_per_px;
+    if (lines.regions[i] == Region::Outside) {
+      EXPECT_GE(mm, o.selection.min_length_mm) << "an outside stroke reads as a dot";
+      outside_mm += mm;
+    }
+    if (lines.polylines[i].points.front().y() > 650.0f) {
+      speck_kept = true;  // the lone edge: kept for the Pick tool, but not the outline's stroke
+      EXPECT_EQ(lines.regions[i], Region::Inside);
+    }
+  }
+  EXPECT_TRUE(speck_kept);
+  // The slab's short ends joined the long sides: the whole outline is still drawn.
+  EXPECT_GT(outside_mm, 0.9f * 2.0f * (600.0f + 45.0f) * mm_per_px);
+}
+
 TEST(PaintPipeline, DefaultPaintOfTheBunnyIsAPaintersDrawing) {
   const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
   const Curvature curv = compute_curvature(m);
