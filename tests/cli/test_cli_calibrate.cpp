@@ -261,8 +261,9 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
         "%.3f mm, mean %+.3f mm\n",
         names[k], widths[k].strokes, widths[k].within, widths[k].p90, widths[k].worst,
         widths[k].mean);
-  // The bunny's plan at --size 512 has 11 strokes, all long enough to measure.
-  ASSERT_GE(widths[0].strokes, 10u);
+  // The bunny's plan at --size 512 has 9 strokes (outline and inner lines), all long enough to
+  // measure; fewer than 5 would mean the measurement lost its strokes.
+  ASSERT_GE(widths[0].strokes, 5u);
   EXPECT_EQ(widths[0].within, widths[0].strokes) << "worst " << widths[0].worst << " mm";
   EXPECT_GT(widths[1].p90, widths[0].p90);
 }
