@@ -50,24 +50,28 @@ std::size_t address_space_bytes() {
   return pages * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
-// In the child, before the work: crashes kill it by their signal, allocation is bounded.
-void confine_child(const IsolatedCallOptions& o) {
-  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGTRAP}) ::signal(sig, SIG_DFL);
-  if (kAddressSanitizer) return;
+// The child's address-space limit, computed in the caller before fork(): the child of a
+// multi-threaded caller should do no more than the work (no file reading, no locale).
+rlim_t child_address_limit(const IsolatedCallOptions& o) {
   std::size_t growth = o.memory_limit_bytes;
   if (growth == 0)
     growth = static_cast<std::size_t>(::sysconf(_SC_PHYS_PAGES)) *
              static_cast<std::size_t>(::sysconf(_SC_PAGESIZE)) / 2;
-  const rlim_t limit = static_cast<rlim_t>(address_space_bytes() + growth);
-  const rlimit r{limit, limit};
+  return static_cast<rlim_t>(address_space_bytes() + growth);
+}
+
+// In the child, before the work: crashes kill it by their signal, allocation is bounded.
+void confine_child(rlim_t address_limit) {
+  for (const int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGTRAP}) ::signal(sig, SIG_DFL);
+  if (kAddressSanitizer) return;
+  const rlimit r{address_limit, address_limit};
   ::setrlimit(RLIMIT_AS, &r);
 }
 
 // In the child: 'O' + result, or 'E' + message; never returns.
-[[noreturn]] void run_child(int fd, const std::function<std::string()>& work,
-                            const IsolatedCallOptions& o, const std::string& name,
-                            const std::string& what) {
-  confine_child(o);
+[[noreturn]] void run_child(int fd, const std::function<std::string()>& work, rlim_t address_limit,
+                            const std::string& name, const std::string& what) {
+  confine_child(address_limit);
   std::string reply;
   try {
     reply = work();
@@ -129,6 +133,7 @@ std::string run_isolated(const std::function<std::string()>& work, const std::st
   int fds[2];
   if (::pipe(fds) != 0)
     throw file_error(name, std::string("cannot start ") + what + ": " + std::strerror(errno));
+  const rlim_t address_limit = child_address_limit(options);
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -137,7 +142,7 @@ std::string run_isolated(const std::function<std::string()>& work, const std::st
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], work, options, name, what);
+    run_child(fds[1], work, address_limit, name, what);
   }
   ::close(fds[1]);
   std::string reply;
