@@ -6,7 +6,8 @@
 // test sheet (core/robot/calibration_sheet.hpp) and writes its description once it is painted;
 // `measure` reads a phone's photo of it (core/robot/sheet_measure.hpp), prints each stroke's
 // width and residual, the fit w, b, R² and the monotone table, and writes the calibration that
-// painted the sheet with the measured descent table (and the fit plot, the detected marks).
+// painted the sheet with the measured descent table and its monotone table, which the planner
+// then paints by (and the fit plot, the detected marks).
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -77,16 +78,7 @@ int run_sheet(int argc, char** argv) {
   return 0;
 }
 
-// The measured table as a calibration accepts it: descents and widths both increasing.
-std::vector<DescentSample> increasing(const std::vector<StrokeMeasure>& strokes) {
-  std::vector<DescentSample> t;
-  for (const StrokeMeasure& s : strokes)
-    if (t.empty() || (s.descent_mm > t.back().descent_mm && s.width_mm > t.back().width_mm))
-      t.push_back({s.descent_mm, s.width_mm});
-  return t;
-}
-
-void print_measurement(const SheetMeasurement& m, std::size_t kept) {
+void print_measurement(const SheetMeasurement& m, std::size_t kept, std::size_t monotone) {
   std::cout << std::fixed << std::setprecision(3) << "marks:";
   for (const FoundMark& f : m.marks)
     std::cout << ' ' << f.name << " (" << std::setprecision(0) << f.photo_px.x << ", "
@@ -103,6 +95,8 @@ void print_measurement(const SheetMeasurement& m, std::size_t kept) {
     std::cout << "the calibration keeps " << kept << " of " << m.strokes.size()
               << " pairs (a deeper stroke no wider than the one before is dropped: the brush "
                  "saturates there)\n";
+  std::cout << "the planner paints by the monotone table (" << monotone
+            << " entries once equal widths are merged), interpolated between its entries\n";
 }
 
 int run_measure(int argc, char** argv) {
@@ -123,15 +117,17 @@ int run_measure(int argc, char** argv) {
   } catch (const Error& e) {
     throw file_error(photo_path, e.what());
   }
-  Calibration c = sheet.calibration;
-  c.descent_table = increasing(m.strokes);
-  if (c.descent_table.size() < 2)
-    throw file_error(photo_path, "fewer than two strokes grow wider with the descent: no fit");
+  Calibration c;
+  try {
+    c = measured_calibration(sheet, m);
+  } catch (const Error& e) {
+    throw file_error(photo_path, e.what());
+  }
   write_file_atomically(out, calibration_to_json(c));
   if (const auto plot = args.value("--plot")) write_png(*plot, fit_plot(m));
   if (const auto marks = args.value("--marks")) write_png(*marks, marks_overlay(photo, m, sheet));
   outputs.commit();
-  print_measurement(m, c.descent_table.size());
+  print_measurement(m, c.descent_table.size(), c.monotone_table.size());
   std::cout << "wrote " << out << "\n";
   return 0;
 }

@@ -76,7 +76,32 @@ void check_reachable(const Calibration& c, const std::string& src) {
       reach("paper_rect", {x, y, plane.z({x, y})});
 }
 
+// A table of [descent_mm, width_mm] pairs, both columns increasing.
+std::vector<DescentSample> descent_pairs(const json& j, const std::string& key,
+                                         const std::string& src) {
+  if (!j.contains(key) || !j[key].is_array())
+    throw field_error(src, key, "must be an array of [descent_mm, width_mm]");
+  std::vector<DescentSample> t;
+  for (const json& p : j[key]) {
+    const std::string entry = key + "[" + std::to_string(t.size()) + "]";
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+        !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
+      throw field_error(src, entry, "must be [descent_mm, width_mm]");
+    const DescentSample d{p[0].get<double>(), p[1].get<double>()};
+    if (!t.empty() && !(d.descent_mm > t.back().descent_mm && d.width_mm > t.back().width_mm))
+      throw field_error(src, entry,
+                        "descent and width must both increase from the entry before (a deeper "
+                        "brush paints wider)");
+    t.push_back(d);
+  }
+  return t;
+}
+
 }  // namespace
+
+DescentCurve descent_curve(const Calibration& c) {
+  return {fit_descent(c.descent_table), c.monotone_table};
+}
 
 PaperPlane fit_paper_plane(const std::vector<Eigen::Vector3d>& probes) {
   if (probes.size() < 3) throw Error("the paper plane needs at least three probed points");
@@ -100,25 +125,17 @@ Calibration parse_calibration(const std::string& text, const std::string& src) {
     throw field_error(src, "suiboku_calibration",
                       "must be 1 (the only version this Suiboku reads)");
   Calibration c;
-  if (!j.contains("descent_table") || !j["descent_table"].is_array())
-    throw field_error(src, "descent_table", "must be an array of [descent_mm, width_mm]");
-  c.descent_table.clear();
-  for (const json& p : j["descent_table"]) {
-    const std::string entry = "descent_table[" + std::to_string(c.descent_table.size()) + "]";
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-      throw field_error(src, entry, "must be [descent_mm, width_mm]");
-    const DescentSample d{p[0].get<double>(), p[1].get<double>()};
-    if (!c.descent_table.empty() && !(d.descent_mm > c.descent_table.back().descent_mm &&
-                                      d.width_mm > c.descent_table.back().width_mm))
-      throw field_error(src, entry,
-                        "descent and width must both increase from the entry before (a deeper "
-                        "brush paints wider)");
-    c.descent_table.push_back(d);
-  }
+  c.descent_table = descent_pairs(j, "descent_table", src);
   try {
     fit_descent(c.descent_table);
   } catch (const Error& e) {
     throw field_error(src, "descent_table", e.what());
+  }
+  c.monotone_table.clear();
+  if (j.contains("monotone_table")) {
+    c.monotone_table = descent_pairs(j, "monotone_table", src);
+    if (c.monotone_table.size() < 2)
+      throw field_error(src, "monotone_table", "needs at least two [descent_mm, width_mm] pairs");
   }
   if (!j.contains("paper_probes") || !j["paper_probes"].is_array())
     throw field_error(src, "paper_probes", "must be an array of [x, y, z]");
@@ -182,6 +199,11 @@ std::string calibration_to_json(const Calibration& c) {
          {"travel_speed_mm_s", c.travel_speed_mm_s},
          {"acceleration_mm_s2", c.acceleration_mm_s2},
          {"margin_mm", c.margin_mm}};
+  if (!c.monotone_table.empty()) {
+    json monotone = json::array();
+    for (const auto& d : c.monotone_table) monotone.push_back({d.descent_mm, d.width_mm});
+    j["monotone_table"] = monotone;
+  }
   return j.dump(1) + "\n";
 }
 

@@ -3,6 +3,8 @@
 // (core/robot/kinematics.hpp: millimetres, x forward, y left, z up from the shoulder axis).
 //
 //   descent_table   measured (descent, width) pairs → the fit h − h_tip = w·t + b (Table I)
+//   monotone_table  optional: the measured widths made monotone (isotonic, plateaus collapsed);
+//                   when present the planner interpolates it instead of using the fitted line
 //   paper_probes    3–4 points (x, y, z) where the brush tip just touches the paper → the paper
 //                   plane z = a·x + b·y + c (so a tilted table is followed; z there is h_tip)
 //   paper           the drawable rectangle [x_min, x_max] × [y_min, y_max]
@@ -45,6 +47,7 @@ struct PaperPlane {
 
 struct Calibration {
   std::vector<DescentSample> descent_table = paper_descent_table();
+  std::vector<DescentSample> monotone_table;  // empty: the planner uses the line
   std::vector<Eigen::Vector3d> paper_probes{
       {190.0, -50.0, -20.0}, {270.0, -50.0, -20.0}, {270.0, 50.0, -20.0}, {190.0, 50.0, -20.0}};
   PaperRect paper;
@@ -63,6 +66,10 @@ struct Calibration {
 
 // Least squares through ≥ 3 probes that are not on one line; throws Error otherwise.
 PaperPlane fit_paper_plane(const std::vector<Eigen::Vector3d>& probes);
+
+// What the planner turns widths into descents with: the monotone table when there is one, the
+// line fitted through descent_table otherwise.
+DescentCurve descent_curve(const Calibration& c);
 
 // Throws Error naming the file and the field.
 Calibration parse_calibration(const std::string& text, const std::string& source);

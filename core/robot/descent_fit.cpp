@@ -1,6 +1,7 @@
 #include "core/robot/descent_fit.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "core/base/error.hpp"
 
@@ -11,6 +12,35 @@ std::vector<DescentSample> paper_descent_table() {
   std::vector<DescentSample> t;
   for (int i = 0; i < 9; ++i) t.push_back({2.0 + 2.0 * i, widths[i]});
   return t;
+}
+
+double interpolate_descent(const std::vector<DescentSample>& t, double width_mm) {
+  if (t.empty()) throw Error("the descent table is empty");
+  if (!(width_mm > t.front().width_mm)) return t.front().descent_mm;
+  if (!(width_mm < t.back().width_mm)) return t.back().descent_mm;
+  const auto hi = std::upper_bound(t.begin(), t.end(), width_mm,
+                                   [](double w, const DescentSample& s) { return w < s.width_mm; });
+  const DescentSample& a = *(hi - 1);
+  const DescentSample& b = *hi;
+  const double f = (width_mm - a.width_mm) / (b.width_mm - a.width_mm);
+  return a.descent_mm + f * (b.descent_mm - a.descent_mm);
+}
+
+double DescentCurve::descent_for(double width_mm) const {
+  return table.empty() ? line.descent_for(width_mm) : interpolate_descent(table, width_mm);
+}
+
+std::vector<DescentSample> collapse_plateaus(const std::vector<DescentSample>& m) {
+  std::vector<DescentSample> out;
+  std::size_t i = 0;
+  while (i < m.size()) {
+    std::size_t j = i;
+    double sum = 0.0;
+    for (; j < m.size() && m[j].width_mm == m[i].width_mm; ++j) sum += m[j].descent_mm;
+    out.push_back({sum / static_cast<double>(j - i), m[i].width_mm});
+    i = j;
+  }
+  return out;
 }
 
 DescentFit fit_descent(const std::vector<DescentSample>& s) {

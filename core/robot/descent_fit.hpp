@@ -18,6 +18,23 @@ struct DescentFit {
   double descent_for(double width_mm) const { return w * width_mm + b; }
 };
 
+// The planner's width → descent: piecewise-linear through a monotone table (descents and widths
+// both increasing; a wanted width outside the table is clamped to its ends) when there is one,
+// the fitted line otherwise.
+struct DescentCurve {
+  DescentFit line;
+  std::vector<DescentSample> table;  // empty: the line
+  double descent_for(double width_mm) const;
+};
+
+// Piecewise-linear interpolation of the descent for `width_mm` through `table` (≥ 1 entry, both
+// columns increasing), clamped to the first and the last entry.
+double interpolate_descent(const std::vector<DescentSample>& table, double width_mm);
+
+// A monotone (non-decreasing) table made strictly increasing: each run of equal widths (one pool
+// of the isotonic regression) becomes one entry at the run's mean descent.
+std::vector<DescentSample> collapse_plateaus(const std::vector<DescentSample>& monotone);
+
 // The paper's Table I.
 std::vector<DescentSample> paper_descent_table();
 

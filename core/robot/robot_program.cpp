@@ -228,7 +228,7 @@ MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& 
                    : fit_image_to_robot(all, c);
   const ImageToRobot& map = mapped.map;
   check_drawn_length(fitted, map.s);
-  const DescentFit descent = fit_descent(c.descent_table);
+  const DescentCurve descent = descent_curve(c);
   for (FittedStroke& f : fitted) {
     // Robot samples every sample_step_mm along the fitted curve: dense enough to follow it, sparse
     // enough that the controller's queue (which bounds its CP look-ahead) holds more than the

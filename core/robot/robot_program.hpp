@@ -3,7 +3,9 @@
 //   x′ = s (y − y_c) + x′_o,   y′ = s (x − x_c) + y′_o
 // (s fitted so the painting fills the calibrated paper inside its margin; (x_c, y_c) the samples'
 // centroid, (x′_o, y′_o) the paper's centre) and descents h − h_tip = w·t + b from each sample's
-// width → ink actions per style → ordered strokes → moves with trapezoidal timing.
+// width (or, when the calibration has a measured monotone table, interpolated through it:
+// core/robot/calibration.hpp descent_curve) → ink actions per style → ordered strokes → moves with
+// trapezoidal timing.
 //
 // Actions: A_tran (travel at the safe plane h_0), A_dip (down λ·L_brush into an ink stone, dwell
 // T_dip), A_scrape (drag across the stone's rim while rising, to shed ink). Noutan gradient is

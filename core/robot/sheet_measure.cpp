@@ -227,6 +227,20 @@ double homography_tilt_deg(const cv::Matx33d& h, const cv::Point2d& centre) {
   return std::acos(std::min(1.0, std::abs(n[2]) / cv::norm(n))) / kDegree;
 }
 
+Calibration measured_calibration(const CalibrationSheet& sheet, const SheetMeasurement& m) {
+  Calibration c = sheet.calibration;
+  c.descent_table.clear();
+  for (const StrokeMeasure& s : m.strokes)
+    if (c.descent_table.empty() || (s.descent_mm > c.descent_table.back().descent_mm &&
+                                    s.width_mm > c.descent_table.back().width_mm))
+      c.descent_table.push_back({s.descent_mm, s.width_mm});
+  if (c.descent_table.size() < 2)
+    throw Error("fewer than two strokes grow wider with the descent: no fit");
+  c.monotone_table = collapse_plateaus(m.monotone);
+  if (c.monotone_table.size() < 2) c.monotone_table.clear();
+  return c;
+}
+
 std::vector<DescentSample> monotone_widths(std::vector<DescentSample> s) {
   std::sort(s.begin(), s.end(),
             [](const auto& a, const auto& b) { return a.descent_mm < b.descent_mm; });

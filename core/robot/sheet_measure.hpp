@@ -57,6 +57,13 @@ struct SheetMeasurement {
 SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& sheet,
                                const MeasureOptions& options = {});
 
+// The calibration that painted the sheet with what the photo measured: its descent_table the
+// measured pairs that grow wider with the descent (a deeper stroke no wider than the one kept
+// before it is dropped: the brush saturates there), its monotone_table the isotonic widths with
+// their plateaus collapsed (core/robot/descent_fit.hpp), which the planner then paints by.
+// Throws Error when fewer than two strokes grow wider with the descent.
+Calibration measured_calibration(const CalibrationSheet& sheet, const SheetMeasurement& m);
+
 // Pool-adjacent-violators: the least-squares non-decreasing widths over increasing descents.
 std::vector<DescentSample> monotone_widths(std::vector<DescentSample> samples);
 

@@ -34,6 +34,18 @@ TEST(Calibration, TheShippedFileIsTheDefaultsAndTheirFitIsThePapers) {
                     .joints);
 }
 
+TEST(Calibration, TheMonotoneTableIsOptionalAndSurvivesTheFile) {
+  Calibration c;
+  EXPECT_EQ(json::parse(calibration_to_json(c)).count("monotone_table"), 0u);
+  EXPECT_TRUE(parse_calibration(calibration_to_json(c), "c.json").monotone_table.empty());
+  c.monotone_table = {{2.0, 2.5}, {8.0, 6.0}, {14.0, 7.25}};
+  const Calibration back = parse_calibration(calibration_to_json(c), "c.json");
+  ASSERT_EQ(back.monotone_table.size(), 3u);
+  EXPECT_EQ(back.monotone_table[2].descent_mm, 14.0);
+  EXPECT_EQ(back.monotone_table[2].width_mm, 7.25);
+  EXPECT_EQ(descent_curve(back).descent_for(6.0), 8.0);
+}
+
 TEST(Calibration, PaperPlaneFollowsATiltedTable) {
   const PaperPlane p =
       fit_paper_plane({{200, -50, -20.0}, {260, -50, -17.0}, {260, 50, -15.0}, {200, 50, -18.0}});
@@ -72,6 +84,14 @@ TEST(Calibration, MalformedFilesNameTheField) {
        "drawing_speed_mm_s: must lie in [50, 120]"},
       {with([](json& j) { j["light_ink"].erase("radius_mm"); }), "light_ink: radius_mm: missing"},
       {with([](json& j) { j["tool_offset"] = "59.7"; }), "tool_offset"},
+      {with([](json& j) {
+         j["monotone_table"] = {{2.0, 3.0}};
+       }),
+       "monotone_table: needs at least two"},
+      {with([](json& j) {
+         j["monotone_table"] = {{2.0, 3.0}, {4.0, 3.0}};
+       }),
+       "monotone_table[1]: descent and width must both increase"},
   };
   for (const auto& [text, expected] : cases) {
     try {

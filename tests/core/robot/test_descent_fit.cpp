@@ -31,3 +31,32 @@ TEST(DescentFit, AnExactLineIsRecoveredAndDegenerateTablesRefused) {
   EXPECT_THROW(fit_descent({{1.0, 2.0}}), Error);
   EXPECT_THROW(fit_descent({{1.0, 2.0}, {3.0, 2.0}}), Error);  // every width the same
 }
+
+TEST(DescentFit, TheTableIsInterpolatedPiecewiseLinearlyAndClampedToItsEnds) {
+  const std::vector<DescentSample> t{{2.0, 1.0}, {6.0, 5.0}, {14.0, 7.0}};
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 1.0), 2.0);
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 5.0), 6.0);
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 7.0), 14.0);
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 3.0), 4.0);    // halfway between the first two
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 6.5), 12.0);   // three quarters of the way to the last
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 0.2), 2.0);    // clamped below
+  EXPECT_DOUBLE_EQ(interpolate_descent(t, 30.0), 14.0);  // and above
+  EXPECT_THROW(interpolate_descent({}, 1.0), Error);
+  // The curve takes the table when it has one, the line otherwise.
+  const DescentFit line{1.5, -1.0, 1.0};
+  EXPECT_DOUBLE_EQ((DescentCurve{line, {}}).descent_for(6.5), 1.5 * 6.5 - 1.0);
+  EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(6.5), 12.0);
+}
+
+TEST(DescentFit, PlateausOfAMonotoneTableBecomeOneEntryAtTheirMeanDescent) {
+  const std::vector<DescentSample> m{{2, 1}, {4, 3}, {6, 3}, {8, 3}, {10, 4}, {12, 5}, {14, 5}};
+  const std::vector<DescentSample> c = collapse_plateaus(m);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_DOUBLE_EQ(c[0].descent_mm, 2.0);
+  EXPECT_DOUBLE_EQ(c[1].descent_mm, 6.0);
+  EXPECT_DOUBLE_EQ(c[1].width_mm, 3.0);
+  EXPECT_DOUBLE_EQ(c[2].descent_mm, 10.0);
+  EXPECT_DOUBLE_EQ(c[3].descent_mm, 13.0);
+  EXPECT_DOUBLE_EQ(c[3].width_mm, 5.0);
+  EXPECT_TRUE(collapse_plateaus({}).empty());
+}

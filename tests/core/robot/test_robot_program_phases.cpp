@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "core/base/error.hpp"
 #include "core/robot/descent_fit.hpp"
@@ -55,6 +57,62 @@ TEST(ProgramPhases, MapPutsTheSamplesOnThePaperAtTheirDescent) {
   }
   EXPECT_GT(m.map.s, 0.0);
   EXPECT_THROW(map_to_robot({}, p.c, p.plane, p.o), Error);  // nothing picked
+}
+
+namespace {
+
+// The width a saturating brush paints at `descent`: the table read the other way (descent →
+// width), interpolated here on its own rather than through the planner's code.
+double table_width(const std::vector<DescentSample>& t, double descent) {
+  if (descent <= t.front().descent_mm) return t.front().width_mm;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (descent <= t[k].descent_mm) {
+      const double f = (descent - t[k - 1].descent_mm) / (t[k].descent_mm - t[k - 1].descent_mm);
+      return t[k - 1].width_mm + f * (t[k].width_mm - t[k - 1].width_mm);
+    }
+  return t.back().width_mm;
+}
+
+}  // namespace
+
+TEST(ProgramPhases, MapPaintsByTheMonotoneTableWhenThereIsOne) {
+  Planned p;
+  // A brush that saturates: 1 mm more descent buys less and less width.
+  p.c.monotone_table = {{1.0, 1.0}, {3.0, 3.0}, {6.0, 5.0}, {10.0, 6.0}, {16.0, 6.5}};
+  const DescentCurve curve = descent_curve(p.c);
+  for (const DescentSample& node : p.c.monotone_table)  // the nodes reproduce the table
+    EXPECT_NEAR(curve.descent_for(node.width_mm), node.descent_mm, 1e-12);
+  const MappedStrokes m = map_to_robot(
+      fit_picked_strokes(test::wavy_strokes(InkStyle::NoutanThick, 3), p.o), p.c, p.plane, p.o);
+  int inside = 0, clamped = 0;
+  for (const RobotPath& path : m.paths)
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      const Eigen::Vector2d xy = path.points[i].head<2>();
+      const double depth = p.plane.z(xy) - path.points[i].z(), t = path.width_mm[i];
+      if (t <= p.c.monotone_table.front().width_mm) {
+        EXPECT_NEAR(depth, 1.0, 1e-9);
+        ++clamped;
+      } else if (t >= p.c.monotone_table.back().width_mm) {
+        EXPECT_NEAR(depth, 16.0, 1e-9);
+        ++clamped;
+      } else {  // between the nodes: the depth paints the wanted width on that brush
+        EXPECT_NEAR(table_width(p.c.monotone_table, depth), t, 1e-9);
+        ++inside;
+      }
+    }
+  EXPECT_GT(inside, 20);
+  // The line would have painted those widths elsewhere: the table is what was used.
+  const DescentFit line = fit_descent(p.c.descent_table);
+  EXPECT_GT(std::abs(line.descent_for(6.0) - curve.descent_for(6.0)), 1.0);
+  std::printf("samples between the table's nodes %d, clamped to its ends %d\n", inside, clamped);
+}
+
+TEST(ProgramPhases, ACalibrationWithoutATablePaintsByTheLineAsBefore) {
+  const Planned p;
+  ASSERT_TRUE(p.c.monotone_table.empty());
+  const DescentCurve curve = descent_curve(p.c);
+  const DescentFit line = fit_descent(p.c.descent_table);
+  for (double t = 0.0; t < 20.0; t += 0.37) EXPECT_EQ(curve.descent_for(t), line.descent_for(t));
 }
 
 TEST(ProgramPhases, OrderIsTheArtistsOrTheShorterTravel) {

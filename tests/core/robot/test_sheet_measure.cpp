@@ -131,3 +131,28 @@ TEST(SheetMeasure, MonotoneTableAndTiltOfAFlatView) {
   EXPECT_DOUBLE_EQ(t[3].width_mm, 7.0);
   EXPECT_NEAR(homography_tilt_deg(cv::Matx33d(10, 1, 5, -1, 10, 7, 0, 0, 1), {0, 0}), 0.0, 1e-9);
 }
+
+TEST(SheetMeasure, TheMeasuredCalibrationKeepsTheGrowingPairsAndTheCollapsedMonotoneTable) {
+  const CalibrationSheet sheet = layout_calibration_sheet(Calibration{});
+  SheetMeasurement m;
+  const double widths[5] = {2.0, 4.0, 3.0, 6.0, 6.0};  // a dip at 6 mm, saturated at 8 and 10
+  for (int i = 0; i < 5; ++i) m.strokes.push_back({2.0 + 2.0 * i, widths[i], {}});
+  std::vector<DescentSample> samples;
+  for (const StrokeMeasure& s : m.strokes) samples.push_back({s.descent_mm, s.width_mm});
+  m.monotone = monotone_widths(samples);
+  const Calibration c = measured_calibration(sheet, m);
+  // descent_table: the pairs that grow wider (6 mm and 10 mm dropped).
+  ASSERT_EQ(c.descent_table.size(), 3u);
+  EXPECT_EQ(c.descent_table[2].descent_mm, 8.0);
+  // monotone_table: 2 → 2, {4, 6} pooled to 3.5 at 5 mm, {8, 10} at 6 mm at 9 mm.
+  ASSERT_EQ(c.monotone_table.size(), 3u);
+  EXPECT_DOUBLE_EQ(c.monotone_table[1].descent_mm, 5.0);
+  EXPECT_DOUBLE_EQ(c.monotone_table[1].width_mm, 3.5);
+  EXPECT_DOUBLE_EQ(c.monotone_table[2].descent_mm, 9.0);
+  EXPECT_EQ(calibration_to_json(parse_calibration(calibration_to_json(c), "c.json")),
+            calibration_to_json(c));
+  SheetMeasurement flat;
+  flat.strokes = {{2.0, 3.0, {}}, {4.0, 3.0, {}}};
+  flat.monotone = {{2.0, 3.0}, {4.0, 3.0}};
+  EXPECT_THROW(measured_calibration(sheet, flat), Error);
+}
