@@ -160,9 +160,13 @@ CalibrationSheet parse_sheet(const std::string& text, const std::string& src) {
   const char* names[4] = {"top-left", "top-right", "bottom-right", "bottom-left"};
   if (marks.size() != 4) throw f.error("marks", "must hold the four corner marks");
   for (std::size_t i = 0; i < 4; ++i) {
-    const Fields m(marks[i], src, "marks[" + std::to_string(i) + "]");
-    if (m.string("name") != names[i]) throw m.error("name", std::string("must be ") + names[i]);
-    s.marks.push_back({names[i], pair(m.get("centre_mm"), m, "centre_mm")});
+    try {  // named by its index and by its place on the sheet
+      const Fields m(marks[i], src, "marks[" + std::to_string(i) + "]");
+      if (m.string("name") != names[i]) throw m.error("name", std::string("must be ") + names[i]);
+      s.marks.push_back({names[i], pair(m.get("centre_mm"), m, "centre_mm")});
+    } catch (const Error& e) {
+      throw Error(std::string(e.what()) + " (the " + names[i] + " mark)");
+    }
   }
   s.mark_descent_mm = f.number("mark_descent_mm", 0.0, 60.0);
   const json& strokes = f.array("strokes");

@@ -106,10 +106,17 @@ double edge_width_px(const cv::Mat& norm, const Blob& b) {
   return rays ? sum / rays : 0.0;
 }
 
+// "top-left", "top-left and top-right", "top-left, top-right and bottom-left".
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
   return s;
+}
+
+// A mark named by where it is on the sheet: "the top-right registration mark".
+std::string the_mark(const std::string& position) {
+  return "the " + position + " registration mark";
 }
 
 }  // namespace
@@ -133,19 +140,17 @@ cv::Point2d predicted(const std::vector<std::optional<Blob>>& found, std::size_t
       which = i;
     }
   if (missing.size() > 1)
-    throw Error("registration marks " + joined(missing) +
-                " not found (a blank photo, the marks covered or cut off, or not a calibration "
-                "sheet?)");
+    throw Error("the " + joined(missing) +
+                " registration marks are not found (a blank photo, the marks covered or cut "
+                "off, or not a calibration sheet?)");
   const std::string& name = missing.front();
   const cv::Point2d p = predicted(found, which);
   if (p.x < 0 || p.y < 0 || p.x >= size.width || p.y >= size.height)
-    throw Error("registration mark " + name +
-                " is outside the photo (cut off): take the whole "
-                "sheet in");
+    throw Error(the_mark(name) + " is outside the photo (cut off): take the whole sheet in");
   for (const Blob& b : blobs)
     if (b.touches_border && cv::norm(b.centre - p) < tol + b.radius_px)
-      throw Error("registration mark " + name + " is cut off by the photo's edge");
-  throw Error("registration mark " + name + " not found where the other three put it (covered?)");
+      throw Error(the_mark(name) + " is cut off by the photo's edge");
+  throw Error(the_mark(name) + " is not found where the other three put it (covered?)");
 }
 
 std::vector<FoundMark> find_marks(const cv::Mat& norm, const CalibrationSheet& sheet,
@@ -201,8 +206,8 @@ std::vector<FoundMark> find_marks(const cv::Mat& norm, const CalibrationSheet& s
     const Blob& b = *found[i];
     FoundMark m{sheet.marks[i].name, b.centre, b.radius_px / scale, edge_width_px(norm, b) / scale};
     if (m.edge_mm > o.max_edge_mm)
-      throw Error("registration mark " + m.name + " is blurred: its edge is " +
-                  fixed_text(m.edge_mm) + " mm wide (at most " + fixed_text(o.max_edge_mm) +
+      throw Error(the_mark(m.name) + " is blurred: its edge is " + fixed_text(m.edge_mm) +
+                  " mm wide (at most " + fixed_text(o.max_edge_mm) +
                   "); hold the phone still and focus");
     marks.push_back(m);
   }
@@ -398,10 +403,11 @@ SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& she
   m.sheet_to_photo = cv::Matx33d(cv::getPerspectiveTransform(on_sheet, in_photo));
   m.tilt_deg = homography_tilt_deg(m.sheet_to_photo, {0.5 * photo.cols, 0.5 * photo.rows});
   if (m.tilt_deg > o.max_tilt_deg)
-    throw Error(
-        "the photo sees the sheet " + fixed_text(m.tilt_deg) + "° off straight above (the marks " +
-        joined({m.marks[0].name, m.marks[1].name, m.marks[2].name, m.marks[3].name}) +
-        " give that perspective; at most " + fixed_text(o.max_tilt_deg) + "°): take it from above");
+    throw Error("the photo sees the sheet " + fixed_text(m.tilt_deg) +
+                "° off straight above (the " +
+                joined({m.marks[0].name, m.marks[1].name, m.marks[2].name, m.marks[3].name}) +
+                " marks give that perspective; at most " + fixed_text(o.max_tilt_deg) +
+                "°): take it from above");
   const double ppm = o.px_per_mm;
   const cv::Matx33d to_px(ppm, 0, 0, 0, ppm, 0, 0, 0, 1);
   cv::Mat rect;

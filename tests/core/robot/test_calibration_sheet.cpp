@@ -63,7 +63,9 @@ TEST(CalibrationSheet, DescriptionRoundTripsAndBadOnesNameTheField) {
   EXPECT_NE(
       error(swap("\"descent_mm\": 4.0", "\"descent_mm\": \"4\"")).find("strokes[1].descent_mm"),
       std::string::npos);
-  EXPECT_NE(error(swap("\"top-right\"", "\"north\"")).find("marks[1].name"), std::string::npos);
+  const std::string north = error(swap("\"top-right\"", "\"north\""));
+  EXPECT_NE(north.find("marks[1].name"), std::string::npos) << north;
+  EXPECT_NE(north.find("(the top-right mark)"), std::string::npos) << north;
   EXPECT_NE(error(swap("\"safe_height_mm\"", "\"safe\"")).find("sheet.json: calibration"),
             std::string::npos);
   EXPECT_THROW(layout_calibration_sheet(Calibration{}, SheetOptions{{2.0, 30.0}}), Error);

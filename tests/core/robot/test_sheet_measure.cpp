@@ -94,27 +94,41 @@ TEST(SheetMeasure, RefusesBadPhotosNamingTheMark) {
   const Eigen::Vector2d tr = sheet.marks[1].centre_mm * px_per_mm;
   cv::circle(covered, cv::Point(int(tr.x()), int(tr.y())), int(6 * px_per_mm),
              cv::Scalar(228, 240, 246), cv::FILLED);
-  EXPECT_NE(refusal(phone_photo(covered, o).image, sheet).find("mark top-right not found"),
-            std::string::npos);
+  const std::string covered_why = refusal(phone_photo(covered, o).image, sheet);
+  EXPECT_NE(covered_why.find("the top-right registration mark is not found"), std::string::npos)
+      << covered_why;
   // Blurred.
   PhonePhotoOptions blurred = o;
   blurred.blur_px = 12.0;
-  EXPECT_NE(refusal(phone_photo(paper, blurred).image, sheet).find("is blurred"),
-            std::string::npos);
+  const std::string blurred_why = refusal(phone_photo(paper, blurred).image, sheet);
+  bool named = false;  // "the top-left registration mark is blurred", or another corner's
+  for (const char* place : {"top-left", "top-right", "bottom-right", "bottom-left"})
+    named = named || blurred_why.find(std::string("the ") + place +
+                                      " registration mark is blurred") != std::string::npos;
+  EXPECT_TRUE(named) << blurred_why;
   // 40° perspective.
   PhonePhotoOptions steep = o;
   steep.tilt_deg = 40.0;
   const std::string steep_why = refusal(phone_photo(paper, steep).image, sheet);
   EXPECT_NE(steep_why.find("off straight above"), std::string::npos) << steep_why;
+  EXPECT_NE(steep_why.find("the top-left, top-right, bottom-right and bottom-left marks"),
+            std::string::npos)
+      << steep_why;
   // Blank.
   const cv::Mat blank(1500, 2000, CV_8UC3, cv::Scalar(230, 235, 240));
-  EXPECT_NE(refusal(blank, sheet).find("top-left, top-right, bottom-right, bottom-left"),
-            std::string::npos);
+  const std::string blank_why = refusal(blank, sheet);
+  EXPECT_NE(blank_why.find("the top-left, top-right, bottom-right and bottom-left registration "
+                           "marks are not found"),
+            std::string::npos)
+      << blank_why;
   // Cut off: the photo's left part only.
   const cv::Mat photo = phone_photo(paper, o).image;
   const cv::Mat cut = photo(cv::Rect(0, 0, photo.cols / 2 + 500, photo.rows)).clone();
   const std::string why = refusal(cut(cv::Rect(0, 0, cut.cols, cut.rows / 2 + 350)).clone(), sheet);
-  EXPECT_NE(why.find("bottom-"), std::string::npos) << why;
+  EXPECT_TRUE(why.find("the bottom-right registration mark") != std::string::npos ||
+              why.find("the bottom-left registration mark") != std::string::npos ||
+              why.find("bottom-right and bottom-left registration marks") != std::string::npos)
+      << why;
   // Another sheet: five descents where this one has nine.
   SheetOptions five;
   five.descents_mm = {2, 6, 10, 14, 18};
