@@ -11,12 +11,10 @@
 //   done                 fits (core/robot/probe_fit.hpp) and writes the calibration
 // Implausible probes (not on a plane, a tilt over 5°, a stone out of reach) are refused naming the
 // probe; nothing is written then.
-#include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/command_outputs.hpp"
@@ -24,55 +22,16 @@
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/data_files.hpp"
-#include "core/robot/kinematics.hpp"
 #include "core/robot/probe_fit.hpp"
 #include "dobot/client.hpp"
+#include "dobot/probe_session.hpp"
 #include "dobot/transport.hpp"
 
 namespace suiboku::cli {
 namespace {
 
-int axis_of(const std::string& a) {
-  if (a == "x") return 0;
-  if (a == "y") return 1;
-  if (a == "z") return 2;
-  if (a == "r") return 3;
-  throw Error("axis '" + a + "' must be x, y, z or r");
-}
-
-struct ProbeSession {
-  dobot::DobotClient& client;
-  const Calibration& base;
-  Probes probes;
-
-  Eigen::Vector3d at() { return client.position(); }
-  void go(const Eigen::Vector3d& target) {
-    if (!inverse_kinematics(target, base.arm, base.limits).joints)
-      throw Error("(" + std::to_string(target.x()) + ", " + std::to_string(target.y()) + ", " +
-                  std::to_string(target.z()) + ") is out of the arm's reach");
-    client.move_to(target);
-  }
-  void step(int axis, double amount) {
-    if (axis == 3) {  // the servo: a continuous jog long enough for the step at the default speed
-      const double speed = 30.0;
-      client.jog(false, static_cast<std::uint8_t>(amount > 0 ? 7 : 8));
-      std::this_thread::sleep_for(std::chrono::duration<double>(std::abs(amount) / speed));
-      client.jog(false, 0);
-      return;
-    }
-    Eigen::Vector3d t = at();
-    t[axis] += amount;
-    go(t);
-  }
-  void hold(int axis, bool plus, double seconds) {
-    client.jog(false, static_cast<std::uint8_t>(2 * axis + (plus ? 1 : 2)));
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    client.jog(false, 0);
-  }
-};
-
 // One command; false at "done".
-bool run_command(ProbeSession& s, const std::string& line, std::ostream& out) {
+bool run_command(dobot::ProbeSession& s, const std::string& line, std::ostream& out) {
   std::istringstream in(line);
   std::string cmd;
   if (!(in >> cmd) || cmd[0] == '#') return true;
@@ -85,29 +44,29 @@ bool run_command(ProbeSession& s, const std::string& line, std::ostream& out) {
   if (cmd == "jog") {
     std::string a;
     in >> a;
-    s.step(axis_of(a), number("a distance"));
+    s.step(dobot::probe_axis(a), number("a distance"));
   } else if (cmd == "down" || cmd == "up") {
-    double mm = 0.5;  // the default step; a finer one to close in on the touch
+    double mm = dobot::kTipStepMm;  // the default step; a finer one to close in on the touch
     if (in >> mm; !(mm > 0.0 && mm <= 10.0)) throw Error("'" + line + "': a step in (0, 10] mm");
     s.step(2, cmd == "down" ? -mm : mm);
   } else if (cmd == "hold") {
     std::string a, sign;
     in >> a >> sign;
     if (sign != "+" && sign != "-") throw Error("'" + line + "': + or - expected");
-    s.hold(axis_of(a), sign == "+", std::clamp(number("seconds"), 0.0, 30.0));
+    s.hold(dobot::probe_axis(a), sign == "+", std::clamp(number("seconds"), 0.0, 30.0));
   } else if (cmd == "goto") {
     const double x = number("X"), y = number("Y"), z = number("Z");
     s.go({x, y, z});
   } else if (cmd == "home") {
-    s.client.home({s.base.paper.x_min, 0.0, s.base.safe_height_mm});
+    s.home();
   } else if (cmd == "pose" || cmd == "corner" || cmd == "tip" || cmd == "light" || cmd == "thick") {
-    const Eigen::Vector3d p = s.at();
+    const Eigen::Vector3d p = cmd == "pose"     ? s.at()
+                              : cmd == "corner" ? s.record(dobot::ProbeKind::Corner)
+                              : cmd == "tip"    ? s.record(dobot::ProbeKind::Tip)
+                              : cmd == "light"  ? s.record(dobot::ProbeKind::Light)
+                                                : s.record(dobot::ProbeKind::Thick);
     out << std::fixed << std::setprecision(2) << cmd << " at (" << p.x() << ", " << p.y() << ", "
         << p.z() << ")\n";
-    if (cmd == "corner") s.probes.corners.push_back(p);
-    if (cmd == "tip") s.probes.tip = p;
-    if (cmd == "light") s.probes.light = p;
-    if (cmd == "thick") s.probes.thick = p;
   } else {
     throw Error("'" + line +
                 "': unknown command (jog, down, hold, goto, home, pose, corner, tip, "
@@ -135,7 +94,7 @@ int run_probe(int argc, char** argv) {
   const auto link = dobot::open_link(port);
   dobot::DobotClient client(*link);
   client.connect(base);
-  ProbeSession s{client, base, {}};
+  dobot::ProbeSession s(client, base);
   std::cout << "probe: jog the tip onto 3 or 4 paper corners ('corner' at each), step it down onto "
                "the paper ('down' … 'tip'), onto each ink stone's surface ('light', 'thick'); "
                "'done' to fit\n";
@@ -147,17 +106,15 @@ int run_probe(int argc, char** argv) {
       break;
     }
   if (!finished) throw Error("the probing ended without 'done': nothing written");
-  const Calibration c = calibration_from_probes(base, s.probes);
-  if (!s.probes.corners.empty()) {
-    const ProbedPlane fit = fit_probed_plane(s.probes.corners);
-    std::cout << std::fixed << std::setprecision(3) << "paper plane from "
-              << s.probes.corners.size() << " corners: largest residual " << fit.max_residual_mm
-              << " mm, tilt " << fit.tilt_deg << " deg\n";
-  }
-  const PaperPlane plane = fit_paper_plane(c.paper_probes);
-  const Eigen::Vector2d centre(0.5 * (c.paper.x_min + c.paper.x_max),
-                               0.5 * (c.paper.y_min + c.paper.y_max));
-  std::cout << "tip touches the paper at z = " << plane.z(centre) << " mm at its centre\n";
+  const Calibration c = s.calibration();
+  const dobot::ProbeReport report = s.report();
+  if (report.plane)
+    std::cout << std::fixed << std::setprecision(3) << "paper plane from " << report.corners
+              << " corners: largest residual " << report.plane->max_residual_mm << " mm, tilt "
+              << report.plane->tilt_deg << " deg\n";
+  std::cout << std::fixed << std::setprecision(3)
+            << "tip touches the paper at z = " << report.tip_at_centre_z_mm
+            << " mm at its centre\n";
   write_file_atomically(out, calibration_to_json(c));
   outputs.commit();
   std::cout << "wrote " << out << "\n";
