@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include "core/io/data_files.hpp"
+#include "ui/calibration_wizard.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/main_window.hpp"
 
@@ -89,6 +90,14 @@ void MainWindow::build_actions() {
   extract_action->setShortcut(QKeySequence("Ctrl+E"));
   build_tool_bar({undo, redo, extract_action});
   build_view_menu();
+  QMenu* robot = menuBar()->addMenu(tr("&Robot"));  // issue 14: ui/calibration_wizard.hpp
+  QAction* calibrate = robot->addAction(tr("&Calibrate…"), this, [this] {
+    guarded(this, tr("Calibrate"), [this] {
+      CalibrationWizard wizard(default_calibration_path(), this);
+      wizard.exec();
+    });
+  });
+  calibrate->setObjectName("calibrate");
   build_help_menu();
   for (QAction* a : findChildren<QAction*>())
     if (a != undo && a != redo) a->setToolTip(with_shortcut(plain_text(a), a));

@@ -1,0 +1,273 @@
+// The calibration wizard's pages after the probes: the test sheet painted, its photo measured,
+// the fit shown, where to save (ui/calibration_pages.hpp).
+#include <QDir>
+#include <QFileDialog>
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QPixmap>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+#include "core/base/error.hpp"
+#include "core/io/image_io.hpp"
+#include "core/robot/robot_program.hpp"
+#include "dobot/draw_session.hpp"
+#include "ui/calibration_pages.hpp"
+#include "ui/calibration_wizard.hpp"
+#include "ui/image_convert.hpp"
+
+namespace suiboku::ui {
+namespace {
+
+QPixmap scaled(const cv::Mat& image, int width) {
+  return QPixmap::fromImage(to_qimage(image)).scaledToWidth(width, Qt::SmoothTransformation);
+}
+
+}  // namespace
+
+SheetPage::SheetPage(CalibrationWizard& w) : CalibrationPage(w) {
+  setTitle(tr("Paint the test sheet"));
+  setSubTitle(
+      tr("One stroke per descent (paper Table I), four registration marks and the test "
+         "curve, on the sheet just probed."));
+  paint_ = new QPushButton(tr("&Paint the test sheet"));
+  paint_->setObjectName("paint");
+  status_ = new QLabel;
+  status_->setObjectName("sheet_status");
+  status_->setWordWrap(true);
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  auto* v = new QVBoxLayout(this);
+  v->addWidget(paint_);
+  v->addWidget(progress_);
+  v->addWidget(status_);
+  v->addStretch();
+  connect(paint_, &QPushButton::clicked, this, &SheetPage::paint);
+  connect(&w.sheet_watcher(), &QFutureWatcher<QString>::finished, this, &SheetPage::painted);
+}
+
+void SheetPage::initializePage() {
+  CalibrationState& s = wizard_.state();
+  // A sheet painted on other probes (the user went back and probed again) no longer counts.
+  if (s.sheet &&
+      calibration_to_json(s.sheet->calibration) != calibration_to_json(s.probe->calibration())) {
+    s.sheet.reset();
+    s.measurement.reset();
+    s.result.reset();
+    progress_->setValue(0);
+    status_->setText(tr("The probes changed since the sheet was painted: paint it again."));
+  } else if (!s.sheet) {
+    status_->setText(tr("Load the thick stone with ink, then paint."));
+  }
+  emit completeChanged();
+}
+
+void SheetPage::paint() {
+  CalibrationState& s = wizard_.state();
+  if (wizard_.painting() || !s.probe) return;
+  RobotProgram program;
+  try {
+    painting_ = layout_calibration_sheet(s.probe->calibration());
+    program = calibration_sheet_program(*painting_);
+  } catch (const Error& e) {
+    status_->setText(QString::fromStdString(e.what()));
+    return;
+  }
+  s.sheet.reset();
+  journal_dir_ = std::make_unique<QTemporaryDir>();
+  dobot::DrawSessionOptions o;
+  o.journal = journal_dir_->filePath("sheet.journal").toStdString();
+  wizard_.set_painting(true);
+  paint_->setEnabled(false);
+  status_->setText(tr("Painting %1 strokes…").arg(painting_->strokes.size()));
+  dobot::Link* link = s.link.get();
+  const Calibration c = painting_->calibration;
+  wizard_.sheet_watcher().setFuture(QtConcurrent::run([this, link, program, c, o]() -> QString {
+    dobot::DrawSessionEvents ev;
+    ev.client_ready = [this](dobot::DobotClient& cl) { wizard_.sheet_client() = &cl; };
+    ev.progress = [this](const dobot::DrawProgress& p, int, int, const Eigen::Vector3d&) {
+      const int v = static_cast<int>(1000 * p.motions_done / std::max<std::size_t>(p.motions, 1));
+      QMetaObject::invokeMethod(
+          this, [this, v] { progress_->setValue(v); }, Qt::QueuedConnection);
+    };
+    try {
+      const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, o, ev);
+      wizard_.sheet_client() = nullptr;
+      return r.outcome == dobot::DrawOutcome::Finished ? QString()
+                                                       : tr("stopped before the sheet was done");
+    } catch (const Error& e) {
+      wizard_.sheet_client() = nullptr;
+      return QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void SheetPage::painted() {
+  wizard_.set_painting(false);
+  paint_->setEnabled(true);
+  const QString why = wizard_.sheet_watcher().result();
+  if (why.isEmpty()) {
+    wizard_.state().sheet = painting_;
+    progress_->setValue(1000);
+    status_->setText(
+        tr("The test sheet is painted. Let the ink dry, photograph the whole sheet "
+           "from above, upright, all four marks in the frame."));
+  } else {
+    status_->setText(tr("The test sheet was not finished: %1").arg(why));
+  }
+  emit completeChanged();
+}
+
+bool SheetPage::isComplete() const {
+  return wizard_.state().sheet && !wizard_.painting();
+}
+
+PhotoPage::PhotoPage(CalibrationWizard& w) : CalibrationPage(w) {
+  setTitle(tr("The sheet's photo"));
+  setSubTitle(
+      tr("Open the phone's photo of the sheet: its registration marks are found and each "
+         "stroke's width measured."));
+  path_ = new QLineEdit;
+  path_->setObjectName("photo_path");
+  auto* open = new QPushButton(tr("&Open…"));
+  auto* measure = new QPushButton(tr("&Measure"));
+  measure->setObjectName("measure");
+  status_ = new QLabel;
+  status_->setObjectName("photo_status");
+  status_->setWordWrap(true);
+  view_ = new QLabel;
+  view_->setObjectName("marks_view");
+  auto* row = new QHBoxLayout;
+  row->addWidget(path_, 1);
+  row->addWidget(open);
+  row->addWidget(measure);
+  auto* v = new QVBoxLayout(this);
+  v->addLayout(row);
+  v->addWidget(status_);
+  v->addWidget(view_, 1);
+  connect(open, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, tr("The sheet's photo"), path_->text(),
+                                                   tr("Images (*.jpg *.jpeg *.png)"));
+    if (f.isEmpty()) return;
+    path_->setText(f);
+    this->measure();
+  });
+  connect(measure, &QPushButton::clicked, this, &PhotoPage::measure);
+}
+
+void PhotoPage::initializePage() {
+  if (!wizard_.state().measurement) view_->clear();
+  emit completeChanged();
+}
+
+void PhotoPage::measure() {
+  CalibrationState& s = wizard_.state();
+  s.measurement.reset();
+  s.result.reset();
+  view_->clear();
+  const std::string path = path_->text().trimmed().toStdString();
+  try {
+    if (!s.sheet) throw Error("paint the test sheet first");
+    s.photo = read_color_image(path);
+    try {
+      s.measurement = measure_sheet(s.photo, *s.sheet);
+      s.result = measured_calibration(*s.sheet, *s.measurement);
+    } catch (const Error& e) {
+      throw file_error(path, e.what());
+    }
+    view_->setPixmap(scaled(marks_overlay(s.photo, *s.measurement, *s.sheet), 640));
+    status_->setText(tr("Marks found (red), the sheet's outline (green), each stroke's widest "
+                        "place (blue); perspective %1 deg.")
+                         .arg(s.measurement->tilt_deg, 0, 'f', 1));
+  } catch (const Error& e) {
+    s.measurement.reset();
+    s.result.reset();
+    status_->setText(QString::fromStdString(e.what()));
+  }
+  emit completeChanged();
+}
+
+bool PhotoPage::isComplete() const {
+  return wizard_.state().result.has_value();
+}
+
+FitPage::FitPage(CalibrationWizard& w) : CalibrationPage(w) {
+  setTitle(tr("The fit"));
+  setSubTitle(
+      tr("The measured widths, the line h − h_tip = w·t + b and the monotone table the "
+         "planner paints by."));
+  plot_ = new QLabel;
+  plot_->setObjectName("fit_view");
+  numbers_ = new QLabel;
+  numbers_->setObjectName("fit_numbers");
+  numbers_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  numbers_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* h = new QHBoxLayout(this);
+  h->addWidget(plot_, 1);
+  h->addWidget(numbers_);
+}
+
+void FitPage::initializePage() {
+  const CalibrationState& s = wizard_.state();
+  if (!s.measurement) return;
+  const SheetMeasurement& m = *s.measurement;
+  plot_->setPixmap(scaled(fit_plot(m), 520));
+  QString t = tr("descent  width  residual  monotone\n");
+  for (std::size_t i = 0; i < m.strokes.size(); ++i)
+    t += QString("%1 %2 %3 %4\n")
+             .arg(m.strokes[i].descent_mm, 7, 'f', 2)
+             .arg(m.strokes[i].width_mm, 6, 'f', 2)
+             .arg(m.residuals_mm[i], 9, 'f', 3)
+             .arg(m.monotone[i].width_mm, 9, 'f', 2);
+  t += tr("\nw = %1 mm per mm of width\nb = %2 mm\nR² = %3\n")
+           .arg(m.fit.w, 0, 'f', 3)
+           .arg(m.fit.b, 0, 'f', 3)
+           .arg(m.fit.r2, 0, 'f', 3);
+  if (s.probe) try {
+      t += tr("tip touches the paper at z = %1 mm at its centre")
+               .arg(s.probe->report().tip_at_centre_z_mm, 0, 'f', 3);
+    } catch (const Error&) {
+    }
+  numbers_->setText(t);
+}
+
+SavePage::SavePage(CalibrationWizard& w) : CalibrationPage(w) {
+  setTitle(tr("Save the calibration"));
+  setSubTitle(
+      tr("Nothing has been written yet: Finish writes the calibration here. Pass it to "
+         "the robot panel (or --calibration FILE)."));
+  setFinalPage(true);
+  path_ = new QLineEdit(QDir::home().filePath("calibration.json"));
+  path_->setObjectName("save_path");
+  auto* browse = new QPushButton(tr("&Browse…"));
+  status_ = new QLabel;
+  status_->setObjectName("save_status");
+  status_->setWordWrap(true);
+  auto* row = new QHBoxLayout;
+  row->addWidget(path_, 1);
+  row->addWidget(browse);
+  auto* v = new QVBoxLayout(this);
+  v->addLayout(row);
+  v->addWidget(status_);
+  v->addStretch();
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Save the calibration"), path_->text(),
+                                                   tr("Calibration (*.json)"));
+    if (!f.isEmpty()) path_->setText(f);
+  });
+  connect(path_, &QLineEdit::textChanged, this, [this](const QString& p) {
+    wizard_.set_output(p.trimmed());
+    emit completeChanged();
+  });
+  connect(&w, &CalibrationWizard::save_failed, status_, &QLabel::setText);
+}
+
+void SavePage::initializePage() {
+  wizard_.set_output(path_->text().trimmed());
+}
+
+bool SavePage::isComplete() const {
+  return !path_->text().trimmed().isEmpty() && wizard_.state().result.has_value();
+}
+
+}  // namespace suiboku::ui

@@ -1,0 +1,72 @@
+#include "ui/calibration_wizard.hpp"
+
+#include "core/base/error.hpp"
+#include "core/io/atomic_file.hpp"
+#include "ui/calibration_pages.hpp"
+
+namespace suiboku::ui {
+
+CalibrationWizard::CalibrationWizard(const std::filesystem::path& base, QWidget* parent)
+    : QWizard(parent) {
+  setWindowTitle(tr("Calibrate the arm"));
+  setObjectName("calibration_wizard");
+  setOption(QWizard::NoBackButtonOnStartPage);
+  state_.base = load_calibration(base);
+  setPage(Connect, new ConnectPage(*this));
+  setPage(Corners, new CornersPage(*this));
+  setPage(Stones, new StonesPage(*this));
+  setPage(Tip, new TipPage(*this));
+  setPage(Sheet, new SheetPage(*this));
+  setPage(Photo, new PhotoPage(*this));
+  setPage(Fit, new FitPage(*this));
+  setPage(Save, new SavePage(*this));
+}
+
+CalibrationWizard::~CalibrationWizard() {
+  stop_painting();
+}
+
+void CalibrationWizard::stop_painting() {
+  if (!sheet_watcher_.isRunning()) return;
+  if (dobot::DobotClient* c = sheet_client_.load()) c->emergency_stop();
+  sheet_watcher_.waitForFinished();
+}
+
+bool CalibrationWizard::with_arm(QLabel* status, const std::function<void()>& what) {
+  if (painting_) {
+    status->setText(tr("The test sheet is being painted: wait until it is done."));
+    return false;
+  }
+  if (!state_.probe) {
+    status->setText(tr("Not connected: go back and connect the arm."));
+    return false;
+  }
+  try {
+    what();
+    return true;
+  } catch (const Error& e) {
+    status->setText(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+void CalibrationWizard::accept() {
+  if (!state_.result || output_.isEmpty()) {
+    emit save_failed(tr("Nothing measured yet: nothing written."));
+    return;
+  }
+  try {
+    write_file_atomically(output_.toStdString(), calibration_to_json(*state_.result));
+  } catch (const Error& e) {
+    emit save_failed(QString::fromStdString(e.what()));
+    return;
+  }
+  QWizard::accept();
+}
+
+void CalibrationWizard::reject() {
+  stop_painting();
+  QWizard::reject();
+}
+
+}  // namespace suiboku::ui
