@@ -221,14 +221,21 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
                 project)
                 .status,
             0);
-  double iou[2] = {0.0, 0.0};
-  WidthFigures widths[2];
-  const suiboku::Calibration calibrations[2] = {
-      c, suiboku::load_calibration(std::string(SUIBOKU_MODELS_DIR) +
-                                   "/../resources/calibration.json")};
-  for (int k = 0; k < 2; ++k) {
+  // Third: the measured calibration without its monotone table (the fitted line only).
+  suiboku::Calibration line_only = c;
+  line_only.monotone_table.clear();
+  const std::string cal_line =
+      dir.write("cal_line.json", suiboku::calibration_to_json(line_only)).string();
+  double iou[3] = {0.0, 0.0, 0.0};
+  WidthFigures widths[3];
+  const suiboku::Calibration calibrations[3] = {
+      c,
+      suiboku::load_calibration(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"),
+      line_only};
+  for (int k = 0; k < 3; ++k) {
     std::string calibration;
     if (k == 0) calibration.append(" --calibration ").append(cal);
+    if (k == 2) calibration.append(" --calibration ").append(cal_line);
     const std::string n(1, static_cast<char>('0' + k));
     const std::string preview = dir.file("preview" + n + ".png").string(),
                       paper = dir.file("paper" + n + ".png").string();
@@ -249,12 +256,12 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
   }
   std::printf(
       "bunny on the hidden arm vs its preview: ink IoU %.3f with the measured calibration, "
-      "%.3f with the default one\n",
-      iou[0], iou[1]);
+      "%.3f with the default one, %.3f with the measured line alone (no monotone table)\n",
+      iou[0], iou[1], iou[2]);
   EXPECT_GE(iou[0], 0.9);
   EXPECT_GT(iou[0], iou[1]);
-  const char* names[2] = {"measured", "default"};
-  for (int k = 0; k < 2; ++k)
+  const char* names[3] = {"measured", "default", "measured line-only"};
+  for (int k = 0; k < 3; ++k)
     std::printf(
         "stroke widths on the paper - preview (per-stroke median along the centreline), %s "
         "calibration: %zu strokes, %zu within 0.5 mm, |error| 90th percentile %.3f mm, worst "
