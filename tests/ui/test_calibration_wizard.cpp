@@ -230,6 +230,17 @@ void CalibrationWizardTest::cancelWritesNothing() {
   QTest::keyClick(pad(w), Qt::Key_PageDown);
   click(w, "corner");
   QVERIFY(child<QLabel>(&w, "corners_report")->text().contains("corner 1 at"));
+  // Two more corners, the third 10 mm higher than the others 10 mm away: refused as the CLI
+  // refuses it (the plane's tilt named), and Next stays disabled.
+  child<QRadioButton>(pad(w), "step_10")->click();
+  QTest::keyClick(pad(w), Qt::Key_Left);
+  click(w, "corner");
+  QTest::keyClick(pad(w), Qt::Key_Up);
+  QTest::keyClick(pad(w), Qt::Key_PageUp);
+  click(w, "corner");
+  const QString refused = child<QLabel>(&w, "corners_report")->text();
+  QVERIFY2(refused.contains("paper corners: the plane through them tilts"), qPrintable(refused));
+  QVERIFY(!next(w)->isEnabled());
   w.button(QWizard::CancelButton)->click();
   QCOMPARE(w.result(), int(QDialog::Rejected));
   for (const auto& f : std::filesystem::recursive_directory_iterator(dir.path()))
