@@ -7,9 +7,11 @@
 #                                              CI runs a bounded run, docs report long ones;
 #                                              FUZZ_MESH_LOADER_RUNS overrides RUNS for the
 #                                              forked loader, the slow one)
-#   targets: mesh_checks mesh_loader project calibration program simplifier
-#   (mesh_checks: the loader's in-process checks, fast; mesh_loader: the whole load through the
-#   forked reader, a few dozen runs a second)
+#   targets: mesh_checks mesh_reader mesh_loader project calibration program simplifier
+#   (mesh_checks: the loader's in-process checks, fast; mesh_reader: assimp itself in-process, in
+#   libFuzzer's fork mode past assimp's own crashes, each crashing input then replayed through the
+#   real loader, which must answer an Error; mesh_loader: the whole load through the forked
+#   reader, a few dozen runs a second)
 #
 # Exits non-zero on any crash, sanitizer report, unexpected exception or failed round trip.
 set -euo pipefail
@@ -17,7 +19,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 runs=${1:-20000}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(mesh_checks mesh_loader project calibration program simplifier)
+[ ${#targets[@]} -gt 0 ] || targets=(mesh_checks mesh_reader mesh_loader project calibration program simplifier)
 out=${FUZZ_BUILD_DIR:-$root/build/fuzz}
 flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all"
 launcher=()
@@ -30,6 +32,7 @@ libs="$out/core/core/libsuiboku_core.a -lassimp -lnlopt -lcrypto $(pkg-config --
 
 declare -A source=(
   [mesh_checks]=tests/core/mesh/fuzz_mesh_file_checks.cpp
+  [mesh_reader]=tests/core/mesh/fuzz_mesh_reader.cpp
   [mesh_loader]=tests/core/mesh/fuzz_mesh_loader.cpp [project]=tests/core/pipeline/fuzz_project.cpp
   [calibration]=tests/core/robot/fuzz_calibration.cpp [program]=tests/core/robot/fuzz_program.cpp
   [simplifier]=tests/core/simplify/fuzz_simplifier.cpp)
@@ -37,22 +40,46 @@ cli=${SUIBOKU_CLI:-$root/build/app/suiboku-cli}
 seeds=$(mktemp -d "${TMPDIR:-/tmp}/suiboku-fuzz-core.XXXXXX")
 trap 'rm -rf "$seeds"' EXIT
 /usr/bin/python3 "$root/tests/corpus/make_seeds.py" "$seeds" "$cli"
-for t in "${targets[@]}"; do
+build_target() {
   # shellcheck disable=SC2086
   clang++ -std=c++20 $flags -fsanitize=fuzzer -I"$root" -isystem /usr/include/eigen3 \
-    -isystem /usr/include/opencv4 "$root/${source[$t]}" $libs -o "$out/fuzz_$t"
+    -isystem /usr/include/opencv4 "$root/${source[$1]}" $libs -o "$out/fuzz_$1"
+}
+
+# mesh_reader: assimp crashes in-process are expected (the product isolates them); each crashing,
+# hanging or exhausting input must still come out of the real, forked loader as an Error.
+replay_reader_findings() {
+  local found=("$out"/fuzz_mesh_reader-*)
+  [ -e "${found[0]}" ] || { echo "fuzz_mesh_reader: no input crashed assimp"; return 0; }
+  echo "fuzz_mesh_reader: ${#found[@]} inputs crashed, hung or exhausted assimp in-process;" \
+    "replaying them through the forked loader"
+  [ -x "$out/fuzz_mesh_loader" ] || build_target mesh_loader
+  ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "$out/fuzz_mesh_loader" \
+    -timeout=20 "${found[@]}" >"$out/fuzz_mesh_reader.replay.log" 2>&1 ||
+    { tail -n 40 "$out/fuzz_mesh_reader.replay.log" >&2; echo "fuzz_mesh_reader: replay FINDING" >&2; exit 1; }
+  echo "fuzz_mesh_reader: the forked loader answered every one with an Error"
+}
+
+rm -f "$out"/fuzz_mesh_reader-*
+for t in "${targets[@]}"; do
+  build_target "$t"
   mkdir -p "$seeds/$t"
-  if [ "$t" = mesh_checks ]; then cp "$seeds/mesh_loader/"* "$seeds/$t/"; fi
+  case $t in mesh_checks | mesh_reader) cp "$seeds/mesh_loader/"* "$seeds/$t/" ;; esac
   target_runs=$runs
   if [ "$t" = mesh_loader ]; then target_runs=${FUZZ_MESH_LOADER_RUNS:-$runs}; fi
   # The JSON parsers' cost grows with the input; short inputs (make_seeds.py writes short seeds
   # with every field) keep them at thousands of runs a second.
   case $t in project | calibration | program) max_len=8192 ;; *) max_len=65536 ;; esac
+  mode=()
+  if [ "$t" = mesh_reader ]; then
+    mode=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
+  fi
   echo "== fuzz_$t: $target_runs runs"
   # -rss_limit_mb: the forked mesh reader and OpenCV count; a leak still shows as a report.
   status=0
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "$out/fuzz_$t" -runs="$target_runs" -seed=1 -max_len=$max_len -timeout=20 -artifact_prefix="$out/fuzz_$t-" \
-    -rss_limit_mb=4096 "$seeds/$t" >"$out/fuzz_$t.log" 2>&1 || status=$?
-  grep -E "^(#[0-9]+ +DONE|Done [0-9]+ runs|==[0-9]+==ERROR|SUMMARY)" "$out/fuzz_$t.log" || true
+    -rss_limit_mb=4096 "${mode[@]}" "$seeds/$t" >"$out/fuzz_$t.log" 2>&1 || status=$?
+  grep -E "^(#[0-9]+ +DONE|Done [0-9]+ runs|==[0-9]+==ERROR|SUMMARY|INFO: fuzzed for|INFO: exiting)" "$out/fuzz_$t.log" || true
   [ "$status" -eq 0 ] || { tail -n 40 "$out/fuzz_$t.log" >&2; echo "fuzz_$t: FINDING" >&2; exit 1; }
+  if [ "$t" = mesh_reader ]; then replay_reader_findings; fi
 done

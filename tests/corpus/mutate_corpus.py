@@ -97,6 +97,8 @@ def main():
     ap.add_argument("--limit", type=float, default=10.0)
     ap.add_argument("--keep", help="keep the failing mutants here")
     ap.add_argument("--jobs", type=int, default=2, help="runs at a time")
+    ap.add_argument("--progress", type=int, default=0, metavar="N",
+                    help="print a progress line to stderr every N runs")
     a = ap.parse_args()
     rng = random.Random(a.seed)
     work = tempfile.mkdtemp(prefix="suiboku-corpus-")
@@ -137,8 +139,15 @@ def main():
                      (path, ["plan", path, "-o", os.path.join(work, "out.json")])]
         counts, bad, slowest = {}, [], (0.0, "")
         start = time.monotonic()
+        verdicts = []
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-            verdicts = list(pool.map(lambda j: run(a.cli, j[1], j[0], a.limit), jobs))
+            for verdict in pool.map(lambda j: run(a.cli, j[1], j[0], a.limit), jobs):
+                verdicts.append(verdict)
+                if a.progress and len(verdicts) % a.progress == 0:
+                    failing = sum(v[0] not in ("ok", "error") for v in verdicts)
+                    print("  %d of %d runs, %.0f s, %d not ok or error" %
+                          (len(verdicts), len(jobs), time.monotonic() - start, failing),
+                          file=sys.stderr, flush=True)
         for (path, args), (verdict, took) in zip(jobs, verdicts):
             kind = verdict.split(":")[0].split(" ")[0]
             key = "%s %s" % (args[0], kind)
