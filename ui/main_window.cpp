@@ -138,7 +138,13 @@ void MainWindow::connect_extract_job() {
   const auto job_over = [this] { busy(false, 100); };
   connect(&job_, &ExtractJob::done, this, [this, job_over](const std::shared_ptr<Extraction>& e) {
     job_over();
-    if (!opening_mesh_.isEmpty()) add_recent(std::exchange(opening_mesh_, QString()));
+    if (!opening_mesh_.isEmpty()) {
+      // Another mesh is another painting: untitled, so Save never writes it over the project
+      // that was open (its edits were asked about in open_path).
+      QFile::remove(autosave_path());
+      doc_.close_painting();
+      add_recent(std::exchange(opening_mesh_, QString()));
+    }
     doc_.set_extraction(std::move(*e));
     statusBar()->showMessage(tr("Extracted %1 polylines, %2 strokes picked")
                                  .arg(doc_.project().polylines.size())
@@ -190,7 +196,10 @@ void MainWindow::show_document_view() {
   if (l.mesh.get() != model_->mesh_ptr()) model_->set_mesh(l.mesh);
   const Project& p = doc_.project();
   if (!p.mesh_path.empty()) mesh_path_ = QString::fromStdString(p.mesh_path.string());
-  if (p.orbit) model_->set_view(*p.orbit, p.pan, p.zoom);
+  if (p.orbit)
+    model_->set_view(*p.orbit, p.pan, p.zoom);
+  else if (!p.strokes.strokes.empty())
+    model_->set_camera(p.camera);  // a fixed camera, e.g. from `suiboku-cli paint --camera`
   use_model_view_ = p.orbit.has_value() || p.strokes.strokes.empty();
 }
 
@@ -215,8 +224,8 @@ void MainWindow::update_title() {
 }
 
 bool MainWindow::open_path(const QString& path, bool quiet) {
-  // A project replaces the painting and its history: unsaved edits are asked about first.
-  if (is_project(path) && !confirm_discard()) return false;
+  // A project or a mesh starts another painting: unsaved edits are asked about first.
+  if (!confirm_discard()) return false;
   return guarded(
       this, tr("Open"),
       [&] {
@@ -229,7 +238,7 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
           canvas_->fit();
           const bool was_running = job_.running();
           opening_mesh_ = path;  // a recent file once it extracted
-          extract();             // one undo step over the painting before (ui/extract_command.hpp)
+          extract();             // the painting before gives way once it succeeded
           if (was_running) opening_mesh_.clear();  // refused: Extract was already running
           return;
         }

@@ -22,10 +22,23 @@ void ModelView::set_mesh(std::shared_ptr<const Mesh> mesh) {
 }
 
 void ModelView::set_view(const OrbitView& view, const Eigen::Vector2d& pan, double zoom) {
+  fixed_.reset();
   view_ = view;
   pan_ = pan;
   zoom_ = zoom;
   render();
+}
+
+void ModelView::set_camera(const Camera& camera) {
+  fixed_ = camera;
+  view_ = orbit_toward(camera, view_.up);
+  pan_ = Eigen::Vector2d::Zero();
+  zoom_ = 1.0;
+  render();
+}
+
+void ModelView::leave_fixed_camera() {
+  fixed_.reset();  // view_ already looks the fixed camera's way
 }
 
 void ModelView::render() {
@@ -39,7 +52,11 @@ void ModelView::render() {
   const int s = std::max(64, std::min(width(), height()));
   ShadingOptions o;
   o.supersample = 1;  // interactive: the extraction renders its own at full quality
-  image_ = to_qimage(render_shaded(*mesh_, view_camera(*mesh_, view_, pan_, zoom_, s, s), o));
+  const Camera camera =
+      fixed_
+          ? scaled_camera(*fixed_, s / static_cast<double>(std::max(fixed_->width, fixed_->height)))
+          : view_camera(*mesh_, view_, pan_, zoom_, s, s);
+  image_ = to_qimage(render_shaded(*mesh_, camera, o));
   render_ms_ = static_cast<double>(t.nsecsElapsed()) / 1e6;
   update();
 }
@@ -63,6 +80,7 @@ void ModelView::mouseMoveEvent(QMouseEvent* e) {
   const QPointF d = e->position() - last_;
   last_ = e->position();
   const Eigen::Vector2d drag(d.x(), d.y());
+  if (e->buttons() & (Qt::LeftButton | Qt::RightButton | Qt::MiddleButton)) leave_fixed_camera();
   if (e->buttons() & Qt::LeftButton) {
     orbit_by_drag(view_, drag);
   } else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
@@ -75,6 +93,7 @@ void ModelView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void ModelView::wheelEvent(QWheelEvent* e) {
+  leave_fixed_camera();
   zoom_ = zoom_by_wheel(zoom_, e->angleDelta().y());
   render();
   emit view_changed();

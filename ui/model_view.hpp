@@ -4,6 +4,8 @@
 // (core/pipeline/view_camera.hpp). The viewpoint it shows is what Extract uses.
 //   view()  the orbit; pan() the image-plane shift (a fraction of the image size); zoom() the
 //           focal length over the framed one
+// A project's fixed camera (set_camera) is shown as it is until the user orbits, pans or zooms;
+// the orbit then starts from the one looking the same way (orbit_toward).
 #pragma once
 
 #include <QWidget>
@@ -23,6 +25,9 @@ class ModelView : public QWidget {
   void set_mesh(std::shared_ptr<const Mesh> mesh);
   void set_view(const OrbitView& view, const Eigen::Vector2d& pan = Eigen::Vector2d::Zero(),
                 double zoom = 1.0);
+  // Shows `camera` (its aspect, scaled to the widget) until the view is moved.
+  void set_camera(const Camera& camera);
+  const std::optional<Camera>& fixed_camera() const { return fixed_; }
   const OrbitView& view() const { return view_; }
   const Eigen::Vector2d& pan() const { return pan_; }
   double zoom() const { return zoom_; }
@@ -43,8 +48,10 @@ class ModelView : public QWidget {
 
  private:
   void render();
+  void leave_fixed_camera();
   std::shared_ptr<const Mesh> mesh_;
   OrbitView view_;
+  std::optional<Camera> fixed_;
   Eigen::Vector2d pan_ = Eigen::Vector2d::Zero();
   double zoom_ = 1.0;
   QImage image_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/base/error.hpp"
 
@@ -21,6 +22,30 @@ ViewChoice resolve_view(const Mesh& mesh, const ViewRequest& r) {
   OrbitView orbit = *r.orbit;
   if (r.guess_up) orbit.up = guess_up_axis(mesh);
   return {view_camera(mesh, orbit, r.pan, r.zoom, r.width, r.height), orbit};
+}
+
+Camera scaled_camera(const Camera& camera, double scale) {
+  Camera c = camera;
+  c.focal_px *= scale;
+  c.principal_px *= scale;
+  c.width = std::max(1, static_cast<int>(std::lround(camera.width * scale)));
+  c.height = std::max(1, static_cast<int>(std::lround(camera.height * scale)));
+  return c;
+}
+
+OrbitView orbit_toward(const Camera& camera, UpAxis up) {
+  // orbit_camera's eye direction: cos(el) sin(az) right + sin(el) up + cos(el) cos(az) front.
+  const Eigen::Vector3d toward_eye = -camera.forward();
+  const Eigen::Vector3d world_up = up_vector(up), front = front_vector(up);
+  const Eigen::Vector3d right = world_up.cross(front);
+  OrbitView v;
+  v.up = up;
+  v.projection = camera.projection;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  v.elevation_deg =
+      std::clamp(std::asin(std::clamp(toward_eye.dot(world_up), -1.0, 1.0)) * kDeg, -89.0, 89.0);
+  v.azimuth_deg = std::atan2(toward_eye.dot(right), toward_eye.dot(front)) * kDeg;
+  return v;
 }
 
 void orbit_by_drag(OrbitView& view, const Eigen::Vector2d& drag_px) {

@@ -39,6 +39,15 @@ Camera view_camera(const Mesh& mesh, const OrbitView& view, const Eigen::Vector2
 // The request's camera around `mesh`. Throws Error when it names neither an orbit nor a camera.
 ViewChoice resolve_view(const Mesh& mesh, const ViewRequest& request);
 
+// A fixed camera shown at another size: the image scaled by `scale` (focal length, principal
+// point and size), so every point projects to `scale` times its pixel in the original.
+Camera scaled_camera(const Camera& camera, double scale);
+// The orbit about `up` that looks along `camera`'s viewing direction at the mesh's centre: the
+// model view starts from it when the user moves a project's fixed camera, so the view turns from
+// where it was instead of jumping to the default orbit. Framed, without pan or zoom; the
+// elevation within ±89° as orbit_by_drag keeps it.
+OrbitView orbit_toward(const Camera& camera, UpAxis up);
+
 // Interaction: a drag of `drag_px` widget pixels turns the orbit (half a degree a pixel; the
 // elevation stays within ±89°), a pan drag moves the image by the same share of a `view_px`-sized
 // view, and a wheel turn of `wheel_delta` eighths of a degree zooms by 1.0015 a step within

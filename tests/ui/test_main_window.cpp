@@ -1,19 +1,27 @@
 // The main window (ui/main_window.hpp): a dropped project opens, save / reopen / export, an
 // autosave recovered after a "crash"; and issue 16's reopening: a saved project comes back with
 // its model shown at the saved orbit, pan and zoom, and Extract reproduces the saved view; a
-// project moved with its mesh reopens; a missing mesh is asked for, a changed one warned about.
+// project moved with its mesh reopens; a missing mesh is asked for, a changed one warned about;
+// a fixed camera is shown until the view moves; another mesh opened is an untitled painting.
+#include <QApplication>
 #include <QComboBox>
 #include <QDropEvent>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <cmath>
 #include <fstream>
+
+#include "core/pipeline/project.hpp"
+#include "core/pipeline/view_camera.hpp"
 
 #include "tests/ui/window_fixture.hpp"
 
@@ -196,6 +204,64 @@ class MainWindowTest : public BunnyWindowTest {
       box->close();
       w.mesh_job()->cancel();
     }
+  }
+
+  void aFixedCameraProjectShowsItsCameraUntilTheViewMoves() {
+    // The bunny's project saved with a fixed camera and no orbit, as `paint --camera` writes it.
+    Project fixed = w_->document().project();
+    OrbitView side;
+    side.azimuth_deg = 60;
+    side.elevation_deg = 20;
+    fixed.camera = view_camera(*w_->document().layers().mesh, side, {0, 0}, 1.0, fixed.camera.width,
+                               fixed.camera.height);
+    fixed.orbit.reset();
+    const QString file = dir_.filePath("fixed.suiboku");
+    save_project(file.toStdString(), fixed);
+    MainWindow w;
+    w.resize(900, 700);
+    QSignalSpy loaded(w.mesh_job(), &MeshJob::loaded);
+    QVERIFY2(w.open_path(file, true), qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(loaded.wait(60000));
+    ModelView* view = w.model_view();
+    QVERIFY(view->fixed_camera().has_value());
+    QVERIFY(view->fixed_camera()->world_to_camera == fixed.camera.world_to_camera);
+    QCOMPARE(view->fixed_camera()->focal_px, fixed.camera.focal_px);
+    // A drag leaves the camera for the orbit looking the same way, turned by the drag only
+    // (half a degree a pixel): not the default orbit.
+    const QPointF at(100, 100);
+    QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &press);
+    const QPointF to(104, 100);
+    QMouseEvent move(QEvent::MouseMove, to, view->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+    QVERIFY(!view->fixed_camera().has_value());
+    QVERIFY2(std::abs(view->view().azimuth_deg - 58.0) < 1e-6,
+             qPrintable(QString::number(view->view().azimuth_deg)));
+    QVERIFY2(std::abs(view->view().elevation_deg - 20.0) < 1e-6,
+             qPrintable(QString::number(view->view().elevation_deg)));
+  }
+
+  void anotherMeshOpenedOverAProjectIsAnUntitledPainting() {
+    const QString file = dir_.filePath("kept.suiboku");
+    QVERIFY(w_->save_to(file));
+    QFile before_file(file);
+    QVERIFY(before_file.open(QIODevice::ReadOnly));
+    const QByteArray before = before_file.readAll();
+    MainWindow w;
+    QVERIFY(w.open_path(file, true));
+    w.mesh_job()->cancel();
+    QVERIFY(extracted(w, [&] { return w.open_path(SUIBOKU_MODELS_DIR "/teapot.ply", true); }));
+    // Save asks for a name: the project that was open is not written over.
+    QVERIFY(w.document().file().empty());
+    QVERIFY2(w.windowTitle().startsWith("untitled"), qPrintable(w.windowTitle()));
+    QCOMPARE(w.document().project().mesh_path.filename().string(), std::string("teapot.ply"));
+    QVERIFY(w.document().modified());
+    QFile after_file(file);
+    QVERIFY(after_file.open(QIODevice::ReadOnly));
+    QVERIFY(after_file.readAll() == before);
+    w.document().undo_stack()->setClean();
   }
 
   void cleanupTestCase() { close(); }

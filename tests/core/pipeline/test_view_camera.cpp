@@ -97,3 +97,40 @@ TEST(ViewInteraction, DragsOrbitAndPanWheelZooms) {
   EXPECT_DOUBLE_EQ(zoom_by_wheel(1.0, 1e6), 8.0);
   EXPECT_DOUBLE_EQ(zoom_by_wheel(1.0, -1e6), 0.25);
 }
+
+TEST(ViewCamera, AScaledCameraProjectsEveryPointToScaleTimesItsPixel) {
+  const Mesh& m = sphere();
+  const Camera a = view_camera(m, sample_view(), Eigen::Vector2d(0.1, -0.05), 1.3, 320, 240);
+  const Camera b = scaled_camera(a, 0.5);
+  EXPECT_EQ(b.width, 160);
+  EXPECT_EQ(b.height, 120);
+  for (Eigen::Index v = 0; v < m.V.rows(); v += 7) {
+    const Eigen::Vector3d p = m.V.row(v).cast<double>().transpose();
+    EXPECT_LT((b.project(p) - 0.5 * a.project(p)).norm(), 1e-9);
+  }
+}
+
+TEST(ViewCamera, TheOrbitTowardAnOrbitCameraIsThatOrbit) {
+  // orbit_camera builds the camera from the angles; orbit_toward reads them back from its
+  // viewing direction alone, for every up axis and both sides of the horizon.
+  const Mesh& m = sphere();
+  for (const UpAxis up : {UpAxis::PosY, UpAxis::PosZ, UpAxis::NegX}) {
+    for (const double az : {-170.0, -30.0, 0.0, 45.0, 120.0}) {
+      for (const double el : {-60.0, 0.0, 35.0}) {
+        OrbitView v;
+        v.up = up;
+        v.azimuth_deg = az;
+        v.elevation_deg = el;
+        const OrbitView back = orbit_toward(view_camera(m, v, {0.2, 0.1}, 2.0, 200, 100), up);
+        EXPECT_NEAR(back.azimuth_deg, az, 1e-6) << up_axis_name(up) << " " << az << " " << el;
+        EXPECT_NEAR(back.elevation_deg, el, 1e-6) << up_axis_name(up) << " " << az << " " << el;
+        EXPECT_EQ(back.up, up);
+      }
+    }
+  }
+  // Straight down the up axis: the elevation stops at 89°, as a drag keeps it.
+  OrbitView top;
+  top.elevation_deg = 90.0;
+  EXPECT_NEAR(orbit_toward(view_camera(m, top, {0, 0}, 1.0, 64, 64), UpAxis::PosY).elevation_deg,
+              89.0, 1e-9);
+}
