@@ -1,5 +1,8 @@
 #include "ui/document.hpp"
 
+#include <unordered_set>
+
+#include "core/pipeline/reselect.hpp"
 #include "core/pipeline/resplit.hpp"
 #include "ui/extract_command.hpp"
 #include "ui/stroke_edit_command.hpp"
@@ -86,6 +89,23 @@ void Document::set_mu(float mu, int drag) {
   Resplit split = resplit(project_, *vectorization_, layers_.mask, mu);
   undo_.push(new SplitCommand(*this, project_.options.vectorize.mu, project_.polylines, split.mu,
                               std::move(split.polylines), std::move(split.edit), drag));
+}
+
+void Document::set_detail(float detail, int drag) {
+  if (project_.strokes.strokes.empty()) return;
+  DetailState before{project_.options.selection.detail, project_.options.pick, {}};
+  for (const Stroke& s : project_.strokes.strokes)
+    if (s.picked) before.picked.push_back(s.id);
+  DetailState after{detail, DefaultPick::Auto, reselect(project_, detail)};
+  undo_.push(new DetailCommand(*this, std::move(before), std::move(after), drag));
+}
+
+void Document::apply_detail(const DetailState& state) {
+  project_.options.selection.detail = state.detail;
+  project_.options.pick = state.pick;
+  const std::unordered_set<std::uint64_t> picked(state.picked.begin(), state.picked.end());
+  for (Stroke& s : project_.strokes.strokes) s.picked = picked.count(s.id) > 0;
+  emit strokes_changed();
 }
 
 void Document::apply_edit(const StrokeEdit& edit, bool forward) {

@@ -18,6 +18,8 @@
 
 namespace suiboku::ui {
 
+struct DetailState;  // ui/stroke_edit_command.hpp
+
 using Layers = ExtractionLayers;
 
 class Document : public QObject {
@@ -59,6 +61,9 @@ class Document : public QObject {
   void push_edit(StrokeEdit edit, int drag = 0);
   // The splitting ratio μ: the polylines split anew and the vectorized strokes replaced.
   void set_mu(float mu, int drag = 0);
+  // The automatic selection's detail (core/pipeline/reselect.hpp): the picks made anew, one undo
+  // step (a drag: one step), the detail stored in the project.
+  void set_detail(float detail, int drag = 0);
   int begin_drag() { return ++drag_; }
 
   // Called by the undo commands only.
@@ -66,6 +71,7 @@ class Document : public QObject {
   void apply_edit(const StrokeEdit& edit, bool forward);
   void apply_split(float mu, const std::vector<Polyline2D>& polylines, const StrokeEdit& edit,
                    bool forward);
+  void apply_detail(const DetailState& state);
 
  signals:
   void strokes_changed();

@@ -55,4 +55,29 @@ bool SplitCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
+DetailCommand::DetailCommand(Document& doc, DetailState before, DetailState after, int drag)
+    : doc_(doc), before_(std::move(before)), after_(std::move(after)), drag_(drag) {
+  name();
+}
+
+void DetailCommand::name() {
+  setText(QString("Detail %1").arg(static_cast<double>(after_.detail)));
+}
+
+void DetailCommand::redo() {
+  doc_.apply_detail(after_);
+}
+
+void DetailCommand::undo() {
+  doc_.apply_detail(before_);
+}
+
+bool DetailCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = dynamic_cast<const DetailCommand*>(other);
+  if (!o || o->drag_ != drag_) return false;
+  after_ = o->after_;
+  name();
+  return true;
+}
+
 }  // namespace suiboku::ui

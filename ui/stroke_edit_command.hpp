@@ -1,13 +1,16 @@
 // One QUndoCommand per kind of edit (Qt's undo-framework example):
 //   StrokeEditCommand  a core StrokeEdit (pick, delete, merge, insert, extend, width, style) —
 //                      exact to apply and revert (core/strokes/stroke_edits.hpp);
-//   SplitCommand       a new splitting ratio μ: the polylines and the vectorized strokes.
+//   SplitCommand       a new splitting ratio μ: the polylines and the vectorized strokes;
+//   DetailCommand      a new detail: the automatic selection's picks (core/pipeline/reselect.hpp).
 // Consecutive commands of one slider drag merge into one step: the merged edit removes what the
 // first removed and inserts what the last inserted, which is exact because each step's removals
 // are the previous step's insertions (checked; otherwise they do not merge).
 #pragma once
 
 #include <QUndoCommand>
+#include <cstdint>
+#include <vector>
 
 #include "core/strokes/stroke_edits.hpp"
 
@@ -43,6 +46,30 @@ class SplitCommand : public QUndoCommand {
   float mu_before_, mu_after_;
   std::vector<Polyline2D> before_, after_;
   StrokeEdit edit_;
+  int drag_;
+};
+
+// What a detail step changes: the project's detail and default pick, and which strokes are picked.
+struct DetailState {
+  float detail = 0.0f;
+  DefaultPick pick = DefaultPick::Auto;
+  std::vector<std::uint64_t> picked;  // ids
+};
+
+// Exact by construction: each side is the whole picked set, so a drag's steps merge into one
+// whatever they changed.
+class DetailCommand : public QUndoCommand {
+ public:
+  DetailCommand(Document& doc, DetailState before, DetailState after, int drag);
+  void redo() override;
+  void undo() override;
+  int id() const override { return drag_ ? 3 : -1; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  void name();
+  Document& doc_;
+  DetailState before_, after_;
   int drag_;
 };
 

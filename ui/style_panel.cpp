@@ -4,15 +4,30 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include "core/strokes/stroke_selection.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/option_slider.hpp"
 
 namespace suiboku::ui {
+namespace {
+
+// A slider's value beside it, wide enough for `widest` so the slider does not move as it changes.
+QLabel* value_label(const char* widest) {
+  auto* label = new QLabel;
+  label->setMinimumWidth(label->fontMetrics().horizontalAdvance(widest));
+  label->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return label;
+}
+
+}  // namespace
 
 StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> selection,
                        QWidget* parent)
     : QWidget(parent), doc_(doc), selection_(std::move(selection)) {
   auto* form = new QFormLayout(this);
+  detail_ = option_slider(kDetailRange);
+  detail_->setObjectName("detail");
+  detail_->setToolTip(tr("Which inner lines the painting draws: 0 the outline only, 1 rich"));
   mu_ = option_slider(kMuRange);
   mu_->setObjectName("mu");
   t_max_ = option_slider(kTMaxRange);
@@ -38,17 +53,20 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   lambda_->setObjectName("lambda");
   t_dip_ = option_slider(kDipTimeRange);
   t_dip_->setObjectName("t_dip");
-  mu_value_ = new QLabel;
+  mu_value_ = value_label("0000.0");
   mu_value_->setObjectName("mu_value");
-  // Wide enough for the largest μ: the slider does not move as the value changes.
-  mu_value_->setMinimumWidth(mu_value_->fontMetrics().horizontalAdvance("0000.0"));
-  mu_value_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   auto* mu_row = new QHBoxLayout;
   mu_row->addWidget(mu_, 1);
   mu_row->addWidget(mu_value_);
+  detail_value_ = value_label("0.00");
+  detail_value_->setObjectName("detail_value");
+  auto* detail_row = new QHBoxLayout;
+  detail_row->addWidget(detail_, 1);
+  detail_row->addWidget(detail_value_);
   mu_label_ = new QLabel;
   t_label_ = new QLabel;
   style_label_ = new QLabel;
+  form->addRow(tr("Detail"), detail_row);
   form->addRow(tr("Splitting ratio μ"), mu_row);
   form->addRow("", mu_label_);
   form->addRow(tr("Max width t_max"), t_max_);
@@ -59,10 +77,15 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   form->addRow(tr("Dip time T_dip"), t_dip_);
   form->addRow("", style_label_);
 
-  for (QSlider* s : {mu_, t_max_, t_min_, lambda_, t_dip_})
+  for (QSlider* s : {detail_, mu_, t_max_, t_min_, lambda_, t_dip_})
     connect(s, &QSlider::sliderPressed, this, [this] { drag_ = doc_.begin_drag(); });
-  for (QSlider* s : {mu_, t_max_, t_min_, lambda_, t_dip_})
+  for (QSlider* s : {detail_, mu_, t_max_, t_min_, lambda_, t_dip_})
     connect(s, &QSlider::sliderReleased, this, [this] { drag_ = 0; });
+  connect(detail_, &QSlider::valueChanged, this, [this](int v) {
+    detail_value_->setText(QString::number(static_cast<double>(kDetailRange.value(v)), 'f', 2));
+    if (refreshing_) return;
+    guarded(this, tr("Detail"), [&] { doc_.set_detail(kDetailRange.value(v), drag_); });
+  });
   connect(mu_, &QSlider::valueChanged, this, [this](int v) {
     mu_value_->setText(QString::number(static_cast<double>(kMuRange.value(v)), 'g', 4));
     if (refreshing_) return;
@@ -116,6 +139,11 @@ void StylePanel::apply_style() {
 
 void StylePanel::refresh() {
   refreshing_ = true;
+  detail_->setEnabled(!doc_.strokes().strokes.empty());
+  if (!detail_->isSliderDown())
+    set_option_value(*detail_, kDetailRange, doc_.project().options.selection.detail);
+  detail_value_->setText(
+      QString::number(static_cast<double>(option_value(*detail_, kDetailRange)), 'f', 2));
   mu_->setEnabled(doc_.can_split());
   set_option_value(*mu_, kMuRange, doc_.project().options.vectorize.mu);
   mu_value_->setText(QString::number(static_cast<double>(option_value(*mu_, kMuRange)), 'g', 4));

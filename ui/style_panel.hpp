@@ -1,6 +1,7 @@
-// The stroke panel: the splitting ratio μ, the maximum and minimum widths t_max and t_min (Eq. 3),
-// and the style of the selected strokes — Noutan gradient / thick / light or Kasure, λ = L_dip /
-// L_brush and T_dip. Every slider's range, default and scaling is core's (kMuRange,
+// The stroke panel: the automatic selection's detail (0 outline only … 1 rich; picks anew,
+// core/pipeline/reselect.hpp), the splitting ratio μ, the maximum and minimum widths t_max and
+// t_min (Eq. 3), and the style of the selected strokes — Noutan gradient / thick / light or Kasure,
+// λ = L_dip / L_brush and T_dip. Every slider's range, default and scaling is core's (kMuRange,
 // kTMaxRange, kTMinRange, kDippedRatioRange, kDipTimeRange; ui/option_slider.hpp). Widths and
 // style act on the selection, or on every picked stroke when nothing is selected. Each slider drag
 // is one undo step; the preview follows while it moves.
@@ -23,6 +24,7 @@ class StylePanel : public QWidget {
  public:
   StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> selection,
              QWidget* parent = nullptr);
+  QSlider* detail_slider() { return detail_; }
   QSlider* mu_slider() { return mu_; }
   QSlider* t_max_slider() { return t_max_; }
   QSlider* t_min_slider() { return t_min_; }
@@ -38,8 +40,8 @@ class StylePanel : public QWidget {
   void apply_style();
   Document& doc_;
   std::function<std::set<std::uint64_t>()> selection_;
-  QSlider *mu_, *t_max_, *t_min_, *lambda_, *t_dip_;
-  QLabel *mu_value_, *mu_label_, *t_label_, *style_label_;
+  QSlider *detail_, *mu_, *t_max_, *t_min_, *lambda_, *t_dip_;
+  QLabel *detail_value_, *mu_value_, *mu_label_, *t_label_, *style_label_;
   QComboBox* ink_;
   int drag_ = 0;
   bool refreshing_ = false;

@@ -19,6 +19,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/base/option_range.hpp"
 #include "core/strokes/side_by_side.hpp"
 #include "core/strokes/strokes.hpp"
 
@@ -38,6 +39,8 @@ struct SelectionOptions {
 };
 
 inline constexpr float kMinDetail = 0.0f, kMaxDetail = 1.0f;
+// The GUI's detail slider: 0 … 1 in steps of 0.05, 0.5 by default (core/base/option_range.hpp).
+inline constexpr OptionRange kDetailRange{kMinDetail, kMaxDetail, 0.5f, 20.0f};
 
 // Mean darkness (0 paper … 1 black) of a CV_8UC1 drawing along the polyline, each point taking
 // the darkest pixel within `radius_px` (the vectorized line may sit a pixel off the drawn one).

@@ -1,7 +1,8 @@
 // The stroke panel (ui/style_panel.hpp): a slider drag is one undo step (μ re-splits, the width
 // re-renders the preview), a real mouse drag on the μ slider too, the ink style restyles the
-// selection in one step.
+// selection in one step; the detail slider picks anew in one step per drag.
 #include <QComboBox>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStyle>
@@ -10,6 +11,8 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include "core/pipeline/project.hpp"
+#include "core/strokes/stroke_selection.hpp"
 #include "tests/ui/window_fixture.hpp"
 
 using namespace suiboku;
@@ -104,12 +107,56 @@ class StylePanelTest : public BunnyWindowTest {
     w_->canvas()->clear_selection();
   }
 
+  void theDetailSliderPicksAnewInOneStepPerDragAndTheProjectKeepsIt() {
+    StylePanel* panel = w_->style_panel();
+    QUndoStack* undo = w_->document().undo_stack();
+    const StrokeSet before = strokes();
+    const float detail_before = w_->document().project().options.selection.detail;
+    const int steps = undo->index();
+    QSlider* detail = panel->detail_slider();
+    QVERIFY(detail->isEnabled());
+    // Detail 0, by a drag through 0.25: one step; exactly the outside strokes are picked.
+    emit detail->sliderPressed();
+    for (int v : {5, 0}) detail->setValue(v);
+    emit detail->sliderReleased();
+    QCOMPARE(undo->index(), steps + 1);
+    QCOMPARE(w_->document().project().options.selection.detail, 0.0f);
+    std::size_t outside = 0;
+    for (const Stroke& s : strokes().strokes) {
+      if (s.origin == StrokeOrigin::Drawn) continue;
+      QCOMPARE(s.picked, s.region == Region::Outside);
+      outside += s.region == Region::Outside;
+    }
+    QVERIFY(outside > 0);
+    // Detail 1, a key press: a step of its own, every stroke picked at 0 still picked, more added.
+    const StrokeSet at_zero = strokes();
+    detail->setValue(20);
+    QCOMPARE(undo->index(), steps + 2);
+    for (std::size_t i = 0; i < at_zero.strokes.size(); ++i)
+      if (at_zero.strokes[i].picked) QVERIFY(strokes().strokes[i].picked);
+    QVERIFY(strokes().num_picked() > at_zero.num_picked());
+    QCOMPARE(detail_value(), QString("1.00"));
+    // Saved, the detail is the project's.
+    const QString file = dir_.filePath("detail.suiboku");
+    QVERIFY(w_->save_to(file));
+    QCOMPARE(load_project(file.toStdString()).project.options.selection.detail, 1.0f);
+    // Undo, twice: the picks and the detail as they were.
+    undo->undo();
+    undo->undo();
+    QVERIFY(strokes() == before);
+    QCOMPARE(w_->document().project().options.selection.detail, detail_before);
+    QCOMPARE(detail->value(), kDetailRange.position(detail_before));
+  }
+
+  QString detail_value() { return w_->style_panel()->findChild<QLabel*>("detail_value")->text(); }
+
   void theSlidersAreBuiltFromCoresOptionTables() {
     StylePanel* panel = w_->style_panel();
     const struct {
       QSlider* slider;
       OptionRange range;
-    } sliders[] = {{panel->mu_slider(), kMuRange},
+    } sliders[] = {{panel->detail_slider(), kDetailRange},
+                   {panel->mu_slider(), kMuRange},
                    {panel->t_max_slider(), kTMaxRange},
                    {panel->t_min_slider(), kTMinRange},
                    {panel->dipped_ratio_slider(), kDippedRatioRange},
@@ -122,6 +169,8 @@ class StylePanelTest : public BunnyWindowTest {
     // tenths of a second).
     Document empty;
     StylePanel fresh(empty, {});
+    QCOMPARE(fresh.detail_slider()->value(), 10);  // 0.5 in twentieths
+    QVERIFY(!fresh.detail_slider()->isEnabled());  // nothing to pick yet
     QCOMPARE(fresh.mu_slider()->value(), 160);
     QCOMPARE(fresh.t_max_slider()->value(), 25);
     QCOMPARE(fresh.t_min_slider()->value(), 4);
