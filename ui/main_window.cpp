@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include "core/base/error.hpp"
 #include "core/ink/ink_painting.hpp"
@@ -23,6 +24,7 @@
 #include "core/io/image_io.hpp"
 #include "core/pipeline/project_painting.hpp"
 #include "ui/failure_report.hpp"
+#include "ui/painting_summary.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -62,7 +64,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   preview_->setObjectName("preview");
   auto* split = new QSplitter;
   split->addWidget(canvas_);
-  split->addWidget(preview_);
+  auto* preview_pane = new QWidget;  // the painting and its statistics under it
+  auto* pane = new QVBoxLayout(preview_pane);
+  pane->setContentsMargins(0, 0, 0, 0);
+  pane->addWidget(preview_, 1);
+  pane->addWidget(new PaintingSummary(doc_));
+  split->addWidget(preview_pane);
   setCentralWidget(split);
 
   panel_ = new StylePanel(doc_, [this] { return canvas_->selection(); });

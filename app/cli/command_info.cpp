@@ -11,16 +11,15 @@
 #include "core/io/file_hash.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/pipeline/project.hpp"
+#include "core/pipeline/project_painting.hpp"
 #include "core/strokes/painter_statistics.hpp"
 
 namespace suiboku::cli {
 namespace {
 
 void print_painter_statistics(const Project& p) {
-  const float mm_per_px =
-      fit_image_to_paper(p.camera.width, p.camera.height, p.painting.paper).scale_mm_per_px;
   const PainterStatisticsOptions o;
-  const PainterStatistics st = painter_statistics(p.strokes, mm_per_px, o);
+  const PainterStatistics st = painting_statistics(p, o);
   std::cout << "  painter     " << st.picked << " picked (" << st.outside << " outside, "
             << st.inside << " inside) on " << p.painting.paper.width_mm << "x"
             << p.painting.paper.height_mm << " mm paper\n"

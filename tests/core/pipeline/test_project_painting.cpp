@@ -31,3 +31,26 @@ TEST(ProjectPainting, ThePickedStrokesOnTheProjectsPaper) {
   EXPECT_EQ(o.dpi, 300.0f);
   EXPECT_EQ(painting_options(p).dpi, PaintingOptions{}.dpi);
 }
+
+TEST(ProjectPainting, TheStatisticsMeasureThePickedStrokesOnThePaintingsPaper) {
+  Project p;
+  p.camera.width = 400;
+  p.camera.height = 200;
+  p.painting.paper = {300.0f, 300.0f, 20.0f};  // 0.65 mm a pixel, as above
+  Polyline2D middle, lower, other;
+  for (int x = 100; x <= 300; x += 5) middle.points.emplace_back(static_cast<float>(x), 100.0f);
+  for (int x = 100; x <= 110; x += 5) lower.points.emplace_back(static_cast<float>(x), 180.0f);
+  other.points = {{10, 10}, {60, 10}};
+  p.strokes = make_strokes({middle, lower, other},
+                           {Region::Outside, Region::Inside, Region::Inside}, DefaultPick::All);
+  p.strokes.strokes[2].picked = false;
+  const PainterStatistics st = painting_statistics(p);
+  EXPECT_EQ(st.picked, 2u);
+  EXPECT_EQ(st.outside, 1u);
+  EXPECT_EQ(st.inside, 1u);
+  // By hand: 200 px and 10 px at 0.65 mm a pixel.
+  EXPECT_NEAR(st.total_mm, 210 * 0.65f, 0.01f);
+  EXPECT_NEAR(st.short_share, 0.5f, 1e-6f);  // the 6.5 mm stroke is under 10 mm
+  EXPECT_EQ(painting_map(p).scale_mm_per_px,
+            fit_image_to_paper(400, 200, p.painting.paper).scale_mm_per_px);
+}
