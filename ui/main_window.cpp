@@ -5,6 +5,8 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -25,6 +27,7 @@
 #include "core/pipeline/project_painting.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/painting_summary.hpp"
+#include "ui/up_axis_box.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -83,7 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   model_->setObjectName("model_view");
   auto* mdock = new QDockWidget(tr("Model"), this);
   mdock->setObjectName("model_dock");
-  mdock->setWidget(model_);
+  mdock->setWidget(model_pane());
   addDockWidget(Qt::LeftDockWidgetArea, mdock);
   connect(&doc_, &Document::layers_changed, this, &MainWindow::show_document_view);
   connect(model_, &ModelView::view_changed, this, [this] {
@@ -153,6 +156,7 @@ void MainWindow::connect_extract_job() {
       add_recent(std::exchange(opening_mesh_, QString()));
     }
     doc_.set_extraction(std::move(*e));
+    if (!up_->choice() && doc_.project().orbit) up_->show_guess(doc_.project().orbit->up);
     statusBar()->showMessage(tr("Extracted %1 polylines, %2 strokes picked")
                                  .arg(doc_.project().polylines.size())
                                  .arg(doc_.strokes().num_picked()),
@@ -258,6 +262,8 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
 void MainWindow::open_project_file(const QString& path) {
   mesh_job_.cancel();
   const MeshCheck check = doc_.open_project(path.toStdString());  // throws before any change
+  // Its axis, as chosen: Extract then re-extracts the saved view.
+  if (doc_.project().orbit) up_->show_axis(doc_.project().orbit->up);
   canvas_->fit();
   find_project_mesh(check);
 }
@@ -299,6 +305,7 @@ void MainWindow::extract() {
   r.view.pan = model_->pan();
   r.view.zoom = model_->zoom();
   r.model_path = default_model_path();
+  r.view.guess_up = !up_->choice().has_value();  // Auto: core's guess, as `paint` makes it
   if (!doc_.file().empty() || !doc_.strokes().strokes.empty()) {
     r.options = doc_.project().options;
     r.painting = doc_.project().painting;
@@ -424,6 +431,30 @@ void MainWindow::close_painting() {
   mesh_path_.clear();
   opening_mesh_.clear();
   model_->set_view({});
+  up_->setCurrentIndex(0);
+}
+
+// The model view with the up-axis choice under it.
+QWidget* MainWindow::model_pane() {
+  up_ = new UpAxisBox;
+  connect(up_, &UpAxisBox::chosen, this, [this](std::optional<UpAxis> up) {
+    if (up) {
+      OrbitView v = model_->view();
+      v.up = *up;
+      model_->set_view(v, model_->pan(), model_->zoom());
+    }
+    use_model_view_ = true;
+    statusBar()->showMessage(tr("New up axis: Extract (Ctrl+E) draws it"), 3000);
+  });
+  auto* pane = new QWidget;
+  auto* layout = new QVBoxLayout(pane);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(model_, 1);
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel(tr("Up")));
+  row->addWidget(up_, 1);
+  layout->addLayout(row);
+  return pane;
 }
 
 // The project's name (or "untitled") with the given suffix, beside the project.

@@ -35,6 +35,7 @@
 #include "ui/robot_panel.hpp"
 #include "ui/stroke_canvas.hpp"
 #include "ui/style_panel.hpp"
+#include "ui/up_axis_box.hpp"
 
 namespace suiboku::ui {
 
@@ -67,6 +68,7 @@ class MainWindow : public QMainWindow {
   StylePanel* style_panel() { return panel_; }
   RobotPanel* robot_panel() { return robot_; }
   ModelView* model_view() { return model_; }
+  UpAxisBox* up_axis_box() { return up_; }
   ExtractJob* extract_job() { return &job_; }
   MeshJob* mesh_job() { return &mesh_job_; }
   QAction* tool_action(Tool t);
@@ -103,6 +105,7 @@ class MainWindow : public QMainWindow {
   void remove_recent(const QString& path);
   void connect_extract_job();
   void connect_mesh_job();
+  QWidget* model_pane();
   void open_project_file(const QString& path);
   void find_project_mesh(MeshCheck check);
   void show_document_view();
@@ -117,6 +120,7 @@ class MainWindow : public QMainWindow {
   StylePanel* panel_;
   RobotPanel* robot_;
   ModelView* model_;
+  UpAxisBox* up_;
   QUndoView* history_;
   ExtractJob job_;
   MeshJob mesh_job_;
