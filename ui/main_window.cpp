@@ -5,6 +5,8 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -15,6 +17,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include "core/base/error.hpp"
 #include "core/ink/ink_painting.hpp"
@@ -23,6 +26,8 @@
 #include "core/io/image_io.hpp"
 #include "core/pipeline/project_painting.hpp"
 #include "ui/failure_report.hpp"
+#include "ui/painting_summary.hpp"
+#include "ui/up_axis_box.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -62,7 +67,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   preview_->setObjectName("preview");
   auto* split = new QSplitter;
   split->addWidget(canvas_);
-  split->addWidget(preview_);
+  auto* preview_pane = new QWidget;  // the painting and its statistics under it
+  auto* pane = new QVBoxLayout(preview_pane);
+  pane->setContentsMargins(0, 0, 0, 0);
+  pane->addWidget(preview_, 1);
+  pane->addWidget(new PaintingSummary(doc_));
+  split->addWidget(preview_pane);
   setCentralWidget(split);
 
   panel_ = new StylePanel(doc_, [this] { return canvas_->selection(); });
@@ -76,7 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   model_->setObjectName("model_view");
   auto* mdock = new QDockWidget(tr("Model"), this);
   mdock->setObjectName("model_dock");
-  mdock->setWidget(model_);
+  mdock->setWidget(model_pane());
   addDockWidget(Qt::LeftDockWidgetArea, mdock);
   connect(&doc_, &Document::layers_changed, this, &MainWindow::show_document_view);
   connect(model_, &ModelView::view_changed, this, [this] {
@@ -138,8 +148,15 @@ void MainWindow::connect_extract_job() {
   const auto job_over = [this] { busy(false, 100); };
   connect(&job_, &ExtractJob::done, this, [this, job_over](const std::shared_ptr<Extraction>& e) {
     job_over();
-    if (!opening_mesh_.isEmpty()) add_recent(std::exchange(opening_mesh_, QString()));
+    if (!opening_mesh_.isEmpty()) {
+      // Another mesh is another painting: untitled, so Save never writes it over the project
+      // that was open (its edits were asked about in open_path).
+      QFile::remove(autosave_path());
+      doc_.close_painting();
+      add_recent(std::exchange(opening_mesh_, QString()));
+    }
     doc_.set_extraction(std::move(*e));
+    if (!up_->choice() && doc_.project().orbit) up_->show_guess(doc_.project().orbit->up);
     statusBar()->showMessage(tr("Extracted %1 polylines, %2 strokes picked")
                                  .arg(doc_.project().polylines.size())
                                  .arg(doc_.strokes().num_picked()),
@@ -190,7 +207,10 @@ void MainWindow::show_document_view() {
   if (l.mesh.get() != model_->mesh_ptr()) model_->set_mesh(l.mesh);
   const Project& p = doc_.project();
   if (!p.mesh_path.empty()) mesh_path_ = QString::fromStdString(p.mesh_path.string());
-  if (p.orbit) model_->set_view(*p.orbit, p.pan, p.zoom);
+  if (p.orbit)
+    model_->set_view(*p.orbit, p.pan, p.zoom);
+  else if (!p.strokes.strokes.empty())
+    model_->set_camera(p.camera);  // a fixed camera, e.g. from `suiboku-cli paint --camera`
   use_model_view_ = p.orbit.has_value() || p.strokes.strokes.empty();
 }
 
@@ -215,8 +235,8 @@ void MainWindow::update_title() {
 }
 
 bool MainWindow::open_path(const QString& path, bool quiet) {
-  // A project replaces the painting and its history: unsaved edits are asked about first.
-  if (is_project(path) && !confirm_discard()) return false;
+  // A project or a mesh starts another painting: unsaved edits are asked about first.
+  if (!confirm_discard()) return false;
   return guarded(
       this, tr("Open"),
       [&] {
@@ -229,7 +249,7 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
           canvas_->fit();
           const bool was_running = job_.running();
           opening_mesh_ = path;  // a recent file once it extracted
-          extract();             // one undo step over the painting before (ui/extract_command.hpp)
+          extract();             // the painting before gives way once it succeeded
           if (was_running) opening_mesh_.clear();  // refused: Extract was already running
           return;
         }
@@ -242,6 +262,8 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
 void MainWindow::open_project_file(const QString& path) {
   mesh_job_.cancel();
   const MeshCheck check = doc_.open_project(path.toStdString());  // throws before any change
+  // Its axis, as chosen: Extract then re-extracts the saved view.
+  if (doc_.project().orbit) up_->show_axis(doc_.project().orbit->up);
   canvas_->fit();
   find_project_mesh(check);
 }
@@ -283,6 +305,7 @@ void MainWindow::extract() {
   r.view.pan = model_->pan();
   r.view.zoom = model_->zoom();
   r.model_path = default_model_path();
+  r.view.guess_up = !up_->choice().has_value();  // Auto: core's guess, as `paint` makes it
   if (!doc_.file().empty() || !doc_.strokes().strokes.empty()) {
     r.options = doc_.project().options;
     r.painting = doc_.project().painting;
@@ -408,6 +431,30 @@ void MainWindow::close_painting() {
   mesh_path_.clear();
   opening_mesh_.clear();
   model_->set_view({});
+  up_->setCurrentIndex(0);
+}
+
+// The model view with the up-axis choice under it.
+QWidget* MainWindow::model_pane() {
+  up_ = new UpAxisBox;
+  connect(up_, &UpAxisBox::chosen, this, [this](std::optional<UpAxis> up) {
+    if (up) {
+      OrbitView v = model_->view();
+      v.up = *up;
+      model_->set_view(v, model_->pan(), model_->zoom());
+    }
+    use_model_view_ = true;
+    statusBar()->showMessage(tr("New up axis: Extract (Ctrl+E) draws it"), 3000);
+  });
+  auto* pane = new QWidget;
+  auto* layout = new QVBoxLayout(pane);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(model_, 1);
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel(tr("Up")));
+  row->addWidget(up_, 1);
+  layout->addLayout(row);
+  return pane;
 }
 
 // The project's name (or "untitled") with the given suffix, beside the project.
