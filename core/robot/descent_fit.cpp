@@ -27,7 +27,13 @@ double interpolate_descent(const std::vector<DescentSample>& t, double width_mm)
 }
 
 double DescentCurve::descent_for(double width_mm) const {
-  return table.empty() ? line.descent_for(width_mm) : interpolate_descent(table, width_mm);
+  if (table.empty()) return line.descent_for(width_mm);
+  // Thinner than the sheet's thinnest stroke: on along the fitted line's slope from the table's
+  // first entry, not stuck at its descent (which paints every thinner taper that wide). Wider
+  // than the widest: the brush is saturated, the last entry.
+  if (width_mm < table.front().width_mm && line.w > 0.0)
+    return table.front().descent_mm + line.w * (width_mm - table.front().width_mm);
+  return interpolate_descent(table, width_mm);
 }
 
 std::vector<DescentSample> collapse_plateaus(const std::vector<DescentSample>& m) {

@@ -19,8 +19,9 @@ struct DescentFit {
 };
 
 // The planner's width → descent: piecewise-linear through a monotone table (descents and widths
-// both increasing; a wanted width outside the table is clamped to its ends) when there is one,
-// the fitted line otherwise.
+// both increasing) when there is one, the fitted line otherwise. Below the table's narrowest
+// width the descent goes on down along the line's slope from the first entry (the planner clamps
+// it at 0, the tip touching); above its widest it stays at the last entry (a saturated brush).
 struct DescentCurve {
   DescentFit line;
   std::vector<DescentSample> table;  // empty: the line

@@ -46,6 +46,10 @@ TEST(DescentFit, TheTableIsInterpolatedPiecewiseLinearlyAndClampedToItsEnds) {
   const DescentFit line{1.5, -1.0, 1.0};
   EXPECT_DOUBLE_EQ((DescentCurve{line, {}}).descent_for(6.5), 1.5 * 6.5 - 1.0);
   EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(6.5), 12.0);
+  // Thinner than the table's first width: on down along the line's slope from the first entry
+  // (2 mm at 1 mm wide; 0.6 mm thinner is 1.5 · 0.6 mm shallower); wider: saturated.
+  EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(0.4), 2.0 - 1.5 * 0.6);
+  EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(30.0), 14.0);
 }
 
 TEST(DescentFit, PlateausOfAMonotoneTableBecomeOneEntryAtTheirMeanDescent) {
