@@ -237,27 +237,50 @@ StrokeEdit edit_delete(const StrokeSet& set, const std::vector<std::uint64_t>& i
   return e;
 }
 
-StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a_id, std::uint64_t b_id) {
+namespace {
+
+// a's and b's points oriented so that a's tail meets b's head at their nearest ends.
+std::pair<std::vector<Eigen::Vector2f>, std::vector<Eigen::Vector2f>> merge_oriented(
+    const StrokeSet& set, std::uint64_t a_id, std::uint64_t b_id) {
   if (a_id == b_id) throw Error("Merge: a stroke cannot be merged with itself");
   const Stroke& a = stroke_or_throw(set, a_id);
   const Stroke& b = stroke_or_throw(set, b_id);
   if (a.shape.closed || b.shape.closed) throw Error("Merge: closed strokes have no ends to join");
-  // The nearest pair of ends decides the orientation: a's tail meets b's head.
   std::vector<Eigen::Vector2f> pa = a.shape.points, pb = b.shape.points;
   const float d[4] = {(pa.back() - pb.front()).norm(), (pa.back() - pb.back()).norm(),
                       (pa.front() - pb.front()).norm(), (pa.front() - pb.back()).norm()};
   const int best = static_cast<int>(std::min_element(d, d + 4) - d);
   if (best == 1 || best == 3) std::reverse(pb.begin(), pb.end());
   if (best == 2 || best == 3) std::reverse(pa.begin(), pa.end());
+  return {std::move(pa), std::move(pb)};
+}
+
+}  // namespace
+
+std::pair<Eigen::Vector2f, Eigen::Vector2f> merge_ends(const StrokeSet& set, std::uint64_t a,
+                                                       std::uint64_t b) {
+  const auto [pa, pb] = merge_oriented(set, a, b);
+  return {pa.back(), pb.front()};
+}
+
+StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a_id, std::uint64_t b_id,
+                      const std::vector<Eigen::Vector2f>& path) {
+  auto [pa, pb] = merge_oriented(set, a_id, b_id);
+  const Stroke& a = *set.find(a_id);
+  const Stroke& b = *set.find(b_id);
   Stroke merged = a;
   merged.id = set.next_id;
   merged.shape.points = pa;
-  if ((pa.back() - pb.front()).norm() > 0.0f) {
-    bridge(merged.shape.points, pa.back(), pb.front());
-    merged.shape.points.insert(merged.shape.points.end(), pb.begin(), pb.end());
-  } else {
-    merged.shape.points.insert(merged.shape.points.end(), pb.begin() + 1, pb.end());
+  // The bridge's corners: a's end, the path's inner points, b's start; straight between them.
+  std::vector<Eigen::Vector2f> corners{pa.back()};
+  if (path.size() > 2) corners.insert(corners.end(), path.begin() + 1, path.end() - 1);
+  corners.push_back(pb.front());
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    bridge(merged.shape.points, corners[k - 1], corners[k]);
+    if (k + 1 < corners.size()) merged.shape.points.push_back(corners[k]);
   }
+  const bool joined = (pa.back() - pb.front()).norm() == 0.0f && corners.size() == 2;
+  merged.shape.points.insert(merged.shape.points.end(), pb.begin() + (joined ? 1 : 0), pb.end());
   merged.picked = a.picked || b.picked;
   merged.region =
       a.region == Region::Outside && b.region == Region::Outside ? Region::Outside : Region::Inside;

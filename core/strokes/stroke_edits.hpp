@@ -54,10 +54,16 @@ StrokeEdit edit_pick_at(const StrokeSet& set, const Eigen::Vector2f& point, floa
                         bool picked = true);
 StrokeEdit edit_delete(const StrokeSet& set, const std::vector<std::uint64_t>& ids);
 // Merge two open strokes at their nearest end points (reversing one as needed), bridging the gap
-// with points at most a pixel apart. The result has a new id and sits where the first one was;
-// it is picked if either was, outside if both were, keeps the first one's thickness and style,
-// and is drawn (kept by Split) if either was drawn.
-StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a, std::uint64_t b);
+// with points at most a pixel apart: straight, or along `path` (from a's joining end to b's, as
+// merge_ends() gives them: core/strokes/ink_bridge.hpp finds one along the drawing's ink). The
+// result has a new id and sits where the first one was; it is picked if either was, outside if
+// both were, keeps the first one's thickness and style, and is drawn (kept by Split) if either
+// was drawn.
+StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a, std::uint64_t b,
+                      const std::vector<Eigen::Vector2f>& path = {});
+// The two ends Merge joins: the nearest pair of ends, a's first. Throws Error like edit_merge.
+std::pair<Eigen::Vector2f, Eigen::Vector2f> merge_ends(const StrokeSet& set, std::uint64_t a,
+                                                       std::uint64_t b);
 // Insert a new, picked, inside, drawn stroke (at least two finite points).
 StrokeEdit edit_insert(const StrokeSet& set, const Polyline2D& shape,
                        const Thickness& thickness = {}, const StrokeStyle& style = {});
