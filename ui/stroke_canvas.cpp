@@ -1,12 +1,15 @@
 #include "ui/stroke_canvas.hpp"
 
 #include <QKeyEvent>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPushButton>
 #include <QWheelEvent>
 #include <algorithm>
 
+#include "core/strokes/ink_bridge.hpp"
 #include "core/strokes/stroke_picking.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/image_convert.hpp"
@@ -154,8 +157,9 @@ void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
           first_ = id;
           emit message(tr("Merge: now click the stroke to join to it"));
         } else if (*first_ != *id) {
-          doc_.push_edit(edit_merge(doc_.strokes(), *first_, *id));
+          const std::uint64_t a = *first_;
           first_.reset();
+          merge(a, *id, e->modifiers() & Qt::ShiftModifier);
         }
         break;
       case Tool::Insert:
@@ -180,6 +184,44 @@ void StrokeCanvas::mousePressEvent(QMouseEvent* e) {
   });
   if (!done) first_.reset();
   update();
+}
+
+const cv::Mat& StrokeCanvas::ink() const {
+  const Layers& ls = doc_.layers();
+  return ls.simplified.empty() ? ls.rough : ls.simplified;
+}
+
+void StrokeCanvas::merge(std::uint64_t a, std::uint64_t b, bool straight) {
+  std::vector<Eigen::Vector2f> path;
+  if (!straight) {
+    const auto [from, to] = merge_ends(doc_.strokes(), a, b);
+    const cv::Mat& drawing = ink();
+    std::optional<std::vector<Eigen::Vector2f>> found;
+    if (!drawing.empty()) found = ink_bridge(drawing, from, to);
+    if (found) {
+      path = std::move(*found);
+    } else if (!ask_straight_bridge()) {
+      emit message(tr("Merge cancelled: no ink joins the two strokes"));
+      return;
+    }
+  }
+  doc_.push_edit(edit_merge(doc_.strokes(), a, b, path));
+}
+
+bool StrokeCanvas::ask_straight_bridge() {
+  QMessageBox box(QMessageBox::Question, tr("Merge"),
+                  tr("No line of the drawing joins these two strokes: the bridge would cross "
+                     "blank paper."),
+                  QMessageBox::Cancel, this);
+  box.setObjectName("straight_bridge");
+  box.setInformativeText(
+      tr("Join them with a straight bridge? (Shift+click merges straight "
+         "without asking.)"));
+  QPushButton* straight = box.addButton(tr("Straight bridge"), QMessageBox::AcceptRole);
+  straight->setObjectName("straight_bridge_button");
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  return box.clickedButton() == straight;
 }
 
 void StrokeCanvas::mouseMoveEvent(QMouseEvent* e) {

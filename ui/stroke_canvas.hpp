@@ -4,6 +4,9 @@
 // (core/strokes/stroke_edits.hpp) through the Document:
 //   Select  click a stroke (Shift: add / remove)      Pick    click: pick / unpick
 //   Delete  click a stroke                            Merge   click two strokes
+// Merge bridges the gap along the drawing's ink (core/strokes/ink_bridge.hpp, on the simplified
+// drawing, else the rough one); where no ink joins them it asks for a straight bridge or
+// cancels; Shift+click on the second stroke merges straight without asking.
 //   Insert  click points (snapped to the model's lines within 6 px), Enter or double-click ends
 //   Extend  click a stroke near the end to grow, then points; Enter or double-click ends
 // Wheel zooms about the cursor, the middle button pans. Image pixels are the project camera's.
@@ -61,6 +64,10 @@ class StrokeCanvas : public QWidget {
   std::optional<std::uint64_t> hit(const QPointF& widget) const;
   Eigen::Vector2f snapped(const Eigen::Vector2f& image_px) const;
   void finish_points();
+  // Merge a into b: along the ink, or straight (asked when no ink joins them).
+  void merge(std::uint64_t a, std::uint64_t b, bool straight);
+  bool ask_straight_bridge();
+  const cv::Mat& ink() const;
   void reset_gesture();
   QSizeF image_size() const;
   double scale() const;

@@ -86,6 +86,8 @@ std::optional<std::vector<Eigen::Vector2f>> ink_bridge(const cv::Mat& ink,
                                                        const InkBridgeOptions& options) {
   const Grid g = make_grid(ink, options);
   if (!from.allFinite() || !to.allFinite()) return std::nullopt;
+  // A gap no wider than the reach needs no support: its straight bridge stays that close to ink.
+  if ((to - from).norm() <= options.reach_px) return std::vector<Eigen::Vector2f>{from, to};
   const int fx = static_cast<int>(std::lround(from.x())),
             fy = static_cast<int>(std::lround(from.y()));
   const int tx = static_cast<int>(std::lround(to.x())), ty = static_cast<int>(std::lround(to.y()));

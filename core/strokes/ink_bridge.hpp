@@ -4,8 +4,8 @@
 // pixels that are ink or within `reach_px` of ink; a step off the ink itself costs
 // `off_ink_cost` times its length, so the path keeps to the line where it can. No path (the
 // bridge would cross blank paper, an end lies off the ink, or the path is longer than
-// `max_length_px`) gives nothing: the editor then asks for a straight bridge
-// (ui/stroke_canvas.hpp).
+// `max_length_px`) gives nothing; a gap no wider than `reach_px` is bridged straight: the editor
+// then asks for a straight bridge (ui/stroke_canvas.hpp).
 #pragma once
 
 #include <Eigen/Core>

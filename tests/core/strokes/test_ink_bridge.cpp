@@ -69,6 +69,10 @@ TEST(InkBridge, AnEndOffTheInkOrALimitGivesNothing) {
   InkBridgeOptions limited;
   limited.max_length_px = 150.0f;
   EXPECT_FALSE(ink_bridge(ink, {40, 100}, {160, 100}, limited).has_value());
+  // A gap within reach is bridged straight, even on paper.
+  cv::Mat paper(20, 20, CV_8UC1, cv::Scalar(255));
+  EXPECT_EQ(ink_bridge(paper, {5, 5}, {6.5f, 5}).value().size(), 2u);
+  EXPECT_FALSE(ink_bridge(paper, {5, 5}, {9, 5}).has_value());
   EXPECT_THROW(ink_bridge(cv::Mat(), {0, 0}, {1, 1}), Error);
   EXPECT_THROW(ink_bridge(cv::Mat(10, 10, CV_32FC1), {0, 0}, {1, 1}), Error);
 }
