@@ -2,6 +2,7 @@
 #   bin/                              suiboku, suiboku-cli, dobot-sim
 #   share/suiboku/models/             the shipped meshes and the simplifier (core/io/data_files)
 #   share/suiboku/resources/          the default calibration
+#   share/suiboku/icons/              the tool bar's fallback icons (also compiled in)
 #   share/doc/suiboku/                README and docs/
 #   share/applications/               suiboku.desktop
 #   share/icons/hicolor/scalable/apps suiboku.svg
@@ -13,6 +14,8 @@ install(FILES
   DESTINATION ${SUIBOKU_INSTALL_DATADIR}/models)
 install(FILES resources/calibration.json resources/README.md
   DESTINATION ${SUIBOKU_INSTALL_DATADIR}/resources)
+install(DIRECTORY resources/icons/ DESTINATION ${SUIBOKU_INSTALL_DATADIR}/icons
+  FILES_MATCHING PATTERN "*.svg")
 install(FILES README.md DESTINATION ${SUIBOKU_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${SUIBOKU_INSTALL_DOCDIR}/docs)
 install(FILES resources/desktop/suiboku.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
@@ -37,6 +40,8 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The tool bar's SVG icons are drawn by Qt's SVG plugins, which no executable links.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils, hicolor-icon-theme")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR DEB)

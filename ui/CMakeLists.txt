@@ -9,3 +9,8 @@ target_compile_definitions(suiboku_ui PUBLIC
   SUIBOKU_DOBOT_SIM_PATH="$<TARGET_FILE:dobot-sim>")
 add_dependencies(suiboku_ui dobot-sim)
 target_compile_options(suiboku_ui PRIVATE ${SUIBOKU_WARNINGS})
+# The tool bar's fallback icons (resources/icons), compiled in as :/icons/NAME.svg.
+file(GLOB SUIBOKU_ICONS CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/resources/icons/*.svg)
+qt_add_resources(suiboku_ui "suiboku_icons" PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${SUIBOKU_ICONS})

@@ -10,6 +10,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QIcon>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -44,6 +45,12 @@ QString plain_text(const QAction* a) {
   t.remove('&');
   if (t.endsWith(QChar(0x2026))) t.chop(1);
   return t;
+}
+
+// The desktop theme's icon `theme` (a freedesktop name), else the bundled :/icons/NAME.svg
+// (resources/icons).
+QIcon themed_icon(const char* theme, const QString& name) {
+  return QIcon::fromTheme(QString::fromLatin1(theme), QIcon(":/icons/" + name + ".svg"));
 }
 
 }  // namespace
@@ -84,7 +91,10 @@ void MainWindow::build_actions() {
       edit->addAction(tr("&Delete selected strokes"), this, &MainWindow::delete_selection);
   del->setObjectName("delete_selection");
   del->setShortcuts(keys(QKeySequence::Delete));
+  undo->setIcon(themed_icon("edit-undo", "undo"));
+  redo->setIcon(themed_icon("edit-redo", "redo"));
   QAction* extract_action = edit->addAction(tr("E&xtract"), this, &MainWindow::extract);
+  extract_action->setIcon(themed_icon("system-run", "extract"));
   extract_action->setObjectName("extract");
   extract_action->setShortcut(QKeySequence("Ctrl+E"));
   build_tool_bar({undo, redo, extract_action});
@@ -141,20 +151,25 @@ void MainWindow::build_tool_bar(const QList<QAction*>& edit_actions) {
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setObjectName("tools");
   tools_ = new QActionGroup(this);
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);  // fixed texts: the bar stays put
   const struct {
     Tool tool;
     const char* name;
     const char* key;
-  } tools[] = {
-      {Tool::Select, QT_TR_NOOP("Select"), "S"}, {Tool::Pick, QT_TR_NOOP("Pick"), "P"},
-      {Tool::Delete, QT_TR_NOOP("Delete"), "D"}, {Tool::Merge, QT_TR_NOOP("Merge"), "M"},
-      {Tool::Insert, QT_TR_NOOP("Insert"), "I"}, {Tool::Extend, QT_TR_NOOP("Extend"), "E"}};
+    const char* theme;  // the freedesktop icon, else resources/icons/<name in lower case>.svg
+  } tools[] = {{Tool::Select, QT_TR_NOOP("Select"), "S", "edit-select"},
+               {Tool::Pick, QT_TR_NOOP("Pick"), "P", "checkbox"},
+               {Tool::Delete, QT_TR_NOOP("Delete"), "D", "edit-delete"},
+               {Tool::Merge, QT_TR_NOOP("Merge"), "M", "merge"},
+               {Tool::Insert, QT_TR_NOOP("Insert"), "I", "draw-freehand"},
+               {Tool::Extend, QT_TR_NOOP("Extend"), "E", "draw-path"}};
   QMenu* tool_menu = menuBar()->addMenu(tr("&Tools"));
   for (const auto& t : tools) {
     QAction* a = tools_->addAction(tr(t.name));
     a->setCheckable(true);
     a->setShortcut(QKeySequence(t.key));
     a->setData(static_cast<int>(t.tool));
+    a->setIcon(themed_icon(t.theme, QString::fromLatin1(t.name).toLower()));
     a->setObjectName(QString("tool_") + t.name);
     connect(a, &QAction::triggered, this, [this, tool = t.tool] { canvas_->set_tool(tool); });
     bar->addAction(a);

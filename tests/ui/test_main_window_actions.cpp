@@ -5,9 +5,10 @@
 // recent files are only files that opened; nothing moves under the mouse: the tool bar's buttons
 // across an edit, the robot panel's across a Plan; the window fits 1000 × 640 and fills
 // 2560 × 1440; the μ value beside its slider; readable ink style names; a status message when
-// Ctrl+E has nothing to extract.
+// Ctrl+E has nothing to extract; every tool bar action has an icon.
 #include <QComboBox>
 #include <QDockWidget>
+#include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
@@ -95,6 +96,33 @@ class MainWindowActionsTest : public BunnyWindowTest {
                  qPrintable(k.toString() + ": " + seen[k] + " and " + a->objectName()));
         seen[k] = a->objectName();
       }
+  }
+
+  // Every tool bar action has an icon that draws (the theme's, else the bundled SVG), with its
+  // fixed text beside it.
+  void everyToolBarActionHasAnIcon() {
+    const QList<QToolBar*> bars = w_->findChildren<QToolBar*>();
+    QVERIFY(!bars.isEmpty());
+    int actions = 0;
+    for (QToolBar* bar : bars) {
+      QCOMPARE(bar->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
+      for (QAction* a : bar->actions()) {
+        if (a->isSeparator() || !qobject_cast<QToolButton*>(bar->widgetForAction(a))) continue;
+        ++actions;
+        QVERIFY2(!a->icon().isNull(), qPrintable(a->objectName()));
+        const QImage drawn = a->icon().pixmap(24, 24).toImage();
+        QVERIFY2(!drawn.isNull(), qPrintable(a->objectName()));
+        bool ink = false;
+        for (int y = 0; y < drawn.height() && !ink; ++y)
+          for (int x = 0; x < drawn.width() && !ink; ++x) ink = qAlpha(drawn.pixel(x, y)) > 0;
+        QVERIFY2(ink, qPrintable(a->objectName() + ": its icon draws nothing"));
+      }
+    }
+    QCOMPARE(actions, 9);  // six tools, Undo, Redo, Extract
+    // The bundled fallbacks exist for every one, whatever the theme.
+    for (const char* name :
+         {"select", "pick", "delete", "merge", "insert", "extend", "undo", "redo", "extract"})
+      QVERIFY2(!QIcon(QString(":/icons/%1.svg").arg(name)).pixmap(24, 24).isNull(), name);
   }
 
   void undoRedoKeepTheirTextAndTheToolBarDoesNotMove() {
