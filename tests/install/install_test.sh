@@ -16,7 +16,7 @@ cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
 mv "$tmp/prefix" "$tmp/moved"
 p=$tmp/moved
 for f in bin/suiboku bin/suiboku-cli bin/dobot-sim share/suiboku/models/bunny.ply \
-  share/suiboku/models/simplifier.onnx share/suiboku/resources/calibration.json \
+  share/suiboku/models/simplifier.onnx share/suiboku/resources/calibration.json share/suiboku/icons/merge.svg \
   share/applications/suiboku.desktop share/icons/hicolor/scalable/apps/suiboku.svg \
   share/mime/packages/suiboku.xml share/doc/suiboku/README.md share/doc/suiboku/docs/user-guide.md; do
   [[ -e $p/$f ]] || fail "missing $f"
