@@ -8,6 +8,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -118,6 +119,25 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
   update_title();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  const QSize before = e->oldSize(), after = e->size();
+  if (!isVisible() || before.width() <= 0 || before.height() <= 0 || before == after) return;
+  // The layout has already given the window's new room to the centre: scale each dock back to
+  // its share (its width across the window, its height down it).
+  QList<QDockWidget*> docks;
+  QList<int> widths, heights;
+  for (QDockWidget* d : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) {
+    if (!d->isVisible() || d->isFloating()) continue;
+    docks.append(d);
+    widths.append(d->width() * after.width() / before.width());
+    heights.append(d->height() * after.height() / before.height());
+  }
+  if (docks.isEmpty()) return;
+  resizeDocks(docks, widths, Qt::Horizontal);
+  resizeDocks(docks, heights, Qt::Vertical);
 }
 
 // The progress bar, its Cancel button and what the window does when Extract ends.

@@ -263,6 +263,59 @@ class MainWindowActionsTest : public BunnyWindowTest {
     w_->resize(1500, 900);
   }
 
+  // Issue 18: from 1500 × 900 to 2560 × 1440 every dock keeps its share of the window (its width
+  // and height scale with it), and the canvases fill their panes keeping the image's aspect.
+  void docksAndCanvasesGrowWithTheWindow() {
+    action(w_.get(), "reset_layout")->trigger();
+    w_->resize(1500, 900);
+    QTest::qWait(50);
+    QMap<QString, QSize> before;
+    for (QDockWidget* d : w_->findChildren<QDockWidget*>())
+      if (d->isVisible()) before[d->objectName()] = d->size();
+    QCOMPARE(before.size(), 4);
+    w_->resize(2560, 1440);
+    QTest::qWait(50);
+    const double kx = 2560.0 / 1500.0, ky = 1440.0 / 900.0;
+    for (QDockWidget* d : w_->findChildren<QDockWidget*>()) {
+      const QSize b = before[d->objectName()];
+      const QString why = QString("%1: %2 x %3 -> %4 x %5")
+                              .arg(d->objectName())
+                              .arg(b.width())
+                              .arg(b.height())
+                              .arg(d->width())
+                              .arg(d->height());
+      QVERIFY2(std::abs(d->width() / (b.width() * kx) - 1.0) < 0.15, qPrintable(why));
+      QVERIFY2(std::abs(d->height() / (b.height() * ky) - 1.0) < 0.15, qPrintable(why));
+    }
+    // The canvas and the preview share the centre, and each draws its image as large as its
+    // pane allows with the image's aspect (touching two opposite sides, centred).
+    const QWidget* centre = w_->centralWidget();
+    QVERIFY(w_->canvas()->height() >= centre->height() - 4);
+    QVERIFY(w_->canvas()->width() + w_->preview()->width() >= centre->width() - 12);
+    const Camera& c = w_->document().project().camera;
+    const QPointF tl = w_->canvas()->to_widget({0, 0});
+    const QPointF br =
+        w_->canvas()->to_widget({static_cast<float>(c.width), static_cast<float>(c.height)});
+    QVERIFY(std::abs((br.x() - tl.x()) / (br.y() - tl.y()) - double(c.width) / c.height) < 0.01);
+    const bool fills_width = std::abs(br.x() - tl.x() - w_->canvas()->width()) < 1.0;
+    const bool fills_height = std::abs(br.y() - tl.y() - w_->canvas()->height()) < 1.0;
+    QVERIFY(fills_width || fills_height);
+    // The preview: the painting's bounding box on its grey background.
+    const QImage shown = w_->preview()->grab().toImage();
+    const QRgb background = shown.pixel(0, 0);
+    QRect painted;
+    for (int y = 0; y < shown.height(); ++y)
+      for (int x = 0; x < shown.width(); ++x)
+        if (shown.pixel(x, y) != background) painted |= QRect(x, y, 1, 1);
+    const QSize image = w_->preview()->image().size();
+    QVERIFY(!image.isEmpty());
+    QVERIFY2(std::abs(double(painted.width()) / painted.height() -
+                      double(image.width()) / image.height()) < 0.02,
+             qPrintable(QString("%1 x %2").arg(painted.width()).arg(painted.height())));
+    QVERIFY(painted.width() >= shown.width() - 2 || painted.height() >= shown.height() - 2);
+    w_->resize(1500, 900);
+  }
+
   void recentFilesAreFilesThatOpened() {
     const QStringList recent = w_->recent_files();
     QVERIFY2(!recent.isEmpty() && recent.front().endsWith("bunny.ply"),
