@@ -16,6 +16,7 @@
 #include "core/pipeline/project_program.hpp"
 #include "dobot/transport.hpp"
 #include "ui/failure_report.hpp"
+#include "ui/path_field.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -50,7 +51,7 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   port_row->addWidget(ports_, 1);
   port_row->addWidget(refresh);
   form->addRow(tr("Port"), port_row);
-  calibration_ = new QLineEdit(QString::fromStdString(default_calibration_path()));
+  calibration_ = new PathField(QString::fromStdString(default_calibration_path()));
   calibration_->setObjectName("calibration");
   auto* browse = new QPushButton("…");
   auto* cal_row = new QHBoxLayout;
