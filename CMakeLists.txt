@@ -23,7 +23,7 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn ximgproc)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
 
 # Install layout (GNUInstallDirs): executables in bin/, the shipped data (models/, resources/) in
 # share/suiboku/, found relative to the executable (core/io/data_files.hpp).

@@ -14,3 +14,9 @@ file(GLOB SUIBOKU_ICONS CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/resources/icons/*.svg)
 qt_add_resources(suiboku_ui "suiboku_icons" PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${SUIBOKU_ICONS})
+# The translations (translations/suiboku_LANG.ts, refreshed by scripts/update_translations.sh),
+# compiled by lrelease at build time into :/i18n/suiboku_LANG.qm (ui/translation.hpp loads them).
+file(GLOB SUIBOKU_TS_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/suiboku_*.ts)
+qt_add_lrelease(suiboku_ui TS_FILES ${SUIBOKU_TS_FILES} QM_FILES_OUTPUT_VARIABLE SUIBOKU_QM_FILES)
+qt_add_resources(suiboku_ui "suiboku_translations" PREFIX "/i18n" BASE ${CMAKE_CURRENT_BINARY_DIR}
+  FILES ${SUIBOKU_QM_FILES})

@@ -28,8 +28,9 @@ namespace suiboku::ui {
 namespace {
 
 const char* const kMeshFilter =
-    QT_TRANSLATE_NOOP("MainWindow", "Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)");
-const char* const kProjectFilter = QT_TRANSLATE_NOOP("MainWindow", "Suiboku (*.suiboku)");
+    QT_TRANSLATE_NOOP("suiboku::ui::MainWindow", "Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)");
+const char* const kProjectFilter =
+    QT_TRANSLATE_NOOP("suiboku::ui::MainWindow", "Suiboku (*.suiboku)");
 
 // The platform's keys for a standard action, then `extra` ones it lacks.
 QList<QKeySequence> keys(QKeySequence::StandardKey key, const QList<QKeySequence>& extra = {}) {

@@ -22,8 +22,6 @@ namespace suiboku::ui {
 namespace {
 
 constexpr const char* kSim = "sim";
-// The worker's outcome when the drawing failed: its message follows (reported on the UI thread).
-const QString kFailed = "failed: ";
 
 QString dobot_sim_binary() {
   const QString beside = QCoreApplication::applicationDirPath() + "/dobot-sim";
@@ -105,11 +103,12 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
     update_buttons();
   });
   connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
-    const QString how = watcher_.result();
+    const DrawEnd end = watcher_.result();
+    const QString how = describe(end);
     status_->setText(how);
-    if (how.startsWith(kFailed)) report_failure(this, tr("Draw"), how.mid(kFailed.size()));
+    if (end.kind == DrawEnd::Kind::Failed) report_failure(this, tr("Draw"), end.error);
     preview_.set_arm(std::nullopt);
-    if (!how.startsWith("paused")) stop_sim();
+    if (end.kind != DrawEnd::Kind::Paused) stop_sim();
     update_buttons();
     emit drawing_ended(how);
   });
@@ -223,7 +222,7 @@ void RobotPanel::draw(bool resume) {
   // Right from the start: a resume continues from the strokes already drawn.
   const auto left = resume ? dobot::resumable_drawing(o.journal, program) : std::nullopt;
   progress_->setValue(left ? 1000 * left->strokes_done / std::max(left->strokes, 1) : 0);
-  watcher_.setFuture(QtConcurrent::run([this, port, o, program, c]() -> QString {
+  watcher_.setFuture(QtConcurrent::run([this, port, o, program, c]() -> DrawEnd {
     dobot::DrawSessionEvents ev;
     ev.client_ready = [this](dobot::DobotClient& cl) {
       client_ = &cl;
@@ -242,22 +241,34 @@ void RobotPanel::draw(bool resume) {
       const auto link = dobot::open_link(port.toStdString());
       const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, o, ev);
       client_ = nullptr;
-      if (r.already_complete) return "already complete";
-      switch (r.outcome) {
-        case dobot::DrawOutcome::Finished:
-          return QString("finished: %1 strokes drawn").arg(r.strokes);
-        case dobot::DrawOutcome::Paused:
-          return QString("paused after %1 of %2 strokes").arg(r.strokes_done).arg(r.strokes);
-        case dobot::DrawOutcome::Stopped:
-          return QString("stopped after %1 of %2 strokes").arg(r.strokes_done).arg(r.strokes);
-      }
-      return "ended";
+      using Kind = DrawEnd::Kind;
+      if (r.already_complete) return DrawEnd{Kind::AlreadyComplete, 0, 0, {}};
+      const Kind kind = r.outcome == dobot::DrawOutcome::Finished ? Kind::Finished
+                        : r.outcome == dobot::DrawOutcome::Paused ? Kind::Paused
+                                                                  : Kind::Stopped;
+      return DrawEnd{kind, r.strokes_done, r.strokes, {}};
     } catch (const std::exception& e) {
       client_ = nullptr;
-      return kFailed + e.what();
+      return DrawEnd{DrawEnd::Kind::Failed, 0, 0, QString::fromUtf8(e.what())};
     }
   }));
   update_buttons();
+}
+
+QString RobotPanel::describe(const DrawEnd& end) {
+  switch (end.kind) {
+    case DrawEnd::Kind::AlreadyComplete:
+      return tr("already complete");
+    case DrawEnd::Kind::Finished:
+      return tr("finished: %1 strokes drawn").arg(end.strokes);
+    case DrawEnd::Kind::Paused:
+      return tr("paused after %1 of %2 strokes").arg(end.done).arg(end.strokes);
+    case DrawEnd::Kind::Stopped:
+      return tr("stopped after %1 of %2 strokes").arg(end.done).arg(end.strokes);
+    case DrawEnd::Kind::Failed:
+      break;
+  }
+  return tr("failed: %1").arg(end.error);
 }
 
 void RobotPanel::pause() {

@@ -67,7 +67,14 @@ class RobotPanel : public QWidget {
   QProgressBar* progress_;
   std::optional<RobotProgram> program_;
   Calibration calibration_data_;
-  QFutureWatcher<QString> watcher_;
+  // How a drawing ended, as the worker tells it; told to the user (translated) on the UI thread.
+  struct DrawEnd {
+    enum class Kind { AlreadyComplete, Finished, Paused, Stopped, Failed } kind = Kind::Failed;
+    int done = 0, strokes = 0;
+    QString error;  // Failed: why
+  };
+  static QString describe(const DrawEnd& end);
+  QFutureWatcher<DrawEnd> watcher_;
   std::atomic<dobot::DobotClient*> client_{nullptr};
   // Stop (or the window closing) asked before the worker's client was ready: it stops at once.
   std::atomic<bool> stop_asked_{false};

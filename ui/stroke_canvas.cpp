@@ -21,10 +21,12 @@ constexpr float kHitPx = 6.0f;
 
 // The action a click of a tool starts, as a failure names it.
 QString tool_name(Tool t) {
-  static const char* const names[] = {
-      QT_TRANSLATE_NOOP("StrokeCanvas", "Select"), QT_TRANSLATE_NOOP("StrokeCanvas", "Pick"),
-      QT_TRANSLATE_NOOP("StrokeCanvas", "Delete"), QT_TRANSLATE_NOOP("StrokeCanvas", "Merge"),
-      QT_TRANSLATE_NOOP("StrokeCanvas", "Insert"), QT_TRANSLATE_NOOP("StrokeCanvas", "Extend")};
+  static const char* const names[] = {QT_TRANSLATE_NOOP("suiboku::ui::StrokeCanvas", "Select"),
+                                      QT_TRANSLATE_NOOP("suiboku::ui::StrokeCanvas", "Pick"),
+                                      QT_TRANSLATE_NOOP("suiboku::ui::StrokeCanvas", "Delete"),
+                                      QT_TRANSLATE_NOOP("suiboku::ui::StrokeCanvas", "Merge"),
+                                      QT_TRANSLATE_NOOP("suiboku::ui::StrokeCanvas", "Insert"),
+                                      QT_TRANSLATE_NOOP("suiboku::ui::StrokeCanvas", "Extend")};
   return StrokeCanvas::tr(names[static_cast<int>(t)]);
 }
 

@@ -1,12 +1,35 @@
 #include "ui/stroke_edit_command.hpp"
 
+#include <QCoreApplication>
+
 #include "ui/document.hpp"
 
 namespace suiboku::ui {
+namespace {
+
+// The names core gives its edits (core/strokes/stroke_edits.hpp) and the style panel gives its
+// own (ui/style_panel.cpp): the undo history shows them translated.
+[[maybe_unused]] const char* const kEditNames[] = {
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Split"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Pick"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Unpick"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Delete"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Merge"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Insert"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Extend"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Thickness"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Style"),
+    QT_TRANSLATE_NOOP("StrokeEditCommand", "Width")};
+
+QString split_text(float mu) {
+  return QCoreApplication::translate("SplitCommand", "Split (μ %1)").arg(static_cast<double>(mu));
+}
+
+}  // namespace
 
 StrokeEditCommand::StrokeEditCommand(Document& doc, StrokeEdit edit, int drag)
     : doc_(doc), edit_(std::move(edit)), drag_(drag) {
-  setText(QString::fromStdString(edit_.name));
+  setText(QCoreApplication::translate("StrokeEditCommand", edit_.name.c_str()));
 }
 
 void StrokeEditCommand::redo() {
@@ -34,7 +57,7 @@ SplitCommand::SplitCommand(Document& doc, float mu_before, std::vector<Polyline2
       after_(std::move(after)),
       edit_(std::move(edit)),
       drag_(drag) {
-  setText(QString("Split (μ %1)").arg(static_cast<double>(mu_after_)));
+  setText(split_text(mu_after_));
 }
 
 void SplitCommand::redo() {
@@ -51,7 +74,7 @@ bool SplitCommand::mergeWith(const QUndoCommand* other) {
   edit_ = chain_edits(edit_, o->edit_);
   mu_after_ = o->mu_after_;
   after_ = o->after_;
-  setText(QString("Split (μ %1)").arg(static_cast<double>(mu_after_)));
+  setText(split_text(mu_after_));
   return true;
 }
 

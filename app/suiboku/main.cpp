@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "ui/main_window.hpp"
+#include "ui/translation.hpp"
 
 namespace {
 
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   }
   QApplication app(argc, argv);
   name_application();
+  const suiboku::ui::Translation translation;  // the user's language, where Suiboku has it
   suiboku::ui::MainWindow window;
   window.show();
   if (const QByteArray at = qgetenv("SUIBOKU_CLOSE_AT_PROGRESS"); !at.isEmpty())
@@ -71,9 +73,11 @@ int main(int argc, char** argv) {
   if (!files.isEmpty()) {
     window.open_path(files.front());
   } else if (const QString left = suiboku::ui::MainWindow::pending_recovery(); !left.isEmpty()) {
-    if (QMessageBox::question(&window, "Recover",
-                              "Suiboku did not close cleanly. Recover the autosaved painting " +
-                                  left + "?") == QMessageBox::Yes)
+    if (QMessageBox::question(
+            &window, QCoreApplication::translate("main", "Recover"),
+            QCoreApplication::translate(
+                "main", "Suiboku did not close cleanly. Recover the autosaved painting %1?")
+                .arg(left)) == QMessageBox::Yes)
       window.recover(left);
   }
   const int status = QApplication::exec();

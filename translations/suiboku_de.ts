@@ -1,0 +1,667 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de">
+<context>
+    <name>ExtractCommand</name>
+    <message>
+        <source>Extract</source>
+        <translation>Extrahieren</translation>
+    </message>
+</context>
+<context>
+    <name>SplitCommand</name>
+    <message>
+        <source>Split (μ %1)</source>
+        <translation>Teilen (μ %1)</translation>
+    </message>
+</context>
+<context>
+    <name>StrokeEditCommand</name>
+    <message>
+        <source>Split</source>
+        <translation>Teilen</translation>
+    </message>
+    <message>
+        <source>Pick</source>
+        <translation>Wählen</translation>
+    </message>
+    <message>
+        <source>Unpick</source>
+        <translation>Abwählen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Insert</source>
+        <translation>Einfügen</translation>
+    </message>
+    <message>
+        <source>Extend</source>
+        <translation>Verlängern</translation>
+    </message>
+    <message>
+        <source>Thickness</source>
+        <translation>Stärke</translation>
+    </message>
+    <message>
+        <source>Style</source>
+        <translation>Stil</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Breite</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Recover</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Suiboku did not close cleanly. Recover the autosaved painting %1?</source>
+        <translation>Suiboku wurde nicht sauber beendet. Das automatisch gesicherte Bild %1 wiederherstellen?</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::MainWindow</name>
+    <message>
+        <source>Strokes</source>
+        <translation>Striche</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>New viewpoint: Extract (Ctrl+E) draws it</source>
+        <translation>Neuer Blickwinkel: Extrahieren (Strg+E) zeichnet ihn</translation>
+    </message>
+    <message>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <source>Locate the mesh %1</source>
+        <translation>Das Netz %1 suchen</translation>
+    </message>
+    <message>
+        <source>Meshes (*.ply *.obj *.off *.stl *.gltf *.glb)</source>
+        <translation>Netze (*.ply *.obj *.off *.stl *.gltf *.glb)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Extracting: %1</source>
+        <translation>Extrahiere: %1</translation>
+    </message>
+    <message>
+        <source>Extracted %1 polylines, %2 strokes picked</source>
+        <translation>%1 Linienzüge extrahiert, %2 Striche gewählt</translation>
+    </message>
+    <message>
+        <source>Extract</source>
+        <translation>Extrahieren</translation>
+    </message>
+    <message>
+        <source>Extract cancelled</source>
+        <translation>Extrahieren abgebrochen</translation>
+    </message>
+    <message>
+        <source>Loaded the mesh %1</source>
+        <translation>Netz %1 geladen</translation>
+    </message>
+    <message>
+        <source>Loading the mesh</source>
+        <translation>Lade das Netz</translation>
+    </message>
+    <message>
+        <source>Loading the mesh cancelled</source>
+        <translation>Laden des Netzes abgebrochen</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Locating the mesh</source>
+        <translation>Suche das Netz</translation>
+    </message>
+    <message>
+        <source>The mesh has changed</source>
+        <translation>Das Netz hat sich geändert</translation>
+    </message>
+    <message>
+        <source>Nothing to extract: open a mesh first (File → Open mesh, Ctrl+Shift+O)</source>
+        <translation>Nichts zu extrahieren: zuerst ein Netz öffnen (Datei → Netz öffnen, Strg+Umschalt+O)</translation>
+    </message>
+    <message>
+        <source>Extract is already running</source>
+        <translation>Extrahieren läuft bereits</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Speichern</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Export PNG</source>
+        <translation>PNG exportieren</translation>
+    </message>
+    <message>
+        <source>Export SVG</source>
+        <translation>SVG exportieren</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <translation>Automatisch sichern</translation>
+    </message>
+    <message>
+        <source>Recovered %1; save it under a name to keep it</source>
+        <translation>%1 wiederhergestellt; unter einem Namen speichern, um es zu behalten</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>unbenannt</translation>
+    </message>
+    <message>
+        <source>Save project as</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <source>Suiboku (*.suiboku)</source>
+        <translation>Suiboku (*.suiboku)</translation>
+    </message>
+    <message>
+        <source>Nothing to export: open a mesh or a project first</source>
+        <translation>Nichts zu exportieren: zuerst ein Netz oder ein Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>Export %1</source>
+        <translation>%1 exportieren</translation>
+    </message>
+    <message>
+        <source>%1 (*.%2)</source>
+        <translation>%1 (*.%2)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+    <message>
+        <source>Nothing selected: select strokes with the Select tool (S) first</source>
+        <translation>Nichts ausgewählt: zuerst Striche mit dem Werkzeug Auswählen (S) auswählen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The painting has unsaved changes. Save them first?</source>
+        <translation>Das Bild hat ungespeicherte Änderungen. Zuerst speichern?</translation>
+    </message>
+    <message>
+        <source>Save project</source>
+        <translation>Projekt speichern</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>&amp;Delete selected strokes</source>
+        <translation>Ausgewählte Striche &amp;löschen</translation>
+    </message>
+    <message>
+        <source>E&amp;xtract</source>
+        <translation>E&amp;xtrahieren</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>&amp;Neu</translation>
+    </message>
+    <message>
+        <source>Open &amp;mesh…</source>
+        <translation>&amp;Netz öffnen…</translation>
+    </message>
+    <message>
+        <source>Open mesh</source>
+        <translation>Netz öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Open project…</source>
+        <translation>Projekt &amp;öffnen…</translation>
+    </message>
+    <message>
+        <source>Open project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Export &amp;PNG…</source>
+        <translation>&amp;PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>Export &amp;SVG…</source>
+        <translation>S&amp;VG exportieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>Schl&amp;ießen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>Tools</source>
+        <translation>Werkzeuge</translation>
+    </message>
+    <message>
+        <source>Select</source>
+        <translation>Auswählen</translation>
+    </message>
+    <message>
+        <source>Pick</source>
+        <translation>Wählen</translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Insert</source>
+        <translation>Einfügen</translation>
+    </message>
+    <message>
+        <source>Extend</source>
+        <translation>Verlängern</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <source>No layer</source>
+        <translation>Keine Ebene</translation>
+    </message>
+    <message>
+        <source>Shaded model</source>
+        <translation>Schattiertes Modell</translation>
+    </message>
+    <message>
+        <source>Rough contours</source>
+        <translation>Rohe Konturen</translation>
+    </message>
+    <message>
+        <source>Simplified contours</source>
+        <translation>Vereinfachte Konturen</translation>
+    </message>
+    <message>
+        <source>The layer under the strokes</source>
+        <translation>Die Ebene unter den Strichen</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;in</source>
+        <translation>Ver&amp;größern</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;out</source>
+        <translation>Ver&amp;kleinern</translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation>&amp;Einpassen</translation>
+    </message>
+    <message>
+        <source>&amp;Reset layout</source>
+        <translation>Anordnung &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;User guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <source>Could not open the user guide %1</source>
+        <translation>Das Benutzerhandbuch %1 ließ sich nicht öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>&amp;About Suiboku</source>
+        <translation>&amp;Über Suiboku</translation>
+    </message>
+    <message>
+        <source>About Suiboku</source>
+        <translation>Über Suiboku</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Suiboku %1&lt;/b&gt;&lt;p&gt;Turns a 3D model into an oriental ink painting drawn by a Dobot Magician.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Suiboku %1&lt;/b&gt;&lt;p&gt;Macht aus einem 3D-Modell eine ostasiatische Tuschmalerei, gemalt von einem Dobot Magician.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>Über &amp;Qt</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Tasten</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::ModelView</name>
+    <message>
+        <source>Open a mesh</source>
+        <translation>Ein Netz öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::RobotPanel</name>
+    <message>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Anschluss</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Travel order</source>
+        <translation>Reihenfolge nach Weg</translation>
+    </message>
+    <message>
+        <source>Artist order</source>
+        <translation>Reihenfolge des Künstlers</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>Reihenfolge</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Planen</translation>
+    </message>
+    <message>
+        <source>Not planned</source>
+        <translation>Nicht geplant</translation>
+    </message>
+    <message>
+        <source>Draw</source>
+        <translation>Malen</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Simulated Dobot</source>
+        <translation>Simulierter Dobot</translation>
+    </message>
+    <message>
+        <source>Listing the serial ports</source>
+        <translation>Serielle Anschlüsse auflisten</translation>
+    </message>
+    <message>
+        <source>%1 strokes, %2 dips, drawn %3 mm, travel %4 mm, about %5 s</source>
+        <translation>%1 Striche, %2 Tauchgänge, gemalt %3 mm, Leerweg %4 mm, etwa %5 s</translation>
+    </message>
+    <message>
+        <source>An unfinished drawing of this plan: %1 of %2 strokes done — Resume continues it</source>
+        <translation>Eine unvollendete Malerei dieses Plans: %1 von %2 Strichen fertig — Fortsetzen macht weiter</translation>
+    </message>
+    <message>
+        <source>Refused: see the message</source>
+        <translation>Abgelehnt: siehe die Meldung</translation>
+    </message>
+    <message>
+        <source>Resuming…</source>
+        <translation>Setze fort…</translation>
+    </message>
+    <message>
+        <source>Drawing…</source>
+        <translation>Male…</translation>
+    </message>
+    <message>
+        <source>already complete</source>
+        <translation>bereits fertig</translation>
+    </message>
+    <message>
+        <source>finished: %1 strokes drawn</source>
+        <translation>fertig: %1 Striche gemalt</translation>
+    </message>
+    <message>
+        <source>paused after %1 of %2 strokes</source>
+        <translation>angehalten nach %1 von %2 Strichen</translation>
+    </message>
+    <message>
+        <source>stopped after %1 of %2 strokes</source>
+        <translation>gestoppt nach %1 von %2 Strichen</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 strokes, about %3 s left</source>
+        <translation>%1 von %2 Strichen, noch etwa %3 s</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::StrokeCanvas</name>
+    <message>
+        <source>Insert</source>
+        <translation>Einfügen</translation>
+    </message>
+    <message>
+        <source>Extend</source>
+        <translation>Verlängern</translation>
+    </message>
+    <message>
+        <source>Merge: now click the stroke to join to it</source>
+        <translation>Verbinden: jetzt den anzuschließenden Strich anklicken</translation>
+    </message>
+    <message>
+        <source>Extend: click the new points, Enter to finish</source>
+        <translation>Verlängern: die neuen Punkte anklicken, Eingabe beendet</translation>
+    </message>
+    <message>
+        <source>Merge cancelled: no ink joins the two strokes</source>
+        <translation>Verbinden abgebrochen: keine Tusche verbindet die beiden Striche</translation>
+    </message>
+    <message>
+        <source>Merge</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>No line of the drawing joins these two strokes: the bridge would cross blank paper.</source>
+        <translation>Keine Linie der Zeichnung verbindet diese beiden Striche: die Brücke liefe über leeres Papier.</translation>
+    </message>
+    <message>
+        <source>Join them with a straight bridge? (Shift+click merges straight without asking.)</source>
+        <translation>Mit einer geraden Brücke verbinden? (Umschalt+Klick verbindet gerade, ohne zu fragen.)</translation>
+    </message>
+    <message>
+        <source>Straight bridge</source>
+        <translation>Gerade Brücke</translation>
+    </message>
+    <message>
+        <source>Stroke %1: %2 px, %3, %4</source>
+        <translation>Strich %1: %2 px, %3, %4</translation>
+    </message>
+    <message>
+        <source>outside</source>
+        <translation>außen</translation>
+    </message>
+    <message>
+        <source>inside</source>
+        <translation>innen</translation>
+    </message>
+    <message>
+        <source>picked</source>
+        <translation>gewählt</translation>
+    </message>
+    <message>
+        <source>not picked</source>
+        <translation>nicht gewählt</translation>
+    </message>
+    <message>
+        <source>Select</source>
+        <translation>Auswählen</translation>
+    </message>
+    <message>
+        <source>Pick</source>
+        <translation>Wählen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::StylePanel</name>
+    <message>
+        <source>Noutan, light to dark</source>
+        <translation>Noutan, hell nach dunkel</translation>
+    </message>
+    <message>
+        <source>Noutan, dark ink</source>
+        <translation>Noutan, dunkle Tusche</translation>
+    </message>
+    <message>
+        <source>Noutan, light ink</source>
+        <translation>Noutan, helle Tusche</translation>
+    </message>
+    <message>
+        <source>Kasure (dry brush)</source>
+        <translation>Kasure (trockener Pinsel)</translation>
+    </message>
+    <message>
+        <source>Splitting ratio μ</source>
+        <translation>Teilungsverhältnis μ</translation>
+    </message>
+    <message>
+        <source>Max width t_max</source>
+        <translation>Größte Breite t_max</translation>
+    </message>
+    <message>
+        <source>Min width t_min</source>
+        <translation>Kleinste Breite t_min</translation>
+    </message>
+    <message>
+        <source>Ink</source>
+        <translation>Tusche</translation>
+    </message>
+    <message>
+        <source>Dipped ratio λ</source>
+        <translation>Tauchverhältnis λ</translation>
+    </message>
+    <message>
+        <source>Dip time T_dip</source>
+        <translation>Tauchzeit T_dip</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Breite</translation>
+    </message>
+    <message>
+        <source>Style</source>
+        <translation>Stil</translation>
+    </message>
+    <message>
+        <source>%1 polylines</source>
+        <translation>%1 Linienzüge</translation>
+    </message>
+    <message>
+        <source>extract to split again</source>
+        <translation>extrahieren, um neu zu teilen</translation>
+    </message>
+    <message>
+        <source>t_max %1 px, t_min %2 px on %3 strokes</source>
+        <translation>t_max %1 px, t_min %2 px auf %3 Strichen</translation>
+    </message>
+    <message>
+        <source>λ %1/%2, T_dip %3 s</source>
+        <translation>λ %1/%2, T_dip %3 s</translation>
+    </message>
+</context>
+</TS>
