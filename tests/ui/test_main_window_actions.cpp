@@ -5,9 +5,10 @@
 // recent files are only files that opened; nothing moves under the mouse: the tool bar's buttons
 // across an edit, the robot panel's across a Plan; the window fits 1000 × 640 and fills
 // 2560 × 1440; the μ value beside its slider; readable ink style names; a status message when
-// Ctrl+E has nothing to extract.
+// Ctrl+E has nothing to extract; every tool bar action has an icon.
 #include <QComboBox>
 #include <QDockWidget>
+#include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
 #include <QPushButton>
@@ -95,6 +96,33 @@ class MainWindowActionsTest : public BunnyWindowTest {
                  qPrintable(k.toString() + ": " + seen[k] + " and " + a->objectName()));
         seen[k] = a->objectName();
       }
+  }
+
+  // Every tool bar action has an icon that draws (the theme's, else the bundled SVG), with its
+  // fixed text beside it.
+  void everyToolBarActionHasAnIcon() {
+    const QList<QToolBar*> bars = w_->findChildren<QToolBar*>();
+    QVERIFY(!bars.isEmpty());
+    int actions = 0;
+    for (QToolBar* bar : bars) {
+      QCOMPARE(bar->toolButtonStyle(), Qt::ToolButtonTextBesideIcon);
+      for (QAction* a : bar->actions()) {
+        if (a->isSeparator() || !qobject_cast<QToolButton*>(bar->widgetForAction(a))) continue;
+        ++actions;
+        QVERIFY2(!a->icon().isNull(), qPrintable(a->objectName()));
+        const QImage drawn = a->icon().pixmap(24, 24).toImage();
+        QVERIFY2(!drawn.isNull(), qPrintable(a->objectName()));
+        bool ink = false;
+        for (int y = 0; y < drawn.height() && !ink; ++y)
+          for (int x = 0; x < drawn.width() && !ink; ++x) ink = qAlpha(drawn.pixel(x, y)) > 0;
+        QVERIFY2(ink, qPrintable(a->objectName() + ": its icon draws nothing"));
+      }
+    }
+    QCOMPARE(actions, 9);  // six tools, Undo, Redo, Extract
+    // The bundled fallbacks exist for every one, whatever the theme.
+    for (const char* name :
+         {"select", "pick", "delete", "merge", "insert", "extend", "undo", "redo", "extract"})
+      QVERIFY2(!QIcon(QString(":/icons/%1.svg").arg(name)).pixmap(24, 24).isNull(), name);
   }
 
   void undoRedoKeepTheirTextAndTheToolBarDoesNotMove() {
@@ -232,6 +260,59 @@ class MainWindowActionsTest : public BunnyWindowTest {
     }
     // At 2560 × 1440 the canvas has grown with the window.
     QVERIFY(w_->canvas()->height() > 900);
+    w_->resize(1500, 900);
+  }
+
+  // Issue 18: from 1500 × 900 to 2560 × 1440 every dock keeps its share of the window (its width
+  // and height scale with it), and the canvases fill their panes keeping the image's aspect.
+  void docksAndCanvasesGrowWithTheWindow() {
+    action(w_.get(), "reset_layout")->trigger();
+    w_->resize(1500, 900);
+    QTest::qWait(50);
+    QMap<QString, QSize> before;
+    for (QDockWidget* d : w_->findChildren<QDockWidget*>())
+      if (d->isVisible()) before[d->objectName()] = d->size();
+    QCOMPARE(before.size(), 4);
+    w_->resize(2560, 1440);
+    QTest::qWait(50);
+    const double kx = 2560.0 / 1500.0, ky = 1440.0 / 900.0;
+    for (QDockWidget* d : w_->findChildren<QDockWidget*>()) {
+      const QSize b = before[d->objectName()];
+      const QString why = QString("%1: %2 x %3 -> %4 x %5")
+                              .arg(d->objectName())
+                              .arg(b.width())
+                              .arg(b.height())
+                              .arg(d->width())
+                              .arg(d->height());
+      QVERIFY2(std::abs(d->width() / (b.width() * kx) - 1.0) < 0.15, qPrintable(why));
+      QVERIFY2(std::abs(d->height() / (b.height() * ky) - 1.0) < 0.15, qPrintable(why));
+    }
+    // The canvas and the preview share the centre, and each draws its image as large as its
+    // pane allows with the image's aspect (touching two opposite sides, centred).
+    const QWidget* centre = w_->centralWidget();
+    QVERIFY(w_->canvas()->height() >= centre->height() - 4);
+    QVERIFY(w_->canvas()->width() + w_->preview()->width() >= centre->width() - 12);
+    const Camera& c = w_->document().project().camera;
+    const QPointF tl = w_->canvas()->to_widget({0, 0});
+    const QPointF br =
+        w_->canvas()->to_widget({static_cast<float>(c.width), static_cast<float>(c.height)});
+    QVERIFY(std::abs((br.x() - tl.x()) / (br.y() - tl.y()) - double(c.width) / c.height) < 0.01);
+    const bool fills_width = std::abs(br.x() - tl.x() - w_->canvas()->width()) < 1.0;
+    const bool fills_height = std::abs(br.y() - tl.y() - w_->canvas()->height()) < 1.0;
+    QVERIFY(fills_width || fills_height);
+    // The preview: the painting's bounding box on its grey background.
+    const QImage shown = w_->preview()->grab().toImage();
+    const QRgb background = shown.pixel(0, 0);
+    QRect painted;
+    for (int y = 0; y < shown.height(); ++y)
+      for (int x = 0; x < shown.width(); ++x)
+        if (shown.pixel(x, y) != background) painted |= QRect(x, y, 1, 1);
+    const QSize image = w_->preview()->image().size();
+    QVERIFY(!image.isEmpty());
+    QVERIFY2(std::abs(double(painted.width()) / painted.height() -
+                      double(image.width()) / image.height()) < 0.02,
+             qPrintable(QString("%1 x %2").arg(painted.width()).arg(painted.height())));
+    QVERIFY(painted.width() >= shown.width() - 2 || painted.height() >= shown.height() - 2);
     w_->resize(1500, 900);
   }
 
