@@ -70,6 +70,165 @@
     </message>
 </context>
 <context>
+    <name>suiboku::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the arm</source>
+        <translation>Den Arm kalibrieren</translation>
+    </message>
+    <message>
+        <source>The test sheet is being painted: wait until it is done.</source>
+        <translation>Das Testblatt wird gemalt: warten Sie, bis es fertig ist.</translation>
+    </message>
+    <message>
+        <source>Not connected: go back and connect the arm.</source>
+        <translation>Nicht verbunden: gehen Sie zurück und verbinden Sie den Arm.</translation>
+    </message>
+    <message>
+        <source>Nothing measured yet: nothing written.</source>
+        <translation>Noch nichts gemessen: nichts geschrieben.</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::ConnectPage</name>
+    <message>
+        <source>Connect the arm</source>
+        <translation>Den Arm verbinden</translation>
+    </message>
+    <message>
+        <source>Mount the brush, lay the sheet and the two ink stones where they will stay, connect the Magician and home it.</source>
+        <translation>Setzen Sie den Pinsel ein, legen Sie das Blatt und die beiden Tuschsteine an ihren festen Platz, verbinden Sie den Magician und fahren Sie ihn in die Grundstellung.</translation>
+    </message>
+    <message>
+        <source>&amp;Connect</source>
+        <translation>&amp;Verbinden</translation>
+    </message>
+    <message>
+        <source>&amp;Home</source>
+        <translation>&amp;Grundstellung</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>Anschluss:</translation>
+    </message>
+    <message>
+        <source>Connected to %1. Home the arm.</source>
+        <translation>Verbunden mit %1. Fahren Sie den Arm in die Grundstellung.</translation>
+    </message>
+    <message>
+        <source>Homed; the tip is at %1.</source>
+        <translation>In Grundstellung; die Spitze ist bei %1.</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::CornersPage</name>
+    <message>
+        <source>The paper's corners</source>
+        <translation>Die Ecken des Papiers</translation>
+    </message>
+    <message>
+        <source>Jog the tip over each corner of the sheet (at least 3; all 4 is better), lower it until the bristles just touch, say so, lift it.</source>
+        <translation>Fahren Sie die Spitze über jede Ecke des Blatts (mindestens 3, besser alle 4), senken Sie sie, bis die Borsten gerade berühren, bestätigen Sie und heben Sie sie an.</translation>
+    </message>
+    <message>
+        <source>The tip touches a &amp;corner</source>
+        <translation>Die Spitze berührt eine &amp;Ecke</translation>
+    </message>
+    <message>
+        <source>&amp;Forget the last corner</source>
+        <translation>Letzte Ecke &amp;verwerfen</translation>
+    </message>
+    <message>
+        <source>corner %1 at %2
+</source>
+        <translation>Ecke %1 bei %2
+</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n more corner(s) needed</source>
+        <translation><numerusform>noch %n Ecke nötig</numerusform><numerusform>noch %n Ecken nötig</numerusform></translation>
+    </message>
+    <message>
+        <source>paper plane from %1 corners: largest residual %2 mm, tilt %3 deg</source>
+        <translation>Papierebene aus %1 Ecken: größtes Residuum %2 mm, Neigung %3 Grad</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::FitPage</name>
+    <message>
+        <source>The fit</source>
+        <translation>Die Anpassung</translation>
+    </message>
+    <message>
+        <source>The measured widths, the line h − h_tip = w·t + b and the monotone table the planner paints by.</source>
+        <translation>Die gemessenen Breiten, die Gerade h − h_tip = w·t + b und die monotone Tabelle, nach der der Planer malt.</translation>
+    </message>
+    <message>
+        <source>descent  width  residual  monotone
+</source>
+        <translation>Absenkung  Breite  Residuum  monoton
+</translation>
+    </message>
+    <message>
+        <source>
+w = %1 mm per mm of width
+b = %2 mm
+R² = %3
+</source>
+        <translation>
+w = %1 mm je mm Breite
+b = %2 mm
+R² = %3
+</translation>
+    </message>
+    <message>
+        <source>tip touches the paper at z = %1 mm at its centre</source>
+        <translation>die Spitze berührt das Papier in seiner Mitte bei z = %1 mm</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::JogPad</name>
+    <message>
+        <source>x+ (↑)</source>
+        <translation>x+ (↑)</translation>
+    </message>
+    <message>
+        <source>y+ (←)</source>
+        <translation>y+ (←)</translation>
+    </message>
+    <message>
+        <source>y− (→)</source>
+        <translation>y− (→)</translation>
+    </message>
+    <message>
+        <source>x− (↓)</source>
+        <translation>x− (↓)</translation>
+    </message>
+    <message>
+        <source>z+ (Page Up)</source>
+        <translation>z+ (Bild auf)</translation>
+    </message>
+    <message>
+        <source>z− (Page Down)</source>
+        <translation>z− (Bild ab)</translation>
+    </message>
+    <message>
+        <source>r+</source>
+        <translation>r+</translation>
+    </message>
+    <message>
+        <source>r−</source>
+        <translation>r−</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>tip at x %1, y %2, z %3 mm</source>
+        <translation>Spitze bei x %1, y %2, z %3 mm</translation>
+    </message>
+</context>
+<context>
     <name>suiboku::ui::MainWindow</name>
     <message>
         <source>Strokes</source>
@@ -411,12 +570,74 @@
         <source>Keys</source>
         <translation>Tasten</translation>
     </message>
+    <message>
+        <source>New up axis: Extract (Ctrl+E) draws it</source>
+        <translation>Neue Hochachse: Extrahieren (Strg+E) zeichnet sie</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Oben</translation>
+    </message>
+    <message>
+        <source>&amp;Robot</source>
+        <translation>&amp;Roboter</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation>&amp;Kalibrieren…</translation>
+    </message>
+    <message>
+        <source>Calibrate</source>
+        <translation>Kalibrieren</translation>
+    </message>
 </context>
 <context>
     <name>suiboku::ui::ModelView</name>
     <message>
         <source>Open a mesh</source>
         <translation>Ein Netz öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::PaintingSummary</name>
+    <message>
+        <source>The painting's picked strokes on the paper, as suiboku-cli info prints them</source>
+        <translation>Die gewählten Striche des Bildes auf dem Papier, wie suiboku-cli info sie ausgibt</translation>
+    </message>
+    <message>
+        <source>No strokes yet</source>
+        <translation>Noch keine Striche</translation>
+    </message>
+    <message>
+        <source>%1 strokes (%2 outside, %3 inside) · median %4 mm, total %5 mm · %6 % under %7 mm · %8 side by side</source>
+        <translation>%1 Striche (%2 außen, %3 innen) · Median %4 mm, gesamt %5 mm · %6 % unter %7 mm · %8 nebeneinander</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::PhotoPage</name>
+    <message>
+        <source>The sheet's photo</source>
+        <translation>Das Foto des Blatts</translation>
+    </message>
+    <message>
+        <source>Open the phone's photo of the sheet: its registration marks are found and each stroke's width measured.</source>
+        <translation>Öffnen Sie das Handyfoto des Blatts: seine Passmarken werden gefunden und die Breite jedes Strichs gemessen.</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>Ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Measure</source>
+        <translation>&amp;Messen</translation>
+    </message>
+    <message>
+        <source>Images (*.jpg *.jpeg *.png)</source>
+        <translation>Bilder (*.jpg *.jpeg *.png)</translation>
+    </message>
+    <message>
+        <source>Marks found (red), the sheet's outline (green), each stroke's widest place (blue); perspective %1 deg.</source>
+        <translation>Gefundene Marken (rot), der Umriss des Blatts (grün), die breiteste Stelle jedes Strichs (blau); Perspektive %1 Grad.</translation>
     </message>
 </context>
 <context>
@@ -524,6 +745,99 @@
     <message>
         <source>%1 of %2 strokes, about %3 s left</source>
         <translation>%1 von %2 Strichen, noch etwa %3 s</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::SavePage</name>
+    <message>
+        <source>Save the calibration</source>
+        <translation>Die Kalibrierung speichern</translation>
+    </message>
+    <message>
+        <source>Nothing has been written yet: Finish writes the calibration here. Pass it to the robot panel (or --calibration FILE).</source>
+        <translation>Noch ist nichts geschrieben: Fertigstellen schreibt die Kalibrierung hierhin. Geben Sie sie dem Roboterfeld (oder --calibration DATEI).</translation>
+    </message>
+    <message>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Calibration (*.json)</source>
+        <translation>Kalibrierung (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::SheetPage</name>
+    <message>
+        <source>Paint the test sheet</source>
+        <translation>Das Testblatt malen</translation>
+    </message>
+    <message>
+        <source>One stroke per descent (paper Table I), four registration marks and the test curve, on the sheet just probed.</source>
+        <translation>Ein Strich je Absenkung (Tabelle I des Artikels), vier Passmarken und die Testkurve, auf dem eben vermessenen Blatt.</translation>
+    </message>
+    <message>
+        <source>&amp;Paint the test sheet</source>
+        <translation>Testblatt &amp;malen</translation>
+    </message>
+    <message>
+        <source>The probes changed since the sheet was painted: paint it again.</source>
+        <translation>Die Messpunkte haben sich seit dem Malen des Blatts geändert: malen Sie es erneut.</translation>
+    </message>
+    <message>
+        <source>Load the thick stone with ink, then paint.</source>
+        <translation>Füllen Sie den Stein für dunkle Tusche, dann malen Sie.</translation>
+    </message>
+    <message>
+        <source>Painting %1 strokes…</source>
+        <translation>%1 Striche werden gemalt…</translation>
+    </message>
+    <message>
+        <source>stopped before the sheet was done</source>
+        <translation>angehalten, bevor das Blatt fertig war</translation>
+    </message>
+    <message>
+        <source>The test sheet is painted. Let the ink dry, photograph the whole sheet from above, upright, all four marks in the frame.</source>
+        <translation>Das Testblatt ist gemalt. Lassen Sie die Tusche trocknen und fotografieren Sie das ganze Blatt von oben, aufrecht, alle vier Marken im Bild.</translation>
+    </message>
+    <message>
+        <source>The test sheet was not finished: %1</source>
+        <translation>Das Testblatt wurde nicht fertig: %1</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::StonesPage</name>
+    <message>
+        <source>The ink stones</source>
+        <translation>Die Tuschsteine</translation>
+    </message>
+    <message>
+        <source>Lower the tip onto the ink's surface over each stone's centre and say which stone it is on. A stone not probed keeps the base calibration's place.</source>
+        <translation>Senken Sie die Spitze über der Mitte jedes Steins auf die Tuscheoberfläche und sagen Sie, auf welchem Stein sie ist. Ein nicht vermessener Stein behält den Platz der Grundkalibrierung.</translation>
+    </message>
+    <message>
+        <source>On the &amp;light stone</source>
+        <translation>Auf dem &amp;hellen Stein</translation>
+    </message>
+    <message>
+        <source>On the &amp;thick stone</source>
+        <translation>Auf dem &amp;dunklen Stein</translation>
+    </message>
+    <message>
+        <source>%1 ink at %2</source>
+        <translation>%1e Tusche bei %2</translation>
+    </message>
+    <message>
+        <source>%1 ink: not probed (the base calibration's, at %2)</source>
+        <translation>%1e Tusche: nicht vermessen (die der Grundkalibrierung, bei %2)</translation>
+    </message>
+    <message>
+        <source>light</source>
+        <translation>hell</translation>
+    </message>
+    <message>
+        <source>thick</source>
+        <translation>dunkl</translation>
     </message>
 </context>
 <context>
@@ -662,6 +976,72 @@
     <message>
         <source>λ %1/%2, T_dip %3 s</source>
         <translation>λ %1/%2, T_dip %3 s</translation>
+    </message>
+    <message>
+        <source>Which inner lines the painting draws: 0 the outline only, 1 rich</source>
+        <translation>Welche inneren Linien das Bild zeichnet: 0 nur der Umriss, 1 reich</translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation>Detail</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::TipPage</name>
+    <message>
+        <source>The tip's height</source>
+        <translation>Die Höhe der Spitze</translation>
+    </message>
+    <message>
+        <source>Over the middle of the sheet, step the tip down 0.5 mm at a time until it touches the paper, and say so.</source>
+        <translation>Senken Sie die Spitze über der Blattmitte in Schritten von 0,5 mm, bis sie das Papier berührt, und bestätigen Sie.</translation>
+    </message>
+    <message>
+        <source>Over the &amp;centre</source>
+        <translation>Über die &amp;Mitte</translation>
+    </message>
+    <message>
+        <source>&amp;Down 0.5 mm</source>
+        <translation>&amp;Ab 0,5 mm</translation>
+    </message>
+    <message>
+        <source>&amp;Up 0.5 mm</source>
+        <translation>A&amp;uf 0,5 mm</translation>
+    </message>
+    <message>
+        <source>Down 0.&amp;1 mm</source>
+        <translation>Ab 0,&amp;1 mm</translation>
+    </message>
+    <message>
+        <source>It &amp;touches</source>
+        <translation>Sie &amp;berührt</translation>
+    </message>
+    <message>
+        <source>tip at %1</source>
+        <translation>Spitze bei %1</translation>
+    </message>
+    <message>
+        <source>The tip's touch is not probed yet.</source>
+        <translation>Die Berührung der Spitze ist noch nicht vermessen.</translation>
+    </message>
+    <message>
+        <source>tip touched at %1: it touches the paper at z = %2 mm at its centre</source>
+        <translation>Spitze berührte bei %1: sie berührt das Papier in seiner Mitte bei z = %2 mm</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::UpAxisBox</name>
+    <message>
+        <source>Which axis of the model points up in the painting; Auto guesses from how the model would stand</source>
+        <translation>Welche Achse des Modells im Bild nach oben zeigt; Automatisch rät, wie das Modell stehen würde</translation>
+    </message>
+    <message>
+        <source>Auto</source>
+        <translation>Automatisch</translation>
+    </message>
+    <message>
+        <source>Auto (%1)</source>
+        <translation>Automatisch (%1)</translation>
     </message>
 </context>
 </TS>
