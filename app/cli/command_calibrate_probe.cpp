@@ -46,8 +46,9 @@ bool run_command(dobot::ProbeSession& s, const std::string& line, std::ostream& 
     in >> a;
     s.step(dobot::probe_axis(a), number("a distance"));
   } else if (cmd == "down" || cmd == "up") {
-    double mm = dobot::kTipStepMm;  // the default step; a finer one to close in on the touch
-    if (in >> mm; !(mm > 0.0 && mm <= 10.0)) throw Error("'" + line + "': a step in (0, 10] mm");
+    // The default step, or a finer one given to close in on the touch.
+    const double mm = (in >> std::ws).eof() ? dobot::kTipStepMm : number("a step in mm");
+    if (!(mm > 0.0 && mm <= 10.0)) throw Error("'" + line + "': a step in (0, 10] mm");
     s.step(2, cmd == "down" ? -mm : mm);
   } else if (cmd == "hold") {
     std::string a, sign;
