@@ -53,7 +53,7 @@ replay_reader_findings() {
   [ -e "${found[0]}" ] || { echo "fuzz_mesh_reader: no input crashed assimp"; return 0; }
   echo "fuzz_mesh_reader: ${#found[@]} inputs crashed, hung or exhausted assimp in-process;" \
     "replaying them through the forked loader"
-  [ -x "$out/fuzz_mesh_loader" ] || build_target mesh_loader
+  build_target mesh_loader  # never a stale binary from an earlier run
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 "$out/fuzz_mesh_loader" \
     -timeout=20 "${found[@]}" >"$out/fuzz_mesh_reader.replay.log" 2>&1 ||
     { tail -n 40 "$out/fuzz_mesh_reader.replay.log" >&2; echo "fuzz_mesh_reader: replay FINDING" >&2; exit 1; }

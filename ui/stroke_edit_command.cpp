@@ -80,10 +80,10 @@ bool SplitCommand::mergeWith(const QUndoCommand* other) {
 
 DetailCommand::DetailCommand(Document& doc, DetailState before, DetailState after, int drag)
     : doc_(doc), before_(std::move(before)), after_(std::move(after)), drag_(drag) {
-  name();
+  update_text();
 }
 
-void DetailCommand::name() {
+void DetailCommand::update_text() {
   setText(QString("Detail %1").arg(static_cast<double>(after_.detail)));
 }
 
@@ -99,7 +99,7 @@ bool DetailCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = dynamic_cast<const DetailCommand*>(other);
   if (!o || o->drag_ != drag_) return false;
   after_ = o->after_;
-  name();
+  update_text();
   return true;
 }
 

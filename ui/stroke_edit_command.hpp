@@ -67,7 +67,7 @@ class DetailCommand : public QUndoCommand {
   bool mergeWith(const QUndoCommand* other) override;
 
  private:
-  void name();
+  void update_text();
   Document& doc_;
   DetailState before_, after_;
   int drag_;
