@@ -51,6 +51,16 @@ InkStone stone(const json& j, const std::string& key, const std::string& src) {
           number(s, "surface_z_mm", src + ": " + key, -300.0, 300.0)};
 }
 
+BrushLag brush_lag(const json& j, const std::string& key, const std::string& src) {
+  if (!j[key].is_object()) throw field_error(src, key, "must be an object");
+  const json& l = j[key];
+  const std::string where = src + ": " + key;
+  BrushLag lag{number(l, "lag_mm", where, -20.0, 20.0), number(l, "lag_per_mm", where, -2.0, 2.0),
+               number(l, "relax_ratio", where, 0.05, 20.0)};
+  if (l.contains("pivot_deg")) lag.pivot_deg = number(l, "pivot_deg", where, 5.0, 180.0);
+  return lag;
+}
+
 // The arm must reach every ink stone (its centre at the safe height and at the deepest dip) and
 // every paper corner: a calibration that places them out of reach is named here, by its field,
 // rather than later by the first motion that goes there.
@@ -168,6 +178,7 @@ Calibration parse_calibration(const std::string& text, const std::string& src) {
   c.travel_speed_mm_s = number(j, "travel_speed_mm_s", src, 10.0, 300.0);
   c.acceleration_mm_s2 = number(j, "acceleration_mm_s2", src, 10.0, 2000.0);
   c.margin_mm = number(j, "margin_mm", src, 0.0, 100.0);
+  if (j.contains("brush_lag")) c.lag = brush_lag(j, "brush_lag", src);
   check_reachable(c, src);
   return c;
 }
@@ -204,6 +215,11 @@ std::string calibration_to_json(const Calibration& c) {
     for (const auto& d : c.monotone_table) monotone.push_back({d.descent_mm, d.width_mm});
     j["monotone_table"] = monotone;
   }
+  if (!c.lag.none())
+    j["brush_lag"] = {{"lag_mm", c.lag.lag_mm},
+                      {"lag_per_mm", c.lag.lag_per_mm},
+                      {"relax_ratio", c.lag.relax_ratio},
+                      {"pivot_deg", c.lag.pivot_deg}};
   return j.dump(1) + "\n";
 }
 

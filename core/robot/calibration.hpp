@@ -13,6 +13,9 @@
 //   brush_length    L_brush; a dip goes λ·L_brush into the ink
 //   max_descent     the lowest allowed brush: this far below the paper plane
 //   speeds          drawing 50–120 mm/s (default 80), travel, acceleration
+//   brush_lag       optional: how far the pressed brush's contact trails the handle
+//                   (core/robot/brush_lag.hpp), measured from the test sheet's straight strokes;
+//                   the planner leads the handle by it. Absent: no lag (nothing compensated)
 // Defaults (resources/calibration.json holds the same): the paper's Table I, a flat paper 20 mm
 // below the shoulder, a 100 × 120 mm sheet in front of the arm, ink stones to its left.
 #pragma once
@@ -21,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/robot/brush_lag.hpp"
 #include "core/robot/descent_fit.hpp"
 #include "core/robot/kinematics.hpp"
 
@@ -62,6 +66,7 @@ struct Calibration {
   double travel_speed_mm_s = 150.0;
   double acceleration_mm_s2 = 400.0;
   double margin_mm = 8.0;  // painting kept this far inside the paper rectangle
+  BrushLag lag;            // none: the contact is taken to be under the handle
 };
 
 // Least squares through ≥ 3 probes that are not on one line; throws Error otherwise.

@@ -46,6 +46,29 @@ TEST(Calibration, TheMonotoneTableIsOptionalAndSurvivesTheFile) {
   EXPECT_EQ(descent_curve(back).descent_for(6.0), 8.0);
 }
 
+TEST(Calibration, TheBrushLagIsOptionalAndSurvivesTheFile) {
+  Calibration c;
+  EXPECT_EQ(json::parse(calibration_to_json(c)).count("brush_lag"), 0u);
+  EXPECT_TRUE(parse_calibration(calibration_to_json(c), "c.json").lag.none());
+  c.lag = {0.4, 0.22, 1.3, 40.0};
+  const Calibration back = parse_calibration(calibration_to_json(c), "c.json");
+  EXPECT_EQ(back.lag.lag_mm, 0.4);
+  EXPECT_EQ(back.lag.lag_per_mm, 0.22);
+  EXPECT_EQ(back.lag.relax_ratio, 1.3);
+  EXPECT_EQ(back.lag.pivot_deg, 40.0);
+  json bad = json::parse(calibration_to_json(c));
+  bad["brush_lag"]["relax_ratio"] = 0.0;
+  try {
+    parse_calibration(bad.dump(), "c.json");
+    FAIL() << "a zero relaxation was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("c.json: brush_lag"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("relax_ratio"), std::string::npos) << e.what();
+  }
+  bad["brush_lag"] = 3;
+  EXPECT_THROW(parse_calibration(bad.dump(), "c.json"), Error);
+}
+
 TEST(Calibration, PaperPlaneFollowsATiltedTable) {
   const PaperPlane p =
       fit_paper_plane({{200, -50, -20.0}, {260, -50, -17.0}, {260, 50, -15.0}, {200, 50, -18.0}});
