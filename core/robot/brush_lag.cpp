@@ -140,6 +140,7 @@ CompensatedPath compensate_path(const std::vector<Eigen::Vector2d>& target,
     out.descent = descent;
     out.pivot.assign(n, false);
     if (n) out.pivot[0] = true;
+    for (std::size_t i = 0; i < n; ++i) out.source.push_back(i);
     return out;
   }
   std::vector<double> s(n, 0.0), ell(n);
@@ -147,13 +148,16 @@ CompensatedPath compensate_path(const std::vector<Eigen::Vector2d>& target,
   for (std::size_t i = 0; i < n; ++i) ell[i] = lag.lag_at(descent[i]);
   const std::vector<bool> pivot =
       pivots(turning(target, s, ell), ell, lag.pivot_deg * std::numbers::pi / 180.0);
+  std::size_t at = 0;
   const auto push = [&](const Eigen::Vector2d& h, double d, bool set_down) {
     out.handle.push_back(h);
     out.descent.push_back(d);
     out.pivot.push_back(set_down);
+    out.source.push_back(at);
   };
   push(target[0], descent[0], true);
   for (std::size_t i = 1; i < n; ++i) {
+    at = i;
     const double sigma = lag.relax_ratio * ell[i];
     if (pivot[i] && i + 1 < n) {
       // Led straight past the corner so that the contact reaches it, then set down on it.

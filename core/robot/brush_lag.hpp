@@ -47,6 +47,7 @@ struct CompensatedPath {
   std::vector<Eigen::Vector2d> handle;
   std::vector<double> descent;
   std::vector<bool> pivot;  // set down here after a lift (the first sample is always set down)
+  std::vector<std::size_t> source;  // the target sample each handle sample is for
 };
 CompensatedPath compensate_path(const std::vector<Eigen::Vector2d>& target,
                                 const std::vector<double>& descent, const BrushLag& lag);

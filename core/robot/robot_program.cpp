@@ -235,7 +235,7 @@ MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& 
     // distance the arm needs to stop, so runs blend instead of stuttering.
     f.fit.samples = sample_by_arc_length(f.fit.spline, o.sample_step_mm / map.s);
     f.fit.thickness = stroke_thickness(static_cast<int>(f.fit.samples.size()), f.thickness);
-    RobotPath p{f.id, f.style, {}, {}};
+    RobotPath p{f.id, f.style, {}, {}, {}, {}};
     for (std::size_t i = 0; i < f.fit.samples.size(); ++i) {
       const Eigen::Vector2d xy = map.map(f.fit.samples[i]);
       const double t_mm = map.s * f.fit.thickness[i];
@@ -263,6 +263,28 @@ PathOrder order_paths(const std::vector<RobotPath>& paths, const Calibration& c,
   return r;
 }
 
+RobotPath lead_path(const RobotPath& p, const Calibration& c, const PaperPlane& plane) {
+  if (c.lag.none() || p.points.size() < 2) return p;
+  std::vector<Eigen::Vector2d> target;
+  std::vector<double> descent;
+  for (const Eigen::Vector3d& q : p.points) {
+    target.push_back(q.head<2>());
+    descent.push_back(plane.z(q.head<2>()) - q.z());
+  }
+  const CompensatedPath led = compensate_path(target, descent, c.lag);
+  RobotPath out{p.id, p.style, {}, {}, {}, led.pivot};
+  const PaperRect& r = c.paper;
+  for (std::size_t k = 0; k < led.handle.size(); ++k) {
+    // A lead past the paper's edge is cut back to it: the contact then falls a little short.
+    const Eigen::Vector2d h(std::clamp(led.handle[k].x(), r.x_min, r.x_max),
+                            std::clamp(led.handle[k].y(), r.y_min, r.y_max));
+    out.points.emplace_back(h.x(), h.y(), plane.z(h) - led.descent[k]);
+    out.width_mm.push_back(p.width_mm[led.source[k]]);
+    out.contact.push_back(p.points[led.source[k]]);
+  }
+  return out;
+}
+
 namespace {
 
 // A load of the brush for a stroke of style `st` (Eq. 4 for the gradient, one dip and a scrape
@@ -281,18 +303,35 @@ void load_brush(std::vector<Motion>& out, const Calibration& c, const PaperPlane
   for (std::size_t i = before; i < out.size(); ++i) out[i].stroke_id = stroke;
 }
 
+// A pivot at a sharp turn: the brush lifted just clear of the paper where the incoming run ended,
+// carried low to the corner and set down on it, its hairs straight again.
+void pivot(std::vector<Motion>& out, const Eigen::Vector3d& from, const Eigen::Vector3d& corner,
+           const Calibration& c, const PaperPlane& plane, std::uint64_t stroke) {
+  constexpr double kClearMm = 1.5;
+  const double v = c.drawing_speed_mm_s;
+  move(out, MotionKind::Lift, {from.x(), from.y(), plane.z(from.head<2>()) + kClearMm}, v, stroke,
+       "pivot");
+  move(out, MotionKind::Travel, {corner.x(), corner.y(), plane.z(corner.head<2>()) + kClearMm}, v,
+       stroke, "pivot");
+  move(out, MotionKind::Lower, corner, v, stroke, "pivot");
+}
+
 // One CP run of `p` from sample `i`: down, draw until the end or until the brush is spent
 // (`painted` reaches `capacity`; never for Kasure), up. Returns the sample it stopped at.
 std::size_t draw_run(InkedMotions& r, const RobotPath& p, std::size_t i, const Calibration& c,
                      const PaperPlane& plane, double capacity, double& painted) {
   std::vector<Motion>& out = r.motions;
   const double v = c.travel_speed_mm_s;
-  const Eigen::Vector3d& first = p.points[i];
+  const Eigen::Vector3d& first = p.contact.empty() ? p.points[i] : p.contact[i];
   move(out, MotionKind::Travel, {first.x(), first.y(), safe_z(c, plane, first.head<2>())}, v, p.id,
        "A_tran");
   move(out, MotionKind::Lower, first, v, p.id, "stroke");
   std::size_t j = i + 1;
   for (; j < p.points.size(); ++j) {
+    if (!p.pivot.empty() && p.pivot[j]) {
+      pivot(out, p.points[j - 1], p.points[j], c, plane, p.id);
+      continue;
+    }
     const double seg = (p.points[j].head<2>() - p.points[j - 1].head<2>()).norm();
     painted += 0.5 * (p.width_mm[j] + p.width_mm[j - 1]) * seg;
     r.drawn_mm += seg;
@@ -321,6 +360,7 @@ InkedMotions ink_paths(const std::vector<RobotPath>& paths, const std::vector<Or
       std::reverse(p.points.begin(), p.points.end());
       std::reverse(p.width_mm.begin(), p.width_mm.end());
     }
+    if (o.compensate_lag) p = lead_path(p, c, plane);
     // What a load leaves in the brush (core/ink/brush_model.hpp, as the simulated arm computes it):
     // the brush is re-loaded before its first bristle would run dry. Kasure loads for every
     // stroke, the Noutans when the reservoir is spent.

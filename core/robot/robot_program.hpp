@@ -54,6 +54,9 @@ struct Motion {
 
 struct ProgramOptions {
   bool artist_order = false;  // as edited; otherwise travel-minimising
+  // Lead the handle so that the calibrated brush's contact follows the fitted curve
+  // (core/robot/brush_lag.hpp; nothing changes when the calibration has no lag).
+  bool compensate_lag = true;
   bool keep_direction = false;
   bool dip_every_stroke = false;  // the naive plan: load before every stroke
   StrokeFitOptions fit;
@@ -109,7 +112,8 @@ std::vector<Motion> noutan_actions(const Calibration& c, const StrokeStyle& styl
 //   map    the image → robot map fitted to all of them, each resampled every sample_step_mm and
 //          lowered by the descent of its width: robot paths in millimetres
 //   order  the artist's order or the travel-minimising one (core/robot/stroke_order.hpp)
-//   ink    the motions: home, the brush loaded when spent (Kasure: every stroke), CP runs split
+//   ink    each path, in its drawing direction, led for the brush's lag (lead_path); the motions:
+//   home, the brush loaded when spent (Kasure: every stroke), CP runs split
 //          where a Noutan load runs out, resumed with an overlap; untimed but for the dwells
 //   time   each move's trapezoid; a run of Draw moves is one blended trapezoid on its last move
 //   check  every target safe, or Error naming the motion, its stroke and its place
@@ -126,6 +130,11 @@ struct RobotPath {
   StrokeStyle style;
   std::vector<Eigen::Vector3d> points;  // robot mm, z the brush tip (paper plane − descent)
   std::vector<double> width_mm;         // per point
+  // Led paths only (lead_path): where the contact is meant to be at each point — a run that
+  // starts at a point sets the brush down there — and the points the brush is lifted before and
+  // set down on (a pivot at a sharp turn).
+  std::vector<Eigen::Vector3d> contact;
+  std::vector<bool> pivot;
 };
 struct MappedStrokes {
   ImageToRobot map;
@@ -141,6 +150,11 @@ struct PathOrder {
 };
 PathOrder order_paths(const std::vector<RobotPath>& paths, const Calibration& c,
                       const ProgramOptions& o);
+
+// The handle path that makes the calibrated brush's contact follow `p` in its drawing direction
+// (core/robot/brush_lag.hpp compensate_path), kept on the paper; `p` unchanged when the
+// calibration has no lag.
+RobotPath lead_path(const RobotPath& p, const Calibration& c, const PaperPlane& plane);
 
 struct InkedMotions {
   std::vector<Motion> motions;
