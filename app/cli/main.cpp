@@ -25,8 +25,9 @@ constexpr const char* kUsage =
     "        [--preview PNG]\n"
     "  info FILE (a .suiboku project or a mesh)\n"
     "  preview PROJECT -o PAINTING.png [--dpi N] [--svg PAINTING.svg]\n"
+    "        [--physical [--calibration FILE] [--no-lead]]   (as the calibrated brush paints it)\n"
     "  style-sheet -o DIR [--dpi N]   (ink style swatches and lambda x T_dip grids)\n"
-    "  plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
+    "  plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction] [--no-lead]\n"
     "        -o PROGRAM.json\n"
     "  draw PROJECT --port PATH [--calibration FILE] [--order travel|artist] [--keep-direction]\n"
     "        [--in-flight N]   (a Dobot's serial port, or dobot-sim's pseudo-terminal)\n"
@@ -35,6 +36,10 @@ constexpr const char* kUsage =
     "  calibrate sheet --port PATH -o SHEET.json [--calibration FILE] [--descents 2,4,...]\n"
     "  calibrate measure PHOTO.jpg --sheet SHEET.json -o CALIBRATION.json [--plot FIT.png]\n"
     "        [--marks MARKS.png]   (the width <-> descent fit from a photo of the test sheet)\n"
+    "  experiment turning-points --brush TRUTH.json [--calibration FILE] [-o TABLES.md]\n"
+    "        [--paper PNG]   (the paper's Tables II-IV on the simulated arm's hidden brush)\n"
+    "  experiment deviation PROJECT --brush TRUTH.json [--calibration FILE] [--paper PNG]\n"
+    "        [--physical PNG]   (painted centre line vs plan, led and not led)\n"
     "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
     "[--ortho]\n"
     "        [--up auto|x|-x|y|-y|z|-z]\n"
@@ -58,6 +63,7 @@ int main(int argc, char** argv) {
     if (command == "draw") return suiboku::cli::run_draw(argc, argv);
     if (command == "ports") return suiboku::cli::run_ports(argc, argv);
     if (command == "calibrate") return suiboku::cli::run_calibrate(argc, argv);
+    if (command == "experiment") return suiboku::cli::run_experiment(argc, argv);
     if (command == "-h" || command == "--help" || command == "help") {
       std::cout << kUsage;
       return 0;

@@ -8,7 +8,10 @@
 namespace suiboku::cli {
 
 std::vector<Flag> plan_flags() {
-  return {{"--calibration", true}, {"--order", true}, {"--keep-direction", false}};
+  return {{"--calibration", true},
+          {"--order", true},
+          {"--keep-direction", false},
+          {"--no-lead", false}};
 }
 
 PlanInputs plan_inputs_from_arguments(const Arguments& args) {
@@ -20,6 +23,7 @@ PlanInputs plan_inputs_from_arguments(const Arguments& args) {
     choices.artist_order = *order == "artist";
   }
   choices.keep_direction = args.has("--keep-direction");
+  choices.lead_for_lag = !args.has("--no-lead");
   in.calibration =
       load_calibration(args.value("--calibration").value_or(default_calibration_path()));
   in.project = load_project(args.positional()[0]);

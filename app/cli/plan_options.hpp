@@ -1,5 +1,6 @@
-// What `plan` and `draw` share: the planning flags (--calibration FILE, --order travel|artist,
-// --keep-direction) and loading the calibration and the project they plan from.
+// What `plan`, `draw` and `preview --physical` share: the planning flags (--calibration FILE,
+// --order travel|artist, --keep-direction, --no-lead: the handle not led for the calibrated
+// brush lag) and loading the calibration and the project they plan from.
 #pragma once
 
 #include <vector>

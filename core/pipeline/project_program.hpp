@@ -12,6 +12,7 @@ namespace suiboku {
 struct PlanChoices {
   bool artist_order = false;  // as edited; otherwise travel-minimising
   bool keep_direction = false;
+  bool lead_for_lag = true;  // lead the handle for the calibrated brush lag (ProgramOptions)
 };
 
 ProgramOptions program_options(const Project& project, const PlanChoices& choices = {});

@@ -1,0 +1,65 @@
+// The brush-lag experiments on the simulated arm (issue 15), in-process: the programs' moves
+// painted by dobot/sim_painter.hpp with the arm's own truth (core/robot/brush_truth.hpp), the
+// planner knowing only its calibration.
+//
+//   turning_point_experiment  the paper's §VIII experiment (Tables II–IV): the six-turning-point
+//        curve (core/robot/turning_points.hpp) painted at each descent as
+//          raw     the polyline itself (straight moves between its vertices),
+//          plain   the plain B-spline on its points (core/robot/stroke_fit.hpp StrokeFit::initial),
+//          sdm     the SDM-optimized B-spline (StrokeFit::spline),
+//          led     the SDM spline with the handle led for the calibrated lag
+//                  (core/robot/brush_lag.hpp compensate_path, pivots included);
+//        the angles measured on the painted stroke's centre line (the brush's contact) with
+//        5 mm chords, and their mean error against the curve's own angles
+//   painted_deviation  a program painted on the arm: the mean and the 95th-percentile distance of
+//        the painted centre line from the curves the planner meant (each stroke's fitted
+//        B-spline on the sheet), in mm
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/ink/brush_stroke.hpp"
+#include "core/robot/brush_truth.hpp"
+#include "core/robot/robot_program.hpp"
+#include "dobot/sim_engine.hpp"
+
+namespace suiboku::dobot {
+
+enum class ExperimentCurve : std::uint8_t { Raw, Plain, Sdm, Led };
+std::string_view experiment_curve_name(ExperimentCurve c);
+
+struct ExperimentRow {
+  ExperimentCurve curve = ExperimentCurve::Raw;
+  double descent_mm = 0.0;
+  std::vector<double> angles_deg;  // at the six turning points
+  double mean_error_deg = 0.0;
+  std::vector<BrushStroke> painted;  // paper mm (core/robot/robot_paper.hpp)
+};
+
+std::vector<ExperimentRow> turning_point_experiment(const Calibration& planner,
+                                                    const BrushTruth& truth,
+                                                    const std::vector<double>& descents_mm = {
+                                                        2, 3, 4, 5, 6});
+
+// Tables II–IV's layout, one table per curve, and a summary line of the four averages.
+std::string experiment_tables(const std::vector<ExperimentRow>& rows);
+
+// The moves as the arm executes them (straight, each in its trapezoid's time), for the painter.
+std::vector<ExecutedCommand> motions_trace(const std::vector<Motion>& motions);
+
+struct PaintedDeviation {
+  double mean_mm = 0.0, p95_mm = 0.0;
+  std::vector<BrushStroke> painted;
+};
+// `planned`: each stroke's intended centre line on the sheet in robot mm, by stroke id.
+PaintedDeviation painted_deviation(
+    const RobotProgram& program, const Calibration& planner, const BrushTruth& truth,
+    const std::vector<std::pair<std::uint64_t, std::vector<Eigen::Vector2d>>>& planned);
+
+// Ink IoU of two renderings of one sheet: ink where a pixel is darker than 0.85 × the second's
+// median (its paper).
+double ink_iou(const cv::Mat& a_bgr, const cv::Mat& b_bgr);
+
+}  // namespace suiboku::dobot
