@@ -2,7 +2,10 @@
 
 #include <QPainter>
 
+#include "core/base/error.hpp"
+#include "core/pipeline/physical_painting.hpp"
 #include "core/pipeline/project_painting.hpp"
+#include "core/robot/robot_paper.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {
@@ -18,16 +21,35 @@ void InkPreview::set_arm(std::optional<QPointF> mm) {
   update();
 }
 
+void InkPreview::set_physical(std::optional<Calibration> calibration, bool lead) {
+  physical_ = std::move(calibration);
+  choices_.lead_for_lag = lead;
+  render();
+}
+
 void InkPreview::render() {
   QElapsedTimer t;
   t.start();
   const Project& p = doc_.project();
-  const PaintingOptions o = painting_options(p, 100.0f);  // 787 px across the default 200 mm sheet
-  if (!renderer_ || !(o.paper == options_.paper) || o.seed != options_.seed) {
+  PaintingOptions o = painting_options(p, 100.0f);  // 787 px across the default 200 mm sheet
+  std::vector<BrushStroke> strokes;
+  problem_.clear();
+  if (physical_) {
+    o.paper = robot_paper_layout(*physical_);
+    o.dpi = 150.0f;
+    try {
+      strokes = physical_painting(p, *physical_, choices_, o.dpi).physical;
+    } catch (const Error& e) {
+      problem_ = QString::fromStdString(e.what());  // shown over the empty sheet
+    }
+  } else {
+    strokes = painting_strokes(p);
+  }
+  if (!renderer_ || !(o.paper == options_.paper) || o.seed != options_.seed ||
+      o.dpi != options_.dpi) {
     renderer_ = std::make_unique<InkRenderer>(o);
     options_ = o;
   }
-  const auto strokes = painting_strokes(p);
   image_ = to_qimage(renderer_->render(strokes));
   render_ms_ = static_cast<double>(t.nsecsElapsed()) / 1e6;
   update();
@@ -42,6 +64,11 @@ void InkPreview::paintEvent(QPaintEvent*) {
   const QRectF target(QPointF((width() - s.width()) / 2, (height() - s.height()) / 2), s);
   p.setRenderHint(QPainter::SmoothPixmapTransform);
   p.drawImage(target, image_);
+  if (!problem_.isEmpty()) {
+    p.setPen(QColor(120, 40, 30));
+    p.drawText(target.adjusted(12, 12, -12, -12), Qt::AlignTop | Qt::TextWordWrap,
+               tr("Not plannable on this calibration: %1").arg(problem_));
+  }
   if (arm_mm_) {
     const double k = target.width() / options_.paper.width_mm;
     const QPointF at = target.topLeft() + *arm_mm_ * k;

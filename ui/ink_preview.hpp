@@ -1,7 +1,9 @@
 // The live ink preview (paper §V.B, the editor's right half): the picked strokes painted with the
 // ink model on the project's paper (core/ink/ink_painting.hpp), re-rendered whenever the strokes
 // change — a few milliseconds, so on the UI thread. While the arm paints, its position (paper
-// millimetres) is drawn over it.
+// millimetres) is drawn over it. In its physical mode (issue 15) it shows instead what the
+// calibrated arm will paint: the plan's moves through the calibrated brush's lag on the calibrated
+// sheet (core/pipeline/physical_painting.hpp) — planned on every change, so tens of milliseconds.
 #pragma once
 
 #include <QElapsedTimer>
@@ -10,6 +12,8 @@
 #include <optional>
 
 #include "core/ink/ink_painting.hpp"
+#include "core/pipeline/project_program.hpp"
+#include "core/robot/calibration.hpp"
 #include "ui/document.hpp"
 
 namespace suiboku::ui {
@@ -24,6 +28,12 @@ class InkPreview : public QWidget {
   // The brush over the paper (mm), or nothing.
   void set_arm(std::optional<QPointF> paper_mm);
   const std::optional<QPointF>& arm() const { return arm_mm_; }
+  // As the arm with this calibration paints it (the handle led for the lag or not); nullopt: the
+  // digital painting on the project's paper.
+  void set_physical(std::optional<Calibration> calibration, bool lead = true);
+  bool physical() const { return physical_.has_value(); }
+  // Why the physical preview shows an empty sheet ("" when it does not).
+  const QString& physical_problem() const { return problem_; }
   QSize sizeHint() const override { return {640, 640}; }
 
  signals:
@@ -40,6 +50,9 @@ class InkPreview : public QWidget {
   QImage image_;
   double render_ms_ = 0.0;
   std::optional<QPointF> arm_mm_;
+  std::optional<Calibration> physical_;
+  PlanChoices choices_;
+  QString problem_;
 };
 
 }  // namespace suiboku::ui

@@ -9,11 +9,13 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QSignalBlocker>
 #include <QStandardPaths>
 #include <QtConcurrent>
 
 #include "core/io/data_files.hpp"
 #include "core/pipeline/project_program.hpp"
+#include "core/robot/robot_paper.hpp"
 #include "dobot/transport.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/path_field.hpp"
@@ -59,6 +61,19 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   order_ = new QComboBox;
   order_->addItems({tr("Travel order"), tr("Artist order")});
   form->addRow(tr("Order"), order_);
+  lead_ = new QCheckBox(tr("Lead the brush for its lag"));
+  lead_->setObjectName("lead");
+  lead_->setChecked(true);
+  lead_->setToolTip(
+      tr("Move the handle ahead of the stroke by the calibrated lag, so that the "
+         "bent brush's contact follows the curve"));
+  form->addRow(lead_);
+  physical_ = new QCheckBox(tr("Preview as the arm paints"));
+  physical_->setObjectName("physical_preview");
+  physical_->setToolTip(
+      tr("The ink preview through the calibrated brush: its lag, its widths, "
+         "on the calibrated sheet"));
+  form->addRow(physical_);
   plan_ = new QPushButton(tr("Plan"));
   form->addRow(plan_);
   summary_ = new QLabel(tr("Not planned"));
@@ -93,6 +108,14 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
     if (!p.isEmpty()) calibration_->setText(p);
   });
   connect(plan_, &QPushButton::clicked, this, [this] { plan(); });
+  connect(physical_, &QCheckBox::toggled, this, &RobotPanel::apply_physical_preview);
+  connect(lead_, &QCheckBox::toggled, this, [this] {
+    program_.reset();  // a plan led otherwise
+    summary_->setText(tr("Not planned"));
+    update_buttons();
+    apply_physical_preview();
+  });
+  connect(calibration_, &QLineEdit::editingFinished, this, &RobotPanel::apply_physical_preview);
   connect(draw_, &QPushButton::clicked, this, [this] { draw(false); });
   connect(resume_, &QPushButton::clicked, this, [this] { draw(true); });
   connect(pause_, &QPushButton::clicked, this, &RobotPanel::pause);
@@ -144,12 +167,30 @@ std::filesystem::path RobotPanel::journal_path() const {
   return (dir + "/untitled.journal").toStdString();
 }
 
+void RobotPanel::apply_physical_preview() {
+  if (!physical_->isChecked()) {
+    preview_.set_physical(std::nullopt);
+    return;
+  }
+  const bool loaded = guarded(this, tr("Preview as the arm paints"), [&] {
+    calibration_data_ = load_calibration(calibration_->text().toStdString());
+  });
+  if (!loaded) {
+    const QSignalBlocker block(physical_);
+    physical_->setChecked(false);
+    preview_.set_physical(std::nullopt);
+    return;
+  }
+  preview_.set_physical(calibration_data_, lead_->isChecked());
+}
+
 bool RobotPanel::plan() {
   program_.reset();
   const bool planned = guarded(this, tr("Plan"), [&] {
     calibration_data_ = load_calibration(calibration_->text().toStdString());
     PlanChoices choices;
     choices.artist_order = order_->currentIndex() == 1;
+    choices.lead_for_lag = lead_->isChecked();
     program_ =
         plan_program(doc_.strokes(), calibration_data_, program_options(doc_.project(), choices));
     const ProgramSummary& s = program_->summary;
@@ -289,6 +330,11 @@ void RobotPanel::show_progress(const dobot::DrawProgress& p, int done, int strok
                        .arg(strokes)
                        .arg(static_cast<int>(std::ceil(p.estimated_left_s))));
   if (!program_) return;
+  if (preview_.physical()) {  // the preview is the calibrated sheet itself
+    const Eigen::Vector2f mm = robot_to_paper_mm(arm.head<2>(), calibration_data_);
+    preview_.set_arm(QPointF(mm.x(), mm.y()));
+    return;
+  }
   // The arm over the preview: robot → image pixels (the plan's map, inverted) → the paper.
   const Eigen::Vector2f px = program_->image_map.unmap(arm.head<2>()).cast<float>();
   const Project& pr = doc_.project();

@@ -1,12 +1,14 @@
 // The robot panel: where the painting goes to the arm. The port (serial ports found by
 // libserialport, likely Magicians flagged, and "Simulated Dobot", which starts dobot-sim on a
-// pseudo-terminal and shows the paper it painted), the calibration file, the stroke order, the
+// pseudo-terminal and shows the paper it painted), the calibration file, the stroke order, whether
+// the handle is led for the calibrated brush's lag, the ink preview as the arm paints it, the
 // plan's summary (strokes, dips, travel, estimated time); Draw / Pause / Resume / Stop with a
 // progress bar and ETA; the arm's position drawn over the ink preview while it paints; alarms by
 // name; and, when the painting's journal holds an unfinished drawing, Resume offered. The drawing
 // runs on a worker thread (dobot/draw_session.hpp); the UI thread only shows its progress.
 #pragma once
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFutureWatcher>
 #include <QLabel>
@@ -40,6 +42,8 @@ class RobotPanel : public QWidget {
   void set_sim_time_scale(double x) { sim_time_scale_ = x; }
   void refresh_ports();
   QComboBox* ports() { return ports_; }
+  QCheckBox* physical_preview() { return physical_; }
+  QCheckBox* lead() { return lead_; }
   QPushButton* draw_button() { return draw_; }
   QPushButton* resume_button() { return resume_; }
   QLabel* status() { return status_; }
@@ -58,9 +62,11 @@ class RobotPanel : public QWidget {
   void show_progress(const dobot::DrawProgress& p, int done, int strokes,
                      const Eigen::Vector3d& arm);
   void update_buttons();
+  void apply_physical_preview();
   Document& doc_;
   InkPreview& preview_;
   QComboBox *ports_, *order_;
+  QCheckBox *lead_, *physical_;
   QLineEdit* calibration_;
   QPushButton *plan_, *draw_, *pause_, *resume_, *stop_;
   QLabel *summary_, *status_, *paper_view_;

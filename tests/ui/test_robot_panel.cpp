@@ -3,6 +3,8 @@
 // the window closing within 2 s while a drawing runs (issue 16).
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -110,6 +112,49 @@ class RobotPanelTest : public BunnyWindowTest {
     QVERIFY(w->close());
     w.reset();
     QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed()) + " ms"));
+  }
+
+  // Issue 15: the preview as the arm paints it — the calibrated sheet, the lagging brush's
+  // contact, led or not — without touching the painting.
+  void thePreviewShowsWhatTheLaggingBrushPaints() {
+    RobotPanel* r = w_->robot_panel();
+    QTemporaryDir dir;
+    Calibration lagging;
+    lagging.lag = {0.5, 0.3, 1.0};
+    const QString file = dir.filePath("lag.json");
+    {
+      QFile f(file);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(QByteArray::fromStdString(calibration_to_json(lagging)));
+    }
+    auto* path = r->findChild<QLineEdit*>("calibration");
+    QVERIFY(path);
+    const QString before_path = path->text();
+    path->setText(file);
+    const int edits = w_->document().undo_stack()->count();
+    const QSize digital = w_->preview()->image().size();
+    r->physical_preview()->setChecked(true);
+    QVERIFY(w_->preview()->physical());
+    QVERIFY2(w_->preview()->physical_problem().isEmpty(),
+             qPrintable(w_->preview()->physical_problem()));
+    // The calibrated sheet (120 × 100 mm at 150 dpi), not the project's 200 mm paper.
+    const QSize sheet = w_->preview()->image().size();
+    QCOMPARE(sheet, QSize(709, 591));
+    QVERIFY(sheet != digital);
+    const QImage led = w_->preview()->image();
+    r->lead()->setChecked(false);
+    const QImage cut = w_->preview()->image();
+    QCOMPARE(cut.size(), led.size());
+    int differ = 0;
+    for (int y = 0; y < led.height(); ++y)
+      for (int x = 0; x < led.width(); ++x) differ += led.pixel(x, y) != cut.pixel(x, y);
+    QVERIFY2(differ > 200, qPrintable(QString::number(differ)));  // the lag shows
+    r->lead()->setChecked(true);
+    r->physical_preview()->setChecked(false);
+    QVERIFY(!w_->preview()->physical());
+    QCOMPARE(w_->preview()->image().size(), digital);
+    QCOMPARE(w_->document().undo_stack()->count(), edits);  // a preview, not an edit
+    path->setText(before_path);
   }
 
   void cleanupTestCase() { close(); }
