@@ -39,7 +39,8 @@ if(SUIBOKU_BUILD_TESTS)
   target_compile_options(suiboku_dobot_tests PRIVATE ${SUIBOKU_WARNINGS})
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
 
-  add_executable(suiboku_cli_tests cli/test_cli.cpp cli/test_cli_calibrate.cpp)
+  add_executable(suiboku_cli_tests cli/test_cli.cpp cli/test_cli_calibrate.cpp
+    cli/test_cli_brush_lag.cpp)
   target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
   add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim dobot-mitm)

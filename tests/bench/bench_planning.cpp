@@ -1,7 +1,10 @@
 // Stroke optimization and planning on the bunny's default painting (default view, 1024², the
 // outside strokes picked by default, shipped simplifier): one SDM fit per iteration, cycling over
-// the picked strokes (so the median is per stroke), and the whole robot program.
+// the picked strokes (so the median is per stroke), and the whole robot program, plain and led for
+// a brush lag.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
 
 #include "core/mesh/mesh_io.hpp"
 #include "core/pipeline/paint_pipeline.hpp"
@@ -44,5 +47,21 @@ void BM_PlanBunnyProgram(benchmark::State& state) {
   state.counters["strokes"] = static_cast<double>(bunny_painting().strokes.size());
 }
 BENCHMARK(BM_PlanBunnyProgram)->Unit(benchmark::kMillisecond);
+
+// Issue 15: the same plan on a calibration with a brush lag, the handle led for it (lead_path:
+// curvature, the steady lead, pivots at sharp turns; budget ≤ 2 × the plain plan).
+void BM_PlanBunnyProgramLed(benchmark::State& state) {
+  Calibration c;
+  c.lag = {0.5, 0.3, 1.0};
+  std::size_t pivots = 0;
+  for (auto _ : state) {
+    const RobotProgram p = plan_program(bunny_painting(), c);
+    pivots = static_cast<std::size_t>(std::count_if(
+        p.motions.begin(), p.motions.end(), [](const Motion& m) { return m.action == "pivot"; }));
+    benchmark::DoNotOptimize(p.motions.data());
+  }
+  state.counters["pivot_moves"] = static_cast<double>(pivots);
+}
+BENCHMARK(BM_PlanBunnyProgramLed)->Unit(benchmark::kMillisecond);
 
 }  // namespace
