@@ -22,6 +22,8 @@ find_package(OpenSSL 3 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn ximgproc)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
 

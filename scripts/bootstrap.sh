@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git ccache clang-format clang libclang-rt-14-dev
   libeigen3-dev libassimp-dev nlohmann-json3-dev libssl-dev
-  libopencv-dev libopencv-contrib-dev
+  libopencv-dev libopencv-contrib-dev libpng-dev libturbojpeg0-dev
   libnlopt-dev libnlopt-cxx-dev libserialport-dev
   qt6-base-dev libqt6svg6-dev libqt6opengl6-dev qt6-tools-dev qt6-l10n-tools xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds and runs the libFuzzer targets for core's file readers with clang (ASan + UBSan): the
-# mesh loader (PLY, OFF, OBJ, STL), the project, calibration and program parsers and the ONNX
-# model loading path. suiboku_core is built once with the sanitizers into $FUZZ_BUILD_DIR/core.
+# mesh loader (PLY, OFF, OBJ, STL), the project, calibration and program parsers, the image
+# readers (libpng, TurboJPEG) and the ONNX model loading path. suiboku_core is built once with the sanitizers into $FUZZ_BUILD_DIR/core.
 #
 #   scripts/fuzz_core.sh [RUNS] [TARGET...]   (default 20000 runs each, every target;
 #                                              CI runs a bounded run, docs report long ones;
 #                                              FUZZ_MESH_LOADER_RUNS overrides RUNS for the
 #                                              forked loader, the slow one)
-#   targets: mesh_checks mesh_reader mesh_loader project calibration program simplifier
+#   targets: mesh_checks mesh_reader mesh_loader project calibration program image simplifier
 #   (mesh_checks: the loader's in-process checks, fast; mesh_reader: assimp itself in-process, in
 #   libFuzzer's fork mode past assimp's own crashes, each crashing input then replayed through the
 #   real loader, which must answer an Error; mesh_loader: the whole load through the forked
@@ -19,7 +19,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 runs=${1:-20000}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(mesh_checks mesh_reader mesh_loader project calibration program simplifier)
+[ ${#targets[@]} -gt 0 ] || targets=(mesh_checks mesh_reader mesh_loader project calibration program image simplifier)
 out=${FUZZ_BUILD_DIR:-$root/build/fuzz}
 flags="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all"
 launcher=()
@@ -28,13 +28,14 @@ cmake -S "$root" -B "$out/core" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COM
   -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DSUIBOKU_BUILD_TESTS=OFF \
   -DSUIBOKU_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
 cmake --build "$out/core" --target suiboku_core >/dev/null
-libs="$out/core/core/libsuiboku_core.a -lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4)"
+libs="$out/core/core/libsuiboku_core.a -lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4 libpng libturbojpeg)"
 
 declare -A source=(
   [mesh_checks]=tests/core/mesh/fuzz_mesh_file_checks.cpp
   [mesh_reader]=tests/core/mesh/fuzz_mesh_reader.cpp
   [mesh_loader]=tests/core/mesh/fuzz_mesh_loader.cpp [project]=tests/core/pipeline/fuzz_project.cpp
   [calibration]=tests/core/robot/fuzz_calibration.cpp [program]=tests/core/robot/fuzz_program.cpp
+  [image]=tests/core/io/fuzz_image_io.cpp
   [simplifier]=tests/core/simplify/fuzz_simplifier.cpp)
 cli=${SUIBOKU_CLI:-$root/build/app/suiboku-cli}
 seeds=$(mktemp -d "${TMPDIR:-/tmp}/suiboku-fuzz-core.XXXXXX")
@@ -65,6 +66,14 @@ for t in "${targets[@]}"; do
   build_target "$t"
   mkdir -p "$seeds/$t"
   case $t in mesh_checks | mesh_reader) cp "$seeds/mesh_loader/"* "$seeds/$t/" ;; esac
+  if [ "$t" = image ]; then  # small PNGs (gray, BGR, BGRA, palette-free) and JPEGs to mutate
+    /usr/bin/python3 -c "import cv2, numpy as np, sys
+rng = np.random.default_rng(1)
+for n, m in (('g', rng.integers(0, 256, (9, 7), np.uint8)), ('c', rng.integers(0, 256, (6, 8, 3), np.uint8)),
+             ('a', rng.integers(0, 256, (5, 5, 4), np.uint8))):
+    cv2.imwrite(sys.argv[1] + '/' + n + '.png', m)
+    if m.ndim < 3 or m.shape[2] == 3: cv2.imwrite(sys.argv[1] + '/' + n + '.jpg', m)" "$seeds/$t"
+  fi
   target_runs=$runs
   if [ "$t" = mesh_loader ]; then target_runs=${FUZZ_MESH_LOADER_RUNS:-$runs}; fi
   # The JSON parsers' cost grows with the input; short inputs (make_seeds.py writes short seeds

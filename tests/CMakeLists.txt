@@ -6,7 +6,8 @@ add_library(suiboku_test_support STATIC support/shapes.cpp support/strokes.cpp s
   support/mesh_files.cpp
   support/sim_process.cpp)
 target_include_directories(suiboku_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest)
+target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest opencv_imgcodecs
+  opencv_ximgproc)
 target_compile_options(suiboku_test_support PRIVATE ${SUIBOKU_WARNINGS})
 target_compile_definitions(suiboku_test_support PUBLIC
   SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"

@@ -17,7 +17,7 @@ int run_plan(int argc, char** argv);            // suiboku-cli plan PROJECT -o P
 int run_draw(int argc, char** argv);            // suiboku-cli draw PROJECT --port PATH
 int run_ports(int argc, char** argv);           // suiboku-cli ports
 int run_calibrate(int argc, char** argv);       // suiboku-cli calibrate sheet|measure|probe
-int run_probe(int argc, char** argv);
-int run_experiment(int argc, char** argv);  // suiboku-cli experiment turning-points|deviation           // suiboku-cli calibrate probe --port PATH
+int run_probe(int argc, char** argv);           // suiboku-cli calibrate probe --port PATH
+int run_experiment(int argc, char** argv);      // suiboku-cli experiment turning-points|deviation
 
 }  // namespace suiboku::cli

@@ -1,8 +1,10 @@
-// PNG (and JPEG) images in and out. Writes are atomic (core/io/atomic_file.hpp).
+// PNG and JPEG images in and out (libpng's simplified API, TurboJPEG); other formats are refused.
+// Writes are atomic (core/io/atomic_file.hpp); reads refuse images over 2^28 pixels.
 #pragma once
 
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace suiboku {
 
@@ -14,5 +16,8 @@ void write_jpeg(const std::filesystem::path& path, const cv::Mat& image, int qua
 cv::Mat read_color_image(const std::filesystem::path& path);
 // Reads an 8-bit grayscale image; throws Error naming the file when it is missing or not an image.
 cv::Mat read_gray_image(const std::filesystem::path& path);
+// A PNG or JPEG file's bytes decoded (8-bit gray or BGR); throws Error naming `source`.
+cv::Mat decode_image(const std::vector<unsigned char>& bytes, bool gray,
+                     const std::filesystem::path& source);
 
 }  // namespace suiboku

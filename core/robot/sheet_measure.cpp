@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc.hpp>
 #include <optional>
 #include <sstream>
 
 #include "core/base/error.hpp"
 #include "core/base/fixed_text.hpp"
+#include "core/vectorize/thinning.hpp"
 
 namespace suiboku {
 namespace {
@@ -307,7 +307,7 @@ cv::Point2d widest_on_skeleton(const cv::Mat& ink, cv::Point2d a, cv::Point2d b,
   // points taken back to full resolution.
   const int k = std::max(1, static_cast<int>(ppm / 5.0));
   cv::resize(blob, coarse, cv::Size(blob.cols / k, blob.rows / k), 0, 0, cv::INTER_AREA);
-  cv::ximgproc::thinning(coarse > 127, skeleton);
+  skeleton = thin_zhang_suen(coarse > 127);  // cv::ximgproc::thinning's pixels
   const cv::Point2d along = (b - a) / cv::norm(b - a);
   const double length = cv::norm(b - a);
   double best = -1.0;
