@@ -16,8 +16,12 @@ info=$(dpkg -I "$deb")
 echo "$info"
 depends=$(dpkg -f "$deb" Depends)
 for lib in libqt6widgets6 libqt6gui6 libqt6core6 libopencv-dnn libassimp libnlopt libserialport \
-  libssl3 libstdc++6; do
+  libssl3 libstdc++6 libpng16-16 libturbojpeg0; do
   [[ $depends == *"$lib"* ]] || fail "Depends lacks $lib: $depends"
+done
+# Only the OpenCV modules the product loads (core/CMakeLists.txt): not imgcodecs, not contrib.
+for lib in libopencv-imgcodecs libopencv-ximgproc; do
+  [[ $depends != *"$lib"* ]] || fail "Depends has $lib: $depends"
 done
 [[ $(dpkg -f "$deb" Package) == suiboku ]] || fail "package name"
 contents=$(dpkg -c "$deb")
