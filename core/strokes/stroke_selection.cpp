@@ -73,10 +73,15 @@ void select_strokes(StrokeSet& set, float mm_per_px, const SelectionOptions& opt
                           std::pow(options.score_rich_mm, options.detail);
   const auto cap =
       static_cast<std::size_t>(std::ceil(options.detail * static_cast<float>(options.max_inside)));
+  const auto least = static_cast<std::size_t>(
+      std::floor(options.detail * static_cast<float>(options.floor_inside)));
   const std::vector<std::vector<char>> conflict = conflicts(set, mm_per_px, options);
   std::size_t taken = 0;
   for (const std::size_t i : inside) {
-    if (taken >= cap || score[i] <= 0.0f || score[i] < threshold) break;
+    if (taken >= cap || score[i] <= 0.0f) break;
+    // Below S(detail), the drawing's own best lines still make up the floor, down to S(1).
+    const bool below_floor = taken < least && score[i] >= options.score_rich_mm;
+    if (score[i] < threshold && !below_floor) break;
     if (std::any_of(picked.begin(), picked.end(), [&](std::size_t j) { return conflict[i][j]; }))
       continue;
     set.strokes[i].picked = true;

@@ -9,9 +9,11 @@
 //        i.e. the fade of suggestive contours and apparent ridges (their curvature salience over
 //        the threshold) and 1 for occluding contours, creases and boundaries;
 //   inside strokes are taken best score first while score ≥ S(detail), the geometric blend
-//   S = S_sparse^(1−d) · S_rich^d, at most ceil(d · max_inside) of them, and a candidate that
-//   would run beside a stroke already picked (core/strokes/side_by_side.hpp at the clearance
-//   below: its closeness to the strokes already picked) is passed over.
+//   S = S_sparse^(1−d) · S_rich^d, or while fewer than floor(d · floor_inside) are taken and
+//   score ≥ S_rich (the floor, relative to the drawing's own candidates), at most
+//   ceil(d · max_inside) of them, and a candidate that would run beside a stroke already picked
+//   (core/strokes/side_by_side.hpp at the clearance below: its closeness to the strokes already
+//   picked) is passed over.
 // The candidates at a detail are a prefix of one fixed order, so raising the detail never unpicks
 // a stroke, and detail 0 picks exactly the outside strokes. Strokes the artist drew keep their
 // pick.
@@ -31,6 +33,11 @@ struct SelectionOptions {
   float score_sparse_mm = 60.0f;  // S at detail 0+ (a full-strength inner line this long)
   float score_rich_mm = 5.0f;     // S at detail 1
   int max_inside = 60;            // inside strokes at detail 1
+  // The floor: at detail d, at least floor(d · floor_inside) inside strokes (3 at the default)
+  // when the drawing has that many scoring at least S(1) and clear of the strokes picked, even
+  // below S(d). A sparse drawing (a smooth mesh, a view with few feature lines) keeps its own
+  // best inner lines at the default detail instead of none.
+  int floor_inside = 6;
   // Closeness to the strokes already picked: the side-by-side rule at the width of the brush
   // (t_max = 25 simulation pixels is 4.4 mm on the default sheet), stricter than the 1.5 mm the
   // statistics count, so that no two picked lines blur into one.

@@ -111,6 +111,34 @@ TEST(StrokeSelection, LongStrongLinesComeFirstAndDotsNever) {
   EXPECT_EQ(picks(set), (std::vector<bool>{true, true, false}));
 }
 
+// A sparse drawing: no inner line reaches S(0.5) = 17, but the default detail still shows the
+// drawing's three best lines clear of the others (the floor, 0.5 · 6); the double, the faint
+// line under S(1) = 5 and the dot never.
+TEST(StrokeSelection, ASparseDrawingKeepsItsBestLinesAtTheDefaultDetail) {
+  StrokeSet set;
+  set.strokes = {line_stroke({100, 100}, {900, 100}, Region::Outside, 1.0f),
+                 line_stroke({200, 300}, {270, 300}, Region::Inside, 1.0f),   // 14 mm: 14
+                 line_stroke({200, 400}, {260, 400}, Region::Inside, 0.95f),  // 12 mm: 10.8
+                 line_stroke({200, 500}, {275, 500}, Region::Inside, 0.8f),   // 15 mm: 9.6
+                 line_stroke({200, 305}, {268, 305}, Region::Inside, 1.0f),   // the 14's double
+                 line_stroke({200, 600}, {300, 600}, Region::Inside, 0.4f),   // 20 mm: 3.2
+                 line_stroke({200, 700}, {240, 700}, Region::Inside, 1.0f)};  // 8 mm: a dot
+  for (std::size_t i = 0; i < set.strokes.size(); ++i) set.strokes[i].id = i + 1;
+  SelectionOptions o;
+  select_strokes(set, kMmPerPx, o);  // detail 0.5: S ≈ 17, the floor 3
+  EXPECT_EQ(picks(set), (std::vector<bool>{true, true, true, true, false, false, false}));
+  o.detail = 0.25f;  // S ≈ 32, the floor 1: the best line only
+  select_strokes(set, kMmPerPx, o);
+  EXPECT_EQ(picks(set), (std::vector<bool>{true, true, false, false, false, false, false}));
+  o.detail = 1.0f;  // S = 5: the same three; the faint line stays under it
+  select_strokes(set, kMmPerPx, o);
+  EXPECT_EQ(picks(set), (std::vector<bool>{true, true, true, true, false, false, false}));
+  o.detail = 0.5f;
+  o.floor_inside = 0;  // without the floor, nothing reaches S(0.5)
+  select_strokes(set, kMmPerPx, o);
+  EXPECT_EQ(picks(set), (std::vector<bool>{true, false, false, false, false, false, false}));
+}
+
 TEST(StrokeSelection, DrawnStrokesKeepTheirPickAndBadInputIsRefused) {
   StrokeSet set = crowded_set();
   set.strokes[10].origin = StrokeOrigin::Drawn;
