@@ -105,7 +105,7 @@ cv::Mat decode_image(const std::vector<unsigned char>& bytes, bool gray,
     return decode_png(bytes, gray, path);
   if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF)
     return decode_jpeg(bytes, gray, path);
-  throw file_error(path.string(), "not a PNG or JPEG image");
+  throw file_error(path.string(), "not an image Suiboku reads (PNG or JPEG)");
 }
 
 namespace {
