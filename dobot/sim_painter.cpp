@@ -49,12 +49,16 @@ void SimPainter::step(const Eigen::Vector3d& p, double dt) {
     return;
   }
   const double width = truth_.width_at(std::max(descent, 0.0));
-  const Eigen::Vector2f at = robot_to_paper_mm(xy, c_);
+  const Eigen::Vector2f at = robot_to_paper_mm(contact(xy, std::max(descent, 0.0)), c_);
   if (!current_.centre_mm.empty()) {
     const float seg = (at - current_.centre_mm.back()).norm();
     model_.paint(brush_, 0.5 * (width + current_.width_mm.back()) * seg);
     if (seg < 1e-4f) {  // the brush pressing or lifting on one spot: keep the widest
       current_.width_mm.back() = std::max(current_.width_mm.back(), static_cast<float>(width));
+      if (!truth_.lag.none()) {
+        current_.tail_mm.pop_back();
+        add_tail(current_.width_mm.back());
+      }
       return;
     }
   }
@@ -62,9 +66,51 @@ void SimPainter::step(const Eigen::Vector3d& p, double dt) {
   current_.width_mm.push_back(static_cast<float>(width));
   current_.tone.push_back(model_.tone(brush_));
   current_.dryness.push_back(model_.dryness(brush_));
+  if (!truth_.lag.none()) add_tail(width);
+}
+
+// The contact for the tool point at `xy`, `descent` below the touch plane, after this step.
+Eigen::Vector2d SimPainter::contact(const Eigen::Vector2d& xy, double descent) {
+  if (truth_.lag.none()) return xy;
+  if (!on_paper_) {  // set down: the hairs straight under the handle
+    on_paper_ = true;
+    heading_known_ = false;
+    trail_.setZero();
+    last_xy_ = xy;
+  }
+  const double ds = (xy - last_xy_).norm();
+  if (ds > 1e-9) {
+    const Eigen::Vector2d t = (xy - last_xy_) / ds;
+    const double lag = truth_.lag.lag_at(descent), sigma = truth_.lag.relax_ratio * lag;
+    const Eigen::Vector2d settled = -lag * t;
+    trail_ = sigma > 1e-9 ? settled + (trail_ - settled) * std::exp(-ds / sigma) : settled;
+    heading_ = t;
+    heading_known_ = true;
+  }
+  last_xy_ = xy;
+  return xy + trail_;
+}
+
+// The droplet's tail of the newest sample (robot x, y → paper u, v swaps the axes), and of the
+// samples before the first heading was known.
+void SimPainter::add_tail(double width) {
+  const double n = trail_.norm();
+  Eigen::Vector2d dir = Eigen::Vector2d::Zero();
+  if (n > 1e-6)
+    dir = trail_ / n;
+  else if (heading_known_)
+    dir = -heading_;
+  const Eigen::Vector2d robot = truth_.lag.droplet_tail * width * dir;
+  current_.tail_mm.emplace_back(static_cast<float>(robot.y()), static_cast<float>(robot.x()));
+  if (dir.isZero() || truth_.lag.droplet_tail <= 0.0) return;
+  for (std::size_t i = current_.tail_mm.size() - 1; i-- > 0 && current_.tail_mm[i].isZero();) {
+    const Eigen::Vector2d r = truth_.lag.droplet_tail * current_.width_mm[i] * dir;
+    current_.tail_mm[i] = {static_cast<float>(r.y()), static_cast<float>(r.x())};
+  }
 }
 
 void SimPainter::end_stroke() {
+  on_paper_ = false;
   if (current_.centre_mm.empty()) return;
   current_.id = next_id_++;
   done_.push_back(std::move(current_));

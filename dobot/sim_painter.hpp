@@ -12,6 +12,14 @@
 // Given a BrushTruth (core/robot/brush_truth.hpp) the stones, the touch plane and the width come
 // from it instead of the calibration: the arm paints as its brush is, not as it was calibrated;
 // the calibration still places the sheet.
+// With the truth's lag (BrushTruth::lag, issue 15) the brush bends: it paints at the contact, not
+// under the tool point. The simulator integrates the trail with its own code (not the planner's
+// core/robot/brush_lag.hpp), step by step as it walks the path, exactly over each step with the
+// step's heading t̂ and the lag ℓ(δ) of its descent held:
+//   L ← −ℓ t̂ + (L + ℓ t̂) · exp(−Δs / σ),  σ = relax_ratio · ℓ,  Δs the tool point's step on the
+//   paper; L = 0 when the brush leaves the paper (and stays while it presses or lifts on the spot)
+// and each sample carries its droplet tail (BrushStroke::tail_mm): droplet_tail widths long along
+// L (along −t̂ while L is still zero; back-filled at the set-down, before the first step).
 // The path is followed in steps of at most step_mm and step_s, straight between a command's end
 // points and at uniform speed within it (the trapezoid changes when, not where).
 //
@@ -51,6 +59,8 @@ class SimPainter {
  private:
   void step(const Eigen::Vector3d& p, double dt);
   void end_stroke();
+  Eigen::Vector2d contact(const Eigen::Vector2d& xy, double descent);
+  void add_tail(double width);
   Calibration c_;
   SimPainterOptions o_;
   BrushTruth truth_;
@@ -64,6 +74,10 @@ class SimPainter {
   std::vector<BrushStroke> done_;
   BrushStroke current_;
   std::uint64_t next_id_ = 1;
+  // The bending brush: the trail L = contact − tool point, and the heading of the last step.
+  bool on_paper_ = false, heading_known_ = false;
+  Eigen::Vector2d trail_ = Eigen::Vector2d::Zero(), last_xy_ = Eigen::Vector2d::Zero(),
+                  heading_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace suiboku::dobot

@@ -1,5 +1,5 @@
 // suiboku-cli calibrate sheet --port PATH -o SHEET.json [--calibration FILE] [--descents LIST]
-//   [--program OUT.json] [--home]
+//   [--lag] [--program OUT.json] [--home]
 // suiboku-cli calibrate measure PHOTO --sheet SHEET.json -o CALIBRATION.json [--plot FIT.png]
 //   [--marks MARKS.png] [--max-tilt DEG]
 // Issue 14, the width ↔ descent calibration of paper §VI.B (Table I) on an arm: `sheet` paints the
@@ -8,6 +8,10 @@
 // width and residual, the fit w, b, R² and the monotone table, and writes the calibration that
 // painted the sheet with the measured descent table and its monotone table, which the planner
 // then paints by (and the fit plot, the detected marks).
+// Issue 15: `sheet --lag` paints the lag sheet instead (--descents: its three lag descents, 4, 10
+// and 16 mm by default), painted with the widths calibrated; `measure` on it prints each straight
+// stroke's width and lag, the fit ℓ = lag_mm + lag_per_mm · δ with its RMS residual, and writes
+// the calibration with that brush_lag (the widths as they were; --plot: the lag plot).
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -48,6 +52,7 @@ int run_sheet(int argc, char** argv) {
                         {"--calibration", true},
                         {"--descents", true},
                         {"--program", true},
+                        {"--lag", false},
                         {"--home", false}});
   if (!args.positional().empty()) throw UsageError("calibrate sheet takes no file");
   const std::string port = args.required("--port"), out = args.required("-o");
@@ -55,7 +60,9 @@ int run_sheet(int argc, char** argv) {
   const Calibration c =
       load_calibration(args.value("--calibration").value_or(default_calibration_path()));
   SheetOptions o;
-  if (const auto d = args.value("--descents")) o.descents_mm = descents(*d);
+  o.lag = args.has("--lag");
+  if (const auto d = args.value("--descents"))
+    (o.lag ? o.lag_descents_mm : o.descents_mm) = descents(*d);
   const CalibrationSheet sheet = layout_calibration_sheet(c, o);
   const RobotProgram program = calibration_sheet_program(sheet);
   if (const auto p = args.value("--program")) write_file_atomically(*p, program_to_json(program));
@@ -68,14 +75,29 @@ int run_sheet(int argc, char** argv) {
     throw Error("the test sheet was not finished on " + port + "; nothing written");
   write_file_atomically(out, sheet_to_json(sheet));
   outputs.commit();
-  std::cout << "painted the test sheet on " << port << ": " << sheet.strokes.size()
-            << " strokes at descents";
-  for (const SheetStroke& s : sheet.strokes) std::cout << ' ' << s.descent_mm;
+  const auto& strokes = o.lag ? sheet.lag_strokes : sheet.strokes;
+  std::cout << "painted the " << (o.lag ? "lag" : "test") << " sheet on " << port << ": "
+            << strokes.size() << (o.lag ? " straight strokes (+u, -u, +v, -v)" : " strokes")
+            << " at descents";
+  for (std::size_t i = 0; i < strokes.size(); i += o.lag ? 4 : 1)
+    std::cout << ' ' << strokes[i].descent_mm;
   std::cout << " mm, 4 marks, the test curve (" << program.summary.time_s << " s); wrote " << out
             << "\nphotograph it from above, upright, then: suiboku-cli calibrate measure "
                "PHOTO.jpg --sheet "
             << out << " -o calibration.json --plot fit.png\n";
   return 0;
+}
+
+void print_lag(const SheetMeasurement& m) {
+  std::cout << "lag strokes: descent_mm  direction  width_mm  lag_mm\n";
+  for (const LagMeasure& l : m.lags)
+    std::cout << std::setw(23) << l.descent_mm << std::setw(11) << l.direction << std::setw(10)
+              << l.width_mm << std::setw(8) << l.lag_mm << '\n';
+  std::cout << "lag fit: lag = lag_mm + lag_per_mm * descent: lag_mm = " << m.lag.lag_mm
+            << ", lag_per_mm = " << m.lag.lag_per_mm << ", RMS residual " << m.lag.rms_mm
+            << " mm over " << m.lags.size() << " strokes; relax_ratio " << m.lag.relax_ratio
+            << " (not measured: the planner's default)\n"
+            << "the calibration's widths are kept; its brush_lag is the fit\n";
 }
 
 void print_measurement(const SheetMeasurement& m, std::size_t kept, std::size_t monotone) {
@@ -84,7 +106,9 @@ void print_measurement(const SheetMeasurement& m, std::size_t kept, std::size_t 
     std::cout << ' ' << f.name << " (" << std::setprecision(0) << f.photo_px.x << ", "
               << f.photo_px.y << ")" << std::setprecision(3);
   std::cout << "; perspective " << std::setprecision(1) << m.tilt_deg << " deg\n"
-            << std::setprecision(3) << "descent_mm  width_mm  residual_mm  monotone_width_mm\n";
+            << std::setprecision(3);
+  if (m.strokes.empty()) return print_lag(m);
+  std::cout << "descent_mm  width_mm  residual_mm  monotone_width_mm\n";
   for (std::size_t i = 0; i < m.strokes.size(); ++i)
     std::cout << std::setw(10) << m.strokes[i].descent_mm << std::setw(10) << m.strokes[i].width_mm
               << std::setw(13) << m.residuals_mm[i] << std::setw(19) << m.monotone[i].width_mm
@@ -124,7 +148,8 @@ int run_measure(int argc, char** argv) {
     throw file_error(photo_path, e.what());
   }
   write_file_atomically(out, calibration_to_json(c));
-  if (const auto plot = args.value("--plot")) write_png(*plot, fit_plot(m));
+  if (const auto plot = args.value("--plot"))
+    write_png(*plot, sheet.strokes.empty() ? lag_plot(m) : fit_plot(m));
   if (const auto marks = args.value("--marks")) write_png(*marks, marks_overlay(photo, m, sheet));
   outputs.commit();
   print_measurement(m, c.descent_table.size(), c.monotone_table.size());

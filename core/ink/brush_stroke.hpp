@@ -5,6 +5,10 @@
 // all start from these.
 //
 //   centre_mm, width_mm, tone, dryness   n samples each (dryness empty unless Kasure)
+//   tail_mm   empty (the digital strokes: the renderer's droplet cone before the first sample),
+//             or n vectors: each sample's droplet tail, from its centre to the tail's tip, in mm
+//             (the simulated arm's bending brush, dobot/sim_painter.hpp: the tail trails the
+//             contact away from the handle and swings round at turns)
 #pragma once
 
 #include <vector>
@@ -22,6 +26,7 @@ struct BrushStroke {
   std::vector<float> width_mm;
   std::vector<float> tone;
   std::vector<float> dryness;
+  std::vector<Eigen::Vector2f> tail_mm;
 };
 
 struct BrushOptions {

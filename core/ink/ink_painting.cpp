@@ -42,7 +42,7 @@ PixelSamples pixel_samples(const BrushStroke& s, float px_per_mm, float droplet_
   const bool kasure = !s.dryness.empty();
   PixelSamples ps;
   ps.p.reserve(n + 1);
-  if (n >= 2) {
+  if (n >= 2 && s.tail_mm.empty()) {
     const Eigen::Vector2f t = (s.centre_mm[1] - s.centre_mm[0]).normalized();
     if (t.allFinite())
       ps.add((s.centre_mm[0] - t * droplet_tail * s.width_mm[0]) * px_per_mm, 0.0f, s.tone[0],
@@ -52,6 +52,23 @@ PixelSamples pixel_samples(const BrushStroke& s, float px_per_mm, float droplet_
     ps.add(s.centre_mm[i] * px_per_mm, 0.5f * s.width_mm[i] * px_per_mm, s.tone[i],
            kasure ? s.dryness[i] : 0.0f);
   return ps;
+}
+
+// Per-sample tails (BrushStroke::tail_mm) at the kept samples: pairs (the sample's disc, the tail's
+// tip of no width), segments 2k → 2k + 1; about every half radius (the last always).
+PixelSamples tail_samples(const BrushStroke& s, const PixelSamples& ps,
+                          const std::vector<std::size_t>& keep, float px_per_mm) {
+  PixelSamples tails;
+  for (const std::size_t i : keep) {
+    if (i >= s.tail_mm.size() || s.tail_mm[i].squaredNorm() < 1e-8f) continue;
+    const bool last = i == keep.back();
+    if (!last && !tails.p.empty() &&
+        (ps.p[i] - tails.p[tails.p.size() - 2]).norm() < std::max(0.5f * ps.r[i], 1.0f))
+      continue;
+    tails.add(ps.p[i], ps.r[i], ps.tone[i], ps.dry[i]);
+    tails.add(ps.p[i] + s.tail_mm[i] * px_per_mm, 0.0f, ps.tone[i], ps.dry[i]);
+  }
+  return tails;
 }
 
 // Thin the samples to steps of about a radius: the centre line is smooth, and fewer, longer
@@ -150,7 +167,13 @@ void InkRenderer::paint(const BrushStroke& s, cv::Mat& canvas) const {
   if (s.centre_mm.empty()) return;
   const PixelSamples ps = pixel_samples(s, px_per_mm_, options_.droplet_tail);
   const std::vector<std::size_t> keep = thinned(ps);
-  const PixelBox box = stroke_box(ps, canvas);
+  const PixelSamples tails = tail_samples(s, ps, keep, px_per_mm_);
+  PixelBox box = stroke_box(ps, canvas);
+  if (!tails.p.empty()) {
+    const PixelBox t = stroke_box(tails, canvas);
+    box = {std::min(box.x0, t.x0), std::min(box.y0, t.y0), std::max(box.x1, t.x1),
+           std::max(box.y1, t.y1)};
+  }
   if (box.x0 > box.x1 || box.y0 > box.y1) return;
   // The stroke's own ink buffer: segments of one stroke take the max, so joints do not darken.
   ink_.assign(static_cast<std::size_t>(box.width()) * static_cast<std::size_t>(box.height()), 0.0f);
@@ -160,6 +183,8 @@ void InkRenderer::paint(const BrushStroke& s, cv::Mat& canvas) const {
   if (keep.size() == 1) stamp_segment(ps, keep[0], keep[0], box, thresholds, ink_);
   for (std::size_t k = 0; k + 1 < keep.size(); ++k)
     stamp_segment(ps, keep[k], keep[k + 1], box, thresholds, ink_);
+  for (std::size_t k = 0; k + 1 < tails.p.size(); k += 2)
+    stamp_segment(tails, k, k + 1, box, thresholds, ink_);
   lay_ink(ink_, box, options_.ink_bgr, canvas);
 }
 

@@ -3,12 +3,13 @@
 //
 // Each stroke is the sweep of a soft brush's droplet-shaped footprint: a disc of the local width
 // t_i, with the tip's tail trailing behind where the brush touches down (a cone 0.8·t_0 long
-// before the first sample). Coverage is antialiased analytically (distance to the centre line
-// against the local radius). Ink tone varies along the stroke (Noutan); a Kasure stroke is cut
-// across its width into bristles, each with its own dryness threshold: where the running D_kasure
-// exceeds a bristle's threshold that bristle has run dry and leaves paper showing — white streaks
-// that grow along the stroke (after Strassmann's hairy brushes). Strokes are laid one over the
-// other like ink (each darkens what is under it).
+// before the first sample) — or, for a stroke with per-sample tails (BrushStroke::tail_mm), a
+// cone from each sample's disc to the tip of its own tail, in place of that first cone. Coverage is
+// antialiased analytically (distance to the centre line against the local radius). Ink tone varies
+// along the stroke (Noutan); a Kasure stroke is cut across its width into bristles, each with its
+// own dryness threshold: where the running D_kasure exceeds a bristle's threshold that bristle has
+// run dry and leaves paper showing — white streaks that grow along the stroke (after Strassmann's
+// hairy brushes). Strokes are laid one over the other like ink (each darkens what is under it).
 //
 //   out: CV_8UC3 (BGR), paper_pixels(paper, dpi); deterministic for a given seed
 // An InkRenderer keeps the paper texture and a scratch buffer, so a live preview re-renders only

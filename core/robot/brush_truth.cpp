@@ -48,6 +48,28 @@ InkStone stone(const Fields& parent, const std::string& key, const InkStone& fal
           s.number("surface_z_mm", -300.0, 300.0)};
 }
 
+TrueLag true_lag(const Fields& parent) {
+  const Fields f = parent.object("lag");
+  TrueLag l;
+  const json& a = f.array("table");
+  for (const json& p : a) {
+    const std::string entry = "table[" + std::to_string(l.table.size()) + "]";
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+        !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
+      throw f.error(entry, "must be [descent_mm, lag_mm]");
+    const double d = p[0].get<double>(), lag = p[1].get<double>();
+    if (d < 0.0 || d > 60.0 || lag < 0.0 || lag > 30.0)
+      throw f.error(entry, "the descent must lie in [0, 60] mm and the lag in [0, 30] mm");
+    if (!l.table.empty() && !(d > l.table.back().first))
+      throw f.error(entry, "descents must increase from the entry before");
+    l.table.emplace_back(d, lag);
+  }
+  if (l.table.empty()) throw f.error("table", "needs at least one entry");
+  if (f.has("relax_ratio")) l.relax_ratio = f.number("relax_ratio", 0.05, 20.0);
+  if (f.has("droplet_tail")) l.droplet_tail = f.number("droplet_tail", 0.0, 3.0);
+  return l;
+}
+
 Eigen::Vector2d sheet_centre(const Calibration& c) {
   return {0.5 * (c.paper.x_min + c.paper.x_max), 0.5 * (c.paper.y_min + c.paper.y_max)};
 }
@@ -64,6 +86,16 @@ double BrushTruth::width_at(double descent_mm) const {
   const DescentSample &p = t[i - 1], &q = t[i];
   const double u = (descent_mm - p.descent_mm) / (q.descent_mm - p.descent_mm);
   return std::max(p.width_mm + u * (q.width_mm - p.width_mm), 0.0);
+}
+
+double TrueLag::lag_at(double descent_mm) const {
+  if (table.empty()) return 0.0;
+  if (descent_mm <= table.front().first) return table.front().second;
+  if (descent_mm >= table.back().first) return table.back().second;
+  std::size_t i = 1;
+  while (table[i].first < descent_mm) ++i;
+  const auto &p = table[i - 1], &q = table[i];
+  return p.second + (descent_mm - p.first) / (q.first - p.first) * (q.second - p.second);
 }
 
 BrushTruth truth_from_calibration(const Calibration& c) {
@@ -96,6 +128,7 @@ BrushTruth parse_brush_truth(const std::string& text, const std::string& source,
   }
   t.light = stone(f, "light", t.light);
   t.thick = stone(f, "thick", t.thick);
+  if (f.has("lag")) t.lag = true_lag(f);
   return t;
 }
 
@@ -115,17 +148,22 @@ std::string brush_truth_to_json(const BrushTruth& t, const Calibration& c) {
                 {"radius_mm", s.radius_mm},
                 {"surface_z_mm", s.surface_z_mm}};
   };
-  return json{{"suiboku_brush", 1},
-              {"width_table", table},
-              {"tip_mm", t.tip_mm},
-              {"paper",
-               {{"z_mm", t.paper.z(sheet_centre(c))},
-                {"tilt_x_deg", std::atan(t.paper.a) / kDegree},
-                {"tilt_y_deg", std::atan(t.paper.b) / kDegree}}},
-              {"light", st(t.light)},
-              {"thick", st(t.thick)}}
-             .dump(1) +
-         "\n";
+  json j{{"suiboku_brush", 1},
+         {"width_table", table},
+         {"tip_mm", t.tip_mm},
+         {"paper",
+          {{"z_mm", t.paper.z(sheet_centre(c))},
+           {"tilt_x_deg", std::atan(t.paper.a) / kDegree},
+           {"tilt_y_deg", std::atan(t.paper.b) / kDegree}}},
+         {"light", st(t.light)},
+         {"thick", st(t.thick)}};
+  if (!t.lag.none()) {
+    json lag = json::array();
+    for (const auto& [d, l] : t.lag.table) lag.push_back({d, l});
+    j["lag"] = {
+        {"table", lag}, {"relax_ratio", t.lag.relax_ratio}, {"droplet_tail", t.lag.droplet_tail}};
+  }
+  return j.dump(1) + "\n";
 }
 
 }  // namespace suiboku

@@ -10,13 +10,25 @@
 //   tip_mm        how far above the paper the tool point is when the hairs' tip touches it: the
 //                 true touch plane is the paper plane raised by tip_mm
 //   light, thick  the true ink stones (centre, radius, the z where the tip touches the ink)
+//   lag           the bending brush (issue 15): how far the contact — the centre of the footprint
+//                 on the paper — trails the tool point on a straight run, per descent (a table,
+//                 piecewise linear, constant beyond its ends, never below zero: the truth need
+//                 not be the planner's line), how fast the hairs swing round (relax_ratio: the
+//                 handle distance σ = relax_ratio · ℓ(δ) over which the trail settles, first
+//                 order in the handle's arc length) and the droplet's tail (droplet_tail widths
+//                 long, trailing from the contact away from the handle). dobot/sim_painter.hpp
+//                 integrates it with its own code; without it the contact is under the tool
+//                 point and the footprint is today's (the renderer's cone before the first sample)
 // Without a brush file the truth is the calibration itself: Table I's fit inverted (linear, never
 // saturating), the probed plane, the calibrated stones — dobot-sim as before issue 14.
 //
 // File (JSON): {"suiboku_brush": 1, "width_table": [[descent_mm, width_mm], ...],
 //   "tip_mm": 0, "paper": {"z_mm": -20, "tilt_x_deg": 0, "tilt_y_deg": 0},
-//   "light": {"centre": [x, y], "radius_mm": r, "surface_z_mm": z}, "thick": {...}}
-// Every field but width_table is optional (the calibration's value).
+//   "light": {"centre": [x, y], "radius_mm": r, "surface_z_mm": z}, "thick": {...},
+//   "lag": {"table": [[descent_mm, lag_mm], ...], "relax_ratio": 1, "droplet_tail": 0.8}}
+// Every field but width_table is optional (the calibration's value; no lag). In "lag" only the
+// table is required: descents strictly increasing in [0, 60], lags in [0, 30] mm, at least one
+// entry; relax_ratio in [0.05, 20] (default 1), droplet_tail in [0, 3] (default 0.8).
 #pragma once
 
 #include <filesystem>
@@ -27,12 +39,21 @@
 
 namespace suiboku {
 
+struct TrueLag {
+  std::vector<std::pair<double, double>> table;  // (descent_mm, lag_mm); empty: no lag
+  double relax_ratio = 1.0;
+  double droplet_tail = 0.8;
+  bool none() const { return table.empty(); }
+  double lag_at(double descent_mm) const;  // 0 without a table
+};
+
 struct BrushTruth {
   std::vector<DescentSample> width_table;  // empty: `linear` inverted
   DescentFit linear;
   PaperPlane paper;     // the paper's surface
   double tip_mm = 0.0;  // touch plane = paper + tip_mm
   InkStone light, thick;
+  TrueLag lag;
 
   // The line's width at `descent_mm` below the touch plane (0 above it).
   double width_at(double descent_mm) const;

@@ -49,6 +49,82 @@ json pair_json(const Eigen::Vector2d& p) {
   return json::array({p.x(), p.y()});
 }
 
+void check_descent(double d, const Calibration& c) {
+  if (!(d > 0.0 && d <= c.max_descent_mm))
+    throw Error("descent " + std::to_string(d) +
+                " mm is not in (0, max_descent_mm = " + std::to_string(c.max_descent_mm) + "]");
+}
+
+void corner_marks(CalibrationSheet& s, double sx, double sy) {
+  const std::pair<const char*, Eigen::Vector2d> corners[4] = {{"top-left", {6, 6}},
+                                                              {"top-right", {114, 6}},
+                                                              {"bottom-right", {114, 94}},
+                                                              {"bottom-left", {6, 94}}};
+  for (const auto& [name, at] : corners) s.marks.push_back({name, {sx * at.x(), sy * at.y()}});
+}
+
+// The lag sheet's strokes (see the header): per descent ±u from one centre, ±v from another.
+void lag_strokes(CalibrationSheet& s, const SheetOptions& o, double sx, double sy) {
+  const std::vector<double>& d = o.lag_descents_mm;
+  if (d.size() != 3 || !(d[0] < d[1] && d[1] < d[2]))
+    throw Error("the lag sheet takes three increasing descents");
+  if (!(o.lag_stroke_mm >= 10.0 && o.lag_stroke_mm <= 24.0))
+    throw Error("the lag sheet's strokes must be 10 to 24 mm long");
+  for (const double x : d) check_descent(x, s.calibration);
+  const Eigen::Vector2d u_centre[3] = {{60, 6}, {90.5, 18.5}, {31.5, 18.5}};
+  const Eigen::Vector2d v_centre[3] = {{60, 56}, {8, 56}, {111.5, 56}};
+  const double g = 1.5, l = o.lag_stroke_mm;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Eigen::Vector2d cu(sx * u_centre[i].x(), sy * u_centre[i].y()),
+        cv(sx * v_centre[i].x(), sy * v_centre[i].y());
+    for (const Eigen::Vector2d& e : {Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0)})
+      s.lag_strokes.push_back({d[i], cu + g * e, cu + (g + l) * e});
+    for (const Eigen::Vector2d& e : {Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1)})
+      s.lag_strokes.push_back({d[i], cv + g * e, cv + (g + l) * e});
+  }
+}
+
+CalibrationSheet layout_lag_sheet(const Calibration& c, const SheetOptions& o) {
+  CalibrationSheet s;
+  s.width_mm = c.paper.y_max - c.paper.y_min;
+  s.height_mm = c.paper.x_max - c.paper.x_min;
+  if (s.width_mm < kLayoutW || s.height_mm < kLayoutH)
+    throw Error("the lag sheet needs a paper of at least 120 × 100 mm");
+  const double sx = s.width_mm / kLayoutW, sy = s.height_mm / kLayoutH;
+  s.calibration = c;
+  corner_marks(s, sx, sy);
+  lag_strokes(s, o, sx, sy);
+  s.curve_mm = six_turn_curve(sx, sy);
+  s.mark_descent_mm = o.mark_descent_mm;
+  s.curve_descent_mm = o.curve_descent_mm;
+  return s;
+}
+
+json strokes_json(const std::vector<SheetStroke>& strokes) {
+  json a = json::array();
+  for (const SheetStroke& st : strokes)
+    a.push_back({{"descent_mm", st.descent_mm},
+                 {"from_mm", pair_json(st.from_mm)},
+                 {"to_mm", pair_json(st.to_mm)}});
+  return a;
+}
+
+std::vector<SheetStroke> parse_strokes(const Fields& f, const std::string& key,
+                                       const std::string& src, std::size_t lo, std::size_t hi) {
+  const json& strokes = f.array(key);
+  if (strokes.size() < lo || strokes.size() > hi)
+    throw f.error(key, "must hold " + std::to_string(lo) + " to " + std::to_string(hi));
+  std::vector<SheetStroke> out;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const Fields st(strokes[i], src, key + "[" + std::to_string(i) + "]");
+    out.push_back({st.number("descent_mm", 0.0, 60.0), pair(st.get("from_mm"), st, "from_mm"),
+                   pair(st.get("to_mm"), st, "to_mm")});
+    if ((out.back().to_mm - out.back().from_mm).norm() < 1.0)
+      throw st.error("to_mm", "must be at least 1 mm from from_mm");
+  }
+  return out;
+}
+
 }  // namespace
 
 Eigen::Vector2d sheet_to_robot(const Eigen::Vector2d& paper_mm, const Calibration& c) {
@@ -56,6 +132,7 @@ Eigen::Vector2d sheet_to_robot(const Eigen::Vector2d& paper_mm, const Calibratio
 }
 
 CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptions& o) {
+  if (o.lag) return layout_lag_sheet(c, o);
   CalibrationSheet s;
   s.width_mm = c.paper.y_max - c.paper.y_min;
   s.height_mm = c.paper.x_max - c.paper.x_min;
@@ -63,16 +140,9 @@ CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptio
     throw Error("the calibration sheet needs a paper of at least 80 × 80 mm");
   const std::size_t n = o.descents_mm.size();
   if (n < 2 || n > 10) throw Error("the calibration sheet takes 2 to 10 descents");
-  for (const double d : o.descents_mm)
-    if (!(d > 0.0 && d <= c.max_descent_mm))
-      throw Error("descent " + std::to_string(d) +
-                  " mm is not in (0, max_descent_mm = " + std::to_string(c.max_descent_mm) + "]");
+  for (const double d : o.descents_mm) check_descent(d, c);
   const double sx = s.width_mm / kLayoutW, sy = s.height_mm / kLayoutH;
-  const std::pair<const char*, Eigen::Vector2d> corners[4] = {{"top-left", {6, 6}},
-                                                              {"top-right", {114, 6}},
-                                                              {"bottom-right", {114, 94}},
-                                                              {"bottom-left", {6, 94}}};
-  for (const auto& [name, at] : corners) s.marks.push_back({name, {sx * at.x(), sy * at.y()}});
+  corner_marks(s, sx, sy);
   const std::size_t n1 = (n + 1) / 2, n2 = n - n1;
   const double pitch = n1 > 1 ? 80.0 / static_cast<double>(n1 - 1) : 0.0;
   const double length = std::min(o.stroke_mm, 14.0);
@@ -92,7 +162,8 @@ CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptio
 }
 
 RobotProgram calibration_sheet_program(const CalibrationSheet& s) {
-  const Calibration& c = s.calibration;
+  Calibration c = s.calibration;
+  c.lag = {};  // painted as commanded: what the sheet measures is the lag itself
   const PaperPlane plane = fit_paper_plane(c.paper_probes);
   std::vector<RobotPath> paths;
   std::uint64_t id = 1;
@@ -100,6 +171,8 @@ RobotProgram calibration_sheet_program(const CalibrationSheet& s) {
     paths.push_back(straight_path(m.centre_mm, m.centre_mm + Eigen::Vector2d(0.0, 0.2),
                                   s.mark_descent_mm, c, plane, id++));
   for (const SheetStroke& st : s.strokes)
+    paths.push_back(straight_path(st.from_mm, st.to_mm, st.descent_mm, c, plane, id++));
+  for (const SheetStroke& st : s.lag_strokes)
     paths.push_back(straight_path(st.from_mm, st.to_mm, st.descent_mm, c, plane, id++));
   RobotPath curve =
       straight_path(s.curve_mm.front(), s.curve_mm.front(), s.curve_descent_mm, c, plane, id++);
@@ -126,23 +199,19 @@ RobotProgram calibration_sheet_program(const CalibrationSheet& s) {
 }
 
 std::string sheet_to_json(const CalibrationSheet& s) {
-  json marks = json::array(), strokes = json::array(), curve = json::array();
+  json marks = json::array(), curve = json::array();
   for (const SheetMark& m : s.marks)
     marks.push_back({{"name", m.name}, {"centre_mm", pair_json(m.centre_mm)}});
-  for (const SheetStroke& st : s.strokes)
-    strokes.push_back({{"descent_mm", st.descent_mm},
-                       {"from_mm", pair_json(st.from_mm)},
-                       {"to_mm", pair_json(st.to_mm)}});
   for (const Eigen::Vector2d& p : s.curve_mm) curve.push_back(pair_json(p));
-  return json{{"suiboku_calibration_sheet", 1},
-              {"paper_mm", {s.width_mm, s.height_mm}},
-              {"marks", marks},
-              {"mark_descent_mm", s.mark_descent_mm},
-              {"strokes", strokes},
-              {"curve", {{"descent_mm", s.curve_descent_mm}, {"points_mm", curve}}},
-              {"calibration", json::parse(calibration_to_json(s.calibration))}}
-             .dump(1) +
-         "\n";
+  json j{{"suiboku_calibration_sheet", 1},
+         {"paper_mm", {s.width_mm, s.height_mm}},
+         {"marks", marks},
+         {"mark_descent_mm", s.mark_descent_mm},
+         {"strokes", strokes_json(s.strokes)},
+         {"curve", {{"descent_mm", s.curve_descent_mm}, {"points_mm", curve}}},
+         {"calibration", json::parse(calibration_to_json(s.calibration))}};
+  if (!s.lag_strokes.empty()) j["lag_strokes"] = strokes_json(s.lag_strokes);
+  return j.dump(1) + "\n";
 }
 
 CalibrationSheet parse_sheet(const std::string& text, const std::string& src) {
@@ -169,13 +238,9 @@ CalibrationSheet parse_sheet(const std::string& text, const std::string& src) {
     }
   }
   s.mark_descent_mm = f.number("mark_descent_mm", 0.0, 60.0);
-  const json& strokes = f.array("strokes");
-  if (strokes.size() < 2 || strokes.size() > 10) throw f.error("strokes", "must hold 2 to 10");
-  for (std::size_t i = 0; i < strokes.size(); ++i) {
-    const Fields st(strokes[i], src, "strokes[" + std::to_string(i) + "]");
-    s.strokes.push_back({st.number("descent_mm", 0.0, 60.0), pair(st.get("from_mm"), st, "from_mm"),
-                         pair(st.get("to_mm"), st, "to_mm")});
-  }
+  // A lag sheet has no width strokes; a width sheet (and any before issue 15) no lag strokes.
+  if (f.has("lag_strokes")) s.lag_strokes = parse_strokes(f, "lag_strokes", src, 1, 24);
+  s.strokes = parse_strokes(f, "strokes", src, s.lag_strokes.empty() ? 2 : 0, 10);
   const Fields curve = f.object("curve");
   s.curve_descent_mm = curve.number("descent_mm", 0.0, 60.0);
   for (const json& p : curve.array("points_mm")) s.curve_mm.push_back(pair(p, curve, "points_mm"));

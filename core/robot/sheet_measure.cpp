@@ -232,8 +232,37 @@ double homography_tilt_deg(const cv::Matx33d& h, const cv::Point2d& centre) {
   return std::acos(std::min(1.0, std::abs(n[2]) / cv::norm(n))) / kDegree;
 }
 
+LagFit fit_lag(const std::vector<LagMeasure>& lags) {
+  if (lags.empty()) throw Error("no lag strokes to fit");
+  double n = 0, sd = 0, sl = 0, sdd = 0, sdl = 0;
+  for (const LagMeasure& l : lags) {
+    n += 1;
+    sd += l.descent_mm;
+    sl += l.lag_mm;
+    sdd += l.descent_mm * l.descent_mm;
+    sdl += l.descent_mm * l.lag_mm;
+  }
+  LagFit f;
+  const double var = sdd - sd * sd / n;
+  f.lag_per_mm = var > 1e-12 ? (sdl - sd * sl / n) / var : 0.0;
+  f.lag_mm = (sl - f.lag_per_mm * sd) / n;
+  double ss = 0.0;
+  for (const LagMeasure& l : lags) {
+    const double r = l.lag_mm - (f.lag_mm + f.lag_per_mm * l.descent_mm);
+    ss += r * r;
+  }
+  f.rms_mm = std::sqrt(ss / n);
+  return f;
+}
+
 Calibration measured_calibration(const CalibrationSheet& sheet, const SheetMeasurement& m) {
   Calibration c = sheet.calibration;
+  if (!m.lags.empty()) {
+    c.lag.lag_mm = m.lag.lag_mm;
+    c.lag.lag_per_mm = m.lag.lag_per_mm;
+    c.lag.relax_ratio = m.lag.relax_ratio;
+  }
+  if (sheet.strokes.empty()) return c;  // a lag sheet: the widths as calibrated
   c.descent_table.clear();
   for (const StrokeMeasure& s : m.strokes)
     if (c.descent_table.empty() || (s.descent_mm > c.descent_table.back().descent_mm &&
@@ -328,21 +357,26 @@ cv::Point2d widest_on_skeleton(const cv::Mat& ink, cv::Point2d a, cv::Point2d b,
   return widest;
 }
 
-StrokeMeasure measure_stroke(const cv::Mat& rect, const SheetStroke& st, std::size_t index,
-                             float paper, double ppm, const MeasureOptions& o) {
-  const cv::Point2d a(st.from_mm.x() * ppm, st.from_mm.y() * ppm),
-      b(st.to_mm.x() * ppm, st.to_mm.y() * ppm);
-  const cv::Point2d along = (b - a) / std::max(cv::norm(b - a), 1e-9), across(-along.y, along.x);
-  // The ink on the middle of its centre line: there, and how dark.
+// The ink on the middle of the stroke's centre line: there (or Error), and the level half way
+// between it and the paper — where its edges are.
+float edge_level(const cv::Mat& rect, cv::Point2d a, cv::Point2d b, const std::string& name,
+                 float paper, const MeasureOptions& o) {
   std::vector<float> centre;
   for (double t = 0.2; t <= 0.8; t += 0.02) centre.push_back(sample(rect, a + (b - a) * t));
   const auto inked =
       std::count_if(centre.begin(), centre.end(), [&](float v) { return v < 0.7f * paper; });
   if (static_cast<double>(inked) < o.ink_share_expected * static_cast<double>(centre.size()))
-    throw Error(stroke_name(st, index) +
-                " is not where the sheet's description puts it: a photo of another sheet?");
+    throw Error(name + " is not where the sheet's description puts it: a photo of another sheet?");
   std::nth_element(centre.begin(), centre.begin() + centre.size() / 2, centre.end());
-  const float thr = 0.5f * (paper + centre[centre.size() / 2]);
+  return 0.5f * (paper + centre[centre.size() / 2]);
+}
+
+StrokeMeasure measure_stroke(const cv::Mat& rect, const SheetStroke& st, const std::string& name,
+                             float paper, double ppm, const MeasureOptions& o) {
+  const cv::Point2d a(st.from_mm.x() * ppm, st.from_mm.y() * ppm),
+      b(st.to_mm.x() * ppm, st.to_mm.y() * ppm);
+  const cv::Point2d along = (b - a) / std::max(cv::norm(b - a), 1e-9), across(-along.y, along.x);
+  const float thr = edge_level(rect, a, b, name, paper, o);
   // The stroke's neighbourhood, the widest point of its skeleton there.
   const double pad = 12.0 * ppm;
   cv::Rect box(cv::Point(static_cast<int>(std::min(a.x, b.x) - pad),
@@ -363,6 +397,33 @@ StrokeMeasure measure_stroke(const cv::Mat& rect, const SheetStroke& st, std::si
   }
   std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
   return {st.descent_mm, widths[widths.size() / 2] / ppm, widest / ppm};
+}
+
+std::string direction_name(const Eigen::Vector2d& d) {
+  const Eigen::Vector2d e = d.normalized();
+  if (e.x() > 0.99) return "+u";
+  if (e.x() < -0.99) return "-u";
+  if (e.y() > 0.99) return "+v";
+  if (e.y() < -0.99) return "-v";
+  return "other";
+}
+
+// A lag stroke: its width as a width stroke's, and from its middle along it to where its ink
+// ends: ℓ = (length + w/2) − that end's distance from the set-down point.
+LagMeasure measure_lag(const cv::Mat& rect, const SheetStroke& st, std::size_t index, float paper,
+                       double ppm, const MeasureOptions& o) {
+  const std::string name = "lag stroke " + std::to_string(index + 1) + " (descent " +
+                           fixed_text(st.descent_mm) + " mm, " +
+                           direction_name(st.to_mm - st.from_mm) + ")";
+  const StrokeMeasure w = measure_stroke(rect, st, name, paper, ppm, o);
+  const cv::Point2d a(st.from_mm.x() * ppm, st.from_mm.y() * ppm),
+      b(st.to_mm.x() * ppm, st.to_mm.y() * ppm);
+  const double length = cv::norm(b - a);
+  const cv::Point2d along = (b - a) / length;
+  const float thr = edge_level(rect, a, b, name, paper, o);
+  const double end = 0.5 * length + run_to_edge(rect, 0.5 * (a + b), along, thr, 1.5 * length);
+  return {st.descent_mm, w.width_mm, (length - end) / ppm + 0.5 * w.width_mm,
+          direction_name(st.to_mm - st.from_mm)};
 }
 
 void check_curve(const cv::Mat& rect, const CalibrationSheet& sheet, float paper, double ppm,
@@ -418,14 +479,20 @@ SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& she
   const float paper = median_level(rect);
   std::vector<DescentSample> samples;
   for (std::size_t i = 0; i < sheet.strokes.size(); ++i) {
-    m.strokes.push_back(measure_stroke(rect, sheet.strokes[i], i, paper, ppm, o));
+    m.strokes.push_back(
+        measure_stroke(rect, sheet.strokes[i], stroke_name(sheet.strokes[i], i), paper, ppm, o));
     samples.push_back({m.strokes.back().descent_mm, m.strokes.back().width_mm});
   }
+  for (std::size_t i = 0; i < sheet.lag_strokes.size(); ++i)
+    m.lags.push_back(measure_lag(rect, sheet.lag_strokes[i], i, paper, ppm, o));
   check_curve(rect, sheet, paper, ppm, o);
-  m.fit = fit_descent(samples);
-  for (const DescentSample& s : samples)
-    m.residuals_mm.push_back(s.descent_mm - m.fit.descent_for(s.width_mm));
-  m.monotone = monotone_widths(samples);
+  if (!samples.empty()) {
+    m.fit = fit_descent(samples);
+    for (const DescentSample& s : samples)
+      m.residuals_mm.push_back(s.descent_mm - m.fit.descent_for(s.width_mm));
+    m.monotone = monotone_widths(samples);
+  }
+  if (!m.lags.empty()) m.lag = fit_lag(m.lags);
   rect.convertTo(m.rectified, CV_8U, 230.0 / std::max(paper, 1e-3f));
   return m;
 }
@@ -475,6 +542,46 @@ cv::Mat fit_plot(const SheetMeasurement& m, cv::Size size) {
   cv::putText(img, text.str(), {l + 20, t + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, line, 1,
               cv::LINE_AA);
   cv::putText(img, "monotone table", {l + 20, t + 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, table, 1,
+              cv::LINE_AA);
+  return img;
+}
+
+cv::Mat lag_plot(const SheetMeasurement& m, cv::Size size) {
+  cv::Mat img(size, CV_8UC3, cv::Scalar(255, 255, 255));
+  double max_l = 1.0, max_d = 1.0;
+  for (const LagMeasure& l : m.lags) {
+    max_l = std::max(max_l, l.lag_mm);
+    max_d = std::max(max_d, l.descent_mm);
+  }
+  max_l = std::ceil(max_l * 1.25);
+  max_d = std::ceil(max_d * 1.15);
+  const int l = 80, r = 30, t = 50, b = 60;
+  const auto at = [&](double descent, double lag) {
+    return cv::Point(static_cast<int>(l + descent / max_d * (size.width - l - r)),
+                     static_cast<int>(size.height - b - lag / max_l * (size.height - t - b)));
+  };
+  const cv::Scalar axis(60, 60, 60), line(40, 40, 200), dot(30, 30, 30);
+  cv::line(img, at(0, 0), at(max_d, 0), axis, 1, cv::LINE_AA);
+  cv::line(img, at(0, 0), at(0, max_l), axis, 1, cv::LINE_AA);
+  for (int k = 0; k <= static_cast<int>(max_d); k += 2)
+    cv::putText(img, std::to_string(k), at(k, 0) + cv::Point(-6, 22), cv::FONT_HERSHEY_SIMPLEX,
+                0.45, axis, 1, cv::LINE_AA);
+  for (int k = 0; k <= static_cast<int>(max_l); ++k)
+    cv::putText(img, std::to_string(k), at(0, k) + cv::Point(-30, 5), cv::FONT_HERSHEY_SIMPLEX,
+                0.45, axis, 1, cv::LINE_AA);
+  cv::putText(img, "descent h - h_tip (mm)", {size.width / 2 - 80, size.height - 15},
+              cv::FONT_HERSHEY_SIMPLEX, 0.55, axis, 1, cv::LINE_AA);
+  cv::putText(img, "lag of the contact behind the handle (mm)", {10, 30}, cv::FONT_HERSHEY_SIMPLEX,
+              0.55, axis, 1, cv::LINE_AA);
+  cv::line(img, at(0, m.lag.lag_mm), at(max_d, m.lag.lag_mm + m.lag.lag_per_mm * max_d), line, 2,
+           cv::LINE_AA);
+  for (const LagMeasure& s : m.lags)
+    cv::circle(img, at(s.descent_mm, s.lag_mm), 5, dot, cv::FILLED, cv::LINE_AA);
+  std::ostringstream text;
+  text.precision(3);
+  text << std::fixed << "lag = " << m.lag.lag_mm << " + " << m.lag.lag_per_mm << " d   rms "
+       << m.lag.rms_mm << " mm";
+  cv::putText(img, text.str(), {l + 20, t + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, line, 1,
               cv::LINE_AA);
   return img;
 }

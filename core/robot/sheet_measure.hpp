@@ -13,6 +13,15 @@
 //     homography with the focal length it implies);
 //   - a photo of another sheet: a stroke, or the curve, not where the description puts it.
 //
+// On a lag sheet (issue 15; core/robot/calibration_sheet.hpp) each straight stroke's lag: the
+// contact trails the handle by ℓ, so the ink ends ℓ short of where the handle stopped, plus the
+// footprint's half width: ℓ = (commanded end + w/2) − (ink end), along the stroke, w its width
+// measured as above, the ink end where the level crosses the same threshold as the width's edges,
+// run from the stroke's middle towards the end where it was lifted (the clean end: the set-down
+// end is under the droplet's tail and the disc that grew while the brush pressed). Then the
+// least-squares line ℓ = lag_mm + lag_per_mm · δ over all directions and descents, and its RMS
+// residual. relax_ratio is not estimated (the curve, at 2 mm, trails too little to tell): 1.
+//
 //   photo  CV_8UC3 (BGR) or CV_8UC1, any size; the rectified sheet at px_per_mm
 #pragma once
 
@@ -43,6 +52,16 @@ struct StrokeMeasure {
   cv::Point2d widest_mm;  // where on the sheet
 };
 
+struct LagMeasure {
+  double descent_mm = 0.0, width_mm = 0.0, lag_mm = 0.0;
+  std::string direction;  // "+u", "-u", "+v", "-v" (or "other")
+};
+
+struct LagFit {
+  double lag_mm = 0.0, lag_per_mm = 0.0, rms_mm = 0.0;
+  double relax_ratio = 1.0;  // not measured: the planner's default
+};
+
 struct SheetMeasurement {
   std::vector<FoundMark> marks;  // in the sheet's order
   cv::Matx33d sheet_to_photo;    // sheet mm → photo px
@@ -52,7 +71,13 @@ struct SheetMeasurement {
   DescentFit fit;
   std::vector<double> residuals_mm;     // descent − (w·t + b), per stroke
   std::vector<DescentSample> monotone;  // widths made non-decreasing in descent (pool adjacent)
+  std::vector<LagMeasure> lags;         // a lag sheet's strokes, in its order
+  LagFit lag;                           // their line (when there are any)
 };
+
+// The least-squares ℓ = lag_mm + lag_per_mm · δ (a flat line through the mean when all the
+// descents are equal) and its RMS residual. Throws Error without samples.
+LagFit fit_lag(const std::vector<LagMeasure>& lags);
 
 SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& sheet,
                                const MeasureOptions& options = {});
@@ -61,7 +86,8 @@ SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& she
 // measured pairs that grow wider with the descent (a deeper stroke no wider than the one kept
 // before it is dropped: the brush saturates there), its monotone_table the isotonic widths with
 // their plateaus collapsed (core/robot/descent_fit.hpp), which the planner then paints by.
-// Throws Error when fewer than two strokes grow wider with the descent.
+// Throws Error when fewer than two strokes grow wider with the descent. A lag sheet keeps the
+// calibration's widths and gains the measured lag (Calibration::lag).
 Calibration measured_calibration(const CalibrationSheet& sheet, const SheetMeasurement& m);
 
 // Pool-adjacent-violators: the least-squares non-decreasing widths over increasing descents.
@@ -74,6 +100,8 @@ double homography_tilt_deg(const cv::Matx33d& plane_to_photo, const cv::Point2d&
 // The fit plot: the measured (width, descent) points, the fitted line, the monotone table, with
 // w, b and R² written on it. CV_8UC3.
 cv::Mat fit_plot(const SheetMeasurement& m, cv::Size size = {800, 600});
+// The lag plot: the measured (descent, lag) points and the fitted line, written on it. CV_8UC3.
+cv::Mat lag_plot(const SheetMeasurement& m, cv::Size size = {800, 600});
 // The photo with the marks found drawn over it (and the sheet's outline). CV_8UC3.
 cv::Mat marks_overlay(const cv::Mat& photo, const SheetMeasurement& m,
                       const CalibrationSheet& sheet);

@@ -311,3 +311,82 @@ TEST(CliCalibrate, TableIPaintedByTheSimulatorMeasuresAsThePaper) {
   EXPECT_EQ(blank.status, 1);
   EXPECT_NE(blank.output.find("not an image"), std::string::npos) << blank.output;
 }
+
+TEST(CliCalibrate, LagSheetRecoversAHiddenBrushsLag) {
+  // A brush that bends: its contact trails the handle by a lag that is not a line in the descent
+  // (the planner's model is), swings round over one lag (relax_ratio 1), a 0.6-width tail.
+  TempDir dir;
+  const std::vector<std::pair<double, double>> lag_table{
+      {0.0, 0.6}, {4.0, 1.4}, {10.0, 2.4}, {16.0, 3.0}, {24.0, 3.3}};
+  nlohmann::json brush_json = nlohmann::json::parse(hidden_brush(kW, kB, 0.0, 0.0));
+  nlohmann::json table = nlohmann::json::array();
+  for (const auto& [d, l] : lag_table) table.push_back({d, l});
+  brush_json["lag"] = {{"table", table}, {"relax_ratio", 1.0}, {"droplet_tail", 0.6}};
+  const std::string brush = dir.write("brush.json", brush_json.dump()).string();
+  const std::string sheet = dir.file("lag_sheet.json").string(),
+                    photo = dir.file("photo.jpg").string(), cal = dir.file("cal.json").string(),
+                    plot = dir.file("lag.png").string();
+  {
+    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                  {"--brush", brush, "--time-scale", "20", "--photo", photo});
+    ASSERT_FALSE(sim.port().empty());
+    const CliRun s = cli("calibrate sheet --lag --port " + sim.port() + " -o " + sheet);
+    ASSERT_EQ(s.status, 0) << s.output;
+    EXPECT_NE(s.output.find("12 straight strokes (+u, -u, +v, -v) at descents 4 10 16 mm"),
+              std::string::npos)
+        << s.output;
+    ASSERT_EQ(sim.stop(), 0);
+  }
+  const CliRun m =
+      cli("calibrate measure " + photo + " --sheet " + sheet + " -o " + cal + " --plot " + plot);
+  ASSERT_EQ(m.status, 0) << m.output;
+  std::cout << m.output;
+  EXPECT_NE(m.output.find("lag fit: lag = lag_mm + lag_per_mm * descent"), std::string::npos);
+  // Per descent, each direction's lag from the printed table within 10 % of the hidden one.
+  std::istringstream out(m.output);
+  std::string line;
+  std::map<double, std::vector<double>> by_descent;
+  bool in_table = false;
+  while (std::getline(out, line)) {
+    if (line.find("lag strokes:") != std::string::npos) {
+      in_table = true;
+      continue;
+    }
+    std::istringstream row(line);
+    double d = 0.0, w = 0.0, l = 0.0;
+    std::string dir_name;
+    if (in_table && row >> d >> dir_name >> w >> l)
+      by_descent[d].push_back(l);
+    else
+      in_table = false;
+  }
+  const auto hidden = [&](double d) {
+    for (std::size_t i = 1; i < lag_table.size(); ++i)
+      if (d <= lag_table[i].first)
+        return lag_table[i - 1].second + (d - lag_table[i - 1].first) /
+                                             (lag_table[i].first - lag_table[i - 1].first) *
+                                             (lag_table[i].second - lag_table[i - 1].second);
+    return lag_table.back().second;
+  };
+  ASSERT_EQ(by_descent.size(), 3u) << m.output;
+  for (const double d : {4.0, 10.0, 16.0}) {
+    ASSERT_EQ(by_descent[d].size(), 4u) << d;
+    double mean = 0.0;
+    for (const double l : by_descent[d]) {
+      EXPECT_NEAR(l, hidden(d), 0.1 * hidden(d)) << "descent " << d;
+      mean += l / 4.0;
+    }
+    std::printf("descent %4.1f mm: hidden lag %.3f mm, recovered %.3f mm (mean of 4 directions)\n",
+                d, hidden(d), mean);
+  }
+  // The calibration gains the fitted line (close to the points: the truth bends a little), the
+  // widths it was painted with are kept.
+  const suiboku::Calibration c = suiboku::load_calibration(cal);
+  const suiboku::Calibration painted =
+      suiboku::load_calibration(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json");
+  EXPECT_EQ(c.descent_table.size(), painted.descent_table.size());
+  std::printf("calibrated lag line: %.3f + %.4f * descent mm\n", c.lag.lag_mm, c.lag.lag_per_mm);
+  for (const double d : {4.0, 10.0, 16.0})
+    EXPECT_NEAR(c.lag.lag_at(d), hidden(d), 0.15 * hidden(d)) << d;
+  EXPECT_FALSE(cv::imread(plot).empty());
+}

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
+#include "core/ink/ink_painting.hpp"
 #include "core/robot/robot_paper.hpp"
 
 using namespace suiboku;
@@ -76,4 +80,122 @@ TEST(SimPainter, PaintsWithTheBrushsOwnTruthNotTheCalibration) {
   EXPECT_NEAR(strokes[0].width_mm[strokes[0].width_mm.size() / 2], 3.5, 1e-4);
   EXPECT_NEAR(strokes[1].width_mm[strokes[1].width_mm.size() / 2], 5.0, 1e-4);
   EXPECT_NEAR(strokes[2].width_mm[strokes[2].width_mm.size() / 2], 2.0, 1e-4);
+}
+
+namespace {
+
+// A straight line along robot x at `descent`, set down and lifted vertically.
+std::vector<BrushStroke> paint_line(const Calibration& c, const BrushTruth& truth, double descent,
+                                    double x0, double x1) {
+  SimPainter painter(c, truth);
+  const double paper_z = c.paper_probes[0].z();
+  const Eigen::Vector3d a(x0, 0.0, paper_z - descent), b(x1, 0.0, paper_z - descent), up(0, 0, 10);
+  painter.move(a + up, a, 0.0, 0.1);
+  painter.move(a, b, 0.1, 0.6);
+  painter.move(b, b + up, 0.6, 0.7);
+  // The geometry is under test, not the ink (the brush was never dipped): a full tone.
+  std::vector<BrushStroke> strokes = painter.strokes();
+  for (BrushStroke& s : strokes) {
+    std::fill(s.tone.begin(), s.tone.end(), 0.9f);
+    s.dryness.clear();
+  }
+  return strokes;
+}
+
+// Along the rendered line's middle row (paper u = const), the first and last inked v in mm.
+std::pair<double, double> ink_extent(const cv::Mat& img, float px_per_mm, double u_mm) {
+  cv::Mat gray;
+  cv::cvtColor(img, gray, cv::COLOR_BGR2GRAY);
+  const int col = static_cast<int>(u_mm * px_per_mm);
+  int first = -1, last = -1;
+  for (int y = 0; y < gray.rows; ++y)
+    if (gray.at<std::uint8_t>(y, col) < 128) {
+      if (first < 0) first = y;
+      last = y;
+    }
+  return {(first + 0.5) / px_per_mm, (last + 0.5) / px_per_mm};
+}
+
+}  // namespace
+
+TEST(SimPainter, WithoutALagThePaperIsTodays) {
+  const Calibration c;
+  const BrushTruth truth = truth_from_calibration(c);  // no "lag" in it
+  const auto strokes = paint_line(c, truth, 6.0, 200.0, 240.0);
+  ASSERT_EQ(strokes.size(), 1u);
+  const BrushStroke& s = strokes[0];
+  EXPECT_TRUE(s.tail_mm.empty());  // the renderer's own droplet cone, as before issue 15
+  // Every sample under the tool point: on the commanded line, from its start to its end.
+  for (const Eigen::Vector2f& p : s.centre_mm) EXPECT_NEAR(p.x(), 60.0f, 1e-4f);  // y = 0 → u = 60
+  EXPECT_NEAR(s.centre_mm.front().y(), 20.0f, 1e-4f);
+  EXPECT_NEAR(s.centre_mm.back().y(), 60.0f, 1e-4f);
+  // On its paper the ink runs from the start less the default cone (0.8 widths) to the end plus
+  // a half width.
+  PaintingOptions po;
+  po.paper = robot_paper_layout(c);
+  po.dpi = 254.0f;
+  const cv::Mat img = render_painting(strokes, po);
+  const double w = s.width_mm[s.width_mm.size() / 2];
+  const auto [first, last] = ink_extent(img, po.dpi / 25.4f, 60.0);
+  EXPECT_NEAR(first, 20.0 - 0.8 * w, 0.3);
+  EXPECT_NEAR(last, 60.0 + 0.5 * w, 0.3);
+}
+
+TEST(SimPainter, ABentBrushLeavesADropletAndEndsItsLagShortOfTheHandle) {
+  const Calibration c;
+  BrushTruth truth = truth_from_calibration(c);
+  truth.width_table = {{0.0, 1.0}, {10.0, 6.0}};
+  truth.lag.table = {{0.0, 1.0}, {10.0, 3.0}};  // 2.2 mm at 6 mm
+  truth.lag.relax_ratio = 1.0;
+  truth.lag.droplet_tail = 1.0;
+  const double descent = 6.0, lag = 2.2, w = 4.0;
+  const auto strokes = paint_line(c, truth, descent, 200.0, 240.0);
+  ASSERT_EQ(strokes.size(), 1u);
+  const BrushStroke& s = strokes[0];
+  ASSERT_EQ(s.tail_mm.size(), s.centre_mm.size());
+  // Set down on the start; the contact settles ℓ behind the handle (40 mm is 18 relaxations).
+  EXPECT_NEAR(s.centre_mm.front().y(), 20.0f, 1e-4f);
+  EXPECT_NEAR(s.centre_mm.back().y(), 60.0 - lag, 1e-3);
+  EXPECT_NEAR(s.width_mm.back(), w, 1e-4);
+  // The tail trails behind the contact (−v here), a width long, from the set-down on.
+  EXPECT_NEAR(s.tail_mm.front().y(), -w, 1e-4);
+  EXPECT_NEAR(s.tail_mm.back().y(), -w, 1e-4);
+  // On the paper: ink behind the set-down point along the tail (a teardrop, not the plain
+  // 0.8-width cone), and the ink ends ℓ short of the handle's end (plus the half width).
+  PaintingOptions po;
+  po.paper = robot_paper_layout(c);
+  po.dpi = 254.0f;
+  const auto [first, last] = ink_extent(render_painting(strokes, po), po.dpi / 25.4f, 60.0);
+  EXPECT_NEAR(first, 20.0 - w, 0.3);
+  EXPECT_NEAR(last, 60.0 - lag + 0.5 * w, 0.3);
+}
+
+TEST(SimPainter, TheTrailSwingsRoundATurnAndResetsOffThePaper) {
+  const Calibration c;
+  BrushTruth truth = truth_from_calibration(c);
+  truth.lag.table = {{0.0, 2.0}};
+  SimPainter painter(c, truth);
+  const double z = c.paper_probes[0].z() - 4.0;
+  const Eigen::Vector3d a(200.0, 0.0, z), b(230.0, 0.0, z), e(230.0, 30.0, z), up(0, 0, 10);
+  painter.move(a + up, a, 0.0, 0.1);
+  painter.move(a, b, 0.1, 0.6);
+  painter.move(b, e, 0.6, 1.1);
+  painter.move(e, e + up, 1.1, 1.2);
+  painter.move(a + up, a, 2.0, 2.1);  // set down again: the hairs straight
+  painter.move(a, a + Eigen::Vector3d(0.1, 0, 0), 2.1, 2.2);
+  const auto strokes = painter.strokes();
+  ASSERT_EQ(strokes.size(), 2u);
+  const BrushStroke& s = strokes[0];
+  // After the corner the contact has swung onto the new run, 2 mm behind its end: robot (230, 28)
+  // is paper (88, 50). At the corner itself the contact cut inside it (short of robot x = 230).
+  EXPECT_NEAR(s.centre_mm.back().x(), 88.0f, 1e-3f);
+  EXPECT_NEAR(s.centre_mm.back().y(), 50.0f, 1e-3f);
+  double nearest = 1e9;
+  for (const Eigen::Vector2f& p : s.centre_mm)
+    nearest = std::min(nearest, static_cast<double>((p - Eigen::Vector2f(60.0f, 50.0f)).norm()));
+  EXPECT_GT(nearest, 0.5);
+  // The second stroke starts under the handle again (L reset when the brush left the paper), and
+  // 0.1 mm on the trail has grown to ℓ (1 − e^(−0.1/σ)), σ = ℓ = 2 mm.
+  EXPECT_NEAR(strokes[1].centre_mm.front().y(), 20.0f, 1e-4f);
+  EXPECT_NEAR(strokes[1].centre_mm.back().y(), 20.1 - 2.0 * (1.0 - std::exp(-0.05)), 1e-4);
 }

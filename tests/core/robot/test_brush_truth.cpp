@@ -77,3 +77,55 @@ TEST(BrushTruth, BadFilesNameTheFileAndTheField) {
                 .find("light.centre"),
             std::string::npos);
 }
+
+TEST(BrushTruth, ReadsTheBendingBrushsLagTableAndWritesItBack) {
+  const Calibration c;
+  const BrushTruth none =
+      parse_brush_truth(R"({"suiboku_brush": 1, "width_table": [[0, 1], [10, 9]]})", "b.json", c);
+  EXPECT_TRUE(none.lag.none());
+  EXPECT_EQ(none.lag.lag_at(10.0), 0.0);
+  const BrushTruth t = parse_brush_truth(
+      R"({"suiboku_brush": 1, "width_table": [[0, 1], [10, 9]],
+          "lag": {"table": [[0, 0.5], [4, 1.5], [16, 3.0]], "relax_ratio": 2,
+                  "droplet_tail": 0.5}})",
+      "brush.json", c);
+  ASSERT_FALSE(t.lag.none());
+  EXPECT_NEAR(t.lag.lag_at(-1.0), 0.5, 1e-12);  // constant beyond the ends
+  EXPECT_NEAR(t.lag.lag_at(2.0), 1.0, 1e-12);   // linear between entries: not the planner's line
+  EXPECT_NEAR(t.lag.lag_at(10.0), 2.25, 1e-12);
+  EXPECT_NEAR(t.lag.lag_at(30.0), 3.0, 1e-12);
+  EXPECT_EQ(t.lag.relax_ratio, 2.0);
+  EXPECT_EQ(t.lag.droplet_tail, 0.5);
+  const BrushTruth again = parse_brush_truth(brush_truth_to_json(t, c), "again.json", c);
+  EXPECT_NEAR(again.lag.lag_at(10.0), 2.25, 1e-12);
+  EXPECT_EQ(again.lag.droplet_tail, 0.5);
+  // Defaults: relax ratio 1, tail 0.8 widths.
+  const BrushTruth d = parse_brush_truth(
+      R"({"suiboku_brush": 1, "width_table": [[0, 1], [10, 9]], "lag": {"table": [[0, 2]]}})",
+      "b.json", c);
+  EXPECT_EQ(d.lag.relax_ratio, 1.0);
+  EXPECT_NEAR(d.lag.droplet_tail, 0.8, 1e-12);
+  EXPECT_NEAR(d.lag.lag_at(7.0), 2.0, 1e-12);
+}
+
+TEST(BrushTruth, BadLagFieldsNameTheField) {
+  const std::string head = R"({"suiboku_brush": 1, "width_table": [[0, 1], [2, 3]], "lag": )";
+  EXPECT_NE(error_of(head + "3}").find("brush.json: lag: must be an object"), std::string::npos)
+      << error_of(head + "3}");
+  EXPECT_NE(error_of(head + "{}}").find("lag.table: missing"), std::string::npos);
+  EXPECT_NE(error_of(head + R"({"table": []}})").find("lag.table: needs at least one entry"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"table": [[0, 1], [2]]}})").find("lag.table[1]: must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"table": [[0, -1]]}})").find("lag.table[0]: the descent"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"table": [[4, 1], [4, 2]]}})")
+                .find("lag.table[1]: descents must increase"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"table": [[0, 1]], "relax_ratio": 0}})")
+                .find("lag.relax_ratio: must lie in"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"table": [[0, 1]], "droplet_tail": "long"}})")
+                .find("lag.droplet_tail: must be a number"),
+            std::string::npos);
+}

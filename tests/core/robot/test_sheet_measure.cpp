@@ -170,3 +170,50 @@ TEST(SheetMeasure, TheMeasuredCalibrationKeepsTheGrowingPairsAndTheCollapsedMono
   flat.monotone = {{2.0, 3.0}, {4.0, 3.0}};
   EXPECT_THROW(measured_calibration(sheet, flat), Error);
 }
+
+TEST(SheetMeasure, ALagSheetsStrokesEndTheirLagShortOfTheHandle) {
+  SheetOptions so;
+  so.lag = true;
+  const CalibrationSheet sheet = layout_calibration_sheet(Calibration{}, so);
+  // Painted straight into brush strokes: each stroke's ink centre ends ℓ short of its commanded
+  // end, ℓ = 0.5, 1.5 and 3 mm at the three descents, 4, 10.5 and 14 mm wide (Table I's).
+  const double lag[3] = {0.5, 1.5, 3.0}, width[3] = {4.0, 10.5, 14.0};
+  std::vector<BrushStroke> strokes;
+  for (const SheetMark& m : sheet.marks)
+    strokes.push_back(line_stroke(m.centre_mm, m.centre_mm + Eigen::Vector2d(0, 0.2), 6.0));
+  for (std::size_t i = 0; i < sheet.lag_strokes.size(); ++i) {
+    const SheetStroke& st = sheet.lag_strokes[i];
+    const Eigen::Vector2d d = (st.to_mm - st.from_mm).normalized();
+    strokes.push_back(line_stroke(st.from_mm, st.to_mm - lag[i / 4] * d, width[i / 4]));
+  }
+  for (std::size_t i = 1; i < sheet.curve_mm.size(); ++i)
+    strokes.push_back(line_stroke(sheet.curve_mm[i - 1], sheet.curve_mm[i], 3.0));
+  PaintingOptions po;
+  po.paper = robot_paper_layout(sheet.calibration);
+  po.dpi = 300.0f;
+  PhonePhotoOptions o;
+  o.tilt_deg = 10.0;
+  const cv::Mat photo = as_jpeg(phone_photo(render_painting(strokes, po), o).image);
+  const SheetMeasurement m = measure_sheet(photo, sheet);
+  EXPECT_TRUE(m.strokes.empty());
+  ASSERT_EQ(m.lags.size(), 12u);
+  const char* dirs[4] = {"+u", "-u", "+v", "-v"};
+  for (std::size_t i = 0; i < 12; ++i) {
+    std::printf("descent %4.1f %s: width %6.3f lag %6.3f mm (painted %4.1f, %4.1f)\n",
+                m.lags[i].descent_mm, m.lags[i].direction.c_str(), m.lags[i].width_mm,
+                m.lags[i].lag_mm, width[i / 4], lag[i / 4]);
+    EXPECT_EQ(m.lags[i].direction, dirs[i % 4]);
+    EXPECT_NEAR(m.lags[i].width_mm, width[i / 4], 0.15) << i;
+    EXPECT_NEAR(m.lags[i].lag_mm, lag[i / 4], 0.15) << i;
+  }
+  // The least-squares line through (4, 0.5), (10, 1.5), (16, 3), four times each: slope
+  // 15/72 = 0.208, intercept 5/3 − 10 · 15/72 = −0.417, RMS residual 0.118 (the points bend).
+  EXPECT_NEAR(m.lag.lag_per_mm, 0.2083, 0.02);
+  EXPECT_NEAR(m.lag.lag_mm, -0.417, 0.15);
+  EXPECT_NEAR(m.lag.rms_mm, 0.118, 0.05);
+  // The calibration keeps the widths it had and gains the line.
+  const Calibration c = measured_calibration(sheet, m);
+  EXPECT_EQ(c.descent_table.size(), sheet.calibration.descent_table.size());
+  EXPECT_NEAR(c.lag.lag_mm, m.lag.lag_mm, 1e-12);
+  EXPECT_NEAR(c.lag.lag_at(10.0), m.lag.lag_mm + 10.0 * m.lag.lag_per_mm, 1e-9);
+}
