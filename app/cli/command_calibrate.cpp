@@ -95,9 +95,15 @@ void print_lag(const SheetMeasurement& m) {
               << l.width_mm << std::setw(8) << l.lag_mm << '\n';
   std::cout << "lag fit: lag = lag_mm + lag_per_mm * descent: lag_mm = " << m.lag.lag_mm
             << ", lag_per_mm = " << m.lag.lag_per_mm << ", RMS residual " << m.lag.rms_mm
-            << " mm over " << m.lags.size() << " strokes; relax_ratio " << m.lag.relax_ratio
-            << " (not measured: the planner's default)\n"
-            << "the calibration's widths are kept; its brush_lag is the fit\n";
+            << " mm over " << m.lags.size() << " strokes\n";
+  if (m.lag.relax_measured)
+    std::cout << "relax_ratio " << m.lag.relax_ratio << " from the turning-point curve ("
+              << m.lag.curve_columns << " columns; its best trail " << m.lag.curve_lag_mm
+              << " mm, RMS distance " << m.lag.curve_rms_mm << " mm)\n";
+  else
+    std::cout << "relax_ratio 1.000: the turning-point curve could not be read (the planner's "
+                 "default)\n";
+  std::cout << "the calibration's widths are kept; its brush_lag is the fit\n";
 }
 
 void print_measurement(const SheetMeasurement& m, std::size_t kept, std::size_t monotone) {

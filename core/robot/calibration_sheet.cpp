@@ -96,7 +96,7 @@ CalibrationSheet layout_lag_sheet(const Calibration& c, const SheetOptions& o) {
   lag_strokes(s, o, sx, sy);
   s.curve_mm = six_turn_curve(sx, sy);
   s.mark_descent_mm = o.mark_descent_mm;
-  s.curve_descent_mm = o.curve_descent_mm;
+  s.curve_descent_mm = o.lag_descents_mm.front();  // deep enough that the curve's corners show
   return s;
 }
 

@@ -25,6 +25,8 @@
 //   v = 18.5      the largest's ±u (centre u = 31.5), the middle one's ±u (u = 90.5)
 //   columns       the middle one's ±v at u = 8, the smallest's at u = 60, the largest's at
 //                 u = 111.5, all centred at v = 56 (the curve runs between u 16 and 104)
+//   curve         at the smallest lag descent (not curve_descent_mm): pressed enough that the
+//                 contact cuts its turns visibly, which measures how fast the hairs swing round
 // Its program is painted as commanded: the calibration's brush lag is never compensated here.
 #pragma once
 

@@ -9,6 +9,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/fixed_text.hpp"
+#include "core/robot/brush_lag.hpp"
 
 namespace suiboku {
 namespace {
@@ -426,6 +427,72 @@ LagMeasure measure_lag(const cv::Mat& rect, const SheetStroke& st, std::size_t i
           direction_name(st.to_mm - st.from_mm)};
 }
 
+// The curve's ink centre per column: (u, v) in mm, where a column has ink near the command.
+std::vector<Eigen::Vector2d> curve_centreline(const cv::Mat& rect, const CalibrationSheet& sheet,
+                                              float paper, double ppm) {
+  std::vector<Eigen::Vector2d> out;
+  const double u0 = sheet.curve_mm.front().x() + 12.0, u1 = sheet.curve_mm.back().x() - 4.0;
+  for (const Eigen::Vector2d& q : sheet.curve_mm) {
+    if (q.x() < u0 || q.x() > u1) continue;
+    const double x = q.x() * ppm;
+    double best = paper, at = 0.0;
+    for (double v = q.y() - 4.0; v <= q.y() + 4.0; v += 0.05) {
+      const float level = sample(rect, {x, v * ppm});
+      if (level < best) {
+        best = level;
+        at = v;
+      }
+    }
+    if (best > 0.7f * paper) continue;  // no ink here
+    const float thr = 0.5f * (paper + static_cast<float>(best));
+    const cv::Point2d p(x, at * ppm);
+    const double down = run_to_edge(rect, p, {0, 1}, thr, 8.0 * ppm),
+                 up = run_to_edge(rect, p, {0, -1}, thr, 8.0 * ppm);
+    out.emplace_back(q.x(), at + 0.5 * (down - up) / ppm);
+  }
+  return out;
+}
+
+// The RMS distance in v between the measured centreline and a contact path (its v at each u).
+double centreline_rms(const std::vector<Eigen::Vector2d>& measured,
+                      const std::vector<Eigen::Vector2d>& contact) {
+  double ss = 0.0;
+  std::size_t k = 1;
+  for (const Eigen::Vector2d& m : measured) {
+    while (k + 1 < contact.size() && contact[k].x() < m.x()) ++k;
+    const Eigen::Vector2d &a = contact[k - 1], &b = contact[k];
+    const double t = b.x() > a.x() ? std::clamp((m.x() - a.x()) / (b.x() - a.x()), 0.0, 1.0) : 0.0;
+    const double v = a.y() + t * (b.y() - a.y());
+    ss += (m.y() - v) * (m.y() - v);
+  }
+  return std::sqrt(ss / static_cast<double>(measured.size()));
+}
+
+// relax_ratio (and the curve's own trail) from the turning-point curve; see the header.
+void fit_relax(const cv::Mat& rect, const CalibrationSheet& sheet, float paper, double ppm,
+               LagFit& fit) {
+  const std::vector<Eigen::Vector2d> measured = curve_centreline(rect, sheet, paper, ppm);
+  fit.curve_columns = static_cast<int>(measured.size());
+  const double line = fit.lag_mm + fit.lag_per_mm * sheet.curve_descent_mm;
+  if (measured.size() < 20 || !(line > 0.05)) return;
+  const std::vector<double> descent(sheet.curve_mm.size(), sheet.curve_descent_mm);
+  double best = 1e300;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 32; ++j) {
+      BrushLag lag;
+      lag.lag_mm = line * (0.5 + 0.025 * i);
+      lag.relax_ratio = 0.25 * std::pow(2.0, j / 8.0);
+      const double rms = centreline_rms(measured, contact_path(sheet.curve_mm, descent, lag));
+      if (rms < best) {
+        best = rms;
+        fit.curve_lag_mm = lag.lag_mm;
+        fit.relax_ratio = lag.relax_ratio;
+      }
+    }
+  fit.curve_rms_mm = best;
+  fit.relax_measured = true;
+}
+
 void check_curve(const cv::Mat& rect, const CalibrationSheet& sheet, float paper, double ppm,
                  const MeasureOptions& o) {
   int inked = 0, n = 0;
@@ -492,7 +559,10 @@ SheetMeasurement measure_sheet(const cv::Mat& photo, const CalibrationSheet& she
       m.residuals_mm.push_back(s.descent_mm - m.fit.descent_for(s.width_mm));
     m.monotone = monotone_widths(samples);
   }
-  if (!m.lags.empty()) m.lag = fit_lag(m.lags);
+  if (!m.lags.empty()) {
+    m.lag = fit_lag(m.lags);
+    fit_relax(rect, sheet, paper, ppm, m.lag);
+  }
   rect.convertTo(m.rectified, CV_8U, 230.0 / std::max(paper, 1e-3f));
   return m;
 }
@@ -580,7 +650,7 @@ cv::Mat lag_plot(const SheetMeasurement& m, cv::Size size) {
   std::ostringstream text;
   text.precision(3);
   text << std::fixed << "lag = " << m.lag.lag_mm << " + " << m.lag.lag_per_mm << " d   rms "
-       << m.lag.rms_mm << " mm";
+       << m.lag.rms_mm << " mm   relax ratio " << m.lag.relax_ratio;
   cv::putText(img, text.str(), {l + 20, t + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, line, 1,
               cv::LINE_AA);
   return img;

@@ -20,7 +20,13 @@
 // run from the stroke's middle towards the end where it was lifted (the clean end: the set-down
 // end is under the droplet's tail and the disc that grew while the brush pressed). Then the
 // least-squares line ℓ = lag_mm + lag_per_mm · δ over all directions and descents, and its RMS
-// residual. relax_ratio is not estimated (the curve, at 2 mm, trails too little to tell): 1.
+// residual. Then relax_ratio from the turning-point curve (painted at the smallest lag descent):
+// its ink centreline (the middle of the ink across each column, every 0.5 mm of u, the first
+// 12 mm — the set-down's teardrop — and the last 4 mm left out) against the planner's
+// contact_path (core/robot/brush_lag.hpp) of the commanded curve for a grid of trails ℓ_c (0.5 to
+// 1.5 times the line's at that descent) and ratios (0.25 to 4, log-spaced): the pair with the
+// least RMS distance. Its ℓ_c is reported beside the line's (a check of the line there), the
+// ratio stored. Where the curve cannot be read (under 20 columns of ink) the ratio stays 1.
 //
 //   photo  CV_8UC3 (BGR) or CV_8UC1, any size; the rectified sheet at px_per_mm
 #pragma once
@@ -59,7 +65,10 @@ struct LagMeasure {
 
 struct LagFit {
   double lag_mm = 0.0, lag_per_mm = 0.0, rms_mm = 0.0;
-  double relax_ratio = 1.0;  // not measured: the planner's default
+  double relax_ratio = 1.0;  // from the curve, or the planner's default 1
+  bool relax_measured = false;
+  double curve_lag_mm = 0.0, curve_rms_mm = 0.0;  // the curve's best trail, its RMS distance
+  int curve_columns = 0;
 };
 
 struct SheetMeasurement {

@@ -385,7 +385,12 @@ TEST(CliCalibrate, LagSheetRecoversAHiddenBrushsLag) {
   const suiboku::Calibration painted =
       suiboku::load_calibration(std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json");
   EXPECT_EQ(c.descent_table.size(), painted.descent_table.size());
-  std::printf("calibrated lag line: %.3f + %.4f * descent mm\n", c.lag.lag_mm, c.lag.lag_per_mm);
+  std::printf("calibrated lag line: %.3f + %.4f * descent mm, relax ratio %.3f (hidden 1)\n",
+              c.lag.lag_mm, c.lag.lag_per_mm, c.lag.relax_ratio);
+  // How fast the hairs swing round, from the turning-point curve: the hidden 1 within a grid step
+  // or two (the grid's ratios are 2^(1/8) apart).
+  EXPECT_NE(m.output.find("from the turning-point curve"), std::string::npos);
+  EXPECT_NEAR(c.lag.relax_ratio, 1.0, 0.2);
   for (const double d : {4.0, 10.0, 16.0})
     EXPECT_NEAR(c.lag.lag_at(d), hidden(d), 0.15 * hidden(d)) << d;
   EXPECT_FALSE(cv::imread(plot).empty());
