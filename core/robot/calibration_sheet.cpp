@@ -186,6 +186,7 @@ RobotProgram calibration_sheet_program(const CalibrationSheet& s) {
   paths.push_back(std::move(curve));
   ProgramOptions o;
   o.dip_every_stroke = true;
+  o.compensate_lag = false;  // and never led, whatever the options default to
   InkedMotions inked = ink_paths(paths, artist_order(paths.size()), c, plane, o);
   time_motions(inked.motions, c);
   check_program(inked.motions, c, plane);
