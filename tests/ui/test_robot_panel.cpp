@@ -117,6 +117,7 @@ class RobotPanelTest : public BunnyWindowTest {
   // Issue 15: the preview as the arm paints it — the calibrated sheet, the lagging brush's
   // contact, led or not — without touching the painting.
   void thePreviewShowsWhatTheLaggingBrushPaints() {
+    if (!w_) QVERIFY(open_bunny());  // the slots before closed theirs
     RobotPanel* r = w_->robot_panel();
     QTemporaryDir dir;
     Calibration lagging;
