@@ -208,22 +208,40 @@ PaintedDeviation painted_deviation(
   for (const auto& [id, line] : planned)
     for (const Eigen::Vector2d& p : line)
       on_paper[id].push_back(robot_to_paper_mm(p, planner).cast<double>());
-  // The painted strokes carry the simulator's own ids: each is matched with the nearest plan.
-  std::vector<double> distances;
+  // Both ways, each point to the nearest curve of the other side (the simulator's strokes carry
+  // their own ids): painted → planned shows a line that strays, planned → painted one that falls
+  // short of its ends.
+  std::vector<std::vector<Eigen::Vector2d>> painted_lines;
   for (const BrushStroke& s : d.painted) {
-    for (const Eigen::Vector2f& p : s.centre_mm) {
-      double best = std::numeric_limits<double>::infinity();
-      for (const auto& [id, line] : on_paper)
-        best = std::min(best, distance_to(p.cast<double>(), line));
-      distances.push_back(best);
-    }
+    painted_lines.emplace_back();
+    for (const Eigen::Vector2f& p : s.centre_mm) painted_lines.back().push_back(p.cast<double>());
   }
-  if (distances.empty()) return d;
-  double sum = 0.0;
-  for (const double x : distances) sum += x;
-  d.mean_mm = sum / static_cast<double>(distances.size());
-  std::sort(distances.begin(), distances.end());
-  d.p95_mm = distances[static_cast<std::size_t>(0.95 * static_cast<double>(distances.size() - 1))];
+  std::vector<double> out, back;
+  for (const auto& line : painted_lines)
+    for (const Eigen::Vector2d& p : line) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& [id, plan] : on_paper) best = std::min(best, distance_to(p, plan));
+      out.push_back(best);
+    }
+  for (const auto& [id, plan] : on_paper)
+    for (const Eigen::Vector2d& p : plan) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& line : painted_lines) best = std::min(best, distance_to(p, line));
+      back.push_back(best);
+    }
+  if (out.empty() || back.empty()) return d;
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (const double x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+  };
+  d.painted_to_planned_mm = mean(out);
+  d.planned_to_painted_mm = mean(back);
+  d.mean_mm = 0.5 * (d.painted_to_planned_mm + d.planned_to_painted_mm);
+  std::vector<double> all = out;
+  all.insert(all.end(), back.begin(), back.end());
+  std::sort(all.begin(), all.end());
+  d.p95_mm = all[static_cast<std::size_t>(0.95 * static_cast<double>(all.size() - 1))];
   return d;
 }
 

@@ -11,9 +11,11 @@
 //                  (core/robot/brush_lag.hpp compensate_path, pivots included);
 //        the angles measured on the painted stroke's centre line (the brush's contact) with
 //        5 mm chords, and their mean error against the curve's own angles
-//   painted_deviation  a program painted on the arm: the mean and the 95th-percentile distance of
-//        the painted centre line from the curves the planner meant (each stroke's fitted
-//        B-spline on the sheet), in mm
+//   painted_deviation  a program painted on the arm: the distance between the painted centre line
+//        and the curves the planner meant (each stroke's fitted B-spline on the sheet), in mm —
+//        the mean of each painted point's distance to the nearest planned curve and of each
+//        planned point's to the nearest painted line (a stroke that ends short counts), their
+//        mean, and the 95th percentile of both together
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -50,7 +52,8 @@ std::string experiment_tables(const std::vector<ExperimentRow>& rows);
 std::vector<ExecutedCommand> motions_trace(const std::vector<Motion>& motions);
 
 struct PaintedDeviation {
-  double mean_mm = 0.0, p95_mm = 0.0;
+  double mean_mm = 0.0, p95_mm = 0.0;  // over both ways
+  double painted_to_planned_mm = 0.0, planned_to_painted_mm = 0.0;
   std::vector<BrushStroke> painted;
 };
 // `planned`: each stroke's intended centre line on the sheet in robot mm, by stroke id.

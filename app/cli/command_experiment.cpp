@@ -98,10 +98,12 @@ int run_deviation(int argc, char** argv) {
   if (const auto out = args.value("--paper")) write_png(*out, paper);
   if (const auto out = args.value("--physical")) write_png(*out, physical);
   outputs.commit();
-  std::cout << std::fixed << std::setprecision(3) << "painted centre line from the planned curves: "
-            << "led mean " << kept.mean_mm << " mm (95th percentile " << kept.p95_mm
-            << " mm), not led mean " << cut.mean_mm << " mm (95th percentile " << cut.p95_mm
-            << " mm)\nink IoU of the arm's paper (led) with the physical preview "
+  std::cout << std::fixed << std::setprecision(3);
+  for (const auto& [name, d] : {std::pair{"led", &kept}, {"not led", &cut}})
+    std::cout << "painted centre line vs the planned curves, " << name << ": mean " << d->mean_mm
+              << " mm (painted to planned " << d->painted_to_planned_mm << ", planned to painted "
+              << d->planned_to_painted_mm << "), 95th percentile " << d->p95_mm << " mm\n";
+  std::cout << "ink IoU of the arm's paper (led) with the physical preview "
             << dobot::ink_iou(paper, physical) << ", with the digital preview "
             << dobot::ink_iou(paper, digital) << "\n";
   return 0;

@@ -35,7 +35,7 @@ struct StrokeFitOptions {
   int iterations = 15;
   int lbfgs_evaluations = 60;  // per iteration (warm-started from the last)
   double control_spacing_px = 32.0;
-  double turn_per_point_rad = 0.6;
+  double turn_per_point_rad = 0.3;
   int max_control_points = 200;
   double sample_step_px = 2.0;
   double damping = 0.5;      // trust region per iteration, in units of K / m (points per control)

@@ -2,7 +2,11 @@
 // paints it, led or not) and its flags' errors.
 #include <gtest/gtest.h>
 
+#include <iostream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "core/robot/calibration.hpp"
 #include "tests/cli/cli_run.hpp"
@@ -26,6 +30,17 @@ int differing_pixels(const cv::Mat& a, const cv::Mat& b) {
   cv::Mat d;
   cv::absdiff(a, b, d);
   return cv::countNonZero(d.reshape(1) > 40);
+}
+
+// Where two renderings of one sheet have ink (darker than 0.85 × the paper's median), overlap
+// over union: the shape, not how dark a double coat is.
+double ink_iou(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat ga, gb;
+  cv::cvtColor(a, ga, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(b, gb, cv::COLOR_BGR2GRAY);
+  const double paper = cv::mean(gb)[0];  // nearly all paper
+  const cv::Mat ia = ga < 0.85 * paper, ib = gb < 0.85 * paper;
+  return cv::countNonZero(ia & ib) / std::max(1.0, double(cv::countNonZero(ia | ib)));
 }
 
 }  // namespace
@@ -52,7 +67,11 @@ TEST(CliBrushLag, PhysicalPreviewPaintsTheCalibratedSheetLedOrNot) {
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a.size(), cv::Size(709, 591));  // 120 × 100 mm at 150 dpi, not the project's paper
   EXPECT_GT(differing_pixels(a, b), 100);   // the lag shows when the handle is not led
-  EXPECT_LT(differing_pixels(a, c), differing_pixels(b, c));  // led is nearer the digital shape
+  // Led, the ink keeps the digital shape; not led, the trailing brush moves it.
+  const double led_iou = ink_iou(a, c), cut_iou = ink_iou(b, c);
+  std::printf("ink IoU with the lagless sheet: led %.3f, not led %.3f\n", led_iou, cut_iou);
+  EXPECT_GT(led_iou, cut_iou);
+  EXPECT_GT(led_iou, 0.9);
 }
 
 TEST(CliBrushLag, PlanningFlagsGoWithPhysicalAndBadCalibrationsAreNamed) {
@@ -68,4 +87,90 @@ TEST(CliBrushLag, PlanningFlagsGoWithPhysicalAndBadCalibrationsAreNamed) {
   EXPECT_EQ(b.status, 1);
   EXPECT_NE(b.output.find("bad.json"), std::string::npos) << b.output;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+namespace {
+
+// A brush that bends more than a line says: the trail 0.6 mm at the touch plane to 3.3 mm deep,
+// swinging round over one lag; its widths are the default calibration's line.
+constexpr const char* kBendingBrush = R"({"suiboku_brush": 1,
+ "width_table": [[0, 0.68], [18, 15.96]],
+ "lag": {"table": [[0, 0.6], [4, 1.4], [10, 2.4], [16, 3.0], [24, 3.3]],
+         "relax_ratio": 1.0, "droplet_tail": 0.6}})";
+
+// The line `calibrate measure` fits to that brush's lag sheet (CliCalibrate.LagSheet…).
+std::string measured_calibration(const TempDir& dir) {
+  suiboku::Calibration c;
+  c.lag = {0.943, 0.133, 1.091};
+  return dir.write("measured.json", suiboku::calibration_to_json(c)).string();
+}
+
+std::map<std::string, double> averages(const std::string& output) {
+  std::map<std::string, double> out;
+  const std::size_t at = output.find("average error:");
+  std::istringstream in(output.substr(at + 14));
+  std::string name, value;
+  while (in >> name >> value) out[name] = std::stod(value);
+  return out;
+}
+
+}  // namespace
+
+TEST(CliBrushLag, TheTurningPointExperimentOnAHiddenBendingBrush) {
+  TempDir dir;
+  const std::string brush = dir.write("brush.json", kBendingBrush).string();
+  const auto tables = dir.file("tables.md"), paper = dir.file("tp.png");
+  const CliRun r =
+      cli("experiment turning-points --brush " + brush + " --calibration " +
+          measured_calibration(dir) + " -o " + tables.string() + " --paper " + paper.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::cout << r.output.substr(r.output.find("average error:"));
+  const auto a = averages(r.output);
+  ASSERT_EQ(a.size(), 4u) << r.output;
+  EXPECT_LE(a.at("led"), 3.0);  // the issue's bar (the paper: 8.8° with its optimization)
+  EXPECT_LT(a.at("led"), a.at("sdm"));
+  EXPECT_LT(a.at("led"), a.at("raw"));
+  EXPECT_LT(a.at("sdm"), a.at("plain"));
+  EXPECT_LT(a.at("raw"), a.at("plain"));
+  // Each led row (one descent) within the bar too, and the raw polyline worse the deeper.
+  std::istringstream rows(r.output.substr(r.output.find("\nled\n")));
+  std::string line;
+  int led_rows = 0;
+  while (std::getline(rows, line))
+    if (line.rfind("| ", 0) == 0 && line.find(" mm |") != std::string::npos) {
+      const std::size_t star = line.find("**");
+      EXPECT_LE(std::stod(line.substr(star + 2)), 3.0) << line;
+      ++led_rows;
+    }
+  EXPECT_EQ(led_rows, 5);
+  EXPECT_EQ(suiboku::test::read_text(tables), r.output);
+  EXPECT_FALSE(cv::imread(paper.string()).empty());
+  // A calibration without a lag leads nothing: the led spline is the SDM spline.
+  const CliRun plain = cli("experiment turning-points --brush " + brush);
+  ASSERT_EQ(plain.status, 0) << plain.output;
+  const auto b = averages(plain.output);
+  EXPECT_DOUBLE_EQ(b.at("led"), b.at("sdm"));
+  EXPECT_GT(b.at("led"), a.at("led") + 3.0);
+}
+
+TEST(CliBrushLag, TheBunnyPaintedOnTheBendingBrushKeepsItsPlannedCurves) {
+  TempDir dir;
+  const std::string project = dir.file("bunny.suiboku").string();
+  ASSERT_EQ(cli("paint " + kBunny + " -o " + project).status, 0);
+  const std::string brush = dir.write("brush.json", kBendingBrush).string();
+  const CliRun r = cli("experiment deviation " + project + " --brush " + brush + " --calibration " +
+                       measured_calibration(dir));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::cout << r.output;
+  const auto number_after = [&](const std::string& text, const std::string& key) {
+    const std::size_t at = text.find(key);
+    EXPECT_NE(at, std::string::npos) << key;
+    return std::stod(text.substr(at + key.size()));
+  };
+  const std::string led = r.output.substr(r.output.find(", led:")),
+                    cut = r.output.substr(r.output.find(", not led:"));
+  EXPECT_LE(number_after(led, "mean "), 0.5);
+  // The ends: a trailing brush stops short of them unless the handle is led past.
+  EXPECT_LT(number_after(led, "planned to painted "), number_after(cut, "planned to painted "));
+  EXPECT_GE(number_after(r.output, "with the physical preview "), 0.9);
 }
