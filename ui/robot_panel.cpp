@@ -41,6 +41,34 @@ void fix_lines(QLabel* label, int lines) {
 
 }  // namespace
 
+// The order, whether the handle is led for the brush's lag, and the preview as the arm paints.
+void RobotPanel::add_plan_choices(QFormLayout* form) {
+  order_ = new QComboBox;
+  order_->addItems({tr("Travel order"), tr("Artist order")});
+  form->addRow(tr("Order"), order_);
+  lead_ = new QCheckBox(tr("Lead the brush for its lag"));
+  lead_->setObjectName("lead");
+  lead_->setChecked(true);
+  lead_->setToolTip(
+      tr("Move the handle ahead of the stroke by the calibrated lag, so that the "
+         "bent brush's contact follows the curve"));
+  form->addRow(lead_);
+  physical_ = new QCheckBox(tr("Preview as the arm paints"));
+  physical_->setObjectName("physical_preview");
+  physical_->setToolTip(
+      tr("The ink preview through the calibrated brush: its lag, its widths, "
+         "on the calibrated sheet"));
+  form->addRow(physical_);
+  connect(physical_, &QCheckBox::toggled, this, &RobotPanel::apply_physical_preview);
+  connect(lead_, &QCheckBox::toggled, this, [this] {
+    program_.reset();  // a plan led otherwise
+    summary_->setText(tr("Not planned"));
+    update_buttons();
+    apply_physical_preview();
+  });
+  connect(calibration_, &QLineEdit::editingFinished, this, &RobotPanel::apply_physical_preview);
+}
+
 RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
     : QWidget(parent), doc_(doc), preview_(preview) {
   auto* form = new QFormLayout(this);
@@ -58,22 +86,7 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   cal_row->addWidget(calibration_, 1);
   cal_row->addWidget(browse);
   form->addRow(tr("Calibration"), cal_row);
-  order_ = new QComboBox;
-  order_->addItems({tr("Travel order"), tr("Artist order")});
-  form->addRow(tr("Order"), order_);
-  lead_ = new QCheckBox(tr("Lead the brush for its lag"));
-  lead_->setObjectName("lead");
-  lead_->setChecked(true);
-  lead_->setToolTip(
-      tr("Move the handle ahead of the stroke by the calibrated lag, so that the "
-         "bent brush's contact follows the curve"));
-  form->addRow(lead_);
-  physical_ = new QCheckBox(tr("Preview as the arm paints"));
-  physical_->setObjectName("physical_preview");
-  physical_->setToolTip(
-      tr("The ink preview through the calibrated brush: its lag, its widths, "
-         "on the calibrated sheet"));
-  form->addRow(physical_);
+  add_plan_choices(form);
   plan_ = new QPushButton(tr("Plan"));
   form->addRow(plan_);
   summary_ = new QLabel(tr("Not planned"));
@@ -108,14 +121,6 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
     if (!p.isEmpty()) calibration_->setText(p);
   });
   connect(plan_, &QPushButton::clicked, this, [this] { plan(); });
-  connect(physical_, &QCheckBox::toggled, this, &RobotPanel::apply_physical_preview);
-  connect(lead_, &QCheckBox::toggled, this, [this] {
-    program_.reset();  // a plan led otherwise
-    summary_->setText(tr("Not planned"));
-    update_buttons();
-    apply_physical_preview();
-  });
-  connect(calibration_, &QLineEdit::editingFinished, this, &RobotPanel::apply_physical_preview);
   connect(draw_, &QPushButton::clicked, this, [this] { draw(false); });
   connect(resume_, &QPushButton::clicked, this, [this] { draw(true); });
   connect(pause_, &QPushButton::clicked, this, &RobotPanel::pause);

@@ -10,6 +10,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFormLayout>
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QLineEdit>
@@ -63,6 +64,7 @@ class RobotPanel : public QWidget {
                      const Eigen::Vector3d& arm);
   void update_buttons();
   void apply_physical_preview();
+  void add_plan_choices(QFormLayout* form);
   Document& doc_;
   InkPreview& preview_;
   QComboBox *ports_, *order_;
