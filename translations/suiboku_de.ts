@@ -122,7 +122,7 @@
 <context>
     <name>suiboku::ui::CornersPage</name>
     <message>
-        <source>The paper's corners</source>
+        <source>The paper&apos;s corners</source>
         <translation>Die Ecken des Papiers</translation>
     </message>
     <message>
@@ -145,7 +145,10 @@
     </message>
     <message numerus="yes">
         <source>%n more corner(s) needed</source>
-        <translation><numerusform>noch %n Ecke nötig</numerusform><numerusform>noch %n Ecken nötig</numerusform></translation>
+        <translation>
+            <numerusform>noch %n Ecke nötig</numerusform>
+            <numerusform>noch %n Ecken nötig</numerusform>
+        </translation>
     </message>
     <message>
         <source>paper plane from %1 corners: largest residual %2 mm, tilt %3 deg</source>
@@ -183,6 +186,13 @@ R² = %3
     <message>
         <source>tip touches the paper at z = %1 mm at its centre</source>
         <translation>die Spitze berührt das Papier in seiner Mitte bei z = %1 mm</translation>
+    </message>
+</context>
+<context>
+    <name>suiboku::ui::InkPreview</name>
+    <message>
+        <source>Not plannable on this calibration: %1</source>
+        <translation>Mit dieser Kalibrierung nicht planbar: %1</translation>
     </message>
 </context>
 <context>
@@ -601,7 +611,7 @@ R² = %3
 <context>
     <name>suiboku::ui::PaintingSummary</name>
     <message>
-        <source>The painting's picked strokes on the paper, as suiboku-cli info prints them</source>
+        <source>The painting&apos;s picked strokes on the paper, as suiboku-cli info prints them</source>
         <translation>Die gewählten Striche des Bildes auf dem Papier, wie suiboku-cli info sie ausgibt</translation>
     </message>
     <message>
@@ -616,11 +626,11 @@ R² = %3
 <context>
     <name>suiboku::ui::PhotoPage</name>
     <message>
-        <source>The sheet's photo</source>
+        <source>The sheet&apos;s photo</source>
         <translation>Das Foto des Blatts</translation>
     </message>
     <message>
-        <source>Open the phone's photo of the sheet: its registration marks are found and each stroke's width measured.</source>
+        <source>Open the phone&apos;s photo of the sheet: its registration marks are found and each stroke&apos;s width measured.</source>
         <translation>Öffnen Sie das Handyfoto des Blatts: seine Passmarken werden gefunden und die Breite jedes Strichs gemessen.</translation>
     </message>
     <message>
@@ -636,7 +646,7 @@ R² = %3
         <translation>Bilder (*.jpg *.jpeg *.png)</translation>
     </message>
     <message>
-        <source>Marks found (red), the sheet's outline (green), each stroke's widest place (blue); perspective %1 deg.</source>
+        <source>Marks found (red), the sheet&apos;s outline (green), each stroke&apos;s widest place (blue); perspective %1 deg.</source>
         <translation>Gefundene Marken (rot), der Umriss des Blatts (grün), die breiteste Stelle jedes Strichs (blau); Perspektive %1 Grad.</translation>
     </message>
 </context>
@@ -746,6 +756,22 @@ R² = %3
         <source>%1 of %2 strokes, about %3 s left</source>
         <translation>%1 von %2 Strichen, noch etwa %3 s</translation>
     </message>
+    <message>
+        <source>Lead the brush for its lag</source>
+        <translation>Pinsel für sein Nachschleppen vorausführen</translation>
+    </message>
+    <message>
+        <source>Move the handle ahead of the stroke by the calibrated lag, so that the bent brush&apos;s contact follows the curve</source>
+        <translation>Den Griff um den kalibrierten Nachlauf vor dem Strich führen, damit die Auflage des gebogenen Pinsels der Kurve folgt</translation>
+    </message>
+    <message>
+        <source>Preview as the arm paints</source>
+        <translation>Vorschau, wie der Arm malt</translation>
+    </message>
+    <message>
+        <source>The ink preview through the calibrated brush: its lag, its widths, on the calibrated sheet</source>
+        <translation>Die Tuschevorschau durch den kalibrierten Pinsel: sein Nachlauf, seine Breiten, auf dem kalibrierten Blatt</translation>
+    </message>
 </context>
 <context>
     <name>suiboku::ui::SavePage</name>
@@ -812,7 +838,7 @@ R² = %3
         <translation>Die Tuschsteine</translation>
     </message>
     <message>
-        <source>Lower the tip onto the ink's surface over each stone's centre and say which stone it is on. A stone not probed keeps the base calibration's place.</source>
+        <source>Lower the tip onto the ink&apos;s surface over each stone&apos;s centre and say which stone it is on. A stone not probed keeps the base calibration&apos;s place.</source>
         <translation>Senken Sie die Spitze über der Mitte jedes Steins auf die Tuscheoberfläche und sagen Sie, auf welchem Stein sie ist. Ein nicht vermessener Stein behält den Platz der Grundkalibrierung.</translation>
     </message>
     <message>
@@ -828,7 +854,7 @@ R² = %3
         <translation>%1e Tusche bei %2</translation>
     </message>
     <message>
-        <source>%1 ink: not probed (the base calibration's, at %2)</source>
+        <source>%1 ink: not probed (the base calibration&apos;s, at %2)</source>
         <translation>%1e Tusche: nicht vermessen (die der Grundkalibrierung, bei %2)</translation>
     </message>
     <message>
@@ -989,7 +1015,7 @@ R² = %3
 <context>
     <name>suiboku::ui::TipPage</name>
     <message>
-        <source>The tip's height</source>
+        <source>The tip&apos;s height</source>
         <translation>Die Höhe der Spitze</translation>
     </message>
     <message>
@@ -1021,7 +1047,7 @@ R² = %3
         <translation>Spitze bei %1</translation>
     </message>
     <message>
-        <source>The tip's touch is not probed yet.</source>
+        <source>The tip&apos;s touch is not probed yet.</source>
         <translation>Die Berührung der Spitze ist noch nicht vermessen.</translation>
     </message>
     <message>
