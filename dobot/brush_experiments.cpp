@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/base/polyline2d.hpp"
 #include "core/robot/brush_lag.hpp"
 #include "core/robot/robot_paper.hpp"
 #include "core/robot/stroke_fit.hpp"
@@ -95,17 +96,6 @@ std::vector<Eigen::Vector2d> centre_line(const std::vector<BrushStroke>& strokes
   for (const BrushStroke& s : strokes)
     for (const Eigen::Vector2f& p : s.centre_mm) out.push_back(p.cast<double>());
   return out;
-}
-
-double distance_to(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& path) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Eigen::Vector2d ab = path[i + 1] - path[i];
-    const double u =
-        std::clamp((p - path[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-    best = std::min(best, (p - (path[i] + u * ab)).norm());
-  }
-  return best;
 }
 
 }  // namespace
@@ -220,13 +210,13 @@ PaintedDeviation painted_deviation(
   for (const auto& line : painted_lines)
     for (const Eigen::Vector2d& p : line) {
       double best = std::numeric_limits<double>::infinity();
-      for (const auto& [id, plan] : on_paper) best = std::min(best, distance_to(p, plan));
+      for (const auto& [id, plan] : on_paper) best = std::min(best, distance_to_path(p, plan));
       out.push_back(best);
     }
   for (const auto& [id, plan] : on_paper)
     for (const Eigen::Vector2d& p : plan) {
       double best = std::numeric_limits<double>::infinity();
-      for (const auto& line : painted_lines) best = std::min(best, distance_to(p, line));
+      for (const auto& line : painted_lines) best = std::min(best, distance_to_path(p, line));
       back.push_back(best);
     }
   if (out.empty() || back.empty()) return d;

@@ -1,5 +1,8 @@
 #include "core/base/polyline2d.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace suiboku {
 
 float polyline_length(const Polyline2D& line) {
@@ -19,6 +22,18 @@ Eigen::Vector2f snap_to_points(const std::vector<Polyline2D>& lines, const Eigen
     for (const auto& q : l.points)
       if (const float d = (q - p).norm(); d < best) best = d, out = q;
   return out;
+}
+
+double distance_to_path(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& points) {
+  double best =
+      points.size() == 1 ? (p - points[0]).norm() : std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d ab = points[i + 1] - points[i];
+    const double u =
+        std::clamp((p - points[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+    best = std::min(best, (p - (points[i] + u * ab)).norm());
+  }
+  return best;
 }
 
 }  // namespace suiboku

@@ -23,4 +23,8 @@ float polyline_length(const Polyline2D& line);
 Eigen::Vector2f snap_to_points(const std::vector<Polyline2D>& lines, const Eigen::Vector2f& p,
                                float tolerance);
 
+// The distance from `p` to the open path through `points` (to its one point when it has one;
+// infinity when it has none).
+double distance_to_path(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& points);
+
 }  // namespace suiboku

@@ -37,3 +37,12 @@ TEST(Polyline2D, EqualityComparesPointsAndClosure) {
   b.points[1].y() = 2.5f;
   EXPECT_FALSE(a == b);
 }
+
+TEST(Polyline2D, DistanceToAPathIsToItsNearestSegment) {
+  const std::vector<Eigen::Vector2d> path{{0, 0}, {10, 0}, {10, 10}};
+  EXPECT_DOUBLE_EQ(distance_to_path({5, 3}, path), 3.0);      // over the first segment
+  EXPECT_DOUBLE_EQ(distance_to_path({13, 4}, path), 3.0);     // beside the second
+  EXPECT_DOUBLE_EQ(distance_to_path({-3, -4}, path), 5.0);    // past the first end
+  EXPECT_DOUBLE_EQ(distance_to_path({1, 1}, {{4, 5}}), 5.0);  // one point
+  EXPECT_TRUE(std::isinf(distance_to_path({1, 1}, {})));
+}

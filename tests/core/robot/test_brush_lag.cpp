@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/polyline2d.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -15,18 +17,6 @@ std::vector<Eigen::Vector2d> line(const Eigen::Vector2d& a, const Eigen::Vector2
   const int n = static_cast<int>(std::ceil((b - a).norm() / step));
   for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * (static_cast<double>(i) / n));
   return out;
-}
-
-// The distance from p to the polyline.
-double distance_to(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& poly) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
-    const Eigen::Vector2d ab = poly[i + 1] - poly[i];
-    const double u =
-        std::clamp((p - poly[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-    best = std::min(best, (p - (poly[i] + u * ab)).norm());
-  }
-  return best;
 }
 
 // What the arm does with a compensated path: at each pivot after the first sample it lifts the
@@ -126,9 +116,9 @@ TEST(BrushLag, TheCompensatedHandleMakesTheContactFollowACurve) {
     const auto without = contact_path(t, d, lag);
     double worst_with = 0.0, worst_without = 0.0;
     for (std::size_t i = 10; i < with.size(); ++i)
-      worst_with = std::max(worst_with, distance_to(with[i], t));
+      worst_with = std::max(worst_with, distance_to_path(with[i], t));
     for (std::size_t i = 10; i < without.size(); ++i)
-      worst_without = std::max(worst_without, distance_to(without[i], t));
+      worst_without = std::max(worst_without, distance_to_path(without[i], t));
     // Exact on arcs and straight runs; what is left is the hairs settling where the curvature
     // flips and after the brush is set down (quasi-steady: the more so the slower they swing).
     EXPECT_LT(worst_with, ratio == 1.0 ? 0.06 : 0.25) << ratio;
@@ -152,7 +142,7 @@ TEST(BrushLag, ASharpCornerIsPaintedWithAPivot) {
   const auto with = painted(comp, lag);
   double worst = 0.0, nearest_corner = 1e9;
   for (const auto& p : with) {
-    worst = std::max(worst, distance_to(p, t));
+    worst = std::max(worst, distance_to_path(p, t));
     nearest_corner = std::min(nearest_corner, (p - Eigen::Vector2d(20, 0)).norm());
   }
   EXPECT_LT(worst, 0.05);

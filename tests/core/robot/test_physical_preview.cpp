@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/base/polyline2d.hpp"
+
 #include <cmath>
 
 #include "tests/support/strokes.hpp"
@@ -9,19 +11,6 @@
 using namespace suiboku;
 
 namespace {
-
-// The distance from p to the nearest of a stroke's planned points (sampled every millimetre:
-// the segment between neighbours, for accuracy).
-double distance_to(const Eigen::Vector2d& p, const std::vector<Eigen::Vector2d>& path) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Eigen::Vector2d ab = path[i + 1] - path[i];
-    const double u =
-        std::clamp((p - path[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-    best = std::min(best, (p - (path[i] + u * ab)).norm());
-  }
-  return best;
-}
 
 // Each stroke's drawn points (Lower and Draw targets) of a program planned without a lag: the
 // fitted curve on the sheet.
@@ -39,7 +28,7 @@ double mean_distance(const std::vector<ContactRun>& runs,
   int n = 0;
   for (const ContactRun& r : runs)
     for (const Eigen::Vector2d& c : r.contact) {
-      sum += distance_to(c, curves.at(r.stroke_id));
+      sum += distance_to_path(c, curves.at(r.stroke_id));
       ++n;
     }
   return sum / n;
