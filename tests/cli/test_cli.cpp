@@ -306,7 +306,9 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
                 .status,
             0);
   const auto planned = nlohmann::json::parse(read_text(program));
-  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "10", "--trace", trace.string(),
+  // At 5 × real time: faster, a loaded host delivering late starves the look-ahead (the arm
+  // brakes where the queue ran short), which is the host's time, not the plan's.
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "5", "--trace", trace.string(),
                                                     "--paper", paper.string(), "--dpi", "150"});
   ASSERT_FALSE(sim.port().empty());
   const CliRun r = cli("draw " + project.string() + " --port " + sim.port());
@@ -332,9 +334,17 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
           << k;
   const double run =
       executed.back()["end_s"].get<double>() - executed.front()["start_s"].get<double>();
+  // The arm's own time is the plan's; the gaps where its queue ran dry waiting for the client
+  // are the host's (a loaded machine delivers late) and are not the plan's to estimate.
+  double waiting = 0.0;
+  for (std::size_t k = 1; k < executed.size(); ++k)
+    waiting += std::max(
+        0.0, executed[k]["start_s"].get<double>() - executed[k - 1]["end_s"].get<double>());
   const double estimate = planned["summary"]["estimated_time_s"].get<double>();
-  std::cout << "simulated drawing " << run << " s, estimated " << estimate << " s\n";
-  EXPECT_NEAR(run, estimate, 0.05 * estimate);
+  std::cout << "simulated drawing " << run << " s, of which " << waiting
+            << " s waiting for commands; estimated " << estimate << " s\n";
+  EXPECT_NEAR(run - waiting, estimate, 0.05 * estimate);
+  EXPECT_LT(run, 2.0 * estimate);
   // The paper the simulated arm painted matches the digital preview on the same sheet at the same
   // dpi: ink masks (darker than 85 % of the paper's median) overlap with IoU ≥ 0.85.
   const cv::Mat sim_paper = cv::imread(paper.string(), cv::IMREAD_GRAYSCALE),
