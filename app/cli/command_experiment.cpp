@@ -76,9 +76,7 @@ int run_deviation(int argc, char** argv) {
   CommandOutputs outputs(args, {"--paper", "--physical"}, {"--brush", "--calibration"});
   const PlanInputs in = plan_inputs_from_arguments(args);
   const BrushTruth truth = load_brush_truth(args.required("--brush"), in.calibration);
-  PlanChoices choices;
-  choices.artist_order = in.options.artist_order;
-  choices.keep_direction = in.options.keep_direction;
+  PlanChoices choices = in.choices;
   choices.lead_for_lag = false;
   const PhysicalPainting plain = physical_painting(in.project.project, in.calibration, choices);
   choices.lead_for_lag = true;

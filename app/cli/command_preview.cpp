@@ -29,10 +29,7 @@ struct Rendered {
 
 Rendered physical(const Arguments& args, double dpi) {
   const PlanInputs in = plan_inputs_from_arguments(args);
-  PlanChoices choices;
-  choices.artist_order = in.options.artist_order;
-  choices.keep_direction = in.options.keep_direction;
-  choices.lead_for_lag = in.options.compensate_lag;
+  const PlanChoices& choices = in.choices;
   try {
     PhysicalPainting p =
         physical_painting(in.project.project, in.calibration, choices, static_cast<float>(dpi));

@@ -16,7 +16,7 @@ std::vector<Flag> plan_flags() {
 
 PlanInputs plan_inputs_from_arguments(const Arguments& args) {
   PlanInputs in;
-  PlanChoices choices;
+  PlanChoices& choices = in.choices;
   if (const auto order = args.value("--order")) {
     if (*order != "travel" && *order != "artist")
       throw UsageError("--order: '" + *order + "' is not one of travel, artist");

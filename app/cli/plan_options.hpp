@@ -7,6 +7,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "core/pipeline/project.hpp"
+#include "core/pipeline/project_program.hpp"
 #include "core/robot/calibration.hpp"
 #include "core/robot/robot_program.hpp"
 
@@ -17,7 +18,8 @@ std::vector<Flag> plan_flags();
 struct PlanInputs {
   Calibration calibration;
   LoadedProject project;
-  ProgramOptions options;
+  PlanChoices choices;     // the flags, as given
+  ProgramOptions options;  // program_options(project, choices)
 };
 
 // The project is the one positional argument; its warnings go to stderr.
