@@ -174,3 +174,22 @@ TEST(CliBrushLag, TheBunnyPaintedOnTheBendingBrushKeepsItsPlannedCurves) {
   EXPECT_LT(number_after(led, "planned to painted "), number_after(cut, "planned to painted "));
   EXPECT_GE(number_after(r.output, "with the physical preview "), 0.9);
 }
+
+TEST(CliBrushLag, TheExperimentsRefuseBadInputByName) {
+  TempDir dir;
+  const auto tables = dir.file("t.md");
+  EXPECT_EQ(cli("experiment").status, 2);
+  EXPECT_EQ(cli("experiment turning-points -o " + tables.string()).status, 2);  // no --brush
+  const auto bad = dir.write("bad.json", R"({"suiboku_brush": 1, "width_table": [[0, 1]]})");
+  const CliRun r =
+      cli("experiment turning-points --brush " + bad.string() + " -o " + tables.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("bad.json: width_table"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(tables));
+  const CliRun d = cli("experiment deviation " + dir.write("p.suiboku", "{}").string() +
+                       " --brush " + dir.write("b.json", kBendingBrush).string() + " --paper " +
+                       dir.file("paper.png").string());
+  EXPECT_EQ(d.status, 1);
+  EXPECT_NE(d.output.find("p.suiboku"), std::string::npos) << d.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("paper.png")));
+}
