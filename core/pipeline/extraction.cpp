@@ -9,10 +9,10 @@ namespace suiboku {
 namespace {
 
 Project project_of(const ExtractRequest& r, const ViewChoice& view, PaintResult&& painted,
-                   bool with_model) {
+                   bool with_model, const std::string& mesh_sha256) {
   Project p;
   p.mesh_path = r.mesh_path;
-  p.mesh_sha256 = sha256_file(r.mesh_path);
+  p.mesh_sha256 = mesh_sha256;
   p.camera = view.camera;
   p.orbit = view.orbit;
   if (!r.view.camera) {  // a fixed camera takes no pan or zoom (view_camera.hpp)
@@ -38,32 +38,42 @@ std::optional<Extraction> extract(const ExtractRequest& r, const StageHooks& hoo
   // The reader runs in a child process that a cancel kills within 50 ms (mesh_io.hpp).
   MeshLoadOptions load;
   load.cancelled = hooks.cancelled;
-  std::shared_ptr<const Mesh> mesh;
+  ExtractInputs loaded;
   try {
-    mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path, nullptr, load));
+    loaded.mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path, nullptr, load));
   } catch (const Cancelled&) {
     return std::nullopt;
   }
   if (!hooks.next(10, "curvature")) return std::nullopt;
-  const Curvature curv = compute_curvature(*mesh);
-  const ViewChoice view = resolve_view(*mesh, r.view);
+  const Curvature curv = compute_curvature(*loaded.mesh);
+  loaded.curvature = &curv;
+  loaded.simplifier = simplifier.get();
+  loaded.mesh_sha256 = sha256_file(r.mesh_path);
+  return extract_loaded(r, loaded, hooks);
+}
+
+std::optional<Extraction> extract_loaded(const ExtractRequest& r, const ExtractInputs& loaded,
+                                         const StageHooks& hooks) {
+  const Mesh& mesh = *loaded.mesh;
+  const ViewChoice view = resolve_view(mesh, r.view);
   Extraction e;
   if (r.shade) {
     if (!hooks.next(30, "shading")) return std::nullopt;
-    e.layers.shaded = render_shaded(*mesh, view.camera);
+    e.layers.shaded = render_shaded(mesh, view.camera);
   }
   PaintOptions options = r.options;
   options.paper = r.painting.paper;  // strokes are measured on the painting's own sheet
   std::optional<PaintResult> painted =
-      paint(*mesh, curv, view.camera, options, simplifier.get(), hooks);
+      paint(mesh, *loaded.curvature, view.camera, options, loaded.simplifier, hooks);
   if (!painted) return std::nullopt;
   e.layers.rough = std::move(painted->rough);
   e.layers.simplified = std::move(painted->simplified);
   e.layers.mask = std::move(painted->mask);
-  e.layers.mesh = std::move(mesh);
+  e.layers.mesh = loaded.mesh;
   e.vectorization = std::move(painted->vectorization);
   e.regions = std::move(painted->regions);
-  e.project = project_of(r, view, std::move(*painted), simplifier != nullptr);
+  const bool with_model = r.options.simplifier == SimplifierMode::Neural;
+  e.project = project_of(r, view, std::move(*painted), with_model, loaded.mesh_sha256);
   hooks.next(100, "done");
   return e;
 }

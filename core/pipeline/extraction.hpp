@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/pipeline/paint_pipeline.hpp"
 #include "core/pipeline/project.hpp"
@@ -45,5 +46,18 @@ struct Extraction {
 
 // Throws Error (the mesh, the model, the view) naming the file.
 std::optional<Extraction> extract(const ExtractRequest& request, const StageHooks& hooks = {});
+
+// What extract() reads and computes before the view: the loaded mesh, its curvature, the loaded
+// simplifier (null for SimplifierMode::None) and the SHA-256 of request.mesh_path's bytes. A warm
+// session (core/pipeline/view_session.hpp) hands in its own; extract() is this after loading.
+struct ExtractInputs {
+  std::shared_ptr<const Mesh> mesh;
+  const Curvature* curvature = nullptr;
+  const Simplifier* simplifier = nullptr;
+  std::string mesh_sha256;
+};
+// The same Extraction as extract() gives for the same mesh, from the stage after the curvature.
+std::optional<Extraction> extract_loaded(const ExtractRequest& request, const ExtractInputs& loaded,
+                                         const StageHooks& hooks = {});
 
 }  // namespace suiboku
