@@ -17,22 +17,23 @@ ExtractJob::~ExtractJob() {
   stop_job(watcher_, this);
 }
 
-void ExtractJob::start(const ExtractRequest& request) {
+void ExtractJob::start(const ExtractRequest& request, std::shared_ptr<const ViewSession> session) {
   error_.clear();
-  watcher_.setFuture(QtConcurrent::run([this, request](QPromise<std::shared_ptr<Extraction>>& p) {
-    p.setProgressRange(0, 100);
-    try {
-      StageHooks hooks;
-      hooks.progress = [&](int v, const char* what) {
-        p.setProgressValueAndText(v, QString::fromUtf8(what));
-      };
-      hooks.cancelled = [&] { return p.isCanceled(); };
-      auto e = extract(request, hooks);
-      if (e) p.addResult(std::make_shared<Extraction>(std::move(*e)));
-    } catch (const std::exception& ex) {
-      error_ = QString::fromStdString(ex.what());  // read on the UI thread after finished
-    }
-  }));
+  watcher_.setFuture(QtConcurrent::run(
+      [this, request, session = std::move(session)](QPromise<std::shared_ptr<Extraction>>& p) {
+        p.setProgressRange(0, 100);
+        try {
+          StageHooks hooks;
+          hooks.progress = [&](int v, const char* what) {
+            p.setProgressValueAndText(v, QString::fromUtf8(what));
+          };
+          hooks.cancelled = [&] { return p.isCanceled(); };
+          auto e = session ? session->extract(request, hooks) : extract(request, hooks);
+          if (e) p.addResult(std::make_shared<Extraction>(std::move(*e)));
+        } catch (const std::exception& ex) {
+          error_ = QString::fromStdString(ex.what());  // read on the UI thread after finished
+        }
+      }));
 }
 
 void ExtractJob::cancel() {

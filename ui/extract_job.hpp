@@ -1,6 +1,8 @@
 // Extract, in the background (QtConcurrent with a QPromise): core's extract()
 // (core/pipeline/extraction.hpp) on a worker thread, its stage hooks turned into the promise's
-// progress and cancel. The UI thread only starts it and receives the Extraction.
+// progress and cancel. The UI thread only starts it and receives the Extraction. With a warm view
+// session of the request's mesh (core/pipeline/view_session.hpp) it is the session's extract:
+// the same Extraction without re-reading the file, recomputing the curvature or loading the net.
 #pragma once
 
 #include <QFutureWatcher>
@@ -8,6 +10,7 @@
 #include <memory>
 
 #include "core/pipeline/extraction.hpp"
+#include "core/pipeline/view_session.hpp"
 
 namespace suiboku::ui {
 
@@ -17,7 +20,7 @@ class ExtractJob : public QObject {
  public:
   explicit ExtractJob(QObject* parent = nullptr);
   ~ExtractJob() override;  // cancels and waits: the worker refers to this object
-  void start(const ExtractRequest& request);
+  void start(const ExtractRequest& request, std::shared_ptr<const ViewSession> session = nullptr);
   void cancel();
   bool running() const { return watcher_.isRunning(); }
 

@@ -12,7 +12,7 @@ namespace suiboku::ui {
 
 InkPreview::InkPreview(Document& doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setMinimumSize(200, 200);
-  connect(&doc_, &Document::strokes_changed, this, &InkPreview::render);
+  connect(&doc_, &Document::strokes_changed, this, &InkPreview::show_document);
   render();
 }
 
@@ -27,14 +27,24 @@ void InkPreview::set_physical(std::optional<Calibration> calibration, bool lead)
   render();
 }
 
+void InkPreview::show_view(std::shared_ptr<const Project> view) {
+  view_ = std::move(view);
+  render();
+}
+
+void InkPreview::show_document() {
+  view_.reset();
+  render();
+}
+
 void InkPreview::render() {
   QElapsedTimer t;
   t.start();
-  const Project& p = doc_.project();
+  const Project& p = view_ ? *view_ : doc_.project();
   PaintingOptions o = painting_options(p, 100.0f);  // 787 px across the default 200 mm sheet
   std::vector<BrushStroke> strokes;
   problem_.clear();
-  if (physical_) {
+  if (physical_ && !view_) {
     o.paper = robot_paper_layout(*physical_);
     o.dpi = 150.0f;
     try {
@@ -64,6 +74,11 @@ void InkPreview::paintEvent(QPaintEvent*) {
   const QRectF target(QPointF((width() - s.width()) / 2, (height() - s.height()) / 2), s);
   p.setRenderHint(QPainter::SmoothPixmapTransform);
   p.drawImage(target, image_);
+  if (view_) {
+    p.setPen(QColor(60, 60, 60));
+    p.drawText(target.adjusted(12, 8, -12, -8), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap,
+               tr("Preview of this view — Extract (Ctrl+E) keeps it"));
+  }
   if (!problem_.isEmpty()) {
     p.setPen(QColor(120, 40, 30));
     p.drawText(target.adjusted(12, 12, -12, -12), Qt::AlignTop | Qt::TextWordWrap,

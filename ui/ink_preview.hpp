@@ -4,6 +4,9 @@
 // millimetres) is drawn over it. In its physical mode (issue 15) it shows instead what the
 // calibrated arm will paint: the plan's moves through the calibrated brush's lag on the calibrated
 // sheet (core/pipeline/physical_painting.hpp) — planned on every change, so tens of milliseconds.
+// While the user chooses a viewpoint (issue 20) it shows the automatically selected painting of
+// the model view's view instead (show_view, a coarse 512² painting that is not the document's),
+// marked as such, until the document's strokes change (an edit, Extract) or show_document().
 #pragma once
 
 #include <QElapsedTimer>
@@ -32,6 +35,12 @@ class InkPreview : public QWidget {
   // digital painting on the project's paper.
   void set_physical(std::optional<Calibration> calibration, bool lead = true);
   bool physical() const { return physical_.has_value(); }
+  // The painting of a view that is not the document's (ViewSession::painting), shown until the
+  // document's strokes change.
+  void show_view(std::shared_ptr<const Project> view);
+  void show_document();
+  bool showing_view() const { return view_ != nullptr; }
+  const std::shared_ptr<const Project>& view_painting() const { return view_; }
   // Why the physical preview shows an empty sheet ("" when it does not).
   const QString& physical_problem() const { return problem_; }
   QSize sizeHint() const override { return {640, 640}; }
@@ -53,6 +62,7 @@ class InkPreview : public QWidget {
   std::optional<Calibration> physical_;
   PlanChoices choices_;
   QString problem_;
+  std::shared_ptr<const Project> view_;
 };
 
 }  // namespace suiboku::ui

@@ -94,6 +94,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     use_model_view_ = true;
     statusBar()->showMessage(tr("New viewpoint: Extract (Ctrl+E) draws it"), 3000);
   });
+  connect_live_view();
 
   robot_ = new RobotPanel(doc_, *preview_);
   robot_->setObjectName("robot_panel");
@@ -212,6 +213,30 @@ void MainWindow::connect_mesh_job() {
   });
 }
 
+// The live view: the overlay follows every rendering of the model view, the painting the pause.
+void MainWindow::connect_live_view() {
+  pause_timer_.setSingleShot(true);
+  pause_timer_.setInterval(150);
+  const auto overlay = [this] {
+    if (model_->has_mesh()) live_.request_overlay(model_->camera(), doc_.project().options.lines);
+  };
+  connect(model_, &ModelView::rendered, this, overlay);
+  connect(model_, &ModelView::view_changed, &pause_timer_, qOverload<>(&QTimer::start));
+  connect(&pause_timer_, &QTimer::timeout, this, [this] {
+    const auto session = live_.session();
+    if (session && !job_.running() && session->mesh_path() == mesh_path_.toStdString())
+      live_.request_painting(current_request());
+  });
+  connect(&live_, &LiveView::session_ready, this, overlay);
+  connect(&live_, &LiveView::overlay_ready, model_, &ModelView::set_overlay);
+  connect(&live_, &LiveView::painting_ready, this, [this](const std::shared_ptr<const Project>& p) {
+    preview_->show_view(p);
+    statusBar()->showMessage(tr("Preview of this view: Extract (Ctrl+E) keeps it"), 3000);
+  });
+  connect(&live_, &LiveView::painting_failed, this,
+          [this](const QString& m) { report_note(this, tr("No preview: %1").arg(m)); });
+}
+
 // The progress bar and its Cancel button; range 0: a job without steps (busy).
 void MainWindow::busy(bool on, int range) {
   progress_->setRange(0, range);
@@ -227,6 +252,10 @@ void MainWindow::show_document_view() {
   if (l.mesh.get() != model_->mesh_ptr()) model_->set_mesh(l.mesh);
   const Project& p = doc_.project();
   if (!p.mesh_path.empty()) mesh_path_ = QString::fromStdString(p.mesh_path.string());
+  if (!l.mesh)
+    live_.clear();
+  else if (l.mesh.get() != live_.mesh())  // a mesh of its own: its warm session, built aside
+    live_.set_mesh(mesh_path_.toStdString(), l.mesh, default_model_path());
   if (p.orbit)
     model_->set_view(*p.orbit, p.pan, p.zoom);
   else if (!p.strokes.strokes.empty())
@@ -237,6 +266,7 @@ void MainWindow::show_document_view() {
 MainWindow::~MainWindow() {
   job_.cancel();
   mesh_job_.cancel();
+  live_.cancel_painting();
   qDeleteAll(findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly));
   delete takeCentralWidget();
 }
@@ -319,6 +349,17 @@ void MainWindow::extract() {
     report_note(this, tr("Extract is already running"));
     return;
   }
+  const ExtractRequest r = current_request();
+  mesh_job_.cancel();  // the extraction brings its own mesh
+  live_.cancel_painting();
+  pause_timer_.stop();
+  busy(true, 100);
+  std::shared_ptr<const ViewSession> session = live_.session();
+  if (session && session->mesh_path() != r.mesh_path) session.reset();  // another mesh: read it
+  job_.start(r, std::move(session));
+}
+
+ExtractRequest MainWindow::current_request() const {
   ExtractRequest r;
   r.mesh_path = mesh_path_.toStdString();
   r.view.orbit = model_->view();
@@ -336,9 +377,7 @@ void MainWindow::extract() {
     r.view.orbit.reset();
     r.view.camera = doc_.project().camera;
   }
-  mesh_job_.cancel();  // the extraction brings its own mesh
-  busy(true, 100);
-  job_.start(r);
+  return r;
 }
 
 bool MainWindow::save_to(const QString& path) {
@@ -464,6 +503,7 @@ QWidget* MainWindow::model_pane() {
       model_->set_view(v, model_->pan(), model_->zoom());
     }
     use_model_view_ = true;
+    pause_timer_.start();
     statusBar()->showMessage(tr("New up axis: Extract (Ctrl+E) draws it"), 3000);
   });
   auto* pane = new QWidget;

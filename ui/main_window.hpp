@@ -14,6 +14,12 @@
 // zoom, loaded in the background (ui/mesh_job.hpp), so Extract re-extracts the saved view; a
 // project with a fixed camera (no orbit) re-extracts that camera until the view is moved.
 // Closing cancels whatever runs (Extract, the mesh load, a drawing) and returns within 2 s.
+//
+// Issue 20, choosing the viewpoint live (ui/live_view.hpp): the mesh the document shows gets a
+// warm view session, built in the background; while the user orbits, the model view shows the
+// view's visible lines, and 150 ms after the view last changed the preview shows the
+// automatically selected painting of that view at 512² — neither touches the document or the
+// undo history. Extract then runs from the session (no re-read, the net warm) as one undo step.
 #pragma once
 
 #include <QActionGroup>
@@ -30,6 +36,7 @@
 #include "ui/document.hpp"
 #include "ui/extract_job.hpp"
 #include "ui/ink_preview.hpp"
+#include "ui/live_view.hpp"
 #include "ui/mesh_job.hpp"
 #include "ui/model_view.hpp"
 #include "ui/robot_panel.hpp"
@@ -71,6 +78,10 @@ class MainWindow : public QMainWindow {
   UpAxisBox* up_axis_box() { return up_; }
   ExtractJob* extract_job() { return &job_; }
   MeshJob* mesh_job() { return &mesh_job_; }
+  LiveView* live_view() { return &live_; }
+  // What Extract would extract now: the model view's view (or the project's fixed camera), the
+  // document's options and painting settings.
+  ExtractRequest current_request() const;
   QAction* tool_action(Tool t);
   // File → New / Close (asks about unsaved edits first), Edit → Delete (the selection).
   void close_painting();
@@ -108,6 +119,7 @@ class MainWindow : public QMainWindow {
   void remove_recent(const QString& path);
   void connect_extract_job();
   void connect_mesh_job();
+  void connect_live_view();
   QWidget* model_pane();
   void open_project_file(const QString& path);
   void find_project_mesh(MeshCheck check);
@@ -127,6 +139,8 @@ class MainWindow : public QMainWindow {
   QUndoView* history_;
   ExtractJob job_;
   MeshJob mesh_job_;
+  LiveView live_;
+  QTimer pause_timer_;  // the view's painting once the mouse pauses
   std::function<QString(const QString&)> locate_mesh_;
   bool use_model_view_ = true;  // false: Extract re-extracts the project's fixed camera
   QProgressBar* progress_;

@@ -18,6 +18,7 @@ ModelView::ModelView(QWidget* parent) : QWidget(parent) {
 
 void ModelView::set_mesh(std::shared_ptr<const Mesh> mesh) {
   mesh_ = std::move(mesh);
+  overlay_.reset();  // another mesh's lines
   render();
 }
 
@@ -49,16 +50,64 @@ void ModelView::render() {
   }
   QElapsedTimer t;
   t.start();
-  const int s = std::max(64, std::min(width(), height()));
   ShadingOptions o;
   o.supersample = 1;  // interactive: the extraction renders its own at full quality
-  const Camera camera =
-      fixed_
-          ? scaled_camera(*fixed_, s / static_cast<double>(std::max(fixed_->width, fixed_->height)))
-          : view_camera(*mesh_, view_, pan_, zoom_, s, s);
-  image_ = to_qimage(render_shaded(*mesh_, camera, o));
+  image_ = to_qimage(render_shaded(*mesh_, camera(), o));
   render_ms_ = static_cast<double>(t.nsecsElapsed()) / 1e6;
   update();
+  emit rendered();
+}
+
+Camera ModelView::camera() const {
+  const int s = std::max(64, std::min(width(), height()));
+  if (fixed_)
+    return scaled_camera(*fixed_, s / static_cast<double>(std::max(fixed_->width, fixed_->height)));
+  return mesh_ ? view_camera(*mesh_, view_, pan_, zoom_, s, s) : Camera{};
+}
+
+void ModelView::set_overlay(std::shared_ptr<const LineSet> lines, const Camera& camera) {
+  overlay_ = std::move(lines);
+  overlay_width_ = camera.width;
+  ++overlay_count_;
+  update();
+  emit overlay_changed();
+}
+
+void ModelView::clear_overlay() {
+  overlay_.reset();
+  update();
+}
+
+namespace {
+
+QPen overlay_pen(LineType type) {
+  switch (type) {
+    case LineType::Contour:
+      return QPen(QColor(20, 20, 20), 1.6);
+    case LineType::Suggestive:
+      return QPen(QColor(30, 90, 200), 1.2);
+    case LineType::ApparentRidge:
+      return QPen(QColor(200, 50, 40), 1.2);
+    default:
+      return QPen(QColor(110, 110, 110), 1.0);
+  }
+}
+
+}  // namespace
+
+void ModelView::draw_overlay(QPainter& p, const QRectF& target) const {
+  if (!overlay_ || overlay_width_ != image_.width()) return;
+  const double k = target.width() / image_.width();
+  p.setRenderHint(QPainter::Antialiasing);
+  for (const Polyline& line : overlay_->polylines) {
+    QPolygonF poly;
+    poly.reserve(static_cast<int>(line.image.size()) + 1);
+    for (const Eigen::Vector2f& q : line.image)
+      poly.append(target.topLeft() + QPointF(q.x(), q.y()) * k);
+    if (line.closed && !poly.isEmpty()) poly.append(poly.front());
+    p.setPen(overlay_pen(line.type));
+    p.drawPolyline(poly);
+  }
 }
 
 void ModelView::paintEvent(QPaintEvent*) {
@@ -69,7 +118,9 @@ void ModelView::paintEvent(QPaintEvent*) {
     return;
   }
   const QSizeF s = QSizeF(image_.size()).scaled(size(), Qt::KeepAspectRatio);
-  p.drawImage(QRectF(QPointF((width() - s.width()) / 2, (height() - s.height()) / 2), s), image_);
+  const QRectF target(QPointF((width() - s.width()) / 2, (height() - s.height()) / 2), s);
+  p.drawImage(target, image_);
+  draw_overlay(p, target);
 }
 
 void ModelView::mousePressEvent(QMouseEvent* e) {

@@ -6,12 +6,17 @@
 //           focal length over the framed one
 // A project's fixed camera (set_camera) is shown as it is until the user orbits, pans or zooms;
 // the orbit then starts from the one looking the same way (orbit_toward).
+// Over the shading it draws the view's visible line drawing (set_overlay, computed elsewhere off
+// the UI thread for camera()): occluding contours black, suggestive contours blue, apparent ridges
+// red, boundaries and creases grey; an overlay for another image size is not drawn.
 #pragma once
 
+#include <QPainter>
 #include <QWidget>
 #include <memory>
 #include <optional>
 
+#include "core/lines/line_types.hpp"
 #include "core/mesh/mesh.hpp"
 #include "core/view/camera.hpp"
 
@@ -33,11 +38,20 @@ class ModelView : public QWidget {
   double zoom() const { return zoom_; }
   bool has_mesh() const { return mesh_ != nullptr; }
   const Mesh* mesh_ptr() const { return mesh_.get(); }
+  // The camera the shading is rendered with (the widget's square, a fixed camera scaled to it).
+  Camera camera() const;
+  void set_overlay(std::shared_ptr<const LineSet> lines, const Camera& camera);
+  void clear_overlay();
+  const std::shared_ptr<const LineSet>& overlay() const { return overlay_; }
+  // How many overlays were set since the view was made (tests and benchmarks wait on it).
+  int overlay_count() const { return overlay_count_; }
   double last_render_ms() const { return render_ms_; }
   QSize sizeHint() const override { return {384, 384}; }
 
  signals:
-  void view_changed();
+  void view_changed();  // by the user (drag, wheel)
+  void rendered();      // the shading was rendered anew (any change of mesh, view or size)
+  void overlay_changed();
 
  protected:
   void paintEvent(QPaintEvent*) override;
@@ -48,6 +62,7 @@ class ModelView : public QWidget {
 
  private:
   void render();
+  void draw_overlay(QPainter& p, const QRectF& target) const;
   void leave_fixed_camera();
   std::shared_ptr<const Mesh> mesh_;
   OrbitView view_;
@@ -57,6 +72,8 @@ class ModelView : public QWidget {
   QImage image_;
   QPointF last_;
   double render_ms_ = 0.0;
+  std::shared_ptr<const LineSet> overlay_;
+  int overlay_width_ = 0, overlay_count_ = 0;
 };
 
 }  // namespace suiboku::ui
