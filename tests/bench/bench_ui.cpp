@@ -5,10 +5,20 @@
 //                             Extract ran in the background (one extraction per iteration)
 //   BM_UiBlockDuringDrawing   the same while the robot panel drew the bunny on dobot-sim
 //                             (time scale 40)
+//   BM_OrbitStepToOverlay     one orbit step of the mouse (a left-button move on the model view)
+//                             → the shading rendered, the view's visible lines computed on the
+//                             live view's worker and the overlay repainted (issue 20)
+//   BM_OrbitPauseToPainting512  the last orbit step → the 150 ms pause → the auto-selected
+//                             painting of the view at 512² on the preview, repainted
+//   BM_ExtractToScreen1024    Extract at 1024² from the warm view session → strokes on the
+//                             canvas and the preview, repainted
+//   BM_UiBlockDuringOrbit     the longest the UI thread went without serving a 1 ms timer during
+//                             a 20-step drag at 60 Hz, its overlays and the painting after it
 // The "max_block_ms" counters are the instrumented event-loop latency.
 #include <benchmark/benchmark.h>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTimer>
@@ -27,6 +37,10 @@ MainWindow& bunny_window() {
     QSignalSpy done(win->extract_job(), &ExtractJob::done);
     win->open_path(SUIBOKU_MODELS_DIR "/bunny.ply", true);
     done.wait(300000);
+    QElapsedTimer waited;  // the warm session, built after the first extraction
+    waited.start();
+    while (!win->live_view()->session() && waited.elapsed() < 120000)
+      QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
     return win;
   }();
   return *w;
@@ -46,9 +60,127 @@ double max_block_ms(Busy busy) {
     last = now;
   });
   tick.start();
-  while (busy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
+  // Blocks until the next event (a tick at the latest): processEvents with a time limit would spin
+  // and take a core from the workers it waits for.
+  while (busy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
   return static_cast<double>(worst) / 1e6;
 }
+
+void send_mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
+  const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
+  QMouseEvent e(type, at, w->mapToGlobal(at), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+// Orbit steps of the mouse on the model view, `dx` px each, back and forth.
+struct Orbit {
+  explicit Orbit(ModelView* m) : view(m), at(m->width() / 2.0, m->height() / 2.0) {
+    send_mouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton);
+  }
+  ~Orbit() { send_mouse(view, QEvent::MouseButtonRelease, at, Qt::NoButton); }
+  void step(double dx = 4.0) {
+    if (++steps % 40 == 0) sign = -sign;
+    at += QPointF(sign * dx, 0.0);
+    send_mouse(view, QEvent::MouseMove, at, Qt::LeftButton);
+  }
+  ModelView* view;
+  QPointF at;
+  int steps = 0;
+  double sign = 1.0;
+};
+
+// Runs events, sleeping between them (a 2 ms timer wakes the loop), until `until()` holds.
+template <typename Until>
+void run_events_until(Until until) {
+  QTimer wake;
+  wake.start(2);
+  while (!until()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+}
+
+void BM_OrbitStepToOverlay(benchmark::State& state) {
+  MainWindow& w = bunny_window();
+  ModelView* m = w.model_view();
+  Orbit orbit(m);
+  double repaint_ms = 0.0;
+  for (auto _ : state) {
+    const int before = m->overlay_count();
+    orbit.step();
+    run_events_until([&] { return m->overlay_count() > before && !w.live_view()->overlay_busy(); });
+    QElapsedTimer t;
+    t.start();
+    m->repaint();
+    repaint_ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
+  }
+  state.counters["repaint_ms"] = repaint_ms;
+  state.counters["shading_ms"] = m->last_render_ms();
+  state.counters["lines"] = static_cast<double>(m->overlay()->polylines.size());
+}
+BENCHMARK(BM_OrbitStepToOverlay)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_OrbitPauseToPainting512(benchmark::State& state) {
+  MainWindow& w = bunny_window();
+  ModelView* m = w.model_view();
+  InkPreview* preview = w.preview();
+  Orbit orbit(m);
+  for (auto _ : state) {
+    preview->show_document();
+    orbit.step(10.0);  // the last step before the pause
+    run_events_until([&] {
+      const auto& v = preview->view_painting();
+      return v && v->orbit && v->orbit->azimuth_deg == m->view().azimuth_deg;
+    });
+    preview->repaint();
+  }
+  state.counters["strokes"] = static_cast<double>(preview->view_painting()->strokes.num_picked());
+}
+BENCHMARK(BM_OrbitPauseToPainting512)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ExtractToScreen1024(benchmark::State& state) {
+  MainWindow& w = bunny_window();
+  double worker_ms = 0.0, screen_ms = 0.0;
+  for (auto _ : state) {
+    QElapsedTimer t;
+    t.start();
+    qint64 worker_ns = 0;
+    QSignalSpy done(w.extract_job(), &ExtractJob::done);
+    const auto c =
+        QObject::connect(w.extract_job(), &ExtractJob::done, [&] { worker_ns = t.nsecsElapsed(); });
+    w.extract();
+    run_events_until([&] { return done.count() > 0; });
+    QObject::disconnect(c);
+    w.canvas()->repaint();
+    w.preview()->repaint();
+    worker_ms += static_cast<double>(worker_ns) / 1e6;
+    screen_ms += static_cast<double>(t.nsecsElapsed() - worker_ns) / 1e6;
+  }
+  // The worker's share (until the result reaches the UI thread) and the UI thread's after it.
+  state.counters["worker_ms"] = worker_ms / static_cast<double>(state.iterations());
+  state.counters["ui_ms"] = screen_ms / static_cast<double>(state.iterations());
+  state.counters["warm_session"] = w.live_view()->session() != nullptr;
+  state.counters["width"] = w.document().project().camera.width;
+}
+BENCHMARK(BM_ExtractToScreen1024)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+void BM_UiBlockDuringOrbit(benchmark::State& state) {
+  MainWindow& w = bunny_window();
+  ModelView* m = w.model_view();
+  double worst = 0.0;
+  for (auto _ : state) {
+    worst = std::max(worst, max_block_ms([&, steps = 0, orbit = std::make_shared<Orbit>(m),
+                                          clock = QElapsedTimer()]() mutable {
+                       if (!clock.isValid()) clock.start();
+                       if (steps < 20 && clock.elapsed() >= steps * 16) {
+                         orbit->step();
+                         ++steps;
+                       }
+                       if (steps == 20) orbit.reset();  // released: the pause, then the painting
+                       return steps < 20 || w.live_view()->overlay_busy() ||
+                              w.live_view()->painting_busy() || clock.elapsed() < 20 * 16 + 200;
+                     }));
+  }
+  state.counters["max_block_ms"] = worst;
+}
+BENCHMARK(BM_UiBlockDuringOrbit)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 void BM_SliderToPreview(benchmark::State& state) {
   MainWindow& w = bunny_window();
