@@ -194,6 +194,10 @@ R² = %3
         <source>Not plannable on this calibration: %1</source>
         <translation>Mit dieser Kalibrierung nicht planbar: %1</translation>
     </message>
+    <message>
+        <source>Preview of this view — Extract (Ctrl+E) keeps it</source>
+        <translation>Vorschau dieses Blickwinkels — Extrahieren (Strg+E) übernimmt ihn</translation>
+    </message>
 </context>
 <context>
     <name>suiboku::ui::JogPad</name>
@@ -599,6 +603,14 @@ R² = %3
     <message>
         <source>Calibrate</source>
         <translation>Kalibrieren</translation>
+    </message>
+    <message>
+        <source>Preview of this view: Extract (Ctrl+E) keeps it</source>
+        <translation>Vorschau dieses Blickwinkels: Extrahieren (Strg+E) übernimmt ihn</translation>
+    </message>
+    <message>
+        <source>No preview: %1</source>
+        <translation>Keine Vorschau: %1</translation>
     </message>
 </context>
 <context>
