@@ -6,6 +6,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
+#include "core/base/huge_page_allocator.hpp"
 
 namespace {
 
@@ -50,6 +51,7 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  suiboku::use_huge_pages_for_large_mats();
   const std::string command = argc > 1 ? argv[1] : "";
   try {
     if (command == "lines") return suiboku::cli::run_lines(argc, argv);

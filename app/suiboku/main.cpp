@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "core/base/huge_page_allocator.hpp"
 #include "ui/main_window.hpp"
 #include "ui/translation.hpp"
 
@@ -45,6 +46,7 @@ void close_at_progress(QMainWindow& window, int percent) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  suiboku::use_huge_pages_for_large_mats();
   QStringList files;
   {
     QCoreApplication core(argc, argv);

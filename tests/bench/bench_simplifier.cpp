@@ -3,6 +3,7 @@
 // "Steady" every later one. OpenCV uses all cores (2 here).
 #include <benchmark/benchmark.h>
 
+#include "core/base/huge_page_allocator.hpp"
 #include "core/lines/lines.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
@@ -35,19 +36,22 @@ void BM_SimplifierSteady(benchmark::State& state) {
 }
 BENCHMARK(BM_SimplifierSteady)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Arg 1: big buffers on huge pages (as the app mains run it) or OpenCV's own allocator.
 void BM_SimplifierFirst(benchmark::State& state) {
   const int size = static_cast<int>(state.range(0));
   const cv::Mat img = bunny_drawing(size);
+  use_huge_pages_for_large_mats(state.range(1) != 0);
   for (auto _ : state) {
     state.PauseTiming();
     const Simplifier net(kModel);
     state.ResumeTiming();
     benchmark::DoNotOptimize(net.run(img));
   }
+  use_huge_pages_for_large_mats(false);
 }
 BENCHMARK(BM_SimplifierFirst)
-    ->Arg(512)
-    ->Arg(1024)
+    ->ArgNames({"size", "huge_pages"})
+    ->ArgsProduct({{512, 1024}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(5);

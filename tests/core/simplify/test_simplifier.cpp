@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/base/error.hpp"
+#include "core/base/huge_page_allocator.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku;
@@ -92,4 +93,24 @@ TEST(SimplifierErrors, OutputShapeChannelsAndFinitenessAreChecked) {
   expect_error_naming(bad / "not_finite.onnx", "not_finite.onnx", "not finite");
   expect_error_naming(bad / "three_channels_in.onnx", "three_channels_in.onnx",
                       "cannot run on a 1-channel");
+}
+
+// The app mains run the network with large buffers on huge pages (core/base/huge_page_allocator):
+// the output must be the same floats as with OpenCV's own allocator.
+TEST(Simplifier, HugePagesChangeNoOutput) {
+  cv::Mat drawing(600, 520, CV_8UC1, cv::Scalar(255));
+  cv::circle(drawing, {260, 300}, 180, cv::Scalar(0), 3, cv::LINE_AA);
+  cv::line(drawing, {120, 80}, {420, 520}, cv::Scalar(60), 2, cv::LINE_AA);
+  const cv::Mat plain = Simplifier(kModel).run(drawing);
+  use_huge_pages_for_large_mats();
+  const std::size_t before = huge_page_mapped_bytes();
+  cv::Mat huge;
+  {
+    const Simplifier net(kModel);
+    huge = net.run(drawing);
+    EXPECT_GT(huge_page_mapped_bytes(), before);  // the blobs did go to the mappings
+  }
+  use_huge_pages_for_large_mats(false);
+  ASSERT_EQ(plain.size(), huge.size());
+  EXPECT_EQ(cv::norm(plain, huge, cv::NORM_INF), 0.0);
 }
