@@ -1,10 +1,13 @@
 // suiboku-cli paint MESH [camera options] [--mu 160] [--pick auto|outside|all|none] [--detail X]
 //   [--simplifier neural|none] [--model PATH] [--threshold T] -o PROJECT.suiboku
-//   [--rough OUT.png] [--simplified OUT.png] [--preview OUT.png]
+//   [--rough OUT.png] [--simplified OUT.png] [--preview OUT.png] [--timings]
 // The headless Extract: core's extract() (core/pipeline/extraction.hpp, the GUI's Extract too)
 // from the flags, saved as a project (core/pipeline/project.hpp). The default pick is auto: the
 // strokes a painter keeps at --detail, 0 the outline … 1 rich (core/strokes/stroke_selection.hpp).
+// --timings prints where the run's wall time went, stage by stage, on stderr.
+#include <chrono>
 #include <iostream>
+#include <sstream>
 
 #include "app/cli/camera_options.hpp"
 #include "app/cli/command_outputs.hpp"
@@ -53,6 +56,36 @@ cv::Mat picks_preview(const Project& project) {
   return draw_polylines_coloured(shapes, project.camera.width, project.camera.height, &faded);
 }
 
+// Wall time per stage, from the extraction's progress hooks: each stage lasts until the next one
+// starts; what runs before the first hook is the simplifier's loading.
+class StageClock {
+ public:
+  StageClock() : start_(Clock::now()), last_(start_) {}
+  void next(const std::string& stage) {
+    const Clock::time_point now = Clock::now();
+    rows_.emplace_back(current_, ms(last_, now));
+    current_ = stage;
+    last_ = now;
+  }
+  std::string report() const {
+    std::ostringstream out;
+    out << "timings (ms):";
+    for (const auto& [stage, t] : rows_)
+      if (stage != "done") out << ' ' << stage << ' ' << t << ',';
+    out << " total " << ms(start_, Clock::now()) << '\n';
+    return out.str();
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static long ms(Clock::time_point a, Clock::time_point b) {
+    return static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(b - a).count());
+  }
+  Clock::time_point start_, last_;
+  std::string current_ = "loading the simplifier";
+  std::vector<std::pair<std::string, long>> rows_;
+};
+
 }  // namespace
 
 int run_paint(int argc, char** argv) {
@@ -66,7 +99,8 @@ int run_paint(int argc, char** argv) {
                              {"--threshold", true},
                              {"--rough", true},
                              {"--simplified", true},
-                             {"--preview", true}});
+                             {"--preview", true},
+                             {"--timings", false}});
   const Arguments args(argc, argv, 2, flags);
   if (args.positional().size() != 1) throw UsageError("paint needs exactly one MESH file");
   const std::string out = args.required("-o");
@@ -79,8 +113,12 @@ int run_paint(int argc, char** argv) {
   request.options = paint_options_from_arguments(args);
   request.model_path = args.value("--model").value_or(default_model_path());
   request.shade = false;
-  const Extraction e = *extract(request);  // never cancelled here
+  StageClock clock;
+  StageHooks hooks;
+  hooks.progress = [&](int, const char* stage) { clock.next(stage); };
+  const Extraction e = *extract(request, hooks);  // never cancelled here
   const Project& project = e.project;
+  clock.next("writing");
 
   save_camera_if_asked(args, project.camera, project.orbit);
   if (const auto p = args.value("--rough")) write_png(*p, e.layers.rough);
@@ -88,6 +126,10 @@ int run_paint(int argc, char** argv) {
   if (const auto p = args.value("--preview")) write_png(*p, picks_preview(project));
   save_project(out, project);
   outputs.commit();
+  if (args.has("--timings")) {
+    clock.next("");
+    std::cerr << clock.report();
+  }
 
   std::size_t outside = 0;
   for (const Region r : e.regions) outside += r == Region::Outside;

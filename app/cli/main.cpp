@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "  paint MESH [camera] [--mu 160] [--pick auto|outside|all|none] [--detail 0.5]\n"
     "        [--simplifier neural|none]\n"
     "        [--model PATH] [--threshold T] -o PROJECT.suiboku [--rough PNG] [--simplified PNG]\n"
-    "        [--preview PNG]\n"
+    "        [--preview PNG] [--timings]   (--timings: wall time per stage, on stderr)\n"
     "  info FILE (a .suiboku project or a mesh)\n"
     "  preview PROJECT -o PAINTING.png [--dpi N] [--svg PAINTING.svg]\n"
     "        [--physical [--calibration FILE] [--no-lead]]   (as the calibrated brush paints it)\n"

@@ -117,8 +117,10 @@ std::optional<PaintResult> paint(const Mesh& mesh, const Curvature& curv, const 
   if (!hooks.next(85, "vectorization")) return std::nullopt;
   r.vectorization = std::make_shared<const Vectorization>(r.simplified, options.vectorize);
   const float mm_per_px = paper_mm_per_px(camera, options.paper);
+  if (!hooks.next(90, "painter's lines")) return std::nullopt;
   RegionPolylines lines =
       painter_polylines(*r.vectorization, options.vectorize.mu, r.mask, mm_per_px, options);
+  if (!hooks.next(95, "strokes and selection")) return std::nullopt;
   r.strokes = painter_strokes(lines, r.rough, mm_per_px, options);
   r.polylines = std::move(lines.polylines);
   r.regions = std::move(lines.regions);

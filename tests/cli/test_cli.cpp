@@ -207,6 +207,46 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
   EXPECT_NE(mesh.output.find("faces       75408"), std::string::npos) << mesh.output;
 }
 
+// --timings names every stage once, in the pipeline's order, and its stages add up to the total
+// (within the milliseconds lost to rounding each one down).
+TEST(Cli, PaintTimingsNameEveryStageAndAddUp) {
+  TempDir dir;
+  const CliRun r =
+      cli("paint " + kBunny + " --size 256 --timings -o " + dir.file("b.suiboku").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::size_t at = r.output.find("timings (ms):");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string line = r.output.substr(at, r.output.find('\n', at) - at);
+  const std::vector<std::string> stages = {"loading the simplifier",
+                                           "loading the mesh",
+                                           "curvature",
+                                           "lines",
+                                           "simplifier",
+                                           "silhouette",
+                                           "vectorization",
+                                           "painter's lines",
+                                           "strokes and selection",
+                                           "writing"};
+  long sum = 0;
+  std::size_t from = 0;
+  for (const std::string& stage : stages) {
+    const std::size_t p = line.find(" " + stage + " ", from);
+    ASSERT_NE(p, std::string::npos) << stage << " missing or out of order in: " << line;
+    from = p + stage.size() + 2;
+    sum += std::stol(line.substr(from));
+  }
+  const std::size_t t = line.find("total ");
+  ASSERT_NE(t, std::string::npos) << line;
+  const long total = std::stol(line.substr(t + 6));
+  EXPECT_GT(total, 0) << line;
+  EXPECT_LE(sum, total) << line;
+  EXPECT_GE(sum, total - static_cast<long>(stages.size()) - 2) << line;
+  // Without the flag, nothing of it.
+  const CliRun quiet = cli("paint " + kBunny + " --size 128 -o " + dir.file("q.suiboku").string());
+  ASSERT_EQ(quiet.status, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("timings"), std::string::npos) << quiet.output;
+}
+
 TEST(Cli, InfoWarnsWhenTheMeshChanged) {
   TempDir dir;
   const auto mesh = dir.write(
