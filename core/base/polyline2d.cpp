@@ -14,6 +14,25 @@ float polyline_length(const Polyline2D& line) {
   return length;
 }
 
+Polyline2D sub_polyline(const Polyline2D& line, float from, float to) {
+  Polyline2D out;
+  if (line.points.empty()) return out;
+  from = std::max(from, 0.0f);
+  float walked = 0.0f;
+  for (std::size_t i = 1; i < line.points.size() && walked < to; ++i) {
+    const Eigen::Vector2f a = line.points[i - 1], b = line.points[i];
+    const float len = (b - a).norm();
+    const float next = walked + len;
+    if (next >= from && len > 0.0f) {
+      if (out.points.empty()) out.points.push_back(a + ((from - walked) / len) * (b - a));
+      out.points.push_back(next <= to ? b : Eigen::Vector2f(a + ((to - walked) / len) * (b - a)));
+    }
+    walked = next;
+  }
+  if (out.points.empty()) out.points.push_back(from > 0.0f ? line.points.back() : line.points[0]);
+  return out;
+}
+
 Eigen::Vector2f snap_to_points(const std::vector<Polyline2D>& lines, const Eigen::Vector2f& p,
                                float tolerance) {
   float best = tolerance;

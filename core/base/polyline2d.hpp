@@ -18,6 +18,10 @@ struct Polyline2D {
 // Length in pixels (the closing segment included for loops).
 float polyline_length(const Polyline2D& line);
 
+// The part of an open polyline between arc lengths `from` and `to` (pixels, clamped to the line),
+// its vertices in between kept and its ends interpolated.
+Polyline2D sub_polyline(const Polyline2D& line, float from, float to);
+
 // The polylines' point nearest to `p` if one lies within `tolerance`, else `p` (snapping a click
 // to the model's lines).
 Eigen::Vector2f snap_to_points(const std::vector<Polyline2D>& lines, const Eigen::Vector2f& p,

@@ -5,6 +5,7 @@
 #include "core/base/error.hpp"
 #include "core/lines/raster.hpp"
 #include "core/lines/visibility.hpp"
+#include "core/strokes/side_by_side.hpp"
 
 namespace suiboku {
 
@@ -56,6 +57,37 @@ void demote_doubled_outline(RegionPolylines& lines, float mm_per_px,
     if (demoted[k]) lines.regions[outside[k]] = Region::Inside;
 }
 
+// An inner line whose end runs along the outline (a far leg's contour that meets the near leg's,
+// a fold that fades into the silhouette) is the painter's line only up to where it joins the
+// outline: a run beside an outside polyline (within the selection's clearance) longer than twice
+// the clearance is cut off at either end, so the rest is no longer a side-by-side candidate. The
+// cut pieces stay inside polylines (for the Pick tool) when they are not specks. A line that runs
+// beside the outline all along stays whole (it doubles the outline; the selection passes it).
+void cut_inner_ends_beside_outline(RegionPolylines& lines, const cv::Size& image, float mm_per_px,
+                                   const PaintOptions& options) {
+  const float clearance_px = options.selection.clearance.distance_mm / mm_per_px;
+  SideBySideGrid outline(clearance_px, image.width, image.height);
+  for (std::size_t i = 0; i < lines.polylines.size(); ++i)
+    if (lines.regions[i] == Region::Outside) outline.add(i, lines.polylines[i]);
+  const float min_run = 2.0f * clearance_px, speck = options.min_fragment_mm / mm_per_px;
+  const std::size_t n = lines.polylines.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Polyline2D line = lines.polylines[i];
+    if (lines.regions[i] != Region::Inside || line.closed) continue;
+    const float length = polyline_length(line);
+    const auto [lead, trail] = outline.end_runs_beside(line);
+    const float from = lead > min_run ? lead : 0.0f;
+    const float to = trail > min_run ? length - trail : length;
+    if ((from == 0.0f && to == length) || to - from < speck) continue;
+    lines.polylines[i] = sub_polyline(line, from, to);
+    for (const auto& [a, b] : {std::pair{0.0f, from}, std::pair{to, length}}) {
+      if (b - a < speck) continue;
+      lines.polylines.push_back(sub_polyline(line, a, b));
+      lines.regions.push_back(Region::Inside);
+    }
+  }
+}
+
 }  // namespace
 
 float paper_mm_per_px(const Camera& camera, const PaperLayout& paper) {
@@ -87,6 +119,7 @@ RegionPolylines painter_polylines(const Vectorization& vectorization, float mu, 
     }
   }
   demote_doubled_outline(out, mm_per_px, options.selection);
+  cut_inner_ends_beside_outline(out, mask.size(), mm_per_px, options);
   return out;
 }
 

@@ -82,6 +82,29 @@ std::vector<std::size_t> SideBySideGrid::run_beside(const Polyline2D& line) cons
   return run;
 }
 
+bool SideBySideGrid::beside_any(const Eigen::Vector2f& p) const {
+  const int cx = static_cast<int>(std::floor(p.x() / distance_px_));
+  const int cy = static_cast<int>(std::floor(p.y() / distance_px_));
+  const float d2 = distance_px_ * distance_px_;
+  for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, rows_ - 1); ++y)
+    for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, cols_ - 1); ++x)
+      for (const Sample& q : cells_[static_cast<std::size_t>(y) * static_cast<std::size_t>(cols_) +
+                                    static_cast<std::size_t>(x)])
+        if ((q.p - p).squaredNorm() <= d2 && !near_ends(q.id, p)) return true;
+  return false;
+}
+
+std::pair<float, float> SideBySideGrid::end_runs_beside(const Polyline2D& line) const {
+  const std::vector<Eigen::Vector2f> samples = sample_polyline(line);
+  const float length = polyline_length(line);
+  std::size_t lead = 0, trail = 0;
+  while (lead < samples.size() && beside_any(samples[lead])) ++lead;
+  if (lead == samples.size()) return {length, length};
+  while (beside_any(samples[samples.size() - 1 - trail])) ++trail;
+  // Samples lie one pixel apart: a run ends at the first sample that is not beside.
+  return {std::min(static_cast<float>(lead), length), std::min(static_cast<float>(trail), length)};
+}
+
 bool is_side_by_side(std::size_t run, std::size_t samples_a, std::size_t samples_b,
                      const SideBySideOptions& options) {
   const std::size_t shorter = std::min(samples_a, samples_b);

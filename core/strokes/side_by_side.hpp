@@ -33,6 +33,10 @@ class SideBySideGrid {
   void add(std::size_t id, const Polyline2D& line);
   // For every stroke in the grid, how many of `line`'s one-pixel samples lie beside it.
   std::vector<std::size_t> run_beside(const Polyline2D& line) const;
+  // Arc lengths (pixels) of the leading and of the trailing run of an open `line` whose one-pixel
+  // samples all lie beside some stroke of the grid (as run_beside counts them, the line's own
+  // ends not excused); the whole length twice when every sample does.
+  std::pair<float, float> end_runs_beside(const Polyline2D& line) const;
   // Samples (one per pixel of length) of stroke `id` when it was added.
   std::size_t samples_of(std::size_t id) const { return id < counts_.size() ? counts_[id] : 0; }
 
@@ -43,6 +47,7 @@ class SideBySideGrid {
   };
   std::size_t cell_of(const Eigen::Vector2f& p) const;
   bool near_ends(std::size_t id, const Eigen::Vector2f& p) const;
+  bool beside_any(const Eigen::Vector2f& p) const;
   float distance_px_;
   int cols_, rows_;
   std::vector<std::vector<Sample>> cells_;

@@ -46,3 +46,17 @@ TEST(Polyline2D, DistanceToAPathIsToItsNearestSegment) {
   EXPECT_DOUBLE_EQ(distance_to_path({1, 1}, {{4, 5}}), 5.0);  // one point
   EXPECT_TRUE(std::isinf(distance_to_path({1, 1}, {})));
 }
+
+TEST(Polyline2D, SubPolylineCutsByArcLength) {
+  const Polyline2D line{{{0, 0}, {4, 0}, {4, 6}}};  // 4 px right, then 6 px down
+  const Polyline2D mid = sub_polyline(line, 2.0f, 7.0f);
+  ASSERT_EQ(mid.points.size(), 3u);
+  EXPECT_TRUE(mid.points[0].isApprox(Eigen::Vector2f(2, 0)));
+  EXPECT_TRUE(mid.points[1].isApprox(Eigen::Vector2f(4, 0)));
+  EXPECT_TRUE(mid.points[2].isApprox(Eigen::Vector2f(4, 3)));
+  EXPECT_NEAR(polyline_length(mid), 5.0f, 1e-5f);
+  EXPECT_EQ(sub_polyline(line, -1.0f, 100.0f).points, line.points);  // clamped to the line
+  const Polyline2D tail = sub_polyline(line, 5.0f, 10.0f);
+  EXPECT_TRUE(tail.points.front().isApprox(Eigen::Vector2f(4, 1)));
+  EXPECT_TRUE(tail.points.back().isApprox(Eigen::Vector2f(4, 6)));
+}

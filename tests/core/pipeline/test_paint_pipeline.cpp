@@ -85,7 +85,8 @@ TEST(PaintPipeline, HooksSeeTheStagesAndCanStopBeforeAny) {
   StageHooks hooks;
   hooks.progress = [&](int, const char* s) { seen.emplace_back(s); };
   ASSERT_TRUE(paint(t.mesh, t.curv, t.camera, o, nullptr, hooks));
-  EXPECT_EQ(seen, (std::vector<std::string>{"lines", "simplifier", "silhouette", "vectorization"}));
+  EXPECT_EQ(seen, (std::vector<std::string>{"lines", "simplifier", "silhouette", "vectorization",
+                                            "painter's lines", "strokes and selection"}));
   hooks.cancelled = [] { return true; };
   seen.clear();
   EXPECT_FALSE(paint(t.mesh, t.curv, t.camera, o, nullptr, hooks));
@@ -229,6 +230,64 @@ TEST(PaintPipeline, AnOutlinePieceShorterThanAPickedLineIsNoOutsideStroke) {
   EXPECT_TRUE(speck_kept);
   // The slab's short ends joined the long sides: the whole outline is still drawn.
   EXPECT_GT(outside_mm, 0.9f * 2.0f * (600.0f + 45.0f) * mm_per_px);
+}
+
+// A far leg's contour that runs along the near leg's outline before it turns inward is drawn from
+// where it leaves the outline; the run along it is cut off as a piece of its own. A line that
+// meets the outline at a T keeps its whole length.
+TEST(PaintPipeline, AnInnerLineIsCutWhereItRunsAlongTheOutline) {
+  cv::Mat mask(1024, 1024, CV_8UC1, cv::Scalar(0)), drawing(1024, 1024, CV_8UC1, cv::Scalar(255));
+  cv::rectangle(mask, cv::Rect(200, 200, 600, 600), 255, -1);
+  cv::rectangle(drawing, cv::Rect(200, 200, 600, 600), 0, 2);
+  // 8 px under the top edge (1.4 mm) for 200 px, then a quarter circle of radius 200 px away
+  // from it, then straight down; and a T: from the bottom edge straight up.
+  std::vector<cv::Point> along;
+  for (int x = 250; x <= 450; x += 5) along.emplace_back(x, 208);
+  for (int a = 1; a <= 90; ++a) {
+    const double t = a * CV_PI / 180.0;
+    along.emplace_back(cvRound(450 + 200 * std::sin(t)), cvRound(408 - 200 * std::cos(t)));
+  }
+  along.emplace_back(650, 700);
+  cv::polylines(drawing, along, false, 0, 2);
+  cv::line(drawing, {330, 800}, {330, 500}, 0, 2);
+  const Vectorization v(drawing);
+  const PaintOptions o;
+  const float mm_per_px = 180.0f / 1024.0f;
+  const float clearance_px = o.selection.clearance.distance_mm / mm_per_px;  // 17 px
+  const RegionPolylines lines = painter_polylines(v, o.vectorize.mu, mask, mm_per_px, o);
+  const auto off_outline = [&](const Eigen::Vector2f& p) {
+    return std::min({p.x() - 200.0f, 800.0f - p.x(), p.y() - 200.0f, 800.0f - p.y()});
+  };
+  const Polyline2D* curve = nullptr;
+  const Polyline2D* t_line = nullptr;
+  bool run_cut_off = false;
+  for (std::size_t i = 0; i < lines.polylines.size(); ++i) {
+    if (lines.regions[i] != Region::Inside) continue;
+    const Polyline2D& l = lines.polylines[i];
+    const bool vertical = std::abs(l.points.front().x() - 330.0f) < 4.0f &&
+                          std::abs(l.points.back().x() - 330.0f) < 4.0f;
+    if (vertical) {
+      t_line = &l;
+    } else if (std::all_of(l.points.begin(), l.points.end(),
+                           [&](const auto& p) { return off_outline(p) <= clearance_px + 2.0f; })) {
+      run_cut_off = true;  // the run along the top edge, a piece of its own
+    } else {
+      curve = &l;
+    }
+  }
+  ASSERT_NE(curve, nullptr);
+  ASSERT_NE(t_line, nullptr);
+  EXPECT_TRUE(run_cut_off);
+  EXPECT_GT(off_outline(curve->points.front()), clearance_px * 0.9f);
+  EXPECT_GT(off_outline(curve->points.back()), clearance_px * 0.9f);
+  // The arc (314 px) and the straight run down (292 px) are kept, bar the part within clearance.
+  EXPECT_GT(polyline_length(*curve), 0.85f * (314.0f + 292.0f));
+  EXPECT_GT(polyline_length(*t_line), 290.0f);  // the T keeps its length
+  std::vector<Polyline2D> picked = {*curve};
+  for (std::size_t i = 0; i < lines.polylines.size(); ++i)
+    if (lines.regions[i] == Region::Outside) picked.push_back(lines.polylines[i]);
+  for (const auto& [a, b] : side_by_side_pairs(picked, mm_per_px, o.selection.clearance))
+    EXPECT_NE(a, 0u) << "the kept curve still runs beside the outline";
 }
 
 TEST(PaintPipeline, DefaultPaintOfTheBunnyIsAPaintersDrawing) {

@@ -75,3 +75,20 @@ TEST(SideBySide, TheRunIsMeasuredInSamplesOfTheCandidate) {
   EXPECT_FALSE(is_side_by_side(15, 101, 201));
   EXPECT_THROW(SideBySideGrid(0.0f, 10, 10), std::exception);
 }
+
+TEST(SideBySide, EndRunsBesideMeasureTheRunsAtEitherEnd) {
+  SideBySideGrid grid(5.0f, 400, 400);
+  grid.add(0, Polyline2D{{{0, 100}, {300, 100}}});
+  // 3 px under the stroke from x = 50 to 150, then down and away.
+  const Polyline2D line{{{50, 103}, {150, 103}, {150, 300}}};
+  const auto [lead, trail] = grid.end_runs_beside(line);
+  EXPECT_NEAR(lead, 100.0f + 2.0f, 1.5f);  // along it, and 2 px more down until 5 px away
+  EXPECT_EQ(trail, 0.0f);
+  const Polyline2D beside_all{{{50, 103}, {250, 103}}};
+  const auto [all_lead, all_trail] = grid.end_runs_beside(beside_all);
+  EXPECT_FLOAT_EQ(all_lead, 200.0f);
+  EXPECT_FLOAT_EQ(all_trail, 200.0f);
+  // Near the stroke's own ends nothing counts as beside it (a line that continues it).
+  const Polyline2D continuing{{{302, 100}, {390, 100}}};
+  EXPECT_EQ(grid.end_runs_beside(continuing).first, 0.0f);
+}
