@@ -10,13 +10,15 @@ namespace {
 
 // The session with the model, or without it when the model does not load (the overlay needs
 // none; a painting that asks for the neural simplifier then fails with the model's message).
+// Throws Cancelled when `o.cancelled` says so.
 std::shared_ptr<const ViewSession> build_session(const std::filesystem::path& path,
                                                  const std::shared_ptr<const Mesh>& mesh,
-                                                 const std::filesystem::path& model) {
+                                                 const std::filesystem::path& model,
+                                                 const ViewSessionOptions& o) {
   try {
-    return std::make_shared<const ViewSession>(path, mesh, model);
+    return std::make_shared<const ViewSession>(path, mesh, model, o);
   } catch (const Error&) {
-    return std::make_shared<const ViewSession>(path, mesh, std::filesystem::path());
+    return std::make_shared<const ViewSession>(path, mesh, std::filesystem::path(), o);
   }
 }
 
@@ -59,6 +61,7 @@ LiveView::~LiveView() {
        std::initializer_list<QFutureWatcherBase*>{&building_, &overlay_, &painting_})
     w->disconnect(this);
   ++painting_generation_;  // a painting stops at its next stage
+  building_.cancel();      // the session's build at its next step
   overlay_pool_.waitForDone();
   work_pool_.waitForDone();
 }
@@ -70,9 +73,13 @@ void LiveView::set_mesh(const std::filesystem::path& path, std::shared_ptr<const
   path_ = path;
   mesh_ = std::move(mesh);
   model_ = model;
-  if (!mesh_) return;
+  if (!mesh_) {
+    building_.cancel();
+    return;
+  }
   if (building_.isRunning()) {
     session_pending_ = true;
+    building_.cancel();  // the mesh before is no longer wanted
     return;
   }
   start_session();
@@ -87,9 +94,11 @@ void LiveView::start_session() {
   building_.setFuture(QtConcurrent::run(
       &work_pool_, [path = path_, mesh = mesh_,
                     model = model_](QPromise<std::shared_ptr<const ViewSession>>& p) {
+        ViewSessionOptions o;
+        o.cancelled = [&p] { return p.isCanceled(); };
         try {
-          p.addResult(build_session(path, mesh, model));
-        } catch (const std::exception&) {
+          p.addResult(build_session(path, mesh, model, o));
+        } catch (const std::exception&) {  // Cancelled: the window closes, or another mesh came
           // the mesh file cannot be hashed: no session, Extract reads the file and says why
         }
       }));

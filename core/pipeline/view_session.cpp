@@ -4,6 +4,7 @@
 
 #include "core/base/error.hpp"
 #include "core/io/file_hash.hpp"
+#include "core/io/isolated_call.hpp"
 #include "core/lines/visibility.hpp"
 #include "core/view/depth_buffer.hpp"
 
@@ -27,14 +28,21 @@ ViewSession::ViewSession(std::filesystem::path mesh_path, std::shared_ptr<const 
                          const std::filesystem::path& model, const ViewSessionOptions& options)
     : mesh_path_(std::move(mesh_path)), model_path_(model), mesh_(std::move(mesh)) {
   if (!mesh_) throw Error("a view session needs a loaded mesh");
+  const auto step = [&] {
+    if (options.cancelled && options.cancelled()) throw Cancelled();
+  };
   sha256_ = sha256_file(mesh_path_);
+  step();
   curvature_ = compute_curvature(*mesh_);
-  if (!model.empty()) {
-    preview_net_ = std::make_unique<Net>(model);
-    extract_net_ = std::make_unique<Net>(model);
-    warm(preview_net_->simplifier, options.preview_px);
-    warm(extract_net_->simplifier, options.extract_px);
-  }
+  if (model.empty()) return;
+  step();
+  preview_net_ = std::make_unique<Net>(model);
+  step();
+  extract_net_ = std::make_unique<Net>(model);
+  step();
+  warm(preview_net_->simplifier, options.preview_px);
+  step();
+  warm(extract_net_->simplifier, options.extract_px);
 }
 
 ViewSession::~ViewSession() = default;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -32,6 +33,10 @@ namespace suiboku {
 struct ViewSessionOptions {
   int preview_px = 512;
   int extract_px = 1024;
+  // Polled between the steps of building the session (the hash, the curvature, each net's load
+  // and warm-up); true throws Cancelled (core/io/isolated_call.hpp), so a window that closes does
+  // not wait for the rest.
+  std::function<bool()> cancelled;
 };
 
 class ViewSession {

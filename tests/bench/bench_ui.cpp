@@ -23,6 +23,7 @@
 #include <QSlider>
 #include <QTimer>
 
+#include "core/base/huge_page_allocator.hpp"
 #include "ui/main_window.hpp"
 
 using namespace suiboku::ui;
@@ -225,6 +226,7 @@ BENCHMARK(BM_UiBlockDuringDrawing)->Unit(benchmark::kMillisecond)->UseRealTime()
 
 int main(int argc, char** argv) {
   qputenv("QT_QPA_PLATFORM", "offscreen");
+  suiboku::use_huge_pages_for_large_mats();  // as the application's main does
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName("SuibokuBench");
   QCoreApplication::setApplicationName("suiboku-bench");

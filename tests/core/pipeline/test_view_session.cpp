@@ -7,6 +7,7 @@
 
 #include "core/base/error.hpp"
 #include "core/io/file_hash.hpp"
+#include "core/io/isolated_call.hpp"
 #include "core/lines/visibility.hpp"
 #include "core/mesh/mesh_io.hpp"
 
@@ -74,7 +75,8 @@ TEST(ViewSession, ExtractEqualsExtractOfTheFile) {
 }
 
 TEST(ViewSession, NeuralExtractEqualsExtractWithTheWarmNet) {
-  const ViewSession session(kBunny, load(kBunny), kModel, {.preview_px = 128, .extract_px = 256});
+  const ViewSession session(kBunny, load(kBunny), kModel,
+                            {.preview_px = 128, .extract_px = 256, .cancelled = {}});
   ASSERT_TRUE(session.has_model());
   const ExtractRequest r = request(kBunny, SimplifierMode::Neural, 256);
   const std::optional<Extraction> cold = extract(r);
@@ -140,7 +142,8 @@ TEST(ViewSession, PaintingStopsWhenCancelled) {
 }
 
 TEST(ViewSession, PaintingsAtOnceEqualOneAfterTheOther) {
-  const ViewSession session(kBunny, load(kBunny), kModel, {.preview_px = 0, .extract_px = 0});
+  const ViewSession session(kBunny, load(kBunny), kModel,
+                            {.preview_px = 0, .extract_px = 0, .cancelled = {}});
   const ExtractRequest r = request(kBunny, SimplifierMode::Neural, 512);
   const ExtractRequest small = request(kBunny, SimplifierMode::Neural, 192);
   const std::optional<Project> alone = session.painting(r, 192);
@@ -177,6 +180,14 @@ TEST(ViewSession, AChangedFileIsReadAgain) {
   EXPECT_NE(warm->layers.mesh, session.mesh());
   expect_same(*warm, *cold);
   std::filesystem::remove_all(dir);
+}
+
+TEST(ViewSession, BuildingStopsWhenCancelled) {
+  int polls = 0;
+  ViewSessionOptions o;
+  o.cancelled = [&] { return ++polls == 2; };  // after the curvature, before the nets
+  EXPECT_THROW(ViewSession(kBunny, load(kBunny), kModel, o), Cancelled);
+  EXPECT_EQ(polls, 2);
 }
 
 TEST(ViewSession, RefusesAnotherMeshAndAMissingModel) {
