@@ -216,7 +216,7 @@ void MainWindow::connect_mesh_job() {
 // The live view: the overlay follows every rendering of the model view, the painting the pause.
 void MainWindow::connect_live_view() {
   pause_timer_.setSingleShot(true);
-  pause_timer_.setInterval(150);
+  pause_timer_.setInterval(100);  // the mouse at rest: 100 ms of no view change
   const auto overlay = [this] {
     if (model_->has_mesh()) live_.request_overlay(model_->camera(), doc_.project().options.lines);
   };

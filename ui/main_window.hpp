@@ -17,7 +17,7 @@
 //
 // Issue 20, choosing the viewpoint live (ui/live_view.hpp): the mesh the document shows gets a
 // warm view session, built in the background; while the user orbits, the model view shows the
-// view's visible lines, and 150 ms after the view last changed the preview shows the
+// view's visible lines, and 100 ms after the view last changed the preview shows the
 // automatically selected painting of that view at 512² — neither touches the document or the
 // undo history. Extract then runs from the session (no re-read, the net warm) as one undo step.
 #pragma once
