@@ -9,7 +9,11 @@ painting. Writes the tables as Markdown and one gallery image per mesh (strokes 
 below; before, detail 0, 0.5, 1 from left to right).
 
     /usr/bin/python3 scripts/painter_gallery.py [--cli build/app/suiboku-cli]
-        [--before-cli OLD/suiboku-cli] [--work /tmp/suiboku-gallery] [--out docs] [--no-gallery]
+        [--before-cli OLD/suiboku-cli | --keep-before] [--work /tmp/suiboku-gallery] [--out docs]
+        [--no-gallery]
+
+--keep-before reuses the "before" projects and pictures an earlier --before-cli run left in
+--work (so the older build need not be kept), and stops when one is missing.
 """
 import argparse
 import os
@@ -82,6 +86,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cli", default=os.path.join(ROOT, "build/app/suiboku-cli"))
     ap.add_argument("--before-cli", help="an older build whose default paint is the 'before'")
+    ap.add_argument("--keep-before", action="store_true",
+                    help="reuse the 'before' runs an earlier --before-cli run left in --work")
     ap.add_argument("--work", default="/tmp/suiboku-gallery")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs"))
     ap.add_argument("--no-gallery", action="store_true", help="the tables only")
@@ -94,8 +100,14 @@ def main():
         for az, el in VIEWS:
             base = os.path.join(args.work, f"{mesh}_a{az}_e{el}")
             variants = []
-            if args.before_cli:
-                p = paint(args.before_cli, path, az, el, base + "_before", [])
+            if args.before_cli or args.keep_before:
+                if args.before_cli:
+                    p = paint(args.before_cli, path, az, el, base + "_before", [])
+                else:
+                    p = base + "_before.suiboku"
+                    for f in [p, base + "_before_strokes.png", base + "_before_painting.png"]:
+                        if not os.path.exists(f):
+                            sys.exit(f"--keep-before: {f} is missing (run once with --before-cli)")
                 runs["before"].append(((mesh, (az, el)), stats(args.cli, p)))
                 variants.append(("before", base + "_before"))
             for d in DETAILS:
@@ -110,7 +122,7 @@ def main():
                             [cv2.IMWRITE_PNG_COMPRESSION, 9])
             print(mesh, az, el, flush=True)
     text = []
-    if args.before_cli:
+    if args.before_cli or args.keep_before:
         text.append(table(runs["before"], "Before: the default `paint` of the older build"))
     for d in DETAILS:
         text.append(table(runs[d], f"`paint --detail {d:g}`"))
