@@ -3,7 +3,7 @@
 // shows) and, after a pause, the preview shows the painting of that view at 512², while the undo
 // history and the document stay as they were and the UI thread is never blocked for more than
 // 50 ms; Extract then adopts the view as one undo step, from the warm session; an edit brings the
-// document's painting back.
+// document's painting back; closing while the session is built returns within 2 s.
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QSignalSpy>
@@ -129,6 +129,19 @@ class LiveViewTest : public BunnyWindowTest {
     w_->document().undo_stack()->undo();  // the Extract undone: an edit of the strokes
     QVERIFY(!w_->preview()->showing_view());
     w_->document().undo_stack()->redo();
+  }
+
+  // The session is being built (hash, curvature, two nets, their warm-ups) right after the
+  // extraction: closing cancels it at its next step instead of waiting for the rest.
+  void closingWhileTheSessionIsBuiltReturnsWithinTwoSeconds() {
+    std::unique_ptr<MainWindow> w = window_with_bunny();
+    QVERIFY(w);
+    QVERIFY(w->live_view()->session() == nullptr);  // being built
+    QElapsedTimer t;
+    t.start();
+    close_window(w);
+    QVERIFY2(t.elapsed() < 2000, qPrintable(QString("%1 ms").arg(t.elapsed())));
+    qInfo("closed %lld ms after the extraction, the session unfinished", t.elapsed());
   }
 
   void cleanupTestCase() { close(); }
