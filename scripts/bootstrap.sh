@@ -10,7 +10,7 @@ packages=(
   libnlopt-dev libnlopt-cxx-dev libserialport-dev
   qt6-base-dev libqt6svg6-dev libqt6opengl6-dev qt6-tools-dev qt6-l10n-tools xvfb xauth
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-opencv python3-torch python3-onnx libcgal-demo
+  python3 python3-numpy python3-opencv python3-torch python3-onnx python3-matplotlib libcgal-demo
 )
 
 missing=()

@@ -29,4 +29,9 @@ struct MeshLoadOptions {
 Mesh load_mesh(const std::filesystem::path& path, MeshCleanReport* report = nullptr,
                const MeshLoadOptions& options = {});
 
+// Writes the mesh's vertices and faces as a binary little-endian PLY (float x y z; uchar count,
+// int ids), atomically (core/io/atomic_file.hpp); load_mesh reads it back to the same positions
+// and faces (ids renumbered). Throws Error naming `path` when it cannot be written.
+void save_mesh_ply(const Mesh& mesh, const std::filesystem::path& path);
+
 }  // namespace suiboku

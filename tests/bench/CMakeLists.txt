@@ -13,3 +13,16 @@ set_target_properties(suiboku_ui_bench PROPERTIES AUTOMOC ON)
 target_link_libraries(suiboku_ui_bench PRIVATE suiboku_ui suiboku_test_support Qt6::Test
   benchmark::benchmark)
 target_compile_options(suiboku_ui_bench PRIVATE ${SUIBOKU_WARNINGS})
+
+# Issue 20's scaling benchmarks and their mesh maker / memory meter (CGAL's edge collapse makes
+# the small sizes; header-only, used here only).
+find_package(CGAL REQUIRED)
+add_library(suiboku_scaling_meshes STATIC scaling_meshes.cpp)
+target_link_libraries(suiboku_scaling_meshes PUBLIC suiboku_test_support PRIVATE CGAL::CGAL)
+target_compile_options(suiboku_scaling_meshes PRIVATE ${SUIBOKU_WARNINGS})
+add_executable(suiboku_scaling_bench bench_scaling.cpp)
+target_link_libraries(suiboku_scaling_bench PRIVATE suiboku_scaling_meshes benchmark::benchmark)
+target_compile_options(suiboku_scaling_bench PRIVATE ${SUIBOKU_WARNINGS})
+add_executable(suiboku_scaling_tool scaling_tool.cpp)
+target_link_libraries(suiboku_scaling_tool PRIVATE suiboku_scaling_meshes)
+target_compile_options(suiboku_scaling_tool PRIVATE ${SUIBOKU_WARNINGS})

@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
+#include "core/base/error.hpp"
 #include "tests/support/mesh_files.hpp"
+#include "tests/support/shapes.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku;
@@ -40,4 +45,40 @@ TEST(MeshIo, BadFilesAreErrorsStartingWithTheFileAndNamingTheFault) {
       {"inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "not a finite number"},
   };
   for (const auto& f : files) test::expect_mesh_refused(dir.write(f.name, f.text), f.fault);
+}
+
+// The binary PLY comes back through the real loader with the same surface: same counts, same
+// bounding sphere and total area, every written vertex found again.
+TEST(MeshIo, SavedPlyLoadsBackTheSameMesh) {
+  const test::TempDir dir;
+  const Mesh m = test::make_torus(1.0f, 0.3f, 20, 10);
+  save_mesh_ply(m, dir.file("torus.ply"));
+  const std::string text = test::read_text(dir.file("torus.ply"));
+  EXPECT_EQ(text.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  const Mesh back = load_mesh(dir.file("torus.ply"));
+  ASSERT_EQ(back.num_vertices(), m.num_vertices());
+  ASSERT_EQ(back.num_faces(), m.num_faces());
+  EXPECT_TRUE(back.closed_outward);
+  EXPECT_NEAR(back.point_area.sum(), m.point_area.sum(), 1e-4f);
+  EXPECT_NEAR(back.radius, m.radius, 1e-6f);
+  // Positions are written bit for bit: sorted rows are equal.
+  const auto sorted = [](const Mesh& x) {
+    std::vector<std::array<float, 3>> rows;
+    for (int i = 0; i < x.num_vertices(); ++i) rows.push_back({x.V(i, 0), x.V(i, 1), x.V(i, 2)});
+    std::sort(rows.begin(), rows.end());
+    return rows;
+  };
+  EXPECT_EQ(sorted(back), sorted(m));
+}
+
+TEST(MeshIo, SavingIntoAMissingFolderIsAnErrorNamingTheFile) {
+  const test::TempDir dir;
+  const auto target = dir.file("no/such/folder/x.ply");
+  try {
+    save_mesh_ply(test::make_cube(1.0f), target);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(target));
 }
