@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/base/parallel.hpp"
 #include "core/lines/line_chaining.hpp"
 
 namespace suiboku {
@@ -276,29 +277,26 @@ void vertex_view_fields(const Mesh& m, const Curvature& c, int i, const Vec3& vi
   }
 }
 
-// Vertices where Dt1q1 is needed: the corners of faces that reach the AR threshold.
-void mark_ar_vertices(const Mesh& m, float ar_thresh, ViewFields& vf) {
-  const int nv = m.num_vertices();
-  // Dt1q1 is needed only at the corners of faces that reach the AR threshold (the others are
-  // skipped by the extraction), which on a smooth model is a small part of the mesh.
-  std::vector<char>& needed = vf.needed;
-  needed.assign(static_cast<std::size_t>(nv), 0);
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const int a = m.F(f, 0), b = m.F(f, 1), d = m.F(f, 2);
-    if (vf.q1[static_cast<std::size_t>(a)] > ar_thresh ||
-        vf.q1[static_cast<std::size_t>(b)] > ar_thresh ||
-        vf.q1[static_cast<std::size_t>(d)] > ar_thresh)
-      needed[static_cast<std::size_t>(a)] = needed[static_cast<std::size_t>(b)] =
-          needed[static_cast<std::size_t>(d)] = 1;
+// Vertices where Dt1q1 is needed: the corners of faces that reach the AR threshold, i.e. those
+// with a face around them where the vertex or one of the face's other two corners does.
+void mark_ar_vertices(const Mesh& m, float ar_thresh, int begin, int end, ViewFields& vf) {
+  for (int v = begin; v < end; ++v) {
+    const auto sv = static_cast<std::size_t>(v);
+    bool needed = vf.q1[sv] > ar_thresh;
+    for (int o = m.vertex_face_offsets[sv]; o < m.vertex_face_offsets[sv + 1] && !needed; ++o) {
+      const Eigen::Vector2i& ab = m.vertex_face_opposite[static_cast<std::size_t>(o)];
+      needed = vf.q1[static_cast<std::size_t>(ab[0])] > ar_thresh ||
+               vf.q1[static_cast<std::size_t>(ab[1])] > ar_thresh;
+    }
+    vf.needed[sv] = needed ? 1 : 0;
   }
 }
 
-void compute_dt1q1(const Mesh& m, ViewFields& vf) {
-  const int nv = m.num_vertices();
+void compute_dt1q1(const Mesh& m, int begin, int end, ViewFields& vf) {
   const std::vector<char>& needed = vf.needed;
   // Dt1q1: difference quotient towards the point straight along ±t1 on each face's opposite
   // edge, with the distance foreshortened by |cos θ|; the first two estimates are averaged.
-  for (int i = 0; i < nv; ++i) {
+  for (int i = begin; i < end; ++i) {
     const auto si = static_cast<std::size_t>(i);
     if (!needed[si]) continue;
     const Vec3 p = m.V.row(i);
@@ -330,16 +328,15 @@ void compute_dt1q1(const Mesh& m, ViewFields& vf) {
 // One pass over the smooth faces for the three surface line types, while each face's data is hot.
 void surface_line_segments(const Mesh& m, const ViewFields& vf,
                            const std::vector<char>& near_crease, const LineOptions& options,
-                           float fs2, std::vector<LineSegment>& oc, std::vector<LineSegment>& sc,
-                           std::vector<LineSegment>& ar) {
+                           float fs2, int begin, int end, std::vector<LineSegment>& oc,
+                           std::vector<LineSegment>& sc, std::vector<LineSegment>& ar) {
   const bool want_oc = options.types.has(LineType::Contour);
   const bool want_sc = options.types.has(LineType::Suggestive);
   const bool want_ar = options.types.has(LineType::ApparentRidge);
-  const int nf = m.num_faces();
   const float sc_fade = options.fade ? options.sc_fade / fs2 : 0.0f;
   const float ar_thresh = options.ar_threshold / fs2;
   const std::vector<float>* oc_trim = options.trim_contours ? &vf.kr : nullptr;
-  for (int f = 0; f < nf; ++f) {
+  for (int f = begin; f < end; ++f) {
     if (near_crease[static_cast<std::size_t>(f)]) continue;
     if (want_oc) isoline_in_face(m, f, vf.ndotv, oc_trim, nullptr, 0.0f, oc);
     if (want_sc) {
@@ -354,6 +351,35 @@ void surface_line_segments(const Mesh& m, const ViewFields& vf,
     }
     if (want_ar)
       apparent_ridge_in_face(m, vf, f, ar_thresh, options.fade, options.ar_min_ndotv, ar);
+  }
+}
+
+// Chunk sizes of the parallel loops: big enough that a chunk costs far more than handing it to a
+// thread, small enough to balance two cores on the bunny.
+constexpr int kVertexGrain = 8192;
+constexpr int kFaceGrain = 16384;
+
+// The OC, SC and AR segments of all smooth faces, face chunks over the cores, joined in chunk
+// order: the same segments in the same order as one serial pass.
+void surface_lines_parallel(const Mesh& m, const ViewFields& vf,
+                            const std::vector<char>& near_crease, const LineOptions& options,
+                            float fs2, LineWorkspace& ws) {
+  const int chunks = chunk_count(m.num_faces(), kFaceGrain);
+  if (ws.chunk_segments.size() < static_cast<std::size_t>(chunks))
+    ws.chunk_segments.resize(static_cast<std::size_t>(chunks));
+  parallel_chunks(m.num_faces(), kFaceGrain, [&](int begin, int end, int chunk) {
+    auto& out = ws.chunk_segments[static_cast<std::size_t>(chunk)];
+    for (auto& v : out) v.clear();
+    surface_line_segments(m, vf, near_crease, options, fs2, begin, end, out[0], out[1], out[2]);
+  });
+  for (int t = 0; t < 3; ++t) {
+    std::vector<LineSegment>& joined = ws.segments[static_cast<std::size_t>(t)];
+    joined.clear();
+    for (int c = 0; c < chunks; ++c) {
+      const auto& part =
+          ws.chunk_segments[static_cast<std::size_t>(c)][static_cast<std::size_t>(t)];
+      joined.insert(joined.end(), part.begin(), part.end());
+    }
   }
 }
 
@@ -378,13 +404,21 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
     vf.t1.resize(static_cast<std::size_t>(nv));
     vf.dt1q1.assign(static_cast<std::size_t>(nv), 0.0f);
   }
-  for (int i = 0; i < nv; ++i) {
-    const Vec3 view = perspective ? Vec3(eye - Vec3(m.V.row(i))).normalized() : axis;
-    vertex_view_fields(m, c, i, view, sc_thresh, want_sc, want_ar, vf);
-  }
+  // Per vertex, so over the cores; each pass needs the whole of the one before.
+  parallel_chunks(nv, kVertexGrain, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      const Vec3 view = perspective ? Vec3(eye - Vec3(m.V.row(i))).normalized() : axis;
+      vertex_view_fields(m, c, i, view, sc_thresh, want_sc, want_ar, vf);
+    }
+  });
   if (want_ar) {
-    mark_ar_vertices(m, options.ar_threshold / fs2, vf);
-    compute_dt1q1(m, vf);
+    vf.needed.resize(static_cast<std::size_t>(nv));
+    const float ar_thresh = options.ar_threshold / fs2;
+    parallel_chunks(nv, kVertexGrain, [&](int begin, int end, int) {
+      mark_ar_vertices(m, ar_thresh, begin, end, vf);
+    });
+    parallel_chunks(nv, kVertexGrain,
+                    [&](int begin, int end, int) { compute_dt1q1(m, begin, end, vf); });
   }
 }
 
@@ -431,8 +465,7 @@ LineSet extract_lines(const Mesh& m, const Curvature& c, const Camera& camera,
   oc.clear();
   sc.clear();
   ar.clear();
-  if (want_oc || want_sc || want_ar)
-    surface_line_segments(m, vf, near_crease, options, fs2, oc, sc, ar);
+  if (want_oc || want_sc || want_ar) surface_lines_parallel(m, vf, near_crease, options, fs2, ws);
   if (want_oc) {
     std::vector<char>& is_crease = ws.crease_marks;
     const bool draw_creases = options.types.has(LineType::Crease);
@@ -469,11 +502,15 @@ std::vector<int> crease_edges(const Mesh& mesh, float crease_angle_deg) {
 }
 
 void project_lines(LineSet& lines, const Camera& camera) {
-  for (Polyline& line : lines.polylines) {
-    line.image.resize(line.points.size());
-    for (std::size_t i = 0; i < line.points.size(); ++i)
-      line.image[i] = camera.project(line.points[i].cast<double>()).cast<float>();
-  }
+  const int n = static_cast<int>(lines.polylines.size());
+  parallel_chunks(n, 256, [&](int begin, int end, int) {
+    for (int k = begin; k < end; ++k) {
+      Polyline& line = lines.polylines[static_cast<std::size_t>(k)];
+      line.image.resize(line.points.size());
+      for (std::size_t i = 0; i < line.points.size(); ++i)
+        line.image[i] = camera.project(line.points[i].cast<double>()).cast<float>();
+    }
+  });
 }
 
 }  // namespace suiboku

@@ -59,11 +59,14 @@ void compute_view_fields(const Mesh& mesh, const Curvature& curv, const Camera& 
 // Scratch memory for extract_lines, kept between views of ONE mesh (the GUI re-extracts as the
 // view turns) so that large buffers are not allocated and page-faulted in anew each time, and
 // the view-independent creases are found once per crease angle. Use a new one for another mesh.
+// The per-vertex and per-face passes run over the cores (core/base/parallel.hpp) with the very
+// output of a serial pass, whatever the number of threads.
 struct LineWorkspace {
   ViewFields fields;
   std::vector<int> keys;
-  std::array<std::vector<LineSegment>, 3> segments;  // OC, SC, AR
-  float crease_angle_deg = -1.0f;                    // the angle `creases` was computed for
+  std::array<std::vector<LineSegment>, 3> segments;                     // OC, SC, AR
+  std::vector<std::array<std::vector<LineSegment>, 3>> chunk_segments;  // per face chunk
+  float crease_angle_deg = -1.0f;  // the angle `creases` was computed for
   std::vector<int> creases;
   std::vector<char> vertex_marks, near_crease, crease_marks;
 };

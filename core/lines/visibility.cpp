@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "core/base/parallel.hpp"
 
 namespace suiboku {
 namespace {
@@ -62,83 +65,107 @@ bool point_visible(const Eigen::Vector3f& world, const Camera& camera, const Dep
   return false;
 }
 
-LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,
-                            const VisibilityOptions& options) {
-  LineSet out;
-  std::vector<Sample> samples;
-  for (const Polyline& line : lines.polylines) {
-    const std::size_t n = line.points.size();
-    if (n < 2) continue;
-    const std::size_t nseg = line.closed ? n : n - 1;
-    samples.clear();
-    float arc = 0.0f;
-    for (std::size_t i = 0; i < nseg; ++i) {
-      const std::size_t j = (i + 1) % n;
-      const float len = (line.image[j] - line.image[i]).norm();
-      const int steps = std::max(1, static_cast<int>(std::ceil(len / options.step_px)));
-      for (int k = 0; k < steps; ++k) {
-        const float t = static_cast<float>(k) / static_cast<float>(steps);
-        const Eigen::Vector3f p = line.points[i] + t * (line.points[j] - line.points[i]);
-        samples.push_back({p, line.strength[i] + t * (line.strength[j] - line.strength[i]),
-                           arc + t * len, k == 0, point_visible(p, camera, depth)});
-      }
-      arc += len;
-    }
-    if (!line.closed) {
-      samples.push_back({line.points[n - 1], line.strength[n - 1], arc, true,
-                         point_visible(line.points[n - 1], camera, depth)});
-    }
-    smooth_runs(samples, options.min_run_px);
+namespace {
 
-    const bool uniform = std::all_of(samples.begin(), samples.end(), [&](const Sample& s) {
-      return s.visible == samples[0].visible;
-    });
-    if (uniform) {
-      if (samples[0].visible || options.keep_hidden) {
-        Polyline copy = line;
-        copy.visible = samples[0].visible;
-        out.polylines.push_back(std::move(copy));
+// Samples along the polyline's image every step_px (and its vertices), each depth-tested.
+void sample_line(const Polyline& line, const Camera& camera, const DepthBuffer& depth,
+                 const VisibilityOptions& options, std::vector<Sample>& samples) {
+  const std::size_t n = line.points.size();
+  const std::size_t nseg = line.closed ? n : n - 1;
+  samples.clear();
+  float arc = 0.0f;
+  for (std::size_t i = 0; i < nseg; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const float len = (line.image[j] - line.image[i]).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / options.step_px)));
+    for (int k = 0; k < steps; ++k) {
+      const float t = static_cast<float>(k) / static_cast<float>(steps);
+      const Eigen::Vector3f p = line.points[i] + t * (line.points[j] - line.points[i]);
+      samples.push_back({p, line.strength[i] + t * (line.strength[j] - line.strength[i]),
+                         arc + t * len, k == 0, point_visible(p, camera, depth)});
+    }
+    arc += len;
+  }
+  if (!line.closed) {
+    samples.push_back({line.points[n - 1], line.strength[n - 1], arc, true,
+                       point_visible(line.points[n - 1], camera, depth)});
+  }
+}
+
+// One polyline's visible and hidden pieces, appended to `out`; `samples` is scratch.
+void split_by_visibility(const Polyline& line, const Camera& camera, const DepthBuffer& depth,
+                         const VisibilityOptions& options, std::vector<Sample>& samples,
+                         std::vector<Polyline>& out) {
+  if (line.points.size() < 2) return;
+  sample_line(line, camera, depth, options, samples);
+  smooth_runs(samples, options.min_run_px);
+
+  const bool uniform = std::all_of(samples.begin(), samples.end(), [&](const Sample& s) {
+    return s.visible == samples[0].visible;
+  });
+  if (uniform) {
+    if (samples[0].visible || options.keep_hidden) {
+      Polyline copy = line;
+      copy.visible = samples[0].visible;
+      out.push_back(std::move(copy));
+    }
+    return;
+  }
+  // For a loop, start at a change of state so that no piece wraps around the seam.
+  std::size_t start = 0;
+  if (line.closed)
+    while (samples[start].visible == samples[(start + samples.size() - 1) % samples.size()].visible)
+      ++start;
+  const std::size_t total = samples.size() + (line.closed ? 1 : 0);
+  Polyline piece;
+  const auto flush = [&]() {
+    if (piece.points.size() >= 2 && (piece.visible || options.keep_hidden)) {
+      out.push_back(piece);
+    }
+    piece.points.clear();
+    piece.strength.clear();
+  };
+  for (std::size_t k = 0; k < total; ++k) {
+    const Sample& s = samples[(start + k) % samples.size()];
+    if (k == 0 || s.visible != piece.visible) {
+      if (k > 0) {
+        // Close the piece at this sample so that pieces meet without a gap.
+        piece.points.push_back(s.point);
+        piece.strength.push_back(s.strength);
+        flush();
       }
+      piece.type = line.type;
+      piece.visible = s.visible;
+      piece.closed = false;
+      piece.points.push_back(s.point);
+      piece.strength.push_back(s.strength);
       continue;
     }
-    // For a loop, start at a change of state so that no piece wraps around the seam.
-    std::size_t start = 0;
-    if (line.closed)
-      while (samples[start].visible ==
-             samples[(start + samples.size() - 1) % samples.size()].visible)
-        ++start;
-    const std::size_t total = samples.size() + (line.closed ? 1 : 0);
-    Polyline piece;
-    const auto flush = [&]() {
-      if (piece.points.size() >= 2 && (piece.visible || options.keep_hidden)) {
-        out.polylines.push_back(piece);
-      }
-      piece.points.clear();
-      piece.strength.clear();
-    };
-    for (std::size_t k = 0; k < total; ++k) {
-      const Sample& s = samples[(start + k) % samples.size()];
-      if (k == 0 || s.visible != piece.visible) {
-        if (k > 0) {
-          // Close the piece at this sample so that pieces meet without a gap.
-          piece.points.push_back(s.point);
-          piece.strength.push_back(s.strength);
-          flush();
-        }
-        piece.type = line.type;
-        piece.visible = s.visible;
-        piece.closed = false;
-        piece.points.push_back(s.point);
-        piece.strength.push_back(s.strength);
-        continue;
-      }
-      if (s.vertex || k + 1 == total) {
-        piece.points.push_back(s.point);
-        piece.strength.push_back(s.strength);
-      }
+    if (s.vertex || k + 1 == total) {
+      piece.points.push_back(s.point);
+      piece.strength.push_back(s.strength);
     }
-    flush();
   }
+  flush();
+}
+
+}  // namespace
+
+// Polylines in chunks over the cores, joined in chunk order: the serial loop's output.
+LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,
+                            const VisibilityOptions& options) {
+  constexpr int kGrain = 64;
+  const int n = static_cast<int>(lines.polylines.size());
+  std::vector<std::vector<Polyline>> parts(static_cast<std::size_t>(chunk_count(n, kGrain)));
+  parallel_chunks(n, kGrain, [&](int begin, int end, int chunk) {
+    std::vector<Sample> samples;
+    for (int i = begin; i < end; ++i)
+      split_by_visibility(lines.polylines[static_cast<std::size_t>(i)], camera, depth, options,
+                          samples, parts[static_cast<std::size_t>(chunk)]);
+  });
+  LineSet out;
+  for (auto& part : parts)
+    for (Polyline& p : part) out.polylines.push_back(std::move(p));
   project_lines(out, camera);
   return out;
 }

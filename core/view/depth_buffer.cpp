@@ -5,10 +5,17 @@
 #include <limits>
 #include <tuple>
 
+#include "core/base/parallel.hpp"
+
 namespace suiboku {
 
 ProjectedVertices project_vertices(const Mesh& m, const Camera& camera) {
   ProjectedVertices pv;
+  project_vertices(m, camera, pv);
+  return pv;
+}
+
+void project_vertices(const Mesh& m, const Camera& camera, ProjectedVertices& pv) {
   const int n = m.num_vertices();
   pv.camera.resize(static_cast<std::size_t>(n));
   pv.pixel.resize(static_cast<std::size_t>(n));
@@ -17,13 +24,14 @@ ProjectedVertices project_vertices(const Mesh& m, const Camera& camera) {
   const float f = static_cast<float>(camera.focal_px);
   const Eigen::Vector2f pp = camera.principal_px.cast<float>();
   const bool perspective = camera.projection == Projection::Perspective;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3f c = R * Eigen::Vector3f(m.V.row(i)) + t;
-    pv.camera[static_cast<std::size_t>(i)] = c;
-    const float s = perspective ? (c.z() > 0.0f ? f / c.z() : 0.0f) : f;
-    pv.pixel[static_cast<std::size_t>(i)] = pp + s * c.head<2>();
-  }
-  return pv;
+  parallel_chunks(n, 16384, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      const Eigen::Vector3f c = R * Eigen::Vector3f(m.V.row(i)) + t;
+      pv.camera[static_cast<std::size_t>(i)] = c;
+      const float s = perspective ? (c.z() > 0.0f ? f / c.z() : 0.0f) : f;
+      pv.pixel[static_cast<std::size_t>(i)] = pp + s * c.head<2>();
+    }
+  });
 }
 
 DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options) {
@@ -38,13 +46,15 @@ namespace {
 // cut to the covered run directly from the three edge crossings, so a row costs three
 // multiply-adds whatever its length, and pixels outside the triangle are never visited.
 void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eigen::Vector2f& c,
-                   float w0, float w1, float w2, float area, int f, DepthBuffer& db) {
+                   float w0, float w1, float w2, float area, int f, int band_y0, int band_y1,
+                   DepthBuffer& db) {
   const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}) - 0.5f)));
   const int x1 =
       std::min(db.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}) - 0.5f)));
-  const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5f)));
+  const int y0 =
+      std::max(band_y0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}) - 0.5f)));
   const int y1 =
-      std::min(db.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
+      std::min(band_y1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}) - 0.5f)));
   if (x0 > x1 || y0 > y1) return;
   // Barycentrics λ_k = c_k + lx_k·x + ly_k·y, scaled by 1/area (positive inside, either winding).
   const float inv = 1.0f / area;
@@ -96,8 +106,69 @@ void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eig
   }
 }
 
+// Pass 1 for one face: its depth offset, and whether it is drawn (in front of the near plane,
+// not a culled back face, not degenerate).
+bool setup_face(const Mesh& m, const Camera& camera, const DepthOptions& options, int f,
+                DepthBuffer& db) {
+  const ProjectedVertices& pv = db.projected;
+  const bool perspective = db.perspective;
+  const int i0 = m.F(f, 0), i1 = m.F(f, 1), i2 = m.F(f, 2);
+  const Eigen::Vector3f& c0 = pv.camera[static_cast<std::size_t>(i0)];
+  const Eigen::Vector3f& c1 = pv.camera[static_cast<std::size_t>(i1)];
+  const Eigen::Vector3f& c2 = pv.camera[static_cast<std::size_t>(i2)];
+  const float near = 1e-4f * m.radius;
+  if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near))
+    return false;  // no clipping
+  // On a closed, outward mesh a back face is always behind a front one.
+  if (m.closed_outward) {
+    const Eigen::Vector3f view = perspective
+                                     ? Eigen::Vector3f(m.V.row(i0)) - camera.eye().cast<float>()
+                                     : Eigen::Vector3f(camera.forward().cast<float>());
+    if (Eigen::Vector3f(m.FN.row(f)).dot(view) >= 0.0f) return false;
+  }
+  const Eigen::Vector2f& a = pv.pixel[static_cast<std::size_t>(i0)];
+  const Eigen::Vector2f& b = pv.pixel[static_cast<std::size_t>(i1)];
+  const Eigen::Vector2f& c = pv.pixel[static_cast<std::size_t>(i2)];
+  const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  if (area == 0.0f || !std::isfinite(area)) return false;
+  // Slope of camera z across the screen (plane through the projected corners) → offset.
+  const float dzdx =
+      ((c1.z() - c0.z()) * (c.y() - a.y()) - (c2.z() - c0.z()) * (b.y() - a.y())) / area;
+  const float dzdy =
+      ((c2.z() - c0.z()) * (b.x() - a.x()) - (c1.z() - c0.z()) * (c.x() - a.x())) / area;
+  db.face_offset[static_cast<std::size_t>(f)] =
+      std::min(options.slope_factor * std::max(std::abs(dzdx), std::abs(dzdy)),
+               options.max_slope_offset * m.radius) +
+      options.constant_offset * m.radius;
+  return true;
+}
+
+// Pass 2: every drawn face, in face order, scanned into rows [y0, y1] only.
+void scan_band(const Mesh& m, int y0, int y1, DepthBuffer& db) {
+  const ProjectedVertices& pv = db.projected;
+  const bool perspective = db.perspective;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    if (!db.face_drawn[static_cast<std::size_t>(f)]) continue;
+    const auto i0 = static_cast<std::size_t>(m.F(f, 0)), i1 = static_cast<std::size_t>(m.F(f, 1)),
+               i2 = static_cast<std::size_t>(m.F(f, 2));
+    const Eigen::Vector2f &a = pv.pixel[i0], &b = pv.pixel[i1], &c = pv.pixel[i2];
+    if (std::max({a.y(), b.y(), c.y()}) < static_cast<float>(y0) ||
+        std::min({a.y(), b.y(), c.y()}) > static_cast<float>(y1 + 1))
+      continue;  // wholly outside the band (scan_triangle would find no row either)
+    const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    const float z0 = pv.camera[i0].z(), z1 = pv.camera[i1].z(), z2 = pv.camera[i2].z();
+    const float w0 = perspective ? 1.0f / z0 : -z0;
+    const float w1 = perspective ? 1.0f / z1 : -z1;
+    const float w2 = perspective ? 1.0f / z2 : -z2;
+    scan_triangle(a, b, c, w0, w1, w2, area, f, y0, y1, db);
+  }
+}
+
 }  // namespace
 
+// Two passes over the cores: faces in chunks (offsets, culling), then the image in bands of rows,
+// each band scanning every face in face order: each pixel sees the faces in the serial order, so
+// the buffer is the serial pass's, whatever the number of threads.
 void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& options,
                      DepthBuffer& db) {
   db.width = camera.width;
@@ -108,44 +179,16 @@ void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& op
   db.face.assign(npix, -1);
   const int nf = m.num_faces();
   db.face_offset.assign(static_cast<std::size_t>(nf), 0.0f);
-
-  const ProjectedVertices pv = project_vertices(m, camera);
-  const bool perspective = db.perspective;
-  const float near = 1e-4f * m.radius;
-  const float max_slope = options.max_slope_offset * m.radius;
-  const float constant = options.constant_offset * m.radius;
-  const bool cull_back_faces = m.closed_outward;
-  const Eigen::Vector3f eye = camera.eye().cast<float>(), forward = camera.forward().cast<float>();
-  for (int f = 0; f < nf; ++f) {
-    const int i0 = m.F(f, 0), i1 = m.F(f, 1), i2 = m.F(f, 2);
-    const Eigen::Vector3f& c0 = pv.camera[static_cast<std::size_t>(i0)];
-    const Eigen::Vector3f& c1 = pv.camera[static_cast<std::size_t>(i1)];
-    const Eigen::Vector3f& c2 = pv.camera[static_cast<std::size_t>(i2)];
-    if (perspective && (c0.z() <= near || c1.z() <= near || c2.z() <= near))
-      continue;  // no clipping
-    // On a closed, outward mesh a back face is always behind a front one.
-    if (cull_back_faces) {
-      const Eigen::Vector3f view = perspective ? Eigen::Vector3f(m.V.row(i0)) - eye : forward;
-      if (Eigen::Vector3f(m.FN.row(f)).dot(view) >= 0.0f) continue;
-    }
-    const Eigen::Vector2f& a = pv.pixel[static_cast<std::size_t>(i0)];
-    const Eigen::Vector2f& b = pv.pixel[static_cast<std::size_t>(i1)];
-    const Eigen::Vector2f& c = pv.pixel[static_cast<std::size_t>(i2)];
-    const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    if (area == 0.0f || !std::isfinite(area)) continue;
-    // Slope of camera z across the screen (plane through the projected corners) → offset.
-    const float dzdx =
-        ((c1.z() - c0.z()) * (c.y() - a.y()) - (c2.z() - c0.z()) * (b.y() - a.y())) / area;
-    const float dzdy =
-        ((c2.z() - c0.z()) * (b.x() - a.x()) - (c1.z() - c0.z()) * (c.x() - a.x())) / area;
-    db.face_offset[static_cast<std::size_t>(f)] =
-        std::min(options.slope_factor * std::max(std::abs(dzdx), std::abs(dzdy)), max_slope) +
-        constant;
-    const float w0 = perspective ? 1.0f / c0.z() : -c0.z();
-    const float w1 = perspective ? 1.0f / c1.z() : -c1.z();
-    const float w2 = perspective ? 1.0f / c2.z() : -c2.z();
-    scan_triangle(a, b, c, w0, w1, w2, area, f, db);
-  }
+  db.face_drawn.resize(static_cast<std::size_t>(nf));
+  project_vertices(m, camera, db.projected);
+  parallel_chunks(nf, 16384, [&](int begin, int end, int) {
+    for (int f = begin; f < end; ++f)
+      db.face_drawn[static_cast<std::size_t>(f)] = setup_face(m, camera, options, f, db) ? 1 : 0;
+  });
+  const int bands = std::clamp(cv::getNumThreads(), 1, std::max(1, db.height));
+  const int rows = (db.height + bands - 1) / std::max(1, bands);
+  parallel_chunks(db.height, std::max(1, rows),
+                  [&](int y0, int y1, int) { scan_band(m, y0, y1 - 1, db); });
 }
 
 }  // namespace suiboku

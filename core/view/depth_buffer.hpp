@@ -25,12 +25,20 @@ struct DepthOptions {
   float constant_offset = 0.002f;  // in bounding radii
 };
 
+// Camera-space positions and pixel positions of every vertex (shared by raster passes).
+struct ProjectedVertices {
+  std::vector<Eigen::Vector3f> camera;  // camera space
+  std::vector<Eigen::Vector2f> pixel;   // image position
+};
 struct DepthBuffer {
   int width = 0, height = 0;
   bool perspective = true;
   std::vector<float> nearness;
   std::vector<int> face;
   std::vector<float> face_offset;
+  // Scratch kept for the next view: the projected vertices and which faces were rasterized.
+  ProjectedVertices projected;
+  std::vector<char> face_drawn;
 
   int index(int x, int y) const { return y * width + x; }
   // Camera z of the surface at pixel index i (+inf where there is none).
@@ -43,15 +51,13 @@ struct DepthBuffer {
 DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera,
                             const DepthOptions& options = {});
 // The same into an existing buffer, reusing its memory (for repeated views: fresh multi-megabyte
-// buffers cost more in page faults than the rasterization itself).
+// buffers cost more in page faults than the rasterization itself). Runs over the cores with the
+// serial pass's result, whatever the number of threads.
 void rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options,
                      DepthBuffer& out);
 
-// Camera-space positions and pixel positions of every vertex (shared by raster passes).
-struct ProjectedVertices {
-  std::vector<Eigen::Vector3f> camera;  // camera space
-  std::vector<Eigen::Vector2f> pixel;   // image position
-};
 ProjectedVertices project_vertices(const Mesh& mesh, const Camera& camera);
+// The same into existing vectors (over the cores).
+void project_vertices(const Mesh& mesh, const Camera& camera, ProjectedVertices& out);
 
 }  // namespace suiboku

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <opencv2/core/utility.hpp>
+
 #include "core/lines/line_filters.hpp"
 #include "core/lines/visibility.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -215,4 +217,33 @@ TEST(Lines, BunnyLinesAreStableFromRunToRun) {
   EXPECT_GT(count[static_cast<int>(LineType::Contour)], 0);
   EXPECT_GT(count[static_cast<int>(LineType::Suggestive)], 0);
   EXPECT_GT(count[static_cast<int>(LineType::ApparentRidge)], 0);
+}
+
+// The per-vertex and per-face passes run over the cores: one thread and several give the very
+// same polylines, with a fresh workspace and with a warm one.
+TEST(Lines, BunnyLinesAreTheSameOnOneThreadAndOnMany) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  const Curvature c = compute_curvature(m);
+  const Camera cam = square_camera(m, {.azimuth_deg = 30.0, .elevation_deg = 10.0}, 1024);
+  const int saved = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const LineSet serial = extract_lines(m, c, cam, {});
+  LineWorkspace ws;
+  std::vector<LineSet> parallel;
+  for (int threads : {4, 3, 2}) {
+    cv::setNumThreads(threads);
+    parallel.push_back(extract_lines(m, c, cam, {}, ws));
+  }
+  cv::setNumThreads(saved);
+  ASSERT_GT(serial.polylines.size(), 100u);
+  for (const LineSet& p : parallel) {
+    ASSERT_EQ(p.polylines.size(), serial.polylines.size());
+    for (std::size_t i = 0; i < serial.polylines.size(); ++i) {
+      EXPECT_EQ(p.polylines[i].type, serial.polylines[i].type);
+      EXPECT_EQ(p.polylines[i].closed, serial.polylines[i].closed);
+      EXPECT_EQ(p.polylines[i].points, serial.polylines[i].points);
+      EXPECT_EQ(p.polylines[i].image, serial.polylines[i].image);
+      EXPECT_EQ(p.polylines[i].strength, serial.polylines[i].strength);
+    }
+  }
 }

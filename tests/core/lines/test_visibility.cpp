@@ -2,6 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include <opencv2/core/utility.hpp>
+
+#include "core/mesh/curvature.hpp"
+#include "core/mesh/mesh_io.hpp"
+
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;
@@ -86,4 +93,35 @@ TEST(Visibility, BackFaceCullingOnClosedMeshesChangesNothing) {
   // a silhouette edge exactly (fill-rule ties) may differ.
   EXPECT_GT(covered, 10000);
   EXPECT_LE(differ, covered / 1000);
+}
+
+// Polylines are cut in chunks over the cores and joined in order: one thread and several give
+// the very same visible and hidden pieces.
+TEST(Visibility, BunnyPiecesAreTheSameOnOneThreadAndOnMany) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  OrbitView view;
+  view.azimuth_deg = 30.0;
+  view.elevation_deg = 10.0;
+  const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
+  const LineSet lines = extract_lines(m, compute_curvature(m), cam, {});
+  const int saved = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const DepthBuffer depth = rasterize_depth(m, cam);
+  const LineSet serial = remove_hidden_lines(lines, cam, depth);
+  cv::setNumThreads(3);
+  const LineSet parallel = remove_hidden_lines(lines, cam, depth);
+  cv::setNumThreads(saved);
+  ASSERT_GT(serial.polylines.size(), lines.polylines.size() / 2);
+  ASSERT_EQ(parallel.polylines.size(), serial.polylines.size());
+  int hidden = 0;
+  for (std::size_t i = 0; i < serial.polylines.size(); ++i) {
+    const Polyline &a = serial.polylines[i], &b = parallel.polylines[i];
+    EXPECT_EQ(a.type, b.type);
+    EXPECT_EQ(a.visible, b.visible);
+    EXPECT_EQ(a.points, b.points);
+    EXPECT_EQ(a.image, b.image);
+    EXPECT_EQ(a.strength, b.strength);
+    hidden += a.visible ? 0 : 1;
+  }
+  EXPECT_GT(hidden, 0);  // the comparison covers cut lines, not only whole ones
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/mesh/curvature.hpp"
@@ -40,16 +41,46 @@ TEST(Subdivision, VerticesStayNearTheSphere) {
   }
 }
 
-// The point of Loop over midpoint splitting: the new vertices are not on the old flat facets, so
-// the curvature of a subdivided sphere stays 1/r everywhere (midpoint splitting would put most
-// vertices on planes, with curvature near 0 there and spikes at the old edges).
-TEST(Subdivision, CurvatureStaysSmoothOnASphere) {
-  const Mesh s = subdivide_loop(test::make_icosphere(2, 1.0f), 2);
-  const Curvature c = compute_curvature(s);
-  for (int i = 0; i < s.num_vertices(); ++i) {
-    EXPECT_NEAR(c.k1[i], 1.0f, 0.05f) << i;
-    EXPECT_NEAR(c.k2[i], 1.0f, 0.05f) << i;
+namespace {
+
+// The same 1-to-4 split without Loop's masks: every new vertex on an old flat facet.
+Mesh subdivide_midpoints(const Mesh& m) {
+  const int n = m.num_vertices();
+  RowMatrixX3f V(n + m.num_edges(), 3);
+  V.topRows(n) = m.V;
+  for (int e = 0; e < m.num_edges(); ++e)
+    V.row(n + e) = 0.5f * (m.V.row(m.E(e, 0)) + m.V.row(m.E(e, 1)));
+  RowMatrixX3i F(4 * m.num_faces(), 3);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
+    const int ab = n + m.FE(f, 0), bc = n + m.FE(f, 1), ca = n + m.FE(f, 2);
+    F.row(4 * f) << a, ab, ca;
+    F.row(4 * f + 1) << b, bc, ab;
+    F.row(4 * f + 2) << c, ca, bc;
+    F.row(4 * f + 3) << ab, bc, ca;
   }
+  return build_mesh(V, F, "midpoints");
+}
+
+// The largest relative departure of the principal curvatures from 1/r over the vertices.
+float worst_curvature_error(const Mesh& m, float r) {
+  const Curvature c = compute_curvature(m);
+  float worst = 0.0f;
+  for (int i = 0; i < m.num_vertices(); ++i)
+    worst = std::max({worst, std::abs(c.k1[i] * r - 1.0f), std::abs(c.k2[i] * r - 1.0f)});
+  return worst;
+}
+
+}  // namespace
+
+// The point of Loop over midpoint splitting: the new vertices are not on the old flat facets, so
+// the curvature of a subdivided sphere stays near 1/r everywhere (Loop's limit surface is not
+// quite a sphere: about 10 % off near the icosahedron's valence-5 vertices), while midpoint
+// splitting puts most vertices on planes, curvature near 0 there and spikes at the old edges.
+TEST(Subdivision, CurvatureStaysSmoothOnASphere) {
+  const Mesh sphere = test::make_icosphere(2, 1.0f);
+  EXPECT_LT(worst_curvature_error(subdivide_loop(sphere, 2), 1.0f), 0.15f);
+  EXPECT_GT(worst_curvature_error(subdivide_midpoints(subdivide_midpoints(sphere)), 1.0f), 0.5f);
 }
 
 // An open cylinder's rims stay its boundary, each rim in its plane and near its circle.

@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+
+#include <opencv2/core/utility.hpp>
+
+#include "core/mesh/mesh_io.hpp"
 
 #include "tests/support/shapes.hpp"
 
@@ -54,4 +60,30 @@ TEST(DepthBuffer, ProjectedVerticesAreTheCamerasProjection) {
     EXPECT_LT((pv.camera[static_cast<std::size_t>(i)].cast<double>() - cam.to_camera(w)).norm(),
               1e-4);
   }
+}
+
+// Faces are set up in chunks and the image scanned in bands of rows over the cores: the buffer
+// is bit for bit the one-thread buffer, for any number of bands, perspective and orthographic.
+TEST(DepthBuffer, BunnyBufferIsTheSameOnOneThreadAndOnMany) {
+  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  const int saved = cv::getNumThreads();
+  for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+    OrbitView view;
+    view.projection = p;
+    view.azimuth_deg = 30.0;
+    const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1000);
+    cv::setNumThreads(1);
+    const DepthBuffer serial = rasterize_depth(m, cam);
+    DepthBuffer reused;
+    for (int threads : {2, 3, 7}) {
+      cv::setNumThreads(threads);
+      rasterize_depth(m, cam, {}, reused);
+      EXPECT_EQ(reused.face, serial.face) << threads;
+      EXPECT_EQ(reused.nearness, serial.nearness) << threads;
+      EXPECT_EQ(reused.face_offset, serial.face_offset) << threads;
+    }
+    EXPECT_GT(std::count_if(serial.face.begin(), serial.face.end(), [](int f) { return f >= 0; }),
+              100000);
+  }
+  cv::setNumThreads(saved);
 }
