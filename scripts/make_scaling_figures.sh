@@ -37,7 +37,8 @@ SUIBOKU_SCALING_SIZES="$sizes" "$bench" --benchmark_repetitions="$reps" \
   --benchmark_report_aggregates_only=true --benchmark_format=json \
   --benchmark_out="$tmp/bench.json" --benchmark_out_format=json >/dev/null
 
-python3 - "$tmp/bench.json" "$tmp/memory.txt" "$root/docs/images/scaling.png" <<'PY'
+# Debian's python3 (bootstrap.sh installs python3-matplotlib there), not a pyenv one on PATH.
+/usr/bin/python3 - "$tmp/bench.json" "$tmp/memory.txt" "$root/docs/images/scaling.png" <<'PY'
 import json, sys
 import matplotlib
 matplotlib.use("Agg")

@@ -15,13 +15,15 @@ inline int chunk_count(int n, int grain) {
   return n <= 0 ? 0 : (n + grain - 1) / grain;
 }
 
-// Calls fn(begin, end, chunk) for every chunk of [0, n), in parallel; returns when all are done.
-// fn must only write what its own chunk owns.
+// Calls fn(begin, end, chunk) for every chunk of [0, n), in parallel when n ≥ parallel_from (on
+// this 2-core machine kind, handing small loops to a second thread that other processes keep
+// busy costs more than it saves: the bunny's loops stay serial), in chunk order otherwise;
+// returns when all are done. fn must only write what its own chunk owns.
 template <typename Fn>
-void parallel_chunks(int n, int grain, const Fn& fn) {
+void parallel_chunks(int n, int grain, const Fn& fn, int parallel_from = 0) {
   const int chunks = chunk_count(n, grain);
   const auto run = [&](int c) { fn(c * grain, std::min(n, (c + 1) * grain), c); };
-  if (chunks == 1 || cv::getNumThreads() <= 1) {
+  if (chunks == 1 || n < parallel_from || cv::getNumThreads() <= 1) {
     for (int c = 0; c < chunks; ++c) run(c);
     return;
   }

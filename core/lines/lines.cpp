@@ -354,10 +354,13 @@ void surface_line_segments(const Mesh& m, const ViewFields& vf,
   }
 }
 
-// Chunk sizes of the parallel loops: big enough that a chunk costs far more than handing it to a
-// thread, small enough to balance two cores on the bunny.
+// Chunk sizes of the parallel loops (big enough that a chunk costs far more than handing it to a
+// thread), and the sizes from which they run in parallel: 2 to 3 times the bunny's, which is
+// faster serial (docs/benchmarks.md, "Scaling to 2×10⁶ faces").
 constexpr int kVertexGrain = 8192;
 constexpr int kFaceGrain = 16384;
+constexpr int kParallelVertices = 100'000;
+constexpr int kParallelFaces = 200'000;
 
 // The OC, SC and AR segments of all smooth faces, face chunks over the cores, joined in chunk
 // order: the same segments in the same order as one serial pass.
@@ -367,11 +370,14 @@ void surface_lines_parallel(const Mesh& m, const ViewFields& vf,
   const int chunks = chunk_count(m.num_faces(), kFaceGrain);
   if (ws.chunk_segments.size() < static_cast<std::size_t>(chunks))
     ws.chunk_segments.resize(static_cast<std::size_t>(chunks));
-  parallel_chunks(m.num_faces(), kFaceGrain, [&](int begin, int end, int chunk) {
-    auto& out = ws.chunk_segments[static_cast<std::size_t>(chunk)];
-    for (auto& v : out) v.clear();
-    surface_line_segments(m, vf, near_crease, options, fs2, begin, end, out[0], out[1], out[2]);
-  });
+  parallel_chunks(
+      m.num_faces(), kFaceGrain,
+      [&](int begin, int end, int chunk) {
+        auto& out = ws.chunk_segments[static_cast<std::size_t>(chunk)];
+        for (auto& v : out) v.clear();
+        surface_line_segments(m, vf, near_crease, options, fs2, begin, end, out[0], out[1], out[2]);
+      },
+      kParallelFaces);
   for (int t = 0; t < 3; ++t) {
     std::vector<LineSegment>& joined = ws.segments[static_cast<std::size_t>(t)];
     joined.clear();
@@ -405,20 +411,25 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
     vf.dt1q1.assign(static_cast<std::size_t>(nv), 0.0f);
   }
   // Per vertex, so over the cores; each pass needs the whole of the one before.
-  parallel_chunks(nv, kVertexGrain, [&](int begin, int end, int) {
-    for (int i = begin; i < end; ++i) {
-      const Vec3 view = perspective ? Vec3(eye - Vec3(m.V.row(i))).normalized() : axis;
-      vertex_view_fields(m, c, i, view, sc_thresh, want_sc, want_ar, vf);
-    }
-  });
+  parallel_chunks(
+      nv, kVertexGrain,
+      [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) {
+          const Vec3 view = perspective ? Vec3(eye - Vec3(m.V.row(i))).normalized() : axis;
+          vertex_view_fields(m, c, i, view, sc_thresh, want_sc, want_ar, vf);
+        }
+      },
+      kParallelVertices);
   if (want_ar) {
     vf.needed.resize(static_cast<std::size_t>(nv));
     const float ar_thresh = options.ar_threshold / fs2;
-    parallel_chunks(nv, kVertexGrain, [&](int begin, int end, int) {
-      mark_ar_vertices(m, ar_thresh, begin, end, vf);
-    });
-    parallel_chunks(nv, kVertexGrain,
-                    [&](int begin, int end, int) { compute_dt1q1(m, begin, end, vf); });
+    parallel_chunks(
+        nv, kVertexGrain,
+        [&](int begin, int end, int) { mark_ar_vertices(m, ar_thresh, begin, end, vf); },
+        kParallelVertices);
+    parallel_chunks(
+        nv, kVertexGrain, [&](int begin, int end, int) { compute_dt1q1(m, begin, end, vf); },
+        kParallelVertices);
   }
 }
 
@@ -503,14 +514,17 @@ std::vector<int> crease_edges(const Mesh& mesh, float crease_angle_deg) {
 
 void project_lines(LineSet& lines, const Camera& camera) {
   const int n = static_cast<int>(lines.polylines.size());
-  parallel_chunks(n, 256, [&](int begin, int end, int) {
-    for (int k = begin; k < end; ++k) {
-      Polyline& line = lines.polylines[static_cast<std::size_t>(k)];
-      line.image.resize(line.points.size());
-      for (std::size_t i = 0; i < line.points.size(); ++i)
-        line.image[i] = camera.project(line.points[i].cast<double>()).cast<float>();
-    }
-  });
+  parallel_chunks(
+      n, 256,
+      [&](int begin, int end, int) {
+        for (int k = begin; k < end; ++k) {
+          Polyline& line = lines.polylines[static_cast<std::size_t>(k)];
+          line.image.resize(line.points.size());
+          for (std::size_t i = 0; i < line.points.size(); ++i)
+            line.image[i] = camera.project(line.points[i].cast<double>()).cast<float>();
+        }
+      },
+      2000);  // polylines; the bunny's view has about 800
 }
 
 }  // namespace suiboku

@@ -155,14 +155,18 @@ void split_by_visibility(const Polyline& line, const Camera& camera, const Depth
 LineSet remove_hidden_lines(const LineSet& lines, const Camera& camera, const DepthBuffer& depth,
                             const VisibilityOptions& options) {
   constexpr int kGrain = 64;
+  constexpr int kParallelFrom = 2000;  // polylines; the bunny's view has about 800
   const int n = static_cast<int>(lines.polylines.size());
   std::vector<std::vector<Polyline>> parts(static_cast<std::size_t>(chunk_count(n, kGrain)));
-  parallel_chunks(n, kGrain, [&](int begin, int end, int chunk) {
-    std::vector<Sample> samples;
-    for (int i = begin; i < end; ++i)
-      split_by_visibility(lines.polylines[static_cast<std::size_t>(i)], camera, depth, options,
-                          samples, parts[static_cast<std::size_t>(chunk)]);
-  });
+  parallel_chunks(
+      n, kGrain,
+      [&](int begin, int end, int chunk) {
+        std::vector<Sample> samples;
+        for (int i = begin; i < end; ++i)
+          split_by_visibility(lines.polylines[static_cast<std::size_t>(i)], camera, depth, options,
+                              samples, parts[static_cast<std::size_t>(chunk)]);
+      },
+      kParallelFrom);
   LineSet out;
   for (auto& part : parts)
     for (Polyline& p : part) out.polylines.push_back(std::move(p));

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/base/parallel.hpp"
+
 namespace suiboku {
 namespace {
 
@@ -90,57 +92,103 @@ float feature_size(const Eigen::VectorXf& k1, const Eigen::VectorXf& k2, float r
 
 namespace {
 
-// Starting frame per vertex: an incident edge, made tangent.
-void initial_frames(const Mesh& m, Curvature& c) {
-  const int nv = m.num_vertices(), nf = m.num_faces();
-  c.e1.resize(nv, 3);
-  c.e2.resize(nv, 3);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      c.e1.row(m.F(f, k)) = m.V.row(m.F(f, (k + 1) % 3)) - m.V.row(m.F(f, k));
-  for (int v = 0; v < nv; ++v) {
-    const Vec3 n = m.N.row(v);
-    const Vec3 e1 = Vec3(c.e1.row(v)).cross(n).normalized();
-    c.e1.row(v) = e1;
-    c.e2.row(v) = n.cross(e1);
-  }
+// Every loop below runs over the cores from this many vertices (2 to 3 times the bunny's, which
+// is faster serial on the 2-core machine kind). Sums over a vertex's faces are gathered in face
+// order, as a serial scatter over the faces adds them: the result is the serial one, bit for bit.
+constexpr int kParallelFrom = 100'000;
+constexpr int kGrain = 8192;
+
+template <typename Fn>
+void for_vertices(const Mesh& m, const Fn& fn) {
+  parallel_chunks(
+      m.num_vertices(), kGrain,
+      [&](int begin, int end, int) {
+        for (int v = begin; v < end; ++v) fn(v);
+      },
+      kParallelFrom);
 }
 
-// Per face: least-squares second fundamental form from the normal differences along edges,
-// pushed to the corners' frames with Voronoi weights. Returns (ku, kuv, kv) in each vertex frame.
+template <typename Fn>
+void for_faces(const Mesh& m, const Fn& fn) {
+  parallel_chunks(
+      m.num_faces(), kGrain,
+      [&](int begin, int end, int) {
+        for (int f = begin; f < end; ++f) fn(f);
+      },
+      2 * kParallelFrom);
+}
+
+// The corner of face f that is vertex v.
+int corner_of(const Mesh& m, int f, int v) {
+  return m.F(f, 0) == v ? 0 : (m.F(f, 1) == v ? 1 : 2);
+}
+
+// Starting frame per vertex: an incident edge, made tangent (the edge to the next corner in the
+// vertex's last face).
+void initial_frames(const Mesh& m, Curvature& c) {
+  const int nv = m.num_vertices();
+  c.e1.resize(nv, 3);
+  c.e2.resize(nv, 3);
+  for_vertices(m, [&](int v) {
+    const auto last =
+        static_cast<std::size_t>(m.vertex_face_offsets[static_cast<std::size_t>(v) + 1]) - 1;
+    const Vec3 edge = Vec3(m.V.row(m.vertex_face_opposite[last][0])) - Vec3(m.V.row(v));
+    const Vec3 n = m.N.row(v);
+    const Vec3 e1 = edge.cross(n).normalized();
+    c.e1.row(v) = e1;
+    c.e2.row(v) = n.cross(e1);
+  });
+}
+
+// One face's least-squares second fundamental form, in its frame, from the normal differences
+// along its edges; false where the fit fails.
+bool face_second_form(const Mesh& m, const FaceFrame& fr, int f, Eigen::Vector3f& sff) {
+  Eigen::Matrix3f w = Eigen::Matrix3f::Zero();
+  Eigen::Vector3f rhs = Eigen::Vector3f::Zero();
+  for (int j = 0; j < 3; ++j) {
+    const float u = fr.e[j].dot(fr.t), v = fr.e[j].dot(fr.b);
+    w(0, 0) += u * u;
+    w(0, 1) += u * v;
+    w(2, 2) += v * v;
+    const Vec3 dn = Vec3(m.N.row(m.F(f, (j + 2) % 3))) - Vec3(m.N.row(m.F(f, (j + 1) % 3)));
+    const float dnu = dn.dot(fr.t), dnv = dn.dot(fr.b);
+    rhs[0] += dnu * u;
+    rhs[1] += dnu * v + dnv * u;
+    rhs[2] += dnv * v;
+  }
+  w(1, 1) = w(0, 0) + w(2, 2);
+  w(1, 2) = w(0, 1);
+  w(1, 0) = w(0, 1);
+  w(2, 1) = w(1, 2);
+  const Eigen::LLT<Eigen::Matrix3f> llt(w);
+  if (llt.info() != Eigen::Success) return false;
+  sff = llt.solve(rhs);
+  return sff.allFinite();
+}
+
+// The faces' forms pushed to the corners' frames with Voronoi weights. Returns (ku, kuv, kv) in
+// each vertex frame.
 RowMatrixX3f vertex_second_forms(const Mesh& m, const Curvature& c,
                                  const std::vector<FaceFrame>& frames) {
+  std::vector<Eigen::Vector3f> sff(static_cast<std::size_t>(m.num_faces()));
+  std::vector<char> ok(sff.size());
+  for_faces(m, [&](int f) {
+    const auto sf = static_cast<std::size_t>(f);
+    ok[sf] = face_second_form(m, frames[sf], f, sff[sf]) ? 1 : 0;
+  });
   RowMatrixX3f form2 = RowMatrixX3f::Zero(m.num_vertices(), 3);
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const FaceFrame& fr = frames[static_cast<std::size_t>(f)];
-    Eigen::Matrix3f w = Eigen::Matrix3f::Zero();
-    Eigen::Vector3f rhs = Eigen::Vector3f::Zero();
-    for (int j = 0; j < 3; ++j) {
-      const float u = fr.e[j].dot(fr.t), v = fr.e[j].dot(fr.b);
-      w(0, 0) += u * u;
-      w(0, 1) += u * v;
-      w(2, 2) += v * v;
-      const Vec3 dn = Vec3(m.N.row(m.F(f, (j + 2) % 3))) - Vec3(m.N.row(m.F(f, (j + 1) % 3)));
-      const float dnu = dn.dot(fr.t), dnv = dn.dot(fr.b);
-      rhs[0] += dnu * u;
-      rhs[1] += dnu * v + dnv * u;
-      rhs[2] += dnv * v;
+  for_vertices(m, [&](int v) {
+    if (!(m.point_area[v] > 0.0f)) return;
+    const auto sv = static_cast<std::size_t>(v);
+    for (int o = m.vertex_face_offsets[sv]; o < m.vertex_face_offsets[sv + 1]; ++o) {
+      const int f = m.vertex_faces[static_cast<std::size_t>(o)];
+      const auto sf = static_cast<std::size_t>(f);
+      if (!ok[sf]) continue;
+      const FrameChange ch = frame_change(frames[sf].t, frames[sf].b, c.e1.row(v), c.e2.row(v));
+      form2.row(v) +=
+          (m.corner_area(f, corner_of(m, f, v)) / m.point_area[v]) * transform_form2(ch, sff[sf]);
     }
-    w(1, 1) = w(0, 0) + w(2, 2);
-    w(1, 2) = w(0, 1);
-    w(1, 0) = w(0, 1);
-    w(2, 1) = w(1, 2);
-    const Eigen::LLT<Eigen::Matrix3f> llt(w);
-    if (llt.info() != Eigen::Success) continue;
-    const Eigen::Vector3f sff = llt.solve(rhs);
-    if (!sff.allFinite()) continue;
-    for (int j = 0; j < 3; ++j) {
-      const int vj = m.F(f, j);
-      if (!(m.point_area[vj] > 0.0f)) continue;
-      const FrameChange ch = frame_change(fr.t, fr.b, c.e1.row(vj), c.e2.row(vj));
-      form2.row(vj) += (m.corner_area(f, j) / m.point_area[vj]) * transform_form2(ch, sff);
-    }
-  }
+  });
   return form2;
 }
 
@@ -148,7 +196,7 @@ RowMatrixX3f vertex_second_forms(const Mesh& m, const Curvature& c,
 void principal_directions(const Mesh& m, const RowMatrixX3f& form2, Curvature& c) {
   c.k1 = Eigen::VectorXf::Zero(m.num_vertices());
   c.k2 = Eigen::VectorXf::Zero(m.num_vertices());
-  for (int v = 0; v < m.num_vertices(); ++v) {
+  for_vertices(m, [&](int v) {
     const Vec3 n = m.N.row(v);
     Vec3 ru, rv;
     rotate_frame(c.e1.row(v), c.e2.row(v), n, ru, rv);
@@ -172,7 +220,7 @@ void principal_directions(const Mesh& m, const RowMatrixX3f& form2, Curvature& c
     c.k2[v] = k2;
     c.e1.row(v) = e1;
     c.e2.row(v) = n.cross(e1);
-  }
+  });
 }
 
 // The least-squares system for a face's curvature derivative C from the change of the second
@@ -210,26 +258,34 @@ Eigen::Vector4f face_derivative(const FaceFrame& fr, const Eigen::Vector3f (&fcu
 // Curvature derivative: per face, C from face_derivative, pushed to the vertices like the
 // curvature.
 void curvature_derivatives(const Mesh& m, const std::vector<FaceFrame>& frames, Curvature& c) {
-  c.dcurv = RowMatrixX4f::Zero(m.num_vertices(), 4);
-  for (int f = 0; f < m.num_faces(); ++f) {
-    const FaceFrame& fr = frames[static_cast<std::size_t>(f)];
+  std::vector<Eigen::Vector4f> C(static_cast<std::size_t>(m.num_faces()));
+  std::vector<char> ok(C.size());
+  for_faces(m, [&](int f) {
+    const auto sf = static_cast<std::size_t>(f);
+    const FaceFrame& fr = frames[sf];
     Eigen::Vector3f fcurv[3];
     for (int j = 0; j < 3; ++j) {
       const int vj = m.F(f, j);
       const FrameChange ch = frame_change(c.e1.row(vj), c.e2.row(vj), fr.t, fr.b);
       fcurv[j] = transform_form2(ch, Eigen::Vector3f(c.k1[vj], 0.0f, c.k2[vj]));
     }
-    bool ok = false;
-    const Eigen::Vector4f C = face_derivative(fr, fcurv, ok);
-    if (!ok) continue;
-    for (int j = 0; j < 3; ++j) {
-      const int vj = m.F(f, j);
-      if (!(m.point_area[vj] > 0.0f)) continue;
-      const FrameChange ch = frame_change(fr.t, fr.b, c.e1.row(vj), c.e2.row(vj));
-      c.dcurv.row(vj) +=
-          (m.corner_area(f, j) / m.point_area[vj]) * transform_form3(ch, C).transpose();
+    bool fit = false;
+    C[sf] = face_derivative(fr, fcurv, fit);
+    ok[sf] = fit ? 1 : 0;
+  });
+  c.dcurv = RowMatrixX4f::Zero(m.num_vertices(), 4);
+  for_vertices(m, [&](int v) {
+    if (!(m.point_area[v] > 0.0f)) return;
+    const auto sv = static_cast<std::size_t>(v);
+    for (int o = m.vertex_face_offsets[sv]; o < m.vertex_face_offsets[sv + 1]; ++o) {
+      const int f = m.vertex_faces[static_cast<std::size_t>(o)];
+      const auto sf = static_cast<std::size_t>(f);
+      if (!ok[sf]) continue;
+      const FrameChange ch = frame_change(frames[sf].t, frames[sf].b, c.e1.row(v), c.e2.row(v));
+      c.dcurv.row(v) += (m.corner_area(f, corner_of(m, f, v)) / m.point_area[v]) *
+                        transform_form3(ch, C[sf]).transpose();
     }
-  }
+  });
 }
 
 }  // namespace
@@ -238,7 +294,7 @@ Curvature compute_curvature(const Mesh& m) {
   Curvature c;
   initial_frames(m, c);
   std::vector<FaceFrame> frames(static_cast<std::size_t>(m.num_faces()));
-  for (int f = 0; f < m.num_faces(); ++f) frames[static_cast<std::size_t>(f)] = face_frame(m, f);
+  for_faces(m, [&](int f) { frames[static_cast<std::size_t>(f)] = face_frame(m, f); });
   const RowMatrixX3f form2 = vertex_second_forms(m, c, frames);
   principal_directions(m, form2, c);
   curvature_derivatives(m, frames, c);

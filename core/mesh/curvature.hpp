@@ -1,7 +1,8 @@
 // Curvature: per-vertex principal curvatures and directions and the curvature-derivative tensor,
 // estimated per face and averaged over each vertex's Voronoi area (Rusinkiewicz 2004,
 // "Estimating Curvatures and Their Derivatives on Triangle Meshes"; behaviour described in
-// docs/line-drawings.md). Computed once per mesh; view-independent.
+// docs/line-drawings.md). Computed once per mesh; view-independent. Runs over the cores on big
+// meshes (core/base/parallel.hpp) with the very result of one thread.
 //
 //   e1, e2  n×3  unit principal directions, e2 = N × e1
 //   k1, k2  n    principal curvatures, |k1| ≥ |k2| (trimesh2's convention: k1 is the larger in

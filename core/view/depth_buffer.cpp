@@ -9,6 +9,10 @@
 
 namespace suiboku {
 
+// The loops run over the cores from 2 to 3 times the bunny's size (the bunny is faster serial on
+// this 2-core machine kind: docs/benchmarks.md, "Scaling to 2×10⁶ faces").
+constexpr int kParallelFaces = 200'000;
+
 ProjectedVertices project_vertices(const Mesh& m, const Camera& camera) {
   ProjectedVertices pv;
   project_vertices(m, camera, pv);
@@ -24,14 +28,17 @@ void project_vertices(const Mesh& m, const Camera& camera, ProjectedVertices& pv
   const float f = static_cast<float>(camera.focal_px);
   const Eigen::Vector2f pp = camera.principal_px.cast<float>();
   const bool perspective = camera.projection == Projection::Perspective;
-  parallel_chunks(n, 16384, [&](int begin, int end, int) {
-    for (int i = begin; i < end; ++i) {
-      const Eigen::Vector3f c = R * Eigen::Vector3f(m.V.row(i)) + t;
-      pv.camera[static_cast<std::size_t>(i)] = c;
-      const float s = perspective ? (c.z() > 0.0f ? f / c.z() : 0.0f) : f;
-      pv.pixel[static_cast<std::size_t>(i)] = pp + s * c.head<2>();
-    }
-  });
+  parallel_chunks(
+      n, 16384,
+      [&](int begin, int end, int) {
+        for (int i = begin; i < end; ++i) {
+          const Eigen::Vector3f c = R * Eigen::Vector3f(m.V.row(i)) + t;
+          pv.camera[static_cast<std::size_t>(i)] = c;
+          const float s = perspective ? (c.z() > 0.0f ? f / c.z() : 0.0f) : f;
+          pv.pixel[static_cast<std::size_t>(i)] = pp + s * c.head<2>();
+        }
+      },
+      kParallelFaces / 2);  // vertices
 }
 
 DepthBuffer rasterize_depth(const Mesh& mesh, const Camera& camera, const DepthOptions& options) {
@@ -181,11 +188,16 @@ void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& op
   db.face_offset.assign(static_cast<std::size_t>(nf), 0.0f);
   db.face_drawn.resize(static_cast<std::size_t>(nf));
   project_vertices(m, camera, db.projected);
-  parallel_chunks(nf, 16384, [&](int begin, int end, int) {
-    for (int f = begin; f < end; ++f)
-      db.face_drawn[static_cast<std::size_t>(f)] = setup_face(m, camera, options, f, db) ? 1 : 0;
-  });
-  const int bands = std::clamp(cv::getNumThreads(), 1, std::max(1, db.height));
+  parallel_chunks(
+      nf, 16384,
+      [&](int begin, int end, int) {
+        for (int f = begin; f < end; ++f)
+          db.face_drawn[static_cast<std::size_t>(f)] =
+              setup_face(m, camera, options, f, db) ? 1 : 0;
+      },
+      kParallelFaces);
+  const int bands =
+      nf < kParallelFaces ? 1 : std::clamp(cv::getNumThreads(), 1, std::max(1, db.height));
   const int rows = (db.height + bands - 1) / std::max(1, bands);
   parallel_chunks(db.height, std::max(1, rows),
                   [&](int y0, int y1, int) { scan_band(m, y0, y1 - 1, db); });

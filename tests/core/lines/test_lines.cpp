@@ -9,6 +9,7 @@
 #include "core/lines/line_filters.hpp"
 #include "core/lines/visibility.hpp"
 #include "core/mesh/mesh_io.hpp"
+#include "core/mesh/subdivision.hpp"
 #include "core/view/depth_buffer.hpp"
 #include "tests/support/line_sets.hpp"
 #include "tests/support/shapes.hpp"
@@ -219,10 +220,12 @@ TEST(Lines, BunnyLinesAreStableFromRunToRun) {
   EXPECT_GT(count[static_cast<int>(LineType::ApparentRidge)], 0);
 }
 
-// The per-vertex and per-face passes run over the cores: one thread and several give the very
-// same polylines, with a fresh workspace and with a warm one.
-TEST(Lines, BunnyLinesAreTheSameOnOneThreadAndOnMany) {
-  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+// The per-vertex and per-face passes run over the cores on big meshes (the subdivided bunny,
+// 301,632 faces, is one): one thread and several give the very same polylines, with a fresh
+// workspace and with a warm one.
+TEST(Lines, BigMeshLinesAreTheSameOnOneThreadAndOnMany) {
+  const Mesh m = subdivide_loop(load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply"));
+  ASSERT_GT(m.num_faces(), 300000);
   const Curvature c = compute_curvature(m);
   const Camera cam = square_camera(m, {.azimuth_deg = 30.0, .elevation_deg = 10.0}, 1024);
   const int saved = cv::getNumThreads();

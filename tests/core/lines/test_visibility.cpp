@@ -95,15 +95,19 @@ TEST(Visibility, BackFaceCullingOnClosedMeshesChangesNothing) {
   EXPECT_LE(differ, covered / 1000);
 }
 
-// Polylines are cut in chunks over the cores and joined in order: one thread and several give
-// the very same visible and hidden pieces.
-TEST(Visibility, BunnyPiecesAreTheSameOnOneThreadAndOnMany) {
+// Polylines are cut in chunks over the cores when there are many (the bunny's lines three times
+// over): one thread and several give the very same visible and hidden pieces.
+TEST(Visibility, ManyLinesPiecesAreTheSameOnOneThreadAndOnMany) {
   const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
   OrbitView view;
   view.azimuth_deg = 30.0;
   view.elevation_deg = 10.0;
   const Camera cam = orbit_camera(view, m.center, m.radius, m.V, 1024, 1024);
-  const LineSet lines = extract_lines(m, compute_curvature(m), cam, {});
+  const LineSet once = extract_lines(m, compute_curvature(m), cam, {});
+  LineSet lines;
+  for (int k = 0; k < 3; ++k)
+    lines.polylines.insert(lines.polylines.end(), once.polylines.begin(), once.polylines.end());
+  ASSERT_GT(lines.polylines.size(), 2000u);
   const int saved = cv::getNumThreads();
   cv::setNumThreads(1);
   const DepthBuffer depth = rasterize_depth(m, cam);

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include <opencv2/core/utility.hpp>
 
 #include "core/mesh/mesh_io.hpp"
+#include "core/mesh/subdivision.hpp"
 #include "tests/support/shapes.hpp"
 
 using namespace suiboku;
@@ -72,4 +76,24 @@ TEST(Curvature, BunnyFeatureSizeMatchesTheReference) {
   EXPECT_NEAR(c.feature_size, 0.0077226f, 0.15f * 0.0077226f);
   EXPECT_TRUE(c.k1.allFinite());
   EXPECT_TRUE(c.dcurv.allFinite());
+}
+
+// On big meshes (the subdivided bunny, 301,632 faces) the per-face fits and the per-vertex sums
+// run over the cores, each vertex summing its faces in face order: the very result of one thread.
+TEST(Curvature, BigMeshCurvatureIsTheSameOnOneThreadAndOnMany) {
+  const Mesh m = subdivide_loop(load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply"));
+  ASSERT_GT(m.num_vertices(), 150000);
+  const int saved = cv::getNumThreads();
+  cv::setNumThreads(1);
+  const Curvature serial = compute_curvature(m);
+  cv::setNumThreads(3);
+  const Curvature parallel = compute_curvature(m);
+  cv::setNumThreads(saved);
+  EXPECT_EQ(parallel.k1, serial.k1);
+  EXPECT_EQ(parallel.k2, serial.k2);
+  EXPECT_EQ(parallel.e1, serial.e1);
+  EXPECT_EQ(parallel.e2, serial.e2);
+  EXPECT_EQ(parallel.dcurv, serial.dcurv);
+  EXPECT_EQ(parallel.feature_size, serial.feature_size);
+  EXPECT_GT(serial.k1.cwiseAbs().maxCoeff(), 0.0f);
 }

@@ -9,6 +9,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "core/mesh/mesh_io.hpp"
+#include "core/mesh/subdivision.hpp"
 
 #include "tests/support/shapes.hpp"
 
@@ -62,10 +63,12 @@ TEST(DepthBuffer, ProjectedVerticesAreTheCamerasProjection) {
   }
 }
 
-// Faces are set up in chunks and the image scanned in bands of rows over the cores: the buffer
-// is bit for bit the one-thread buffer, for any number of bands, perspective and orthographic.
-TEST(DepthBuffer, BunnyBufferIsTheSameOnOneThreadAndOnMany) {
-  const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+// On big meshes (the subdivided bunny, 301,632 faces) faces are set up in chunks and the image
+// scanned in bands of rows over the cores: the buffer is bit for bit the one-thread buffer, for
+// any number of bands, perspective and orthographic.
+TEST(DepthBuffer, BigMeshBufferIsTheSameOnOneThreadAndOnMany) {
+  const Mesh m = subdivide_loop(load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply"));
+  ASSERT_GT(m.num_faces(), 300000);
   const int saved = cv::getNumThreads();
   for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
     OrbitView view;
