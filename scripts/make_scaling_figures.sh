@@ -45,12 +45,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 bench = json.load(open(sys.argv[1]))
-median, faces = {}, {}
+median, cpu, faces = {}, {}, {}
 for b in bench["benchmarks"]:
     if b.get("aggregate_name") != "median":
         continue
-    stage, size = b["run_name"].split("/")
-    median[(stage, size)] = b["real_time"]  # ms
+    stage, size = b["run_name"].split("/")[:2]
+    median[(stage, size)] = b["real_time"]  # ms, wall
+    cpu[(stage, size)] = b["cpu_time"]  # ms, all threads of the process
     faces[size] = int(b["faces"])
 memory = {}
 for line in open(sys.argv[2]):
@@ -60,13 +61,16 @@ for line in open(sys.argv[2]):
 sizes = sorted(faces, key=faces.get)
 stages = [("BM_Load", "load (PLY, real loader)"), ("BM_Curvature", "curvature"),
           ("BM_Extract", "extraction / view"), ("BM_Visibility", "visibility + raster 1024²")]
+print(f"load average {bench['context'].get('load_avg')}; wall median (process CPU, all threads)")
 print("| mesh | faces | load | curvature | extraction / view | visibility 1024² "
       "| extraction + visibility | peak RSS |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|")
 for s in sizes:
     t = [median[(st, s)] for st, _ in stages]
-    print(f"| {s} | {faces[s]:,} | {t[0]:.0f} ms | {t[1]:.0f} ms | {t[2]:.1f} ms | {t[3]:.1f} ms "
-          f"| {t[2] + t[3]:.1f} ms | {memory.get(s, float('nan')):.0f} MiB |")
+    c = [cpu[(st, s)] for st, _ in stages]
+    print(f"| {s} | {faces[s]:,} | {t[0]:.0f} ({c[0]:.0f}) ms | {t[1]:.0f} ({c[1]:.0f}) ms "
+          f"| {t[2]:.1f} ({c[2]:.1f}) ms | {t[3]:.1f} ({c[3]:.1f}) ms "
+          f"| {t[2] + t[3]:.1f} ({c[2] + c[3]:.1f}) ms | {memory.get(s, float('nan')):.0f} MiB |")
 
 fig, (ax, am) = plt.subplots(1, 2, figsize=(11, 4.2))
 x = [faces[s] for s in sizes]
@@ -77,7 +81,7 @@ ax.loglog(x, [median[("BM_Extract", s)] + median[("BM_Visibility", s)] for s in 
 ax.axhline(120, color="grey", lw=0.8, ls=":")
 ax.axhline(2500, color="grey", lw=0.8, ls=":")
 ax.set_xlabel("faces")
-ax.set_ylabel("median wall time (ms)")
+ax.set_ylabel("median wall time (ms); dotted: 120 ms, 2.5 s")
 ax.set_title("time per stage (2 cores)")
 ax.legend(fontsize=8)
 ax.grid(True, which="both", alpha=0.3)

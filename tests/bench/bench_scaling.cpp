@@ -1,6 +1,7 @@
 // Scaling benchmarks (issue 20): load, curvature, extraction per view and visibility at 1024²
 // on meshes from 10⁴ to 2×10⁶ faces (tests/bench/scaling_meshes.hpp), one size at a time so
-// that only one big mesh is in memory. Names: BM_<stage>/<size>.
+// that only one big mesh is in memory. Names: BM_<stage>/<size>. Time is wall time; CPU time is
+// the whole process's (all threads), which on a busy 2-core machine is the steadier figure.
 //   suiboku_scaling_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 //   SUIBOKU_SCALING_SIZES="bunny 1M" limits the sizes.
 #include <benchmark/benchmark.h>
@@ -127,13 +128,21 @@ int main(int argc, char** argv) {
   // Size-major, so that each mesh is made once.
   for (const std::string& name : chosen_sizes()) {
     benchmark::RegisterBenchmark(("BM_Load/" + name).c_str(), BM_Load, name)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Curvature/" + name).c_str(), BM_Curvature, name)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Extract/" + name).c_str(), BM_Extract, name)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime();
     benchmark::RegisterBenchmark(("BM_Visibility/" + name).c_str(), BM_Visibility, name)
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime()
+        ->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
