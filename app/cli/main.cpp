@@ -6,6 +6,7 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
+#include "core/base/huge_page_allocator.hpp"
 
 namespace {
 
@@ -22,7 +23,7 @@ constexpr const char* kUsage =
     "  paint MESH [camera] [--mu 160] [--pick auto|outside|all|none] [--detail 0.5]\n"
     "        [--simplifier neural|none]\n"
     "        [--model PATH] [--threshold T] -o PROJECT.suiboku [--rough PNG] [--simplified PNG]\n"
-    "        [--preview PNG]\n"
+    "        [--preview PNG] [--timings]   (--timings: wall time per stage, on stderr)\n"
     "  info FILE (a .suiboku project or a mesh)\n"
     "  preview PROJECT -o PAINTING.png [--dpi N] [--svg PAINTING.svg]\n"
     "        [--physical [--calibration FILE] [--no-lead]]   (as the calibrated brush paints it)\n"
@@ -50,6 +51,7 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  suiboku::use_huge_pages_for_large_mats();
   const std::string command = argc > 1 ? argv[1] : "";
   try {
     if (command == "lines") return suiboku::cli::run_lines(argc, argv);
