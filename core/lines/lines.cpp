@@ -292,6 +292,16 @@ void mark_ar_vertices(const Mesh& m, float ar_thresh, int begin, int end, ViewFi
   }
 }
 
+void mark_ar_vertices_by_face(const Mesh& m, float ar_thresh, ViewFields& vf) {
+  std::fill(vf.needed.begin(), vf.needed.end(), 0);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const auto a = static_cast<std::size_t>(m.F(f, 0)), b = static_cast<std::size_t>(m.F(f, 1)),
+               d = static_cast<std::size_t>(m.F(f, 2));
+    if (vf.q1[a] > ar_thresh || vf.q1[b] > ar_thresh || vf.q1[d] > ar_thresh)
+      vf.needed[a] = vf.needed[b] = vf.needed[d] = 1;
+  }
+}
+
 void compute_dt1q1(const Mesh& m, int begin, int end, ViewFields& vf) {
   const std::vector<char>& needed = vf.needed;
   // Dt1q1: difference quotient towards the point straight along ±t1 on each face's opposite
@@ -367,6 +377,11 @@ constexpr int kParallelFaces = 200'000;
 void surface_lines_parallel(const Mesh& m, const ViewFields& vf,
                             const std::vector<char>& near_crease, const LineOptions& options,
                             float fs2, LineWorkspace& ws) {
+  if (m.num_faces() < kParallelFaces || cv::getNumThreads() <= 1) {  // one pass, no copies
+    surface_line_segments(m, vf, near_crease, options, fs2, 0, m.num_faces(), ws.segments[0],
+                          ws.segments[1], ws.segments[2]);
+    return;
+  }
   const int chunks = chunk_count(m.num_faces(), kFaceGrain);
   if (ws.chunk_segments.size() < static_cast<std::size_t>(chunks))
     ws.chunk_segments.resize(static_cast<std::size_t>(chunks));
@@ -423,10 +438,12 @@ void compute_view_fields(const Mesh& m, const Curvature& c, const Camera& camera
   if (want_ar) {
     vf.needed.resize(static_cast<std::size_t>(nv));
     const float ar_thresh = options.ar_threshold / fs2;
-    parallel_chunks(
-        nv, kVertexGrain,
-        [&](int begin, int end, int) { mark_ar_vertices(m, ar_thresh, begin, end, vf); },
-        kParallelVertices);
+    if (nv < kParallelVertices || cv::getNumThreads() <= 1)
+      mark_ar_vertices_by_face(m, ar_thresh, vf);  // the same marks, fewer reads
+    else
+      parallel_chunks(nv, kVertexGrain, [&](int begin, int end, int) {
+        mark_ar_vertices(m, ar_thresh, begin, end, vf);
+      });
     parallel_chunks(
         nv, kVertexGrain, [&](int begin, int end, int) { compute_dt1q1(m, begin, end, vf); },
         kParallelVertices);

@@ -94,7 +94,8 @@ namespace {
 
 // Every loop below runs over the cores from this many vertices (2 to 3 times the bunny's, which
 // is faster serial on the 2-core machine kind). Sums over a vertex's faces are gathered in face
-// order, as a serial scatter over the faces adds them: the result is the serial one, bit for bit.
+// order, as the serial scatter over the faces adds them: the result is the serial one, bit for bit
+// (tests/core/mesh/test_curvature.cpp compares the two).
 constexpr int kParallelFrom = 100'000;
 constexpr int kGrain = 8192;
 
@@ -167,7 +168,26 @@ bool face_second_form(const Mesh& m, const FaceFrame& fr, int f, Eigen::Vector3f
 }
 
 // The faces' forms pushed to the corners' frames with Voronoi weights. Returns (ku, kuv, kv) in
-// each vertex frame.
+// each vertex frame. Serial: a scatter over the faces (no per-face storage: the faster on the
+// bunny); over the cores: per-face forms, then each vertex gathers its faces in face order, the
+// same sums in the same order.
+RowMatrixX3f vertex_second_forms_serial(const Mesh& m, const Curvature& c,
+                                        const std::vector<FaceFrame>& frames) {
+  RowMatrixX3f form2 = RowMatrixX3f::Zero(m.num_vertices(), 3);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const FaceFrame& fr = frames[static_cast<std::size_t>(f)];
+    Eigen::Vector3f sff;
+    if (!face_second_form(m, fr, f, sff)) continue;
+    for (int j = 0; j < 3; ++j) {
+      const int vj = m.F(f, j);
+      if (!(m.point_area[vj] > 0.0f)) continue;
+      const FrameChange ch = frame_change(fr.t, fr.b, c.e1.row(vj), c.e2.row(vj));
+      form2.row(vj) += (m.corner_area(f, j) / m.point_area[vj]) * transform_form2(ch, sff);
+    }
+  }
+  return form2;
+}
+
 RowMatrixX3f vertex_second_forms(const Mesh& m, const Curvature& c,
                                  const std::vector<FaceFrame>& frames) {
   std::vector<Eigen::Vector3f> sff(static_cast<std::size_t>(m.num_faces()));
@@ -256,7 +276,31 @@ Eigen::Vector4f face_derivative(const FaceFrame& fr, const Eigen::Vector3f (&fcu
 }
 
 // Curvature derivative: per face, C from face_derivative, pushed to the vertices like the
-// curvature.
+// curvature (serial scatter, or parallel gather, as above).
+void curvature_derivatives_serial(const Mesh& m, const std::vector<FaceFrame>& frames,
+                                  Curvature& c) {
+  c.dcurv = RowMatrixX4f::Zero(m.num_vertices(), 4);
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const FaceFrame& fr = frames[static_cast<std::size_t>(f)];
+    Eigen::Vector3f fcurv[3];
+    for (int j = 0; j < 3; ++j) {
+      const int vj = m.F(f, j);
+      const FrameChange ch = frame_change(c.e1.row(vj), c.e2.row(vj), fr.t, fr.b);
+      fcurv[j] = transform_form2(ch, Eigen::Vector3f(c.k1[vj], 0.0f, c.k2[vj]));
+    }
+    bool ok = false;
+    const Eigen::Vector4f C = face_derivative(fr, fcurv, ok);
+    if (!ok) continue;
+    for (int j = 0; j < 3; ++j) {
+      const int vj = m.F(f, j);
+      if (!(m.point_area[vj] > 0.0f)) continue;
+      const FrameChange ch = frame_change(fr.t, fr.b, c.e1.row(vj), c.e2.row(vj));
+      c.dcurv.row(vj) +=
+          (m.corner_area(f, j) / m.point_area[vj]) * transform_form3(ch, C).transpose();
+    }
+  }
+}
+
 void curvature_derivatives(const Mesh& m, const std::vector<FaceFrame>& frames, Curvature& c) {
   std::vector<Eigen::Vector4f> C(static_cast<std::size_t>(m.num_faces()));
   std::vector<char> ok(C.size());
@@ -295,9 +339,14 @@ Curvature compute_curvature(const Mesh& m) {
   initial_frames(m, c);
   std::vector<FaceFrame> frames(static_cast<std::size_t>(m.num_faces()));
   for_faces(m, [&](int f) { frames[static_cast<std::size_t>(f)] = face_frame(m, f); });
-  const RowMatrixX3f form2 = vertex_second_forms(m, c, frames);
+  const bool parallel = m.num_vertices() >= kParallelFrom && cv::getNumThreads() > 1;
+  const RowMatrixX3f form2 =
+      parallel ? vertex_second_forms(m, c, frames) : vertex_second_forms_serial(m, c, frames);
   principal_directions(m, form2, c);
-  curvature_derivatives(m, frames, c);
+  if (parallel)
+    curvature_derivatives(m, frames, c);
+  else
+    curvature_derivatives_serial(m, frames, c);
   c.feature_size = feature_size(c.k1, c.k2, m.radius);
   return c;
 }

@@ -115,8 +115,8 @@ void scan_triangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, const Eig
 
 // Pass 1 for one face: its depth offset, and whether it is drawn (in front of the near plane,
 // not a culled back face, not degenerate).
-bool setup_face(const Mesh& m, const Camera& camera, const DepthOptions& options, int f,
-                DepthBuffer& db) {
+bool setup_face(const Mesh& m, const Eigen::Vector3f& eye, const Eigen::Vector3f& forward,
+                const DepthOptions& options, int f, DepthBuffer& db) {
   const ProjectedVertices& pv = db.projected;
   const bool perspective = db.perspective;
   const int i0 = m.F(f, 0), i1 = m.F(f, 1), i2 = m.F(f, 2);
@@ -128,9 +128,7 @@ bool setup_face(const Mesh& m, const Camera& camera, const DepthOptions& options
     return false;  // no clipping
   // On a closed, outward mesh a back face is always behind a front one.
   if (m.closed_outward) {
-    const Eigen::Vector3f view = perspective
-                                     ? Eigen::Vector3f(m.V.row(i0)) - camera.eye().cast<float>()
-                                     : Eigen::Vector3f(camera.forward().cast<float>());
+    const Eigen::Vector3f view = perspective ? Eigen::Vector3f(m.V.row(i0)) - eye : forward;
     if (Eigen::Vector3f(m.FN.row(f)).dot(view) >= 0.0f) return false;
   }
   const Eigen::Vector2f& a = pv.pixel[static_cast<std::size_t>(i0)];
@@ -150,25 +148,22 @@ bool setup_face(const Mesh& m, const Camera& camera, const DepthOptions& options
   return true;
 }
 
-// Pass 2: every drawn face, in face order, scanned into rows [y0, y1] only.
-void scan_band(const Mesh& m, int y0, int y1, DepthBuffer& db) {
+// Face f, drawn, scanned into rows [y0, y1] only.
+void scan_face(const Mesh& m, int f, int y0, int y1, DepthBuffer& db) {
   const ProjectedVertices& pv = db.projected;
+  const auto i0 = static_cast<std::size_t>(m.F(f, 0)), i1 = static_cast<std::size_t>(m.F(f, 1)),
+             i2 = static_cast<std::size_t>(m.F(f, 2));
+  const Eigen::Vector2f &a = pv.pixel[i0], &b = pv.pixel[i1], &c = pv.pixel[i2];
+  if (std::max({a.y(), b.y(), c.y()}) < static_cast<float>(y0) ||
+      std::min({a.y(), b.y(), c.y()}) > static_cast<float>(y1 + 1))
+    return;  // wholly outside the rows (scan_triangle would find no row either)
+  const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  const float z0 = pv.camera[i0].z(), z1 = pv.camera[i1].z(), z2 = pv.camera[i2].z();
   const bool perspective = db.perspective;
-  for (int f = 0; f < m.num_faces(); ++f) {
-    if (!db.face_drawn[static_cast<std::size_t>(f)]) continue;
-    const auto i0 = static_cast<std::size_t>(m.F(f, 0)), i1 = static_cast<std::size_t>(m.F(f, 1)),
-               i2 = static_cast<std::size_t>(m.F(f, 2));
-    const Eigen::Vector2f &a = pv.pixel[i0], &b = pv.pixel[i1], &c = pv.pixel[i2];
-    if (std::max({a.y(), b.y(), c.y()}) < static_cast<float>(y0) ||
-        std::min({a.y(), b.y(), c.y()}) > static_cast<float>(y1 + 1))
-      continue;  // wholly outside the band (scan_triangle would find no row either)
-    const float area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    const float z0 = pv.camera[i0].z(), z1 = pv.camera[i1].z(), z2 = pv.camera[i2].z();
-    const float w0 = perspective ? 1.0f / z0 : -z0;
-    const float w1 = perspective ? 1.0f / z1 : -z1;
-    const float w2 = perspective ? 1.0f / z2 : -z2;
-    scan_triangle(a, b, c, w0, w1, w2, area, f, y0, y1, db);
-  }
+  const float w0 = perspective ? 1.0f / z0 : -z0;
+  const float w1 = perspective ? 1.0f / z1 : -z1;
+  const float w2 = perspective ? 1.0f / z2 : -z2;
+  scan_triangle(a, b, c, w0, w1, w2, area, f, y0, y1, db);
 }
 
 }  // namespace
@@ -186,21 +181,26 @@ void rasterize_depth(const Mesh& m, const Camera& camera, const DepthOptions& op
   db.face.assign(npix, -1);
   const int nf = m.num_faces();
   db.face_offset.assign(static_cast<std::size_t>(nf), 0.0f);
-  db.face_drawn.resize(static_cast<std::size_t>(nf));
   project_vertices(m, camera, db.projected);
-  parallel_chunks(
-      nf, 16384,
-      [&](int begin, int end, int) {
-        for (int f = begin; f < end; ++f)
-          db.face_drawn[static_cast<std::size_t>(f)] =
-              setup_face(m, camera, options, f, db) ? 1 : 0;
-      },
-      kParallelFaces);
-  const int bands =
-      nf < kParallelFaces ? 1 : std::clamp(cv::getNumThreads(), 1, std::max(1, db.height));
+  const Eigen::Vector3f eye = camera.eye().cast<float>(), forward = camera.forward().cast<float>();
+  if (nf < kParallelFaces || cv::getNumThreads() <= 1) {  // one pass over the faces
+    for (int f = 0; f < nf; ++f)
+      if (setup_face(m, eye, forward, options, f, db)) scan_face(m, f, 0, db.height - 1, db);
+    return;
+  }
+  db.face_drawn.resize(static_cast<std::size_t>(nf));
+  parallel_chunks(nf, 16384, [&](int begin, int end, int) {
+    for (int f = begin; f < end; ++f)
+      db.face_drawn[static_cast<std::size_t>(f)] =
+          setup_face(m, eye, forward, options, f, db) ? 1 : 0;
+  });
+  // Bands of rows, each scanning every drawn face in face order.
+  const int bands = std::clamp(cv::getNumThreads(), 1, std::max(1, db.height));
   const int rows = (db.height + bands - 1) / std::max(1, bands);
-  parallel_chunks(db.height, std::max(1, rows),
-                  [&](int y0, int y1, int) { scan_band(m, y0, y1 - 1, db); });
+  parallel_chunks(db.height, std::max(1, rows), [&](int y0, int y1, int) {
+    for (int f = 0; f < nf; ++f)
+      if (db.face_drawn[static_cast<std::size_t>(f)]) scan_face(m, f, y0, y1 - 1, db);
+  });
 }
 
 }  // namespace suiboku
