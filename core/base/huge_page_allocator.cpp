@@ -81,7 +81,7 @@ class HugePageMatAllocator final : public cv::MatAllocator {
 }  // namespace
 
 void use_huge_pages_for_large_mats(bool on) {
-  static HugePageMatAllocator allocator;                    // lives as long as any Mat it made
+  static HugePageMatAllocator allocator;  // lives as long as any Mat it made
   cv::Mat::setDefaultAllocator(on ? &allocator : cv::Mat::getStdAllocator());
 }
 
