@@ -9,7 +9,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev libpng-dev libturbojpeg0-dev
   libnlopt-dev libnlopt-cxx-dev libserialport-dev
   qt6-base-dev libqt6svg6-dev libqt6opengl6-dev qt6-tools-dev qt6-l10n-tools xvfb xauth
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev  # CGAL: the scaling benchmarks only
   python3 python3-numpy python3-opencv python3-torch python3-onnx python3-matplotlib libcgal-demo
 )
 
