@@ -124,6 +124,24 @@ int corner_of(const Mesh& m, int f, int v) {
   return m.F(f, 0) == v ? 0 : (m.F(f, 1) == v ? 1 : 2);
 }
 
+// out.row(v) += Σ over v's fitted faces f, in face order, of (corner area / point area) ·
+// term(the change from f's frame to v's, f): the per-face fits gathered at the vertices.
+template <typename Rows, typename Term>
+void gather_at_vertices(const Mesh& m, const Curvature& c, const std::vector<FaceFrame>& frames,
+                        const std::vector<char>& fitted, Rows& out, const Term& term) {
+  for_vertices(m, [&](int v) {
+    if (!(m.point_area[v] > 0.0f)) return;
+    const auto sv = static_cast<std::size_t>(v);
+    for (int o = m.vertex_face_offsets[sv]; o < m.vertex_face_offsets[sv + 1]; ++o) {
+      const int f = m.vertex_faces[static_cast<std::size_t>(o)];
+      const auto sf = static_cast<std::size_t>(f);
+      if (!fitted[sf]) continue;
+      const FrameChange ch = frame_change(frames[sf].t, frames[sf].b, c.e1.row(v), c.e2.row(v));
+      out.row(v) += (m.corner_area(f, corner_of(m, f, v)) / m.point_area[v]) * term(ch, sf);
+    }
+  });
+}
+
 // Starting frame per vertex: an incident edge, made tangent (the edge to the next corner in the
 // vertex's last face).
 void initial_frames(const Mesh& m, Curvature& c) {
@@ -197,17 +215,8 @@ RowMatrixX3f vertex_second_forms(const Mesh& m, const Curvature& c,
     ok[sf] = face_second_form(m, frames[sf], f, sff[sf]) ? 1 : 0;
   });
   RowMatrixX3f form2 = RowMatrixX3f::Zero(m.num_vertices(), 3);
-  for_vertices(m, [&](int v) {
-    if (!(m.point_area[v] > 0.0f)) return;
-    const auto sv = static_cast<std::size_t>(v);
-    for (int o = m.vertex_face_offsets[sv]; o < m.vertex_face_offsets[sv + 1]; ++o) {
-      const int f = m.vertex_faces[static_cast<std::size_t>(o)];
-      const auto sf = static_cast<std::size_t>(f);
-      if (!ok[sf]) continue;
-      const FrameChange ch = frame_change(frames[sf].t, frames[sf].b, c.e1.row(v), c.e2.row(v));
-      form2.row(v) +=
-          (m.corner_area(f, corner_of(m, f, v)) / m.point_area[v]) * transform_form2(ch, sff[sf]);
-    }
+  gather_at_vertices(m, c, frames, ok, form2, [&](const FrameChange& ch, std::size_t sf) {
+    return transform_form2(ch, sff[sf]).transpose().eval();
   });
   return form2;
 }
@@ -318,17 +327,8 @@ void curvature_derivatives(const Mesh& m, const std::vector<FaceFrame>& frames, 
     ok[sf] = fit ? 1 : 0;
   });
   c.dcurv = RowMatrixX4f::Zero(m.num_vertices(), 4);
-  for_vertices(m, [&](int v) {
-    if (!(m.point_area[v] > 0.0f)) return;
-    const auto sv = static_cast<std::size_t>(v);
-    for (int o = m.vertex_face_offsets[sv]; o < m.vertex_face_offsets[sv + 1]; ++o) {
-      const int f = m.vertex_faces[static_cast<std::size_t>(o)];
-      const auto sf = static_cast<std::size_t>(f);
-      if (!ok[sf]) continue;
-      const FrameChange ch = frame_change(frames[sf].t, frames[sf].b, c.e1.row(v), c.e2.row(v));
-      c.dcurv.row(v) += (m.corner_area(f, corner_of(m, f, v)) / m.point_area[v]) *
-                        transform_form3(ch, C[sf]).transpose();
-    }
+  gather_at_vertices(m, c, frames, ok, c.dcurv, [&](const FrameChange& ch, std::size_t sf) {
+    return transform_form3(ch, C[sf]).transpose().eval();
   });
 }
 

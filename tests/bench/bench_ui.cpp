@@ -24,6 +24,7 @@
 #include <QTimer>
 
 #include "core/base/huge_page_allocator.hpp"
+#include "tests/ui/ui_block_meter.hpp"
 #include "ui/main_window.hpp"
 
 using namespace suiboku::ui;
@@ -50,21 +51,11 @@ MainWindow& bunny_window() {
 // The longest gap between ticks of a 1 ms timer while `busy()` holds.
 template <typename Busy>
 double max_block_ms(Busy busy) {
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = clock.nsecsElapsed(), worst = 0;
-  QTimer tick;
-  tick.setInterval(1);
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    const qint64 now = clock.nsecsElapsed();
-    worst = std::max(worst, now - last);
-    last = now;
-  });
-  tick.start();
+  const suiboku::test::UiBlockMeter meter;
   // Blocks until the next event (a tick at the latest): processEvents with a time limit would spin
   // and take a core from the workers it waits for.
   while (busy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
-  return static_cast<double>(worst) / 1e6;
+  return meter.worst_ms();
 }
 
 void send_mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {

@@ -12,6 +12,7 @@
 #include <QUndoStack>
 
 #include "core/lines/visibility.hpp"
+#include "tests/ui/ui_block_meter.hpp"
 #include "tests/ui/window_fixture.hpp"
 
 using namespace suiboku;
@@ -23,19 +24,9 @@ namespace {
 // The longest gap between ticks of a 1 ms timer while `work()` runs its events.
 template <class Work>
 double max_block_ms(Work&& work) {
-  QElapsedTimer clock;
-  clock.start();
-  qint64 last = clock.nsecsElapsed(), worst = 0;
-  QTimer tick;
-  tick.setInterval(1);
-  QObject::connect(&tick, &QTimer::timeout, [&] {
-    const qint64 now = clock.nsecsElapsed();
-    worst = std::max(worst, now - last);
-    last = now;
-  });
-  tick.start();
+  const test::UiBlockMeter meter;
   work();
-  return static_cast<double>(worst) / 1e6;
+  return meter.worst_ms();
 }
 
 void send_mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
