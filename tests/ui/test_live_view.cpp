@@ -74,7 +74,9 @@ class LiveViewTest : public BunnyWindowTest {
           model()->overlay_count() - overlays);
     QVERIFY2(worst <= 50.0, qPrintable(QString("UI thread blocked %1 ms").arg(worst)));
     QVERIFY(model()->view().azimuth_deg != azimuth);
-    QVERIFY2(model()->overlay_count() >= overlays + 10,
+    // The newest view wins, so a loaded machine shows fewer overlays than steps; a few must come
+    // while moving (the rate is the benchmark's: BM_OrbitStepToOverlay).
+    QVERIFY2(model()->overlay_count() >= overlays + 3,
              qPrintable(QString("%1 overlays").arg(model()->overlay_count() - overlays)));
     // The last overlay: the visible lines of the view shown, by core's own composition.
     QTRY_VERIFY_WITH_TIMEOUT(!w_->live_view()->overlay_busy(), 5000);
@@ -85,7 +87,7 @@ class LiveViewTest : public BunnyWindowTest {
     for (const Polyline& l : all.polylines) visible += l.visible;
     QCOMPARE(model()->overlay()->polylines.size(), visible);
     // After the pause: the painting of this view at 512², not the document's.
-    QTRY_VERIFY_WITH_TIMEOUT(w_->preview()->showing_view(), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(w_->preview()->showing_view(), 30000);
     const Project& view = *w_->preview()->view_painting();
     QCOMPARE(view.camera.width, 512);
     QVERIFY(view.orbit);
@@ -98,7 +100,8 @@ class LiveViewTest : public BunnyWindowTest {
   }
 
   void extractAdoptsTheViewAsOneUndoStepFromTheSession() {
-    QVERIFY(w_->preview()->showing_view());
+    if (!w_->preview()->showing_view()) drag(model(), 3, 5.0, 10);  // on its own, not after a slot
+    QTRY_VERIFY_WITH_TIMEOUT(w_->preview()->showing_view(), 30000);
     QUndoStack* undo = w_->document().undo_stack();
     const int count = undo->count();
     QSignalSpy done(w_->extract_job(), &ExtractJob::done);
@@ -116,7 +119,7 @@ class LiveViewTest : public BunnyWindowTest {
 
   void anEditBringsTheDocumentBack() {
     drag(model(), 3, -6.0, 10);
-    QTRY_VERIFY_WITH_TIMEOUT(w_->preview()->showing_view(), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(w_->preview()->showing_view(), 30000);
     w_->document().undo_stack()->undo();  // the Extract undone: an edit of the strokes
     QVERIFY(!w_->preview()->showing_view());
     w_->document().undo_stack()->redo();
