@@ -21,12 +21,13 @@ using namespace suiboku::ui::testing;
 
 namespace {
 
-// The longest gap between ticks of a 1 ms timer while `work()` runs its events.
+// The UI thread's longest block while `work()` runs its events: {wall-clock gap, its own CPU
+// time} (tests/ui/ui_block_meter.hpp).
 template <class Work>
-double max_block_ms(Work&& work) {
+std::pair<double, double> max_block_ms(Work&& work) {
   const test::UiBlockMeter meter;
   work();
-  return meter.worst_ms();
+  return {meter.worst_ms(), meter.worst_cpu_ms()};
 }
 
 void send_mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
@@ -69,9 +70,13 @@ class LiveViewTest : public BunnyWindowTest {
     const int overlays = model()->overlay_count();
     QVERIFY(!w_->preview()->showing_view());
     // 20 steps 30 ms apart: faster than the pause, so no painting is asked for while moving.
-    const double worst = max_block_ms([&] { drag(model(), 20, 4.0, 30); });
-    qInfo("orbit: UI thread's longest block %.1f ms, %d overlays for 20 steps", worst,
-          model()->overlay_count() - overlays);
+    const auto [wall, worst] = max_block_ms([&] { drag(model(), 20, 4.0, 30); });
+    qInfo(
+        "orbit: UI thread's longest block %.1f ms of its own work (%.1f ms wall), %d overlays "
+        "for 20 steps",
+        worst, wall, model()->overlay_count() - overlays);
+    // Its own work: other processes taking its core on a loaded machine are not a block of the
+    // application's (the wall-clock figure on a quiet machine is BM_UiBlockDuringOrbit's).
     QVERIFY2(worst <= 50.0, qPrintable(QString("UI thread blocked %1 ms").arg(worst)));
     QVERIFY(model()->view().azimuth_deg != azimuth);
     // The newest view wins, so a loaded machine shows fewer overlays than steps; a few must come
