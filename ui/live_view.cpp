@@ -39,6 +39,7 @@ LiveView::LiveView(QObject* parent) : QObject(parent) {
     emit session_ready();
   });
   connect(&overlay_, &QFutureWatcherBase::finished, this, [this] {
+    overlay_in_flight_ = false;
     const auto f = overlay_.future();
     if (f.resultCount() > 0) emit overlay_ready(f.result(), overlay_camera_);
     if (pending_overlay_) start_overlay();
@@ -107,12 +108,13 @@ void LiveView::start_session() {
 void LiveView::request_overlay(const Camera& camera, const LineOptions& options) {
   if (!session_) return;
   pending_overlay_ = OverlayRequest{camera, options};
-  if (!overlay_.isRunning()) start_overlay();
+  if (!overlay_in_flight_) start_overlay();
 }
 
 void LiveView::start_overlay() {
   const OverlayRequest r = *std::exchange(pending_overlay_, std::nullopt);
   overlay_camera_ = r.camera;
+  overlay_in_flight_ = true;
   overlay_.setFuture(QtConcurrent::run(&overlay_pool_, [session = session_, r] {
     return std::make_shared<const LineSet>(session->visible_lines(r.camera, r.options));
   }));

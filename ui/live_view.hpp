@@ -45,7 +45,9 @@ class LiveView : public QObject {
   void request_painting(const ExtractRequest& request);
   // Any painting running or pending is dropped (the document changed; Extract started).
   void cancel_painting();
-  bool overlay_busy() const { return overlay_.isRunning(); }
+  // Until its result is delivered on the UI thread (the worker may be done before that), or while
+  // a newer view waits.
+  bool overlay_busy() const { return overlay_in_flight_ || pending_overlay_.has_value(); }
   bool painting_busy() const { return painting_.isRunning() || pending_painting_.has_value(); }
 
  signals:
@@ -70,6 +72,7 @@ class LiveView : public QObject {
   bool session_pending_ = false;
   QFutureWatcher<std::shared_ptr<const ViewSession>> building_;
   std::optional<OverlayRequest> pending_overlay_;
+  bool overlay_in_flight_ = false;
   Camera overlay_camera_;
   QFutureWatcher<std::shared_ptr<const LineSet>> overlay_;
   std::optional<ExtractRequest> pending_painting_;
