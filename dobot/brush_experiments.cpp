@@ -9,49 +9,48 @@
 
 #include "core/base/polyline2d.hpp"
 #include "core/robot/brush_lag.hpp"
+#include "core/robot/image_to_robot.hpp"
 #include "core/robot/robot_paper.hpp"
 #include "core/robot/stroke_fit.hpp"
 #include "core/robot/turning_points.hpp"
+#include "core/view/camera.hpp"
 #include "dobot/sim_session.hpp"
 
 namespace suiboku::dobot {
 namespace {
 
 constexpr std::array<std::string_view, 4> kCurveNames{"raw", "plain", "sdm", "led"};
-constexpr double kPxPerMm = 10.0;  // the curve's image scale: 0.1 mm a pixel, as a painting's
 constexpr double kArmMm = 5.0;
+constexpr int kLineWidthPx = 3;  // the simplified drawing's one width, 2.5 px, in whole pixels
 
-// A polyline every `step` along its segments (its vertices kept).
-std::vector<Eigen::Vector2d> densified(const std::vector<Eigen::Vector2d>& v, double step) {
-  std::vector<Eigen::Vector2d> out{v.front()};
-  for (std::size_t i = 1; i < v.size(); ++i) {
-    const int n = std::max(1, static_cast<int>(std::ceil((v[i] - v[i - 1]).norm() / step)));
-    for (int k = 1; k <= n; ++k) out.push_back(v[i - 1] + (v[i] - v[i - 1]) * (double(k) / n));
-  }
-  return out;
+// The product's painting scale on this sheet: a default camera's image (1024²) planned onto the
+// calibrated paper (core/robot/image_to_robot.hpp), as `plan` maps a project's strokes.
+double painting_px_per_mm(const Calibration& c) {
+  const Camera camera;
+  PaintingFrame frame;
+  frame.centre_px = 0.5 * Eigen::Vector2d(camera.width, camera.height);
+  frame.half_extent_px = frame.centre_px;
+  return 1.0 / fit_frame_to_robot(frame, c).s;
 }
 
-// The handle path of each curve in sheet millimetres (pivots: where the brush is set down anew).
+// The handle path of each curve in sheet millimetres (pivots: where the brush is set down anew):
+// raw the extracted polyline itself, the others fitted to its pixels as `plan` fits a stroke's.
 struct HandlePath {
   std::vector<Eigen::Vector2d> xy;
   std::vector<bool> pivot;
 };
 
-HandlePath handle_path(ExperimentCurve curve, const std::vector<Eigen::Vector2d>& vertices,
-                       const BrushLag& lag, double descent) {
+HandlePath handle_path(ExperimentCurve curve, const DrawnCurve& drawn, const BrushLag& lag,
+                       double descent) {
   if (curve == ExperimentCurve::Raw) {
-    HandlePath h{densified(vertices, 1.0), {}};
+    HandlePath h{drawn.mm(), {}};
     h.pivot.assign(h.xy.size(), false);
     return h;
   }
-  Polyline2D shape;
-  for (const Eigen::Vector2d& p : densified(vertices, 1.0 / kPxPerMm))
-    shape.points.emplace_back(static_cast<float>(p.x() * kPxPerMm),
-                              static_cast<float>(p.y() * kPxPerMm));
-  const StrokeFit fit = fit_stroke(shape, Thickness{});
-  std::vector<Eigen::Vector2d> samples =
-      sample_by_arc_length(curve == ExperimentCurve::Plain ? fit.initial : fit.spline, kPxPerMm);
-  for (Eigen::Vector2d& p : samples) p /= kPxPerMm;
+  const StrokeFit fit = fit_stroke(drawn.px, Thickness{});
+  std::vector<Eigen::Vector2d> samples = sample_by_arc_length(
+      curve == ExperimentCurve::Plain ? fit.initial : fit.spline, drawn.px_per_mm);
+  for (Eigen::Vector2d& p : samples) p = drawn.to_mm(p);
   if (curve != ExperimentCurve::Led) return {samples, std::vector<bool>(samples.size(), false)};
   const CompensatedPath led =
       compensate_path(samples, std::vector<double>(samples.size(), descent), lag);
@@ -135,18 +134,23 @@ std::vector<ExecutedCommand> motions_trace(const std::vector<Motion>& motions) {
   return trace;
 }
 
-std::vector<ExperimentRow> turning_point_experiment(const Calibration& planner,
-                                                    const BrushTruth& truth,
-                                                    const std::vector<double>& descents) {
+TurningPointExperiment turning_point_experiment(const Calibration& planner, const BrushTruth& truth,
+                                                const std::vector<double>& descents) {
   const std::vector<Eigen::Vector2d> vertices = turning_point_curve();
-  std::vector<ExperimentRow> rows;
+  TurningPointExperiment e;
+  e.raw = extract_drawn_curve(vertices, painting_px_per_mm(planner), kLineWidthPx);
+  const DrawnCurve& drawn = e.raw;
+  for (const Eigen::Vector2d& p : drawn.mm())
+    e.raw_max_deviation_px =
+        std::max(e.raw_max_deviation_px, distance_to_path(p, vertices) * drawn.px_per_mm);
+  std::vector<ExperimentRow>& rows = e.rows;
   for (const ExperimentCurve curve :
        {ExperimentCurve::Raw, ExperimentCurve::Plain, ExperimentCurve::Sdm, ExperimentCurve::Led})
     for (const double descent : descents) {
       ExperimentRow row{curve, descent, {}, 0.0, {}};
       Eigen::Vector2d centre;
-      row.painted = paint(handle_path(curve, vertices, planner.lag, descent), descent, planner,
-                          truth, centre);
+      row.painted =
+          paint(handle_path(curve, drawn, planner.lag, descent), descent, planner, truth, centre);
       std::vector<Eigen::Vector2d> turning;
       for (std::size_t k = 1; k + 1 < vertices.size(); ++k) {
         const Eigen::Vector2d p = vertices[k];
@@ -158,12 +162,16 @@ std::vector<ExperimentRow> turning_point_experiment(const Calibration& planner,
         row.mean_error_deg += std::abs(row.angles_deg[k] - kTurningAnglesDeg[k]) / 6.0;
       rows.push_back(std::move(row));
     }
-  return rows;
+  return e;
 }
 
-std::string experiment_tables(const std::vector<ExperimentRow>& rows) {
+std::string experiment_tables(const TurningPointExperiment& e) {
+  const std::vector<ExperimentRow>& rows = e.rows;
   std::ostringstream s;
-  s << std::fixed;
+  s << std::fixed << std::setprecision(2) << "raw: the curve drawn " << kLineWidthPx
+    << " px wide (not antialiased) at " << e.raw.px_per_mm
+    << " px/mm and extracted by the vectorizer: " << e.raw.px.points.size()
+    << " points, the farthest " << e.raw_max_deviation_px << " px from the curve\n";
   std::map<ExperimentCurve, std::pair<double, int>> total;
   for (const ExperimentCurve curve :
        {ExperimentCurve::Raw, ExperimentCurve::Plain, ExperimentCurve::Sdm, ExperimentCurve::Led}) {

@@ -3,14 +3,18 @@
 // planner knowing only its calibration.
 //
 //   turning_point_experiment  the paper's §VIII experiment (Tables II–IV): the six-turning-point
-//        curve (core/robot/turning_points.hpp) painted at each descent as
-//          raw     the polyline itself (straight moves between its vertices),
-//          plain   the plain B-spline on its points (core/robot/stroke_fit.hpp StrokeFit::initial),
-//          sdm     the SDM-optimized B-spline (StrokeFit::spline),
+//        curve (core/robot/turning_points.hpp) drawn as a line image at the product's painting
+//        scale (a default 1024² camera image planned onto the calibrated sheet), extracted by the
+//        product's vectorizer (extract_drawn_curve) and painted at each descent as
+//          raw     the extracted polyline itself (straight moves between its pixels: the paper's
+//                  strokes "before B-spline fitting and optimization", §VI.A, VIII),
+//          plain   the plain B-spline on its pixels (core/robot/stroke_fit.hpp StrokeFit::initial),
+//          sdm     the SDM-optimized B-spline on them (StrokeFit::spline),
 //          led     the SDM spline with the handle led for the calibrated lag
 //                  (core/robot/brush_lag.hpp compensate_path, pivots included);
 //        the angles measured on the painted stroke's centre line (the brush's contact) with
-//        5 mm chords, and their mean error against the curve's own angles
+//        5 mm chords at the ideal curve's turning points, and their mean error against the
+//        curve's own angles
 //   painted_deviation  a program painted on the arm: the distance between the painted centre line
 //        and the curves the planner meant (each stroke's fitted B-spline on the sheet), in mm —
 //        the mean of each painted point's distance to the nearest planned curve and of each
@@ -25,6 +29,7 @@
 #include "core/ink/brush_stroke.hpp"
 #include "core/robot/brush_truth.hpp"
 #include "core/robot/robot_program.hpp"
+#include "core/robot/turning_points.hpp"
 #include "dobot/sim_engine.hpp"
 
 namespace suiboku::dobot {
@@ -40,13 +45,19 @@ struct ExperimentRow {
   std::vector<BrushStroke> painted;  // paper mm (core/robot/robot_paper.hpp)
 };
 
-std::vector<ExperimentRow> turning_point_experiment(const Calibration& planner,
-                                                    const BrushTruth& truth,
-                                                    const std::vector<double>& descents_mm = {
-                                                        2, 3, 4, 5, 6});
+struct TurningPointExperiment {
+  DrawnCurve raw;  // the extracted polyline (sheet mm: the curve's own frame, centred)
+  double raw_max_deviation_px = 0.0;  // its farthest pixel from the ideal curve
+  std::vector<ExperimentRow> rows;
+};
 
-// Tables II–IV's layout, one table per curve, and a summary line of the four averages.
-std::string experiment_tables(const std::vector<ExperimentRow>& rows);
+TurningPointExperiment turning_point_experiment(const Calibration& planner, const BrushTruth& truth,
+                                                const std::vector<double>& descents_mm = {2, 3, 4,
+                                                                                          5, 6});
+
+// A line on the extracted raw polyline, Tables II–IV's layout (one table per curve) and a
+// summary line of the four averages.
+std::string experiment_tables(const TurningPointExperiment& experiment);
 
 // The moves as the arm executes them (straight, each in its trapezoid's time), for the painter.
 std::vector<ExecutedCommand> motions_trace(const std::vector<Motion>& motions);

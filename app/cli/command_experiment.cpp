@@ -58,10 +58,11 @@ int run_turning_points(int argc, char** argv) {
   CommandOutputs outputs(args, {"-o", "--paper"}, {"--brush", "--calibration"});
   const Calibration planner = planner_calibration(args);
   const BrushTruth truth = load_brush_truth(args.required("--brush"), planner);
-  const auto rows = dobot::turning_point_experiment(planner, truth);
-  const std::string tables = dobot::experiment_tables(rows);
+  const auto experiment = dobot::turning_point_experiment(planner, truth);
+  const std::string tables = dobot::experiment_tables(experiment);
   if (const auto out = args.value("-o")) write_file_atomically(*out, tables);
-  if (const auto paper = args.value("--paper")) write_png(*paper, experiment_sheet(rows, planner));
+  if (const auto paper = args.value("--paper"))
+    write_png(*paper, experiment_sheet(experiment.rows, planner));
   outputs.commit();
   std::cout << tables;
   return 0;
