@@ -114,6 +114,19 @@ std::map<std::string, double> averages(const std::string& output) {
   return out;
 }
 
+// Each row's average error (one per descent) in the table of `curve`.
+std::vector<double> row_errors(const std::string& output, const std::string& curve) {
+  std::istringstream rows(output.substr(output.find("\n" + curve + "\n") + curve.size() + 2));
+  std::vector<double> out;
+  std::string line;
+  while (std::getline(rows, line) && line.rfind("average error:", 0) != 0) {
+    if (line.empty() && !out.empty()) break;  // the next table
+    if (line.rfind("| ", 0) == 0 && line.find(" mm |") != std::string::npos)
+      out.push_back(std::stod(line.substr(line.find("**") + 2)));
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(CliBrushLag, TheTurningPointExperimentOnAHiddenBendingBrush) {
@@ -132,17 +145,30 @@ TEST(CliBrushLag, TheTurningPointExperimentOnAHiddenBendingBrush) {
   EXPECT_LT(a.at("led"), a.at("raw"));
   EXPECT_LT(a.at("sdm"), a.at("plain"));
   EXPECT_LT(a.at("raw"), a.at("plain"));
-  // Each led row (one descent) within the bar too, and the raw polyline worse the deeper.
-  std::istringstream rows(r.output.substr(r.output.find("\nled\n")));
-  std::string line;
-  int led_rows = 0;
-  while (std::getline(rows, line))
-    if (line.rfind("| ", 0) == 0 && line.find(" mm |") != std::string::npos) {
-      const std::size_t star = line.find("**");
-      EXPECT_LE(std::stod(line.substr(star + 2)), 3.0) << line;
-      ++led_rows;
+  // Raw is the polyline the vectorizer extracted from the curve's line drawing, one point per
+  // skeleton pixel on the ink (tests/core/robot/test_turning_points.cpp checks its geometry), not
+  // the curve's 8 vertices.
+  const std::string raw_key = "extracted by the vectorizer: ";
+  const std::size_t raw_at = r.output.find(raw_key);
+  ASSERT_NE(raw_at, std::string::npos) << r.output;
+  EXPECT_GT(std::stoi(r.output.substr(raw_at + raw_key.size())), 500);
+  const std::string far_key = "the farthest ";
+  EXPECT_LE(std::stod(r.output.substr(r.output.find(far_key, raw_at) + far_key.size())), 1.5);
+  // Row by row (one descent each): led the best, plain the worst, raw worse the deeper. Raw
+  // against sdm is not the paper's order (docs/brush-lag.md) and is not asserted.
+  const auto raw = row_errors(r.output, "raw"), plain_rows = row_errors(r.output, "plain"),
+             sdm = row_errors(r.output, "sdm"), led = row_errors(r.output, "led");
+  ASSERT_EQ(raw.size(), 5u);
+  ASSERT_EQ(plain_rows.size(), 5u);
+  ASSERT_EQ(sdm.size(), 5u);
+  ASSERT_EQ(led.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_LT(led[k], std::min(raw[k], sdm[k])) << k;
+    EXPECT_GT(plain_rows[k], std::max(raw[k], sdm[k])) << k;
+    if (k) {
+      EXPECT_GT(raw[k], raw[k - 1]) << k;
     }
-  EXPECT_EQ(led_rows, 5);
+  }
   EXPECT_EQ(suiboku::test::read_text(tables), r.output);
   EXPECT_FALSE(cv::imread(paper.string()).empty());
   // A calibration without a lag leads nothing: the led spline is the SDM spline.
