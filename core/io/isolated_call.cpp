@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <new>
+#include <utility>
 
 #include "core/base/error.hpp"
 
@@ -94,11 +95,15 @@ void kill_child(pid_t pid) {
   }
 }
 
+using Clock = std::chrono::steady_clock;
+
+double now_s() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
 // Reads the child's reply until EOF, polling `cancelled` and the clock.
 std::string read_reply(int fd, pid_t pid, const std::string& name, const std::string& what,
-                       const IsolatedCallOptions& o) {
-  using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration<double>(o.time_limit_s);
+                       const IsolatedCallOptions& o, double deadline_s) {
   std::string reply;
   char buffer[1 << 16];
   for (;;) {
@@ -106,7 +111,7 @@ std::string read_reply(int fd, pid_t pid, const std::string& name, const std::st
       kill_child(pid);
       throw Cancelled();
     }
-    if (Clock::now() > deadline) {
+    if (now_s() > deadline_s) {
       kill_child(pid);
       throw file_error(name, what + " did not finish within " +
                                  std::to_string(static_cast<int>(o.time_limit_s)) +
@@ -130,38 +135,65 @@ std::string read_reply(int fd, pid_t pid, const std::string& name, const std::st
 
 std::string run_isolated(const std::function<std::string()>& work, const std::string& name,
                          const std::string& what, const IsolatedCallOptions& options) {
+  return IsolatedCall(work, name, what, options).result();
+}
+
+IsolatedCall::IsolatedCall(const std::function<std::string()>& work, std::string name,
+                           std::string what, IsolatedCallOptions options)
+    : name_(std::move(name)), what_(std::move(what)), options_(std::move(options)) {
   int fds[2];
   if (::pipe(fds) != 0)
-    throw file_error(name, std::string("cannot start ") + what + ": " + std::strerror(errno));
-  const rlim_t address_limit = child_address_limit(options);
+    throw file_error(name_, std::string("cannot start ") + what_ + ": " + std::strerror(errno));
+  const rlim_t address_limit = child_address_limit(options_);
+  deadline_s_ = now_s() + options_.time_limit_s;
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    throw file_error(name, std::string("cannot start ") + what + ": " + std::strerror(errno));
+    throw file_error(name_, std::string("cannot start ") + what_ + ": " + std::strerror(errno));
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], work, address_limit, name, what);
+    run_child(fds[1], work, address_limit, name_, what_);
   }
   ::close(fds[1]);
+  fd_ = fds[0];
+  pid_ = pid;
+}
+
+IsolatedCall::IsolatedCall(IsolatedCall&& other) noexcept
+    : name_(std::move(other.name_)),
+      what_(std::move(other.what_)),
+      options_(std::move(other.options_)),
+      deadline_s_(other.deadline_s_),
+      fd_(std::exchange(other.fd_, -1)),
+      pid_(std::exchange(other.pid_, -1)) {}
+
+IsolatedCall::~IsolatedCall() {
+  if (pid_ > 0) kill_child(pid_);
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::string IsolatedCall::result() {
+  if (pid_ <= 0) throw Error(name_ + ": " + what_ + " was already waited for");
   std::string reply;
   try {
-    reply = read_reply(fds[0], pid, name, what, options);
+    reply = read_reply(fd_, pid_, name_, what_, options_, deadline_s_);
   } catch (...) {
-    ::close(fds[0]);
+    pid_ = -1;  // read_reply killed and reaped it
     throw;
   }
-  ::close(fds[0]);
+  ::close(std::exchange(fd_, -1));
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
+  pid_ = -1;
   if (WIFSIGNALED(status))
-    throw file_error(name, what + " crashed on this file (" + ::strsignal(WTERMSIG(status)) +
-                               "): it is malformed");
+    throw file_error(name_, what_ + " crashed on this file (" + ::strsignal(WTERMSIG(status)) +
+                                "): it is malformed");
   if (reply.empty() || (reply[0] != 'O' && reply[0] != 'E'))
-    throw file_error(name, what + " ended without an answer (exit status " +
-                               std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    throw file_error(name_, what_ + " ended without an answer (exit status " +
+                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
   if (reply[0] == 'E') throw Error(reply.substr(1));
   return reply.substr(1);
 }

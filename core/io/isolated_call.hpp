@@ -41,4 +41,28 @@ struct IsolatedCallOptions {
 std::string run_isolated(const std::function<std::string()>& work, const std::string& name,
                          const std::string& what, const IsolatedCallOptions& options = {});
 
+// run_isolated() in two halves, so the caller can do its own work while the child runs (the CLI
+// loads the simplifier while the mesh is read): the constructor forks the child, result() waits
+// for it as run_isolated() does (the time limit counts from the fork). Destroyed without
+// result(), it kills the child. result() may be called once.
+class IsolatedCall {
+ public:
+  IsolatedCall(const std::function<std::string()>& work, std::string name, std::string what,
+               IsolatedCallOptions options = {});
+  ~IsolatedCall();
+  IsolatedCall(IsolatedCall&& other) noexcept;
+  IsolatedCall& operator=(IsolatedCall&&) = delete;
+  IsolatedCall(const IsolatedCall&) = delete;
+  IsolatedCall& operator=(const IsolatedCall&) = delete;
+
+  std::string result();
+
+ private:
+  std::string name_, what_;
+  IsolatedCallOptions options_;
+  double deadline_s_ = 0.0;  // steady-clock seconds
+  int fd_ = -1;
+  int pid_ = -1;  // -1 once reaped
+};
+
 }  // namespace suiboku

@@ -219,16 +219,29 @@ void compute_adjacency(Mesh& m) {
   struct HalfEdge {
     int lo, hi, face, corner;
   };
-  std::vector<HalfEdge> half(static_cast<std::size_t>(nf) * 3);
+  // Sorted by (lo, hi, face) in linear time: a counting sort by lo, stable in face order, then
+  // each lo's few half-edges by hi (a comparison sort of 3·nf structs was half of build_mesh).
+  std::vector<int> group(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-      half[static_cast<std::size_t>(f) * 3 + static_cast<std::size_t>(k)] = {std::min(a, b),
-                                                                             std::max(a, b), f, k};
-    }
-  std::sort(half.begin(), half.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.face < y.face);
-  });
+    for (int k = 0; k < 3; ++k)
+      ++group[static_cast<std::size_t>(std::min(m.F(f, k), m.F(f, (k + 1) % 3))) + 1];
+  std::partial_sum(group.begin(), group.end(), group.begin());
+  std::vector<HalfEdge> half(static_cast<std::size_t>(nf) * 3);
+  {
+    std::vector<int> fill(group.begin(), group.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = m.F(f, k), b = m.F(f, (k + 1) % 3), lo = std::min(a, b);
+        half[static_cast<std::size_t>(fill[static_cast<std::size_t>(lo)]++)] = {lo, std::max(a, b),
+                                                                                f, k};
+      }
+  }
+  const auto by_hi_then_face = [](const HalfEdge& x, const HalfEdge& y) {
+    return x.hi != y.hi ? x.hi < y.hi : x.face < y.face;
+  };
+  for (int v = 0; v < nv; ++v)
+    std::sort(half.begin() + group[static_cast<std::size_t>(v)],
+              half.begin() + group[static_cast<std::size_t>(v) + 1], by_hi_then_face);
   std::vector<Eigen::Vector4i> edges;  // lo, hi, face0, face1
   edges.reserve(half.size() / 2 + 16);
   m.FE.resize(nf, 3);

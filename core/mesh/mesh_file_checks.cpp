@@ -290,6 +290,10 @@ void check_mesh_bytes(std::string_view bytes, std::string_view extension, const 
 }
 
 void check_mesh_file(const std::filesystem::path& path) {
+  read_checked_mesh_file(path);
+}
+
+std::string read_checked_mesh_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::uintmax_t size = 0;
   check_regular_file(path, size);
@@ -300,6 +304,7 @@ void check_mesh_file(const std::filesystem::path& path) {
   if (in.gcount() != static_cast<std::streamsize>(size))
     throw file_error(name, "could not be read whole (changed while reading?)");
   check_mesh_bytes(bytes, path.extension().string(), name);
+  return bytes;
 }
 
 }  // namespace suiboku

@@ -11,12 +11,15 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace suiboku {
 
 // Throws Error naming `path` and what is wrong.
 void check_mesh_file(const std::filesystem::path& path);
+// The same checks; returns the file's bytes as checked.
+std::string read_checked_mesh_file(const std::filesystem::path& path);
 
 // The same checks on a file's bytes (`name` for messages; `extension` lower-case with the dot).
 void check_mesh_bytes(std::string_view bytes, std::string_view extension, const std::string& name);

@@ -11,23 +11,39 @@
 
 namespace suiboku {
 
-Mesh load_mesh(const std::filesystem::path& path, MeshCleanReport* report,
-               const MeshLoadOptions& options) {
-  const std::string name = path.string();
-  check_mesh_file(path);
+namespace {
+
+IsolatedCallOptions reader_options(const std::filesystem::path& path,
+                                   const MeshLoadOptions& options) {
   IsolatedCallOptions isolated;
   isolated.cancelled = options.cancelled;
   isolated.time_limit_s =
       options.time_limit_s > 0
           ? options.time_limit_s
           : 30.0 + 4.0 * static_cast<double>(std::filesystem::file_size(path)) / (1 << 20);
-  const std::string bytes =
-      run_isolated([&] { return read_mesh_with_assimp(name); }, name, "the mesh reader", isolated);
+  return isolated;
+}
+
+}  // namespace
+
+PendingMesh::PendingMesh(const std::filesystem::path& path, const MeshLoadOptions& options)
+    : name_(path.string()),
+      bytes_(read_checked_mesh_file(path)),
+      reader_([name = name_] { return read_mesh_with_assimp(name); }, name_, "the mesh reader",
+              reader_options(path, options)) {}
+
+Mesh PendingMesh::mesh(MeshCleanReport* report) {
+  const std::string reply = reader_.result();
   RowMatrixX3f V;
   RowMatrixX3i F;
-  decode_mesh_reply(bytes, name, V, F);
-  if (F.rows() == 0) throw file_error(name, "contains no triangles");
-  return build_mesh(V, F, name, report);
+  decode_mesh_reply(reply, name_, V, F);
+  if (F.rows() == 0) throw file_error(name_, "contains no triangles");
+  return build_mesh(V, F, name_, report);
+}
+
+Mesh load_mesh(const std::filesystem::path& path, MeshCleanReport* report,
+               const MeshLoadOptions& options) {
+  return PendingMesh(path, options).mesh(report);
 }
 
 void save_mesh_ply(const Mesh& mesh, const std::filesystem::path& path) {

@@ -29,6 +29,21 @@ struct MeshLoadOptions {
 Mesh load_mesh(const std::filesystem::path& path, MeshCleanReport* report = nullptr,
                const MeshLoadOptions& options = {});
 
+// load_mesh() in two halves: the constructor checks the file (throwing as load_mesh does) and
+// starts the reader's child process; mesh() waits for it and builds the mesh. The caller works
+// meanwhile (extract() loads the simplifier). Destroyed before mesh(), it kills the reader.
+// `bytes()` is the file as checked, for a hash without reading it again.
+class PendingMesh {
+ public:
+  explicit PendingMesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});
+  const std::string& bytes() const { return bytes_; }
+  Mesh mesh(MeshCleanReport* report = nullptr);
+
+ private:
+  std::string name_, bytes_;
+  IsolatedCall reader_;
+};
+
 // Writes the mesh's vertices and faces as a binary little-endian PLY (float x y z; uchar count,
 // int ids), atomically (core/io/atomic_file.hpp); load_mesh reads it back to the same positions
 // and faces (ids renumbered). Throws Error naming `path` when it cannot be written.

@@ -31,16 +31,19 @@ Project project_of(const ExtractRequest& r, const ViewChoice& view, PaintResult&
 }  // namespace
 
 std::optional<Extraction> extract(const ExtractRequest& r, const StageHooks& hooks) {
+  // The reader's child process reads the mesh while this thread loads the simplifier. A cancel
+  // kills the reader within 50 ms (mesh_io.hpp); so does a bad model (`reading`'s destructor).
+  MeshLoadOptions load;
+  load.cancelled = hooks.cancelled;
+  PendingMesh reading(r.mesh_path, load);
   std::unique_ptr<Simplifier> simplifier;
   if (r.options.simplifier == SimplifierMode::Neural)
     simplifier = std::make_unique<Simplifier>(r.model_path);  // fails fast, never a fallback
-  if (!hooks.next(2, "loading the mesh")) return std::nullopt;
-  // The reader runs in a child process that a cancel kills within 50 ms (mesh_io.hpp).
-  MeshLoadOptions load;
-  load.cancelled = hooks.cancelled;
   ExtractInputs loaded;
+  loaded.mesh_sha256 = sha256_bytes(reading.bytes());
+  if (!hooks.next(2, "loading the mesh")) return std::nullopt;
   try {
-    loaded.mesh = std::make_shared<const Mesh>(load_mesh(r.mesh_path, nullptr, load));
+    loaded.mesh = std::make_shared<const Mesh>(reading.mesh());
   } catch (const Cancelled&) {
     return std::nullopt;
   }
@@ -48,7 +51,6 @@ std::optional<Extraction> extract(const ExtractRequest& r, const StageHooks& hoo
   const Curvature curv = compute_curvature(*loaded.mesh);
   loaded.curvature = &curv;
   loaded.simplifier = simplifier.get();
-  loaded.mesh_sha256 = sha256_file(r.mesh_path);
   return extract_loaded(r, loaded, hooks);
 }
 

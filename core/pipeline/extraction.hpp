@@ -5,8 +5,9 @@
 // (core/pipeline/resplit.hpp).
 //
 // Progress: StageHooks::next(percent, stage) before each stage; a cancel asked for between two
-// stages, or while the mesh is read, ends the run with nullopt and nothing else. The simplifier is
-// loaded first, so a bad model fails before the long stages; SimplifierMode::Neural never falls
+// stages, or while the mesh is read, ends the run with nullopt and nothing else. The mesh file is
+// checked first and read in a child process while the simplifier loads, so a bad model fails
+// before the long stages (and before the first progress call); SimplifierMode::Neural never falls
 // back to None.
 #pragma once
 

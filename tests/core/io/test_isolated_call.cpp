@@ -5,9 +5,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include "core/base/error.hpp"
 
@@ -97,4 +101,51 @@ TEST(IsolatedCall, TheChildDiesByItsCrashsSignalWhateverTheCallerHandles) {
   const std::string msg = error_of([]() -> std::string { std::abort(); });
   static_cast<void>(std::signal(SIGABRT, SIG_DFL));
   EXPECT_NE(msg.find("crashed on this file (Aborted)"), std::string::npos) << msg;
+}
+
+namespace {
+
+// Waits (in the child) for `path` to exist, then answers: the parent's own work comes first.
+std::string answer_when_created(const std::filesystem::path& path) {
+  while (!std::filesystem::exists(path)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return "seen";
+}
+
+std::filesystem::path fresh_marker(const char* name) {
+  const auto p = std::filesystem::temp_directory_path() /
+                 (std::string(name) + "-" + std::to_string(::getpid()));
+  std::filesystem::remove(p);
+  return p;
+}
+
+}  // namespace
+
+// The constructor returns while the child runs: the child answers only after the caller has done
+// something after it (had the constructor waited for the child, the time limit would end it).
+TEST(IsolatedCall, TheCallerWorksWhileTheChildRuns) {
+  const auto marker = fresh_marker("suiboku-isolated-go");
+  IsolatedCallOptions o;
+  o.time_limit_s = 20.0;
+  IsolatedCall call([&] { return answer_when_created(marker); }, "f", "w", o);
+  std::ofstream(marker) << "go";
+  EXPECT_EQ(call.result(), "seen");
+  EXPECT_THROW(call.result(), Error);  // once only
+  std::filesystem::remove(marker);
+}
+
+// Destroyed before result(), the call kills its child: the child's late write never happens.
+TEST(IsolatedCall, AnAbandonedCallKillsItsChild) {
+  const auto marker = fresh_marker("suiboku-isolated-late");
+  {
+    IsolatedCall call(
+        [&] {
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          std::ofstream(marker) << "late";
+          return std::string("done");
+        },
+        "f", "w");
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_FALSE(std::filesystem::exists(marker));
+  std::filesystem::remove(marker);
 }

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/mesh/curvature.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -233,4 +237,46 @@ TEST(Mesh, CancellingFaceNormalsStillGiveAUnitNormal) {
     EXPECT_NEAR(std::abs(m.N(v, 2)), 1.0f, 1e-5f) << v;
   }
   EXPECT_TRUE(compute_curvature(m).k1.allFinite());
+}
+
+namespace {
+
+// Edges by another route: a map from (lo, hi) to the faces and corners that have it, in face
+// order, which lists edges in (lo, hi) order as compute_adjacency promises.
+void expect_adjacency_as_a_map_gives(const Mesh& m) {
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> by_edge;
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+      by_edge[{std::min(a, b), std::max(a, b)}].push_back({f, k});
+    }
+  ASSERT_EQ(m.E.rows(), static_cast<Eigen::Index>(by_edge.size()));
+  int e = 0, boundary = 0, non_manifold = 0;
+  for (const auto& [ends, uses] : by_edge) {
+    EXPECT_EQ(m.E(e, 0), ends.first);
+    EXPECT_EQ(m.E(e, 1), ends.second);
+    EXPECT_EQ(m.EF(e, 0), uses[0].first);
+    EXPECT_EQ(m.EF(e, 1), uses.size() > 1 ? uses[1].first : -1);
+    for (const auto& [f, k] : uses) EXPECT_EQ(m.FE(f, k), e);
+    boundary += uses.size() == 1;
+    non_manifold += uses.size() > 2;
+    ++e;
+  }
+  EXPECT_EQ(static_cast<int>(m.boundary_edges.size()), boundary);
+  EXPECT_EQ(m.non_manifold_edges, non_manifold);
+}
+
+}  // namespace
+
+TEST(Mesh, AdjacencyListsEachEdgeOnceInVertexOrderWithItsFaces) {
+  expect_adjacency_as_a_map_gives(test::make_icosphere(3, 1.0f));
+  expect_adjacency_as_a_map_gives(test::make_cylinder(1.0f, 2.0f, 24, 6));  // two boundary loops
+  // Three triangles on one edge (non-manifold) and a lone one.
+  RowMatrixX3f V(6, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 3, 3, 3;
+  RowMatrixX3i F(4, 3);
+  F << 0, 1, 2, 1, 0, 3, 0, 1, 4, 2, 4, 5;
+  expect_adjacency_as_a_map_gives(build_mesh(V, F, "fan"));
+  expect_adjacency_as_a_map_gives(
+      load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply"));
 }

@@ -82,3 +82,23 @@ TEST(MeshIo, SavingIntoAMissingFolderIsAnErrorNamingTheFile) {
   }
   EXPECT_FALSE(std::filesystem::exists(target));
 }
+
+// The two halves give load_mesh's mesh; the bytes are the file's, for its hash.
+TEST(MeshIo, APendingMeshIsTheLoadedMeshAndKeepsTheFilesBytes) {
+  const test::TempDir dir;
+  const std::string text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+  const auto file = dir.write("square.obj", text);
+  PendingMesh pending(file);
+  EXPECT_EQ(pending.bytes(), text);
+  const Mesh a = pending.mesh(), b = load_mesh(file);
+  EXPECT_EQ(a.V, b.V);
+  EXPECT_EQ(a.F, b.F);
+  EXPECT_EQ(a.E, b.E);
+}
+
+// A file the checks refuse fails in the constructor, before any reader is started.
+TEST(MeshIo, APendingMeshRefusesABadFileAtOnce) {
+  const test::TempDir dir;
+  EXPECT_THROW(PendingMesh(dir.file("missing.obj")), Error);
+  EXPECT_THROW(PendingMesh(dir.write("garbage.ply", "ply\nformat nonsense\n")), Error);
+}
