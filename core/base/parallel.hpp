@@ -15,9 +15,9 @@ inline int chunk_count(int n, int grain) {
   return n <= 0 ? 0 : (n + grain - 1) / grain;
 }
 
-// Calls fn(begin, end, chunk) for every chunk of [0, n), in parallel when n ≥ parallel_from (on
-// this 2-core machine kind, handing small loops to a second thread that other processes keep
-// busy costs more than it saves: the bunny's loops stay serial), in chunk order otherwise;
+// Calls fn(begin, end, chunk) for every chunk of [0, n), in parallel when n ≥ parallel_from (a
+// loop too small for its chunks to outweigh the hand-over to another thread stays serial), in
+// chunk order otherwise;
 // returns when all are done. fn must only write what its own chunk owns.
 template <typename Fn>
 void parallel_chunks(int n, int grain, const Fn& fn, int parallel_from = 0) {

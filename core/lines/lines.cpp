@@ -365,12 +365,12 @@ void surface_line_segments(const Mesh& m, const ViewFields& vf,
 }
 
 // Chunk sizes of the parallel loops (big enough that a chunk costs far more than handing it to a
-// thread), and the sizes from which they run in parallel: 2 to 3 times the bunny's, which is
-// faster serial (docs/benchmarks.md, "Scaling to 2×10⁶ faces").
+// thread), and the sizes from which they run in parallel: about a quarter of the bunny's
+// (docs/benchmarks.md, "Parallel from a quarter of the bunny").
 constexpr int kVertexGrain = 8192;
 constexpr int kFaceGrain = 16384;
-constexpr int kParallelVertices = 100'000;
-constexpr int kParallelFaces = 200'000;
+constexpr int kParallelVertices = 10'000;
+constexpr int kParallelFaces = 20'000;
 
 // The OC, SC and AR segments of all smooth faces, face chunks over the cores, joined in chunk
 // order: the same segments in the same order as one serial pass.

@@ -92,11 +92,11 @@ float feature_size(const Eigen::VectorXf& k1, const Eigen::VectorXf& k2, float r
 
 namespace {
 
-// Every loop below runs over the cores from this many vertices (2 to 3 times the bunny's, which
-// is faster serial on the 2-core machine kind). Sums over a vertex's faces are gathered in face
-// order, as the serial scatter over the faces adds them: the result is the serial one, bit for bit
-// (tests/core/mesh/test_curvature.cpp compares the two).
-constexpr int kParallelFrom = 100'000;
+// Every loop below runs over the cores from this many vertices (about a quarter of the bunny's:
+// docs/benchmarks.md, "Parallel from a quarter of the bunny"). Sums over a vertex's faces are
+// gathered in face order, as the serial scatter over the faces adds them: the result is the serial
+// one, bit for bit (tests/core/mesh/test_curvature.cpp compares the two).
+constexpr int kParallelFrom = 10'000;
 constexpr int kGrain = 8192;
 
 template <typename Fn>

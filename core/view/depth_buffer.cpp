@@ -9,9 +9,10 @@
 
 namespace suiboku {
 
-// The loops run over the cores from 2 to 3 times the bunny's size (the bunny is faster serial on
-// this 2-core machine kind: docs/benchmarks.md, "Scaling to 2×10⁶ faces").
-constexpr int kParallelFaces = 200'000;
+// The loops run over the cores from about a quarter of the bunny's faces: `paint` on the bunny is
+// faster so on a free second core and no slower on a busy one (docs/benchmarks.md, "Parallel from
+// a quarter of the bunny").
+constexpr int kParallelFaces = 20'000;
 
 ProjectedVertices project_vertices(const Mesh& m, const Camera& camera) {
   ProjectedVertices pv;

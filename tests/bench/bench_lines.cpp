@@ -35,6 +35,20 @@ LineOptions oc_sc_ar() {
   return o;
 }
 
+// The whole load: file checks, assimp in its child process, build_mesh.
+void BM_LoadMeshBunny(benchmark::State& state) {
+  const auto path = std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply";
+  for (auto _ : state) benchmark::DoNotOptimize(load_mesh(path));
+}
+BENCHMARK(BM_LoadMeshBunny)->Unit(benchmark::kMillisecond);
+
+// build_mesh alone (clean, reorder, normals, areas, adjacency) on the bunny's vertices and faces.
+void BM_BuildMeshBunny(benchmark::State& state) {
+  const Mesh& m = bunny().mesh;
+  for (auto _ : state) benchmark::DoNotOptimize(build_mesh(m.V, m.F, "bunny"));
+}
+BENCHMARK(BM_BuildMeshBunny)->Unit(benchmark::kMillisecond);
+
 void BM_CurvaturePrecompute(benchmark::State& state) {
   const Mesh& m = bunny().mesh;
   for (auto _ : state) benchmark::DoNotOptimize(compute_curvature(m));
