@@ -346,9 +346,9 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
                 .status,
             0);
   const auto planned = nlohmann::json::parse(read_text(program));
-  // At 5 × real time: faster, a loaded host delivering late starves the look-ahead (the arm
+  // At 3 × real time: faster, a loaded host delivering late starves the look-ahead (the arm
   // brakes where the queue ran short), which is the host's time, not the plan's.
-  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "5", "--trace", trace.string(),
+  suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "3", "--trace", trace.string(),
                                                     "--paper", paper.string(), "--dpi", "150"});
   ASSERT_FALSE(sim.port().empty());
   const CliRun r = cli("draw " + project.string() + " --port " + sim.port());
@@ -380,10 +380,16 @@ TEST(Cli, DrawsTheBunnyOnTheSimulatedDobotAsPlanned) {
   for (std::size_t k = 1; k < executed.size(); ++k)
     waiting += std::max(
         0.0, executed[k]["start_s"].get<double>() - executed[k - 1]["end_s"].get<double>());
+  // The plan cannot know where the arm starts: its first move (home) is estimated as 0 s, and the
+  // arm's time for it is left out (1.2 s of the 123 s here).
+  ASSERT_EQ(motions[0]["action"], "home");
+  EXPECT_EQ(motions[0]["duration_s"].get<double>(), 0.0);
+  const double to_home = moves[0]["end_s"].get<double>() - moves[0]["start_s"].get<double>();
   const double estimate = planned["summary"]["estimated_time_s"].get<double>();
   std::cout << "simulated drawing " << run << " s, of which " << waiting
-            << " s waiting for commands; estimated " << estimate << " s\n";
-  EXPECT_NEAR(run - waiting, estimate, 0.05 * estimate);
+            << " s waiting for commands and " << to_home << " s to home; estimated " << estimate
+            << " s\n";
+  EXPECT_NEAR(run - waiting - to_home, estimate, 0.05 * estimate);
   EXPECT_LT(run, 2.0 * estimate);
   // The paper the simulated arm painted matches the digital preview on the same sheet at the same
   // dpi: ink masks (darker than 85 % of the paper's median) overlap with IoU ≥ 0.85.
