@@ -167,9 +167,10 @@ StonesPage::StonesPage(CalibrationWizard& w) : CalibrationPage(w) {
   v->addWidget(pad_);
   v->addLayout(row);
   v->addWidget(report_);
-  for (const auto& [b, kind] :
+  // A pair, not a structured binding: lupdate's clang cannot capture those (translations).
+  for (const auto& button :
        {std::pair{light, dobot::ProbeKind::Light}, {thick, dobot::ProbeKind::Thick}})
-    connect(b, &QPushButton::clicked, this, [this, kind] {
+    connect(button.first, &QPushButton::clicked, this, [this, kind = button.second] {
       if (wizard_.with_arm(pad_->status(), [&] { wizard_.state().probe->record(kind); })) report();
     });
 }
