@@ -661,6 +661,14 @@ R² = %3
         <source>Marks found (red), the sheet&apos;s outline (green), each stroke&apos;s widest place (blue); perspective %1 deg.</source>
         <translation>Gefundene Marken (rot), der Umriss des Blatts (grün), die breiteste Stelle jedes Strichs (blau); Perspektive %1 Grad.</translation>
     </message>
+    <message>
+        <source>paint the test sheet first</source>
+        <translation>erst das Testblatt malen</translation>
+    </message>
+    <message>
+        <source>Measuring %1…</source>
+        <translation>%1 wird vermessen…</translation>
+    </message>
 </context>
 <context>
     <name>suiboku::ui::RobotPanel</name>

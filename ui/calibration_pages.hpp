@@ -12,8 +12,11 @@
 #include <QWizardPage>
 #include <memory>
 #include <optional>
+#include <string>
 
+#include "core/robot/calibration.hpp"
 #include "core/robot/calibration_sheet.hpp"
+#include "core/robot/sheet_measure.hpp"
 #include "ui/calibration_jog_pad.hpp"
 
 namespace suiboku::ui {
@@ -106,6 +109,8 @@ class SheetPage : public CalibrationPage {
   std::optional<CalibrationSheet> painting_;
 };
 
+// The photo is read and measured on a worker (a phone's 12 MP photo takes most of a second):
+// the page stays live, Measure is off until the result is shown.
 class PhotoPage : public CalibrationPage {
   Q_OBJECT
 
@@ -114,10 +119,20 @@ class PhotoPage : public CalibrationPage {
   void initializePage() override;
   bool isComplete() const override;
 
+  struct Measured {  // what the worker hands back
+    cv::Mat photo, overlay;
+    std::optional<SheetMeasurement> measurement;
+    std::optional<Calibration> result;
+    std::string error;
+  };
+
  private:
   void measure();
+  void measured();
   QLineEdit* path_;
+  QPushButton* measure_;
   QLabel *status_, *view_;
+  QFutureWatcher<Measured> watcher_;
 };
 
 class FitPage : public CalibrationPage {

@@ -130,8 +130,8 @@ PhotoPage::PhotoPage(CalibrationWizard& w) : CalibrationPage(w) {
   path_ = new QLineEdit;
   path_->setObjectName("photo_path");
   auto* open = new QPushButton(tr("&Open…"));
-  auto* measure = new QPushButton(tr("&Measure"));
-  measure->setObjectName("measure");
+  measure_ = new QPushButton(tr("&Measure"));
+  measure_->setObjectName("measure");
   status_ = new QLabel;
   status_->setObjectName("photo_status");
   status_->setWordWrap(true);
@@ -140,7 +140,7 @@ PhotoPage::PhotoPage(CalibrationWizard& w) : CalibrationPage(w) {
   auto* row = new QHBoxLayout;
   row->addWidget(path_, 1);
   row->addWidget(open);
-  row->addWidget(measure);
+  row->addWidget(measure_);
   auto* v = new QVBoxLayout(this);
   v->addLayout(row);
   v->addWidget(status_);
@@ -152,7 +152,8 @@ PhotoPage::PhotoPage(CalibrationWizard& w) : CalibrationPage(w) {
     path_->setText(f);
     this->measure();
   });
-  connect(measure, &QPushButton::clicked, this, &PhotoPage::measure);
+  connect(measure_, &QPushButton::clicked, this, &PhotoPage::measure);
+  connect(&watcher_, &QFutureWatcher<Measured>::finished, this, &PhotoPage::measured);
 }
 
 void PhotoPage::initializePage() {
@@ -160,30 +161,63 @@ void PhotoPage::initializePage() {
   emit completeChanged();
 }
 
+namespace {
+
+// On the worker: the photo read, measured and drawn over; an Error names the photo.
+PhotoPage::Measured measure_photo(const std::string& path, const CalibrationSheet& sheet) {
+  PhotoPage::Measured m;
+  try {
+    m.photo = read_color_image(path);
+    try {
+      m.measurement = measure_sheet(m.photo, sheet);
+      m.result = measured_calibration(sheet, *m.measurement);
+    } catch (const Error& e) {
+      throw file_error(path, e.what());
+    }
+    m.overlay = marks_overlay(m.photo, *m.measurement, sheet);
+  } catch (const Error& e) {
+    m = {};
+    m.error = e.what();
+  }
+  return m;
+}
+
+}  // namespace
+
 void PhotoPage::measure() {
+  if (watcher_.isRunning()) return;
   CalibrationState& s = wizard_.state();
   s.measurement.reset();
   s.result.reset();
   view_->clear();
-  const std::string path = path_->text().trimmed().toStdString();
-  try {
-    if (!s.sheet) throw Error("paint the test sheet first");
-    s.photo = read_color_image(path);
-    try {
-      s.measurement = measure_sheet(s.photo, *s.sheet);
-      s.result = measured_calibration(*s.sheet, *s.measurement);
-    } catch (const Error& e) {
-      throw file_error(path, e.what());
-    }
-    view_->setPixmap(scaled(marks_overlay(s.photo, *s.measurement, *s.sheet), 640));
-    status_->setText(tr("Marks found (red), the sheet's outline (green), each stroke's widest "
-                        "place (blue); perspective %1 deg.")
-                         .arg(s.measurement->tilt_deg, 0, 'f', 1));
-  } catch (const Error& e) {
-    s.measurement.reset();
-    s.result.reset();
-    status_->setText(QString::fromStdString(e.what()));
+  emit completeChanged();
+  if (!s.sheet) {
+    status_->setText(tr("paint the test sheet first"));
+    return;
   }
+  const QString path = path_->text().trimmed();
+  status_->setText(tr("Measuring %1…").arg(path));
+  measure_->setEnabled(false);
+  watcher_.setFuture(QtConcurrent::run(
+      [path = path.toStdString(), sheet = *s.sheet] { return measure_photo(path, sheet); }));
+}
+
+void PhotoPage::measured() {
+  measure_->setEnabled(true);
+  Measured m = watcher_.result();
+  CalibrationState& s = wizard_.state();
+  if (!m.error.empty()) {
+    status_->setText(QString::fromStdString(m.error));
+    emit completeChanged();
+    return;
+  }
+  s.photo = m.photo;
+  s.measurement = std::move(m.measurement);
+  s.result = std::move(m.result);
+  view_->setPixmap(scaled(m.overlay, 640));
+  status_->setText(tr("Marks found (red), the sheet's outline (green), each stroke's widest "
+                      "place (blue); perspective %1 deg.")
+                       .arg(s.measurement->tilt_deg, 0, 'f', 1));
   emit completeChanged();
 }
 

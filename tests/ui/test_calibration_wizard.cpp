@@ -177,8 +177,20 @@ void CalibrationWizardTest::drivesEveryPageToASavedCalibration() {
   // The photo, measured, the marks drawn over it.
   QCOMPARE(w.currentId(), int(CalibrationWizard::Photo));
   QVERIFY(!next(w)->isEnabled());
+  // A photo that is not there: the worker's error names it, and Next stays off.
+  const std::string missing = dir.file("no-such-photo.jpg").string();
+  child<QLineEdit>(&w, "photo_path")->setText(QString::fromStdString(missing));
+  click(w, "measure");
+  QTRY_VERIFY_WITH_TIMEOUT(child<QPushButton>(&w, "measure")->isEnabled(), 30000);
+  QVERIFY2(child<QLabel>(&w, "photo_status")->text().contains(QString::fromStdString(missing)),
+           qPrintable(child<QLabel>(&w, "photo_status")->text()));
+  QVERIFY(!next(w)->isEnabled());
   child<QLineEdit>(&w, "photo_path")->setText(QString::fromStdString(photo));
   click(w, "measure");
+  // Measured on a worker: the page says so and Measure is off until the result is shown.
+  QVERIFY(child<QLabel>(&w, "photo_status")->text().startsWith("Measuring"));
+  QVERIFY(!child<QPushButton>(&w, "measure")->isEnabled());
+  QTRY_VERIFY_WITH_TIMEOUT(child<QPushButton>(&w, "measure")->isEnabled(), 30000);
   QVERIFY2(next(w)->isEnabled(), qPrintable(child<QLabel>(&w, "photo_status")->text()));
   QVERIFY(!child<QLabel>(&w, "marks_view")->pixmap().isNull());
   grab(w, "calibration_wizard_photo.png");
