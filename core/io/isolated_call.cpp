@@ -97,13 +97,9 @@ void kill_child(pid_t pid) {
 
 using Clock = std::chrono::steady_clock;
 
-double now_s() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
-
 // Reads the child's reply until EOF, polling `cancelled` and the clock.
 std::string read_reply(int fd, pid_t pid, const std::string& name, const std::string& what,
-                       const IsolatedCallOptions& o, double deadline_s) {
+                       const IsolatedCallOptions& o, Clock::time_point deadline) {
   std::string reply;
   char buffer[1 << 16];
   for (;;) {
@@ -111,7 +107,7 @@ std::string read_reply(int fd, pid_t pid, const std::string& name, const std::st
       kill_child(pid);
       throw Cancelled();
     }
-    if (now_s() > deadline_s) {
+    if (Clock::now() > deadline) {
       kill_child(pid);
       throw file_error(name, what + " did not finish within " +
                                  std::to_string(static_cast<int>(o.time_limit_s)) +
@@ -145,7 +141,8 @@ IsolatedCall::IsolatedCall(const std::function<std::string()>& work, std::string
   if (::pipe(fds) != 0)
     throw file_error(name_, std::string("cannot start ") + what_ + ": " + std::strerror(errno));
   const rlim_t address_limit = child_address_limit(options_);
-  deadline_s_ = now_s() + options_.time_limit_s;
+  deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(options_.time_limit_s));
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -165,7 +162,7 @@ IsolatedCall::IsolatedCall(IsolatedCall&& other) noexcept
     : name_(std::move(other.name_)),
       what_(std::move(other.what_)),
       options_(std::move(other.options_)),
-      deadline_s_(other.deadline_s_),
+      deadline_(other.deadline_),
       fd_(std::exchange(other.fd_, -1)),
       pid_(std::exchange(other.pid_, -1)) {}
 
@@ -178,7 +175,7 @@ std::string IsolatedCall::result() {
   if (pid_ <= 0) throw Error(name_ + ": " + what_ + " was already waited for");
   std::string reply;
   try {
-    reply = read_reply(fd_, pid_, name_, what_, options_, deadline_s_);
+    reply = read_reply(fd_, pid_, name_, what_, options_, deadline_);
   } catch (...) {
     pid_ = -1;  // read_reply killed and reaped it
     throw;

@@ -15,6 +15,7 @@
 // OOM killer at work (not under AddressSanitizer, whose shadow memory needs the whole space).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <stdexcept>
@@ -60,7 +61,7 @@ class IsolatedCall {
  private:
   std::string name_, what_;
   IsolatedCallOptions options_;
-  double deadline_s_ = 0.0;  // steady-clock seconds
+  std::chrono::steady_clock::time_point deadline_;
   int fd_ = -1;
   int pid_ = -1;  // -1 once reaped
 };

@@ -289,10 +289,6 @@ void check_mesh_bytes(std::string_view bytes, std::string_view extension, const 
     check_stl(bytes, name);
 }
 
-void check_mesh_file(const std::filesystem::path& path) {
-  read_checked_mesh_file(path);
-}
-
 std::string read_checked_mesh_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::uintmax_t size = 0;

@@ -16,9 +16,7 @@
 
 namespace suiboku {
 
-// Throws Error naming `path` and what is wrong.
-void check_mesh_file(const std::filesystem::path& path);
-// The same checks; returns the file's bytes as checked.
+// Returns the file's bytes once checked; throws Error naming `path` and what is wrong.
 std::string read_checked_mesh_file(const std::filesystem::path& path);
 
 // The same checks on a file's bytes (`name` for messages; `extension` lower-case with the dot).

@@ -51,9 +51,6 @@ class ViewSession {
 
   const std::filesystem::path& mesh_path() const { return mesh_path_; }
   const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
-  const Curvature& curvature() const { return curvature_; }
-  const std::string& mesh_sha256() const { return sha256_; }
-  const std::filesystem::path& model_path() const { return model_path_; }
   bool has_model() const { return extract_net_ != nullptr; }
 
   LineSet visible_lines(const Camera& camera, const LineOptions& options) const;

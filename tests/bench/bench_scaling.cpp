@@ -6,6 +6,8 @@
 //   SUIBOKU_SCALING_SIZES="bunny 1M" limits the sizes.
 #include <benchmark/benchmark.h>
 
+#include <utility>
+
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -126,24 +128,17 @@ std::vector<std::string> chosen_sizes() {
 
 int main(int argc, char** argv) {
   // Size-major, so that each mesh is made once.
-  for (const std::string& name : chosen_sizes()) {
-    benchmark::RegisterBenchmark(("BM_Load/" + name).c_str(), BM_Load, name)
-        ->Unit(benchmark::kMillisecond)
-        ->MeasureProcessCPUTime()
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Curvature/" + name).c_str(), BM_Curvature, name)
-        ->Unit(benchmark::kMillisecond)
-        ->MeasureProcessCPUTime()
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Extract/" + name).c_str(), BM_Extract, name)
-        ->Unit(benchmark::kMillisecond)
-        ->MeasureProcessCPUTime()
-        ->UseRealTime();
-    benchmark::RegisterBenchmark(("BM_Visibility/" + name).c_str(), BM_Visibility, name)
-        ->Unit(benchmark::kMillisecond)
-        ->MeasureProcessCPUTime()
-        ->UseRealTime();
-  }
+  using Stage = void (*)(benchmark::State&, const std::string&);
+  const std::pair<const char*, Stage> stages[] = {{"BM_Load/", BM_Load},
+                                                  {"BM_Curvature/", BM_Curvature},
+                                                  {"BM_Extract/", BM_Extract},
+                                                  {"BM_Visibility/", BM_Visibility}};
+  for (const std::string& name : chosen_sizes())
+    for (const auto& [prefix, stage] : stages)
+      benchmark::RegisterBenchmark((prefix + name).c_str(), stage, name)
+          ->Unit(benchmark::kMillisecond)
+          ->MeasureProcessCPUTime()
+          ->UseRealTime();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
