@@ -57,11 +57,16 @@ void print_project(const std::string& path) {
 }
 
 void print_mesh(const std::string& path) {
-  const Mesh m = load_mesh(path);
+  MeshCleanReport report;
+  const Mesh m = load_mesh(path, &report);
   std::cout << "mesh " << path << "\n"
             << "  vertices    " << m.num_vertices() << "\n"
             << "  faces       " << m.num_faces() << "\n"
             << "  closed      " << (m.closed_outward ? "yes (outward)" : "no") << "\n"
+            << "  oriented    " << report.flipped_faces << " faces turned outward";
+  if (report.non_orientable_edges > 0)
+    std::cout << ", " << report.non_orientable_edges << " edges not orientable";
+  std::cout << "\n"
             << "  radius      " << m.radius << "\n"
             << "  sha256      " << sha256_file(path) << "\n";
 }

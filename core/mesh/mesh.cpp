@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/base/error.hpp"
+#include "core/mesh/orientation.hpp"
 
 namespace suiboku {
 namespace {
@@ -318,9 +319,13 @@ Mesh build_mesh(const RowMatrixX3f& V, const RowMatrixX3i& F, const std::string&
     throw file_error(source, "no triangles (" + std::to_string(F.rows()) + " faces read, " +
                                  std::to_string(local.degenerate_faces) + " of them degenerate)");
   reorder_for_locality(m.V, m.F);
+  compute_adjacency(m);
+  const OrientationReport orientation = orient_faces_outward(m);
+  if (orientation.flipped_faces > 0) compute_adjacency(m);  // the flipped faces' corners moved
+  local.flipped_faces = orientation.flipped_faces;
+  local.non_orientable_edges = orientation.non_orientable_edges;
   compute_normals(m);
   compute_point_areas(m);
-  compute_adjacency(m);
   compute_bounding_sphere(m);
   if (!(m.radius > 0.0f)) throw file_error(source, "all vertices are at one point");
   if (report) *report = local;

@@ -51,6 +51,8 @@ struct MeshCleanReport {
   int welded_vertices = 0;   // vertices merged into an earlier one at the same position
   int degenerate_faces = 0;  // faces dropped: repeated vertex or zero area
   int unused_vertices = 0;   // vertices no face refers to, dropped
+  int flipped_faces = 0;     // faces turned to wind consistently, outward (core/mesh/orientation)
+  int non_orientable_edges = 0;  // edges a non-orientable surface leaves used twice one way
 };
 
 // Coordinates beyond this are refused: squared distances (areas, the bounding sphere) must stay
@@ -59,10 +61,10 @@ inline constexpr float kMaxMeshCoordinate = 1e9f;
 
 // Builds a Mesh from raw triangles: welds vertices at identical positions, drops degenerate
 // faces and unreferenced vertices, renumbers vertices and faces along a space-filling curve for
-// memory locality (ids differ from the input's), then computes normals, areas, adjacency and the
-// bounding sphere. Throws Error when nothing is left, a face id is out of range or a coordinate is
-// not finite or beyond ±kMaxMeshCoordinate. `source` names
-// the input in messages.
+// memory locality (ids differ from the input's), orients the faces consistently and outward
+// (core/mesh/orientation.hpp), then computes normals, areas, adjacency and the bounding sphere.
+// Throws Error when nothing is left, a face id is out of range or a coordinate is not finite or
+// beyond ±kMaxMeshCoordinate. `source` names the input in messages.
 Mesh build_mesh(const RowMatrixX3f& V, const RowMatrixX3i& F, const std::string& source,
                 MeshCleanReport* report = nullptr);
 

@@ -262,6 +262,23 @@ TEST(Cli, InfoWarnsWhenTheMeshChanged) {
   EXPECT_NE(r.output.find("has changed"), std::string::npos) << r.output;
 }
 
+// A tetrahedron stored inside out, then with one face wound the wrong way: `info` says how
+// many faces loading turned, and the mesh is closed and outward either way.
+TEST(Cli, InfoSaysHowManyFacesWereTurnedOutward) {
+  TempDir dir;
+  const std::string corners = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  for (const auto& [faces, turned] :
+       {std::pair<std::string, std::string>{"f 1 2 3\nf 1 4 2\nf 2 4 3\nf 1 3 4\n", "4 faces"},
+        std::pair<std::string, std::string>{"f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 3 4\n", "1 faces"}}) {
+    const auto mesh = dir.write("tet.obj", corners + faces);
+    const CliRun r = cli("info " + mesh.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("oriented    " + turned + " turned outward"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("closed      yes (outward)"), std::string::npos) << r.output;
+  }
+}
+
 TEST(Cli, PreviewPaintsTheProjectAsPngAndMillimetreSvg) {
   TempDir dir;
   const auto project = dir.file("bunny.suiboku"), png = dir.file("painting.png"),

@@ -220,6 +220,28 @@ TEST(Lines, BunnyLinesAreStableFromRunToRun) {
   EXPECT_GT(count[static_cast<int>(LineType::ApparentRidge)], 0);
 }
 
+// An inside-out copy of the bunny (every face wound the other way, as some exporters write
+// them) draws the bunny's lines: build_mesh turns it outward. Without that, kr changes sign, the
+// contours' kr > 0 trimming drops almost all of them and the suggestive contours move to the
+// concave side.
+TEST(Lines, AnInsideOutBunnyDrawsTheBunnysLines) {
+  const Mesh bunny = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "bunny.ply");
+  RowMatrixX3i inside_out = bunny.F;
+  inside_out.col(1).swap(inside_out.col(2));
+  const Mesh turned = build_mesh(bunny.V, inside_out, "inside-out bunny");
+  const Camera cam = square_camera(bunny, {.azimuth_deg = 30.0, .elevation_deg = 10.0}, 1024);
+  const LineSet want = extract_visible_lines(bunny, compute_curvature(bunny), cam, {}),
+                got = extract_visible_lines(turned, compute_curvature(turned), cam, {});
+  for (int t = 0; t < kLineTypeCount; ++t) {
+    float want_length = 0.0f, got_length = 0.0f;
+    for (const Polyline& p : want.polylines)
+      if (p.visible && static_cast<int>(p.type) == t) want_length += image_length(p);
+    for (const Polyline& p : got.polylines)
+      if (p.visible && static_cast<int>(p.type) == t) got_length += image_length(p);
+    EXPECT_NEAR(got_length, want_length, 0.01f * want_length + 1.0f) << "line type " << t;
+  }
+}
+
 // The per-vertex and per-face passes run over the cores on big meshes (the subdivided bunny,
 // 301,632 faces, is one): one thread and several give the very same polylines, with a fresh
 // workspace and with a warm one.

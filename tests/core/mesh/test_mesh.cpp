@@ -202,13 +202,23 @@ TEST(Mesh, ClosedOutwardIsDetected) {
   EXPECT_TRUE(test::make_cube(1.0f, 2).closed_outward);
   EXPECT_TRUE(test::make_icosphere(2, 1.0f).closed_outward);
   EXPECT_FALSE(test::make_cylinder(1.0f, 1.0f, 16, 2).closed_outward);  // open
+  // Inside out, or one face wound the wrong way: build_mesh turns the faces (test_orientation).
   Mesh cube = test::make_cube(1.0f, 1);
   RowMatrixX3i flipped = cube.F;
   flipped.col(1).swap(flipped.col(2));
-  EXPECT_FALSE(build_mesh(cube.V, flipped, "inside-out").closed_outward);  // normals inward
+  MeshCleanReport report;
+  EXPECT_TRUE(build_mesh(cube.V, flipped, "inside-out", &report).closed_outward);
+  EXPECT_EQ(report.flipped_faces, 12);
   RowMatrixX3i mixed = cube.F;
   std::swap(mixed(0, 1), mixed(0, 2));
-  EXPECT_FALSE(build_mesh(cube.V, mixed, "one face flipped").closed_outward);
+  EXPECT_TRUE(build_mesh(cube.V, mixed, "one face flipped", &report).closed_outward);
+  EXPECT_EQ(report.flipped_faces, 1);
+  // Two faces on one edge pair up; a third makes the mesh non-manifold, never closed.
+  RowMatrixX3f V3(cube.V.rows() + 1, 3);
+  V3 << cube.V, Eigen::RowVector3f(0.0f, 0.0f, 3.0f);
+  RowMatrixX3i F3(cube.F.rows() + 1, 3);
+  F3 << cube.F, Eigen::RowVector3i(cube.F(0, 0), cube.F(0, 1), static_cast<int>(cube.V.rows()));
+  EXPECT_FALSE(build_mesh(V3, F3, "fin").closed_outward);
 }
 
 TEST(Mesh, OppositeVerticesListTheRestOfEachFace) {
