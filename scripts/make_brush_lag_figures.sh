@@ -37,8 +37,8 @@ echo "== calibrate measure"
 echo "== experiment turning-points"
 "$cli" experiment turning-points --brush "$tmp/brush.json" --calibration "$tmp/calibration.json" \
   --paper "$images/turning_points.png"
-echo "== experiment deviation (the bunny's default painting)"
-"$cli" paint "$root/models/bunny.ply" -o "$tmp/bunny.suiboku" >/dev/null
+echo "== experiment deviation (the bunny's painting, front view)"
+"$cli" paint "$root/models/bunny.ply" --azimuth 0 --elevation 0 -o "$tmp/bunny.suiboku" >/dev/null
 "$cli" experiment deviation "$tmp/bunny.suiboku" --brush "$tmp/brush.json" \
   --calibration "$tmp/calibration.json" --paper "$images/lag_bunny_paper.png" \
   --physical "$images/lag_bunny_physical.png"

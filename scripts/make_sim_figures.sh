@@ -9,7 +9,8 @@ bin=$root/build/app
 tmp=$(mktemp -d)
 sim_pid=
 trap '[[ -n $sim_pid ]] && kill $sim_pid 2>/dev/null; rm -rf "$tmp"' EXIT
-"$bin/suiboku-cli" paint "$root/models/bunny.ply" -o "$tmp/bunny.suiboku" >/dev/null
+"$bin/suiboku-cli" paint "$root/models/bunny.ply" --azimuth 0 --elevation 0 -o "$tmp/bunny.suiboku" \
+  >/dev/null
 "$bin/suiboku-cli" plan "$tmp/bunny.suiboku" -o "$tmp/program.json" --preview "$tmp/preview.png" --dpi 200 >/dev/null
 "$bin/dobot-sim" --time-scale 20 --paper "$tmp/paper.png" --dpi 200 --link "$tmp/port" >"$tmp/sim.out" &
 sim_pid=$!

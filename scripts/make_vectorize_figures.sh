@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/vectorization.md and its figures: the bunny's simplified drawing from the
-# default view vectorized at μ = 80, 160 and 320, each polyline in its own colour (end points as
+# front view vectorized at μ = 80, 160 and 320, each polyline in its own colour (end points as
 # dots), and the strokes picked by default (outside: coloured; inside: faded).
 #
 #   scripts/make_vectorize_figures.sh [PATH/TO/suiboku-cli]
@@ -9,7 +9,7 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/figures_setup.sh" "$@"
 
-paint=$("$cli" paint "$root/models/bunny.ply" -o "$tmp/bunny.suiboku" \
+paint=$("$cli" paint "$root/models/bunny.ply" --azimuth 0 --elevation 0 -o "$tmp/bunny.suiboku" \
   --rough "$images/bunny_default_rough.png" --simplified "$images/bunny_default_simplified.png" \
   --preview "$images/bunny_default_picked.png")
 echo "$paint"
@@ -46,7 +46,7 @@ The simplified contour image becomes polylines in three steps (paper §IV.C; `co
    re-selects corners (tens of microseconds, `docs/benchmarks.md`), and the number of polylines
    never grows with μ.
 
-Below, the bunny of `scripts/demo.sh` (default view, 1024², shipped simplifier), vectorized at
+Below, the bunny (front view, azimuth 0°, elevation 0°, 1024², shipped simplifier), vectorized at
 three splitting ratios. Each polyline has its own colour; dots mark the end points X_k.
 
 | μ | polylines | polylines coloured by polyline |

@@ -2,7 +2,8 @@
 """The painter's table and gallery (docs/painter-strokes.md, docs/gallery/).
 
 For the shipped bunny, teapot and elephant and the simplifier card's test split (cow,
-triceratops, bull, mech-holes-shark from Debian's libcgal-demo data), at two views each:
+triceratops, bull, mech-holes-shark from Debian's libcgal-demo data), at three views each (the
+default three-quarter view first):
 `suiboku-cli paint` at --detail 0, 0.5 and 1 (and, given --before-cli, the default `paint` of an
 older build), `suiboku-cli info` for the painter's statistics, `suiboku-cli preview` for the
 painting. Writes the tables as Markdown and one gallery image per mesh (strokes above, painting
@@ -32,7 +33,7 @@ MESHES = [("bunny", "models/bunny.ply"), ("teapot", "models/teapot.ply"),
           ("triceratops", "cgal:triceratops.off"), ("bull", "cgal:bull.off"),
           ("mech-holes-shark", "cgal:mech-holes-shark.off")]
 GALLERY = ["bunny", "teapot", "elephant", "cow", "triceratops", "bull"]
-VIEWS = [(0, 0), (60, 20)]
+VIEWS = [(30, 15), (0, 0), (60, 20)]  # the first is the default view (the gallery's)
 DETAILS = [0.0, 0.5, 1.0]
 MODEL = os.path.join(ROOT, "models", "simplifier.onnx")
 

@@ -295,7 +295,7 @@ bool MainWindow::open_path(const QString& path, bool quiet) {
         } else {
           mesh_path_ = path;
           use_model_view_ = true;
-          model_->set_view({});
+          model_->set_view(default_painting_view());
           canvas_->fit();
           const bool was_running = job_.running();
           opening_mesh_ = path;  // a recent file once it extracted
@@ -489,7 +489,7 @@ void MainWindow::close_painting() {
   canvas_->fit();
   mesh_path_.clear();
   opening_mesh_.clear();
-  model_->set_view({});
+  model_->set_view(default_painting_view());
   up_->setCurrentIndex(0);
 }
 

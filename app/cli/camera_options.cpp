@@ -26,7 +26,7 @@ ViewRequest view_request_from_arguments(const Arguments& args) {
       throw UsageError("--size differs from the image size in camera file " + *file);
     return r;
   }
-  OrbitView view;
+  OrbitView view = default_painting_view();
   view.azimuth_deg = args.number("--azimuth", -360.0, 360.0).value_or(view.azimuth_deg);
   view.elevation_deg = args.number("--elevation", -90.0, 90.0).value_or(view.elevation_deg);
   view.distance_radii = args.number("--distance", 1.01, 1000.0).value_or(view.distance_radii);

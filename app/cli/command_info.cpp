@@ -4,6 +4,7 @@
 // ends with the painter's statistics of its picked strokes on its paper
 // (core/strokes/painter_statistics.hpp).
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
@@ -13,6 +14,7 @@
 #include "core/pipeline/project.hpp"
 #include "core/pipeline/project_painting.hpp"
 #include "core/strokes/painter_statistics.hpp"
+#include "core/view/up_axis.hpp"
 
 namespace suiboku::cli {
 namespace {
@@ -67,6 +69,11 @@ void print_mesh(const std::string& path) {
   if (report.non_orientable_edges > 0)
     std::cout << ", " << report.non_orientable_edges << " edges not orientable";
   std::cout << "\n"
+            << "  up (auto)   " << up_axis_name(guess_up_axis(m)) << " (base support";
+  for (const UpAxis up : {UpAxis::PosY, UpAxis::PosZ})
+    std::cout << " " << up_axis_name(up) << " " << std::setprecision(2)
+              << base_support(m.V, up, UpAxisGuessOptions{}.base_fraction);
+  std::cout << std::setprecision(6) << ")\n"
             << "  radius      " << m.radius << "\n"
             << "  sha256      " << sha256_file(path) << "\n";
 }

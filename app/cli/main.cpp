@@ -43,9 +43,9 @@ constexpr const char* kUsage =
     "        [--paper PNG]   (the paper's Tables II-IV on the simulated arm's hidden brush)\n"
     "  experiment deviation PROJECT --brush TRUTH.json [--calibration FILE] [--paper PNG]\n"
     "        [--physical PNG]   (painted centre line vs plan, led and not led)\n"
-    "camera: [--azimuth DEG] [--elevation DEG] [--distance RADII] [--fov DEG | --margin F] "
-    "[--ortho]\n"
-    "        [--up auto|x|-x|y|-y|z|-z]\n"
+    "camera: [--azimuth DEG (30)] [--elevation DEG (15)] [--distance RADII] [--fov DEG | "
+    "--margin F]\n"
+    "        [--ortho] [--up auto|x|-x|y|-y|z|-z]\n"
     "        | --camera FILE;  [--size W[xH]] [--save-camera FILE]\n";
 
 }  // namespace

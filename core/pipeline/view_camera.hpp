@@ -18,8 +18,8 @@
 namespace suiboku {
 
 struct ViewRequest {
-  std::optional<OrbitView> orbit = OrbitView{};   // recorded in the project when set
-  Eigen::Vector2d pan = Eigen::Vector2d::Zero();  // see above
+  std::optional<OrbitView> orbit = default_painting_view();  // recorded in the project when set
+  Eigen::Vector2d pan = Eigen::Vector2d::Zero();             // see above
   double zoom = 1.0;
   int width = 1024, height = 1024;
   std::optional<Camera> camera;  // a fixed camera: used as is (its own size), no pan or zoom

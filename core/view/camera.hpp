@@ -58,6 +58,18 @@ struct OrbitView {
   UpAxis up = UpAxis::PosY;
 };
 
+// The view a painting starts from when none is given (`paint`, `lines`, `render` without
+// --azimuth or --elevation; a mesh opened or its view reset in the editor): three-quarter, from
+// slightly above. Straight from the front or the side a model flattens into its silhouette;
+// turned 30° and raised 15° it shows its front and its side at once, and the lines that model
+// its depth (a far leg, the edge of a frill, the fold of a neck) come into the drawing.
+inline OrbitView default_painting_view() {
+  OrbitView view;
+  view.azimuth_deg = 30.0;
+  view.elevation_deg = 15.0;
+  return view;
+}
+
 // A camera on the orbit around a sphere (centre, radius), looking at its centre, the view's up
 // axis up in the image.
 // Framing uses `points` (e.g. the mesh vertices) when the view asks for it.

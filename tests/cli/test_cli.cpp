@@ -207,6 +207,26 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
   EXPECT_NE(mesh.output.find("faces       75408"), std::string::npos) << mesh.output;
 }
 
+// Without a view, `paint` takes the three-quarter view (azimuth 30°, elevation 15°): the camera
+// is the one asked for explicitly, and not the front view's.
+TEST(Cli, PaintWithoutAViewPaintsTheThreeQuarterView) {
+  TempDir dir;
+  const auto camera_of = [&](const std::string& view, const std::string& name) {
+    const auto project = dir.file(name);
+    const CliRun r = cli("paint " + kBunny + " --size 256 --simplifier none " + view + " -o " +
+                         project.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(read_text(project))["camera"];
+  };
+  const auto by_default = camera_of("", "default.suiboku");
+  EXPECT_EQ(by_default["orbit"]["azimuth_deg"], 30.0);
+  EXPECT_EQ(by_default["orbit"]["elevation_deg"], 15.0);
+  EXPECT_EQ(by_default["world_to_camera"],
+            camera_of("--azimuth 30 --elevation 15", "explicit.suiboku")["world_to_camera"]);
+  EXPECT_NE(by_default["world_to_camera"],
+            camera_of("--azimuth 0 --elevation 0", "front.suiboku")["world_to_camera"]);
+}
+
 // --timings names every stage once, in the pipeline's order, and its stages add up to the total
 // (within the milliseconds lost to rounding each one down).
 TEST(Cli, PaintTimingsNameEveryStageAndAddUp) {

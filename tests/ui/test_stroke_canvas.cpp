@@ -44,7 +44,8 @@ float distance_to_chord(const Eigen::Vector2f& p, const Eigen::Vector2f& a,
 }
 
 // On a stroke that lies on the ink: a stretch of about 30 px that bends at least 3 px off its
-// chord, and the points before and after it (each piece at least 25 px long); (i, j) or nothing.
+// chord, a chord that leaves the ink, and the points before and after it (each piece at least
+// 25 px long); (i, j) or nothing.
 std::optional<std::pair<std::size_t, std::size_t>> curved_gap(const Stroke& s, const cv::Mat& ink) {
   const auto& p = s.shape.points;
   if (s.shape.closed || polyline_length(s.shape) < 100.0f) return std::nullopt;
@@ -59,7 +60,12 @@ std::optional<std::pair<std::size_t, std::size_t>> curved_gap(const Stroke& s, c
     if (at.back() - at[j] < 25.0f) break;
     float bend = 0.0f;
     for (std::size_t k = i; k <= j; ++k) bend = std::max(bend, distance_to_chord(p[k], p[i], p[j]));
-    if (bend >= 3.0f) return std::make_pair(i, j);
+    // ... and the straight chord leaves the ink (where the ink is wide, a straight bridge stays
+    // on it and would be right).
+    bool chord_leaves_ink = false;
+    for (float t = 0.1f; t < 0.95f; t += 0.1f)
+      chord_leaves_ink |= !near_ink(ink, p[i] + t * (p[j] - p[i]));
+    if (bend >= 3.0f && chord_leaves_ink) return std::make_pair(i, j);
   }
   return std::nullopt;
 }
@@ -94,7 +100,8 @@ class StrokeCanvasTest : public BunnyWindowTest {
     const Stroke* unpicked = nullptr;
     std::optional<Eigen::Vector2f> at;
     for (const Stroke& s : strokes().strokes)
-      if (!s.picked && s.shape.points.size() > 20 && (at = clear_point(strokes(), s, 8)))
+      if (!s.picked && s.shape.points.size() > 20 &&
+          (at = clear_point(strokes(), s, click_clearance())))
         if ((unpicked = &s)) break;
     QVERIFY(unpicked);
     const std::uint64_t picked_id = unpicked->id;
@@ -114,7 +121,8 @@ class StrokeCanvasTest : public BunnyWindowTest {
       for (const Stroke& t : strokes().strokes) {
         if (s.id >= t.id || s.shape.closed || t.shape.closed) continue;
         if ((s.shape.points.back() - t.shape.points.front()).norm() > 2.0f) continue;
-        if ((pa = clear_point(strokes(), s, 8)) && (pb = clear_point(strokes(), t, 8))) {
+        if ((pa = clear_point(strokes(), s, click_clearance())) &&
+            (pb = clear_point(strokes(), t, click_clearance()))) {
           a = s.id, b = t.id;
           break;
         }

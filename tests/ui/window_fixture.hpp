@@ -8,6 +8,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <memory>
 #include <optional>
 
@@ -28,9 +29,21 @@ inline std::optional<Eigen::Vector2f> clear_point(const StrokeSet& set, const St
   for (std::size_t i = s.shape.points.size() / 4; i < 3 * s.shape.points.size() / 4; ++i) {
     const Eigen::Vector2f p = s.shape.points[i];
     bool alone = true;
-    for (const Stroke& o : set.strokes)
-      if (o.id != s.id)
-        for (const auto& q : o.shape.points) alone &= (q - p).norm() > clear;
+    for (const Stroke& o : set.strokes) {
+      if (o.id == s.id) continue;
+      const auto& q = o.shape.points;  // to its segments: a bridged gap is one long segment
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        const Eigen::Vector2f a = q[k], b = q[(k + 1) % q.size()];
+        if (k + 1 == q.size() && !(o.shape.closed && q.size() > 2)) {
+          alone &= (a - p).norm() > clear;
+          continue;
+        }
+        const float t = (b - a).squaredNorm() > 0.0f
+                            ? std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0f, 1.0f)
+                            : 0.0f;
+        alone &= (a + t * (b - a) - p).norm() > clear;
+      }
+    }
     if (alone) return p;
   }
   return std::nullopt;
@@ -95,6 +108,14 @@ class BunnyWindowTest : public QObject {
                       w_->canvas()->to_widget(image_px).toPoint());
   }
   void use(Tool t) { w_->tool_action(t)->trigger(); }
+  // How far (image pixels) a clicked point must keep from other strokes for the click to take its
+  // own: the canvas's hit tolerance (6 screen pixels) plus the head start a picked and a long
+  // stroke get (half a tolerance each), at the canvas's scale, and a pixel to spare.
+  float click_clearance() const {
+    const Eigen::Vector2f a = w_->canvas()->to_image({0.0, 0.0}),
+                          b = w_->canvas()->to_image({12.0, 0.0});
+    return std::max(8.0f, (b - a).norm() + 1.0f);
+  }
   const StrokeSet& strokes() { return w_->document().strokes(); }
 };
 
