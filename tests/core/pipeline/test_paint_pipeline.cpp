@@ -95,8 +95,11 @@ TEST(PaintPipeline, HooksSeeTheStagesAndCanStopBeforeAny) {
 
 namespace {
 
+// The camera `paint` takes without a view: the three-quarter default, the up axis guessed.
 Camera default_camera(const Mesh& m) {
-  return test::square_camera(m, {.up = guess_up_axis(m)}, 1024);
+  OrbitView view = default_painting_view();
+  view.up = guess_up_axis(m);
+  return test::square_camera(m, view, 1024);
 }
 
 // Longest run of consecutive pixels along the mask's outer contour that lie farther than
@@ -135,22 +138,23 @@ TEST(PaintPipeline, ALowPolySphereHasOneClosedUnbrokenOutline) {
     ASSERT_EQ(lines.polylines.size(), 1u) << levels;
     EXPECT_TRUE(lines.polylines[0].closed) << levels;
   }
-  // And the painting's outline: one closed outside stroke. (On coarser spheres the smooth contour
-  // runs more than the silhouette tolerance, 3 px, inside the faceted mask, and parts of it count
-  // as inside.)
-  for (const int levels : {3, 4}) {
-    const Mesh m = test::make_icosphere(levels, 1.0f);
+  // And the painting's outline: one closed outside stroke, at the default view and from the
+  // front. (On coarser spheres the smooth contour runs, in places, more than the silhouette
+  // tolerance, 3 px, inside the faceted mask, and those pieces count as inside: the 1280-face
+  // sphere's outline is whole from the front but not at the default view, docs/painter-strokes.md.)
+  const Mesh m = test::make_icosphere(4, 1.0f);
+  for (const Camera& cam : {default_camera(m), test::square_camera(m, {}, 1024)}) {
     PaintOptions o;
     o.simplifier = SimplifierMode::None;
-    const PaintResult r = paint(m, compute_curvature(m), default_camera(m), o, nullptr);
+    const PaintResult r = paint(m, compute_curvature(m), cam, o, nullptr);
     std::size_t outside = 0;
     for (const Stroke& s : r.strokes.strokes)
       if (s.region == Region::Outside) {
         ++outside;
-        EXPECT_TRUE(s.shape.closed) << levels;
+        EXPECT_TRUE(s.shape.closed);
         EXPECT_TRUE(s.picked);
       }
-    EXPECT_EQ(outside, 1u) << levels;
+    EXPECT_EQ(outside, 1u);
   }
 }
 
@@ -168,12 +172,14 @@ TEST(PaintPipeline, AFacetedMeshDrawsItsSilhouetteEdgesWhenCreasesAreNotDrawn) {
 TEST(PaintPipeline, TheElephantsSilhouetteHasNoGapAtItsDefaultView) {
   const Mesh m = load_mesh(std::filesystem::path(SUIBOKU_MODELS_DIR) / "elephant.ply");
   const Curvature curv = compute_curvature(m);
-  const Camera cam = default_camera(m);
-  const cv::Mat rough = rough_drawing(m, curv, cam, LineOptions{});
-  const cv::Mat mask = silhouette_mask(m, cam);
-  const int gap = longest_gap_along_silhouette(mask, rough, 2.0f);
-  RecordProperty("longest_gap_px", gap);
-  EXPECT_LE(gap, 2);
+  // The default view, and the front view, where the crease rule once dashed the outline.
+  for (const Camera& cam : {default_camera(m), test::square_camera(m, {}, 1024)}) {
+    const cv::Mat rough = rough_drawing(m, curv, cam, LineOptions{});
+    const cv::Mat mask = silhouette_mask(m, cam);
+    const int gap = longest_gap_along_silhouette(mask, rough, 2.0f);
+    RecordProperty("longest_gap_px", gap);
+    EXPECT_LE(gap, 2);
+  }
 }
 
 TEST(PaintPipeline, PainterPolylinesJoinTheOutlineAndDropSpecks) {
