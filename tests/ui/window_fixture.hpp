@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "core/pipeline/project.hpp"
+#include "core/strokes/stroke_picking.hpp"
 #include "ui/main_window.hpp"
 
 namespace suiboku::ui::testing {
@@ -29,21 +30,8 @@ inline std::optional<Eigen::Vector2f> clear_point(const StrokeSet& set, const St
   for (std::size_t i = s.shape.points.size() / 4; i < 3 * s.shape.points.size() / 4; ++i) {
     const Eigen::Vector2f p = s.shape.points[i];
     bool alone = true;
-    for (const Stroke& o : set.strokes) {
-      if (o.id == s.id) continue;
-      const auto& q = o.shape.points;  // to its segments: a bridged gap is one long segment
-      for (std::size_t k = 0; k < q.size(); ++k) {
-        const Eigen::Vector2f a = q[k], b = q[(k + 1) % q.size()];
-        if (k + 1 == q.size() && !(o.shape.closed && q.size() > 2)) {
-          alone &= (a - p).norm() > clear;
-          continue;
-        }
-        const float t = (b - a).squaredNorm() > 0.0f
-                            ? std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0f, 1.0f)
-                            : 0.0f;
-        alone &= (a + t * (b - a) - p).norm() > clear;
-      }
-    }
+    for (const Stroke& o : set.strokes)  // to its segments: a bridged gap is one long segment
+      alone &= o.id == s.id || distance_to_stroke(o.shape, p) > clear;
     if (alone) return p;
   }
   return std::nullopt;
