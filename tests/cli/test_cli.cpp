@@ -205,6 +205,10 @@ TEST(Cli, PaintMakesAProjectThatInfoValidates) {
   const CliRun mesh = cli("info " + kBunny);
   ASSERT_EQ(mesh.status, 0) << mesh.output;
   EXPECT_NE(mesh.output.find("faces       75408"), std::string::npos) << mesh.output;
+  // The up axis paint would guess (the bunny is stored y-up: test_up_axis), with its supports.
+  EXPECT_NE(mesh.output.find("up (auto)   y (base support y 0."), std::string::npos) << mesh.output;
+  EXPECT_NE(mesh.output.find("oriented    0 faces turned outward"), std::string::npos)
+      << mesh.output;
 }
 
 // Without a view, `paint` takes the three-quarter view (azimuth 30°, elevation 15°): the camera
