@@ -2,6 +2,7 @@ file(GLOB SUIBOKU_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 add_executable(suiboku-cli ${SUIBOKU_CLI_SOURCES})
 target_link_libraries(suiboku-cli PRIVATE suiboku_core suiboku_dobot)
 target_compile_options(suiboku-cli PRIVATE ${SUIBOKU_WARNINGS})
+target_compile_definitions(suiboku-cli PRIVATE SUIBOKU_VERSION="${PROJECT_VERSION}")
 
 # The figures of docs/planning.md (scripts/make_planning_figures.sh).
 add_executable(suiboku-figures figures/main.cpp)
@@ -12,6 +13,7 @@ target_compile_options(suiboku-figures PRIVATE ${SUIBOKU_WARNINGS})
 add_executable(dobot-sim dobot_sim/main.cpp)
 target_link_libraries(dobot-sim PRIVATE suiboku_dobot nlohmann_json::nlohmann_json)
 target_compile_options(dobot-sim PRIVATE ${SUIBOKU_WARNINGS})
+target_compile_definitions(dobot-sim PRIVATE SUIBOKU_VERSION="${PROJECT_VERSION}")
 
 # The desktop application.
 add_executable(suiboku suiboku/main.cpp)

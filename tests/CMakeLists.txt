@@ -107,7 +107,7 @@ if(SUIBOKU_BUILD_TESTS)
     set_tests_properties(${target} PROPERTIES TIMEOUT 600
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
   endforeach()
-  # Closing the window while an extraction of 2 million faces runs ends the process within 2 s.
+  # Closing the window while an extraction of 2 million faces runs ends the process.
   add_test(NAME suiboku_gui_exits_while_extracting COMMAND /usr/bin/python3
     ${CMAKE_CURRENT_SOURCE_DIR}/app/exit_while_extracting.py $<TARGET_FILE:suiboku>)
   set_tests_properties(suiboku_gui_exits_while_extracting PROPERTIES TIMEOUT 120)
@@ -125,6 +125,9 @@ if(SUIBOKU_BUILD_TESTS)
   add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
     ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
   set_tests_properties(install_tree PROPERTIES TIMEOUT 300)
+  # The docs read whole in the source tree (install_tree checks the installed one).
+  add_test(NAME doc_links COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/install/check_doc_links.py ${PROJECT_SOURCE_DIR})
   add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh
     ${CMAKE_BINARY_DIR})
   set_tests_properties(debian_package PROPERTIES TIMEOUT 300)

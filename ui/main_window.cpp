@@ -440,9 +440,11 @@ bool MainWindow::recover(const QString& autosave) {
   return true;
 }
 
-// Only files that opened, never an autosave (recover() opens those).
-void MainWindow::add_recent(const QString& path) {
-  if (path.endsWith(".autosave", Qt::CaseInsensitive)) return;
+// Only files that opened, never an autosave (recover() opens those); stored absolute, so an
+// entry opens whatever folder the next session starts in.
+void MainWindow::add_recent(const QString& typed) {
+  if (typed.endsWith(".autosave", Qt::CaseInsensitive)) return;
+  const QString path = QFileInfo(typed).absoluteFilePath();
   QSettings s;
   QStringList recent = s.value("files/recent").toStringList();
   recent.removeAll(path);
@@ -452,11 +454,11 @@ void MainWindow::add_recent(const QString& path) {
   rebuild_recent_menu();
 }
 
-void MainWindow::remove_recent(const QString& path) {
-  if (path.isEmpty()) return;
+void MainWindow::remove_recent(const QString& typed) {
+  if (typed.isEmpty()) return;
   QSettings s;
   QStringList recent = s.value("files/recent").toStringList();
-  if (recent.removeAll(path) == 0) return;
+  if (recent.removeAll(typed) + recent.removeAll(QFileInfo(typed).absoluteFilePath()) == 0) return;
   s.setValue("files/recent", recent);
   rebuild_recent_menu();
 }

@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
+    if (command == "--version") {
+      std::cout << "suiboku-cli " SUIBOKU_VERSION "\n";
+      return 0;
+    }
     throw suiboku::cli::UsageError(command.empty() ? "no command given"
                                                    : "unknown command '" + command + "'");
   } catch (const suiboku::cli::UsageError& e) {

@@ -28,14 +28,22 @@ void on_signal(int) {
   stop = true;
 }
 
+constexpr const char* kUsage =
+    "usage: dobot-sim [--link PATH] [--calibration FILE] [--brush FILE] [--paper OUT.png]"
+    " [--dpi D] [--photo OUT.jpg] [--photo-tilt DEG]"
+    " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
+    " [--drop-rate P] [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]]"
+    " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
+
+// --help: what the simulated arm is, then the usage (help2man makes the man page from it).
+constexpr const char* kHelp =
+    "A simulated Dobot Magician on a pseudo-terminal: prints the port's path, answers the Dobot\n"
+    "protocol like the device, runs its queue in simulated time and paints the paper with its own\n"
+    "brush (--brush), which the planner does not know. SIGINT or SIGTERM writes the paper, the\n"
+    "photo and the trace and ends it.\n";
+
 [[noreturn]] void usage_error(const std::string& message) {
-  std::cerr
-      << "dobot-sim: " << message
-      << "\nusage: dobot-sim [--link PATH] [--calibration FILE] [--brush FILE] [--paper OUT.png]"
-         " [--dpi D] [--photo OUT.jpg] [--photo-tilt DEG]"
-         " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
-         " [--drop-rate P] [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]]"
-         " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
+  std::cerr << "dobot-sim: " << message << '\n' << kUsage;
   std::exit(2);
 }
 
@@ -48,10 +56,27 @@ double number(const std::string& flag, const std::string& text, double lo, doubl
   return v;
 }
 
+// --help or --version anywhere on the line: prints it and says so.
+bool printed_help_or_version(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::cout << kUsage << '\n' << kHelp;
+      return true;
+    }
+    if (a == "--version") {
+      std::cout << "dobot-sim " SUIBOKU_VERSION "\n";
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace suiboku;
+  if (printed_help_or_version(argc, argv)) return 0;
   dobot::SimSessionOptions o;
   std::string calibration, brush;
   for (int i = 1; i < argc; ++i) {

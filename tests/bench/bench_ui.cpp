@@ -14,16 +14,23 @@
 //                             canvas and the preview, repainted
 //   BM_UiBlockDuringOrbit     the longest the UI thread went without serving a 1 ms timer during
 //                             a 20-step drag at 60 Hz, its overlays and the painting after it
-// The "max_block_ms" counters are the instrumented event-loop latency.
+//   BM_CancelSlowMeshLoad     Cancel on a mesh load in flight (a 10⁶-vertex OBJ, 30 ms into its
+//                             read) → the job's cancelled signal: its budget is 1 s
+//   BM_CloseWindowDuringLoad  closing and destroying the window during that load: budget 2 s
+// The "max_block_ms" counters are the instrumented event-loop latency. The close and cancel
+// budgets live here, not in the QtTests, which assert that the read was abandoned (CPU time).
 #include <benchmark/benchmark.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTest>
 #include <QTimer>
 
 #include "core/base/huge_page_allocator.hpp"
+#include "tests/support/mesh_files.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/ui/ui_block_meter.hpp"
 #include "ui/main_window.hpp"
 
@@ -212,6 +219,41 @@ void BM_UiBlockDuringDrawing(benchmark::State& state) {
   state.counters["max_block_ms"] = worst;
 }
 BENCHMARK(BM_UiBlockDuringDrawing)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+const QString& slow_obj() {
+  static const suiboku::test::TempDir dir;
+  static const QString path =
+      QString::fromStdString(suiboku::test::write_slow_obj(dir.path()).string());
+  return path;
+}
+
+void BM_CancelSlowMeshLoad(benchmark::State& state) {
+  MainWindow w;
+  for (auto _ : state) {
+    state.PauseTiming();
+    QSignalSpy cancelled(w.extract_job(), &ExtractJob::cancelled);
+    w.open_path(slow_obj(), true);
+    QTest::qWait(30);
+    state.ResumeTiming();
+    w.extract_job()->cancel();
+    cancelled.wait(60000);
+  }
+}
+BENCHMARK(BM_CancelSlowMeshLoad)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
+
+void BM_CloseWindowDuringLoad(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto w = std::make_unique<MainWindow>();
+    w->show();
+    w->open_path(slow_obj(), true);
+    QTest::qWait(30);
+    state.ResumeTiming();
+    w->close();
+    w.reset();
+  }
+}
+BENCHMARK(BM_CloseWindowDuringLoad)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(10);
 
 }  // namespace
 

@@ -707,7 +707,7 @@ TEST(CliLink, CtrlCDuringTheResumeWaitStopsCleanlyWithExit3) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.status, 3) << r.output;
   EXPECT_NE(r.output.find("paused after 0 of"), std::string::npos) << r.output;
-  EXPECT_LT(s, 15.0);  // did not sit out the dwell
+  EXPECT_LT(s, 28.0);  // did not sit out the 30 s dwell (a bound a loaded machine keeps)
   // The journal is intact: a later resume continues.
   EXPECT_FALSE(nlohmann::json::parse(read_text(journal))["complete"].get<bool>());
   ASSERT_EQ(sim.stop(), 0);

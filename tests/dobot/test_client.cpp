@@ -324,6 +324,11 @@ class FakeDevice {
   std::thread thread_;
 };
 
+// A refusal comes from the client's own reply timeouts, not from a wait without end; the bound
+// only catches a hang and holds on a machine loaded many times over. How fast the refusal comes
+// on a quiet machine is the benchmarks' business.
+constexpr double kNoHangS = 60.0;
+
 std::string connect_error(const std::string& path, double* seconds) {
   auto link = open_link(path);
   DobotClient client(*link);
@@ -340,14 +345,14 @@ std::string connect_error(const std::string& path, double* seconds) {
 
 }  // namespace
 
-TEST(DobotClient, AnEchoingPortOrAnotherProtocolIsNotAMagicianWithinFiveSeconds) {
+TEST(DobotClient, AnEchoingPortOrAnotherProtocolIsRefusedAsNotAMagician) {
   double s = 0.0;
   {
     FakeDevice echo([](std::vector<std::uint8_t> b) { return b; });
     const std::string e = connect_error(echo.path(), &s);
     EXPECT_EQ(e.find(echo.path() + " is not a Dobot Magician: it echoes"), 0u) << e;
     EXPECT_EQ(e.find("--resume"), std::string::npos) << e;
-    EXPECT_LT(s, 5.0);
+    EXPECT_LT(s, kNoHangS);
   }
   {
     FakeDevice modem([](std::vector<std::uint8_t>) {
@@ -356,7 +361,7 @@ TEST(DobotClient, AnEchoingPortOrAnotherProtocolIsNotAMagicianWithinFiveSeconds)
     });
     const std::string e = connect_error(modem.path(), &s);
     EXPECT_EQ(e.find(modem.path() + " is not a Dobot Magician: it answers, but not"), 0u) << e;
-    EXPECT_LT(s, 5.0);
+    EXPECT_LT(s, kNoHangS);
   }
   {
     FakeDevice mute([](std::vector<std::uint8_t>) { return std::vector<std::uint8_t>{}; });

@@ -30,4 +30,12 @@ for f in ./usr/bin/suiboku ./usr/bin/suiboku-cli ./usr/bin/dobot-sim \
   ./usr/share/mime/packages/suiboku.xml ./usr/share/icons/hicolor/scalable/apps/suiboku.svg; do
   grep -q " $f\$" <<<"$contents" || fail "package lacks $f"
 done
+# Debian's policy checker: no error and no warning (information tags are allowed).
+command -v lintian >/dev/null || fail "lintian is not installed (scripts/bootstrap.sh installs it)"
+status=0
+tags=$(lintian --tag-display-limit 0 "$deb" 2>"$tmp/lintian.err") || status=$?
+echo "$tags"
+# 0: no error tag, 1: error tags; anything else is lintian itself failing.
+((status <= 1)) || fail "lintian failed ($status): $(cat "$tmp/lintian.err")"
+grep -qE '^[EW]: ' <<<"$tags" && fail "lintian reports errors or warnings"
 echo "deb_test: ok"

@@ -9,6 +9,7 @@
 
 #include "core/base/error.hpp"
 #include "core/mesh/mesh_io.hpp"
+#include "tests/support/cpu_time.hpp"
 
 namespace suiboku::test {
 namespace {
@@ -81,6 +82,12 @@ std::filesystem::path write_slow_obj(const std::filesystem::path& dir) {
       out << "f " << a << ' ' << a + 1 << ' ' << a + n << '\n';
     }
   return path;
+}
+
+double full_read_cpu_s(const std::filesystem::path& path) {
+  const double before = reaped_children_cpu_s();
+  load_mesh(path);
+  return reaped_children_cpu_s() - before;
 }
 
 std::string mesh_load_error(const std::filesystem::path& path) {

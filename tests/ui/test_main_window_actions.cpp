@@ -7,7 +7,9 @@
 // 2560 × 1440; the μ value beside its slider; readable ink style names; a status message when
 // Ctrl+E has nothing to extract; every tool bar action has an icon.
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QIcon>
 #include <QLabel>
 #include <QMenuBar>
@@ -327,6 +329,24 @@ class MainWindowActionsTest : public BunnyWindowTest {
     QVERIFY(failed.wait(60000));
     QVERIFY(!other.recent_files().contains(missing));
     for (const QString& p : other.recent_files()) QVERIFY(!p.endsWith(".autosave"));
+  }
+
+  // A file opened by a relative path (`suiboku bunny.suiboku`) is remembered by its absolute
+  // path, so the entry opens from whatever folder the next session starts in.
+  void recentFilesAreStoredAbsolute() {
+    const QString file = dir_.filePath("relative.suiboku");
+    QVERIFY(w_->save_to(file));
+    const QString cwd = QDir::currentPath();
+    QVERIFY(QDir::setCurrent(dir_.path()));
+    MainWindow other;
+    const bool opened = other.open_path("relative.suiboku", true);
+    QVERIFY(QDir::setCurrent(cwd));
+    QVERIFY(opened);
+    const QStringList recent = other.recent_files();
+    QVERIFY(!recent.isEmpty());
+    QCOMPARE(recent.front(), QFileInfo(file).absoluteFilePath());
+    QVERIFY(QDir::isAbsolutePath(recent.front()));
+    other.mesh_job()->cancel();
   }
 
   void ctrlENewAndCloseOnAnEmptyOrCleanWindow() {

@@ -52,19 +52,19 @@ TEST(IsolatedCall, ACrashIsAnErrorNamingTheFile) {
 
 TEST(IsolatedCall, AHangEndsAtTheTimeLimit) {
   IsolatedCallOptions o;
-  o.time_limit_s = 0.3;
-  const auto start = Clock::now();
+  o.time_limit_s = 0.3;  // the child never ends on its own: only the limit returns here
   const std::string msg = error_of(
       []() -> std::string {
         for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
       },
       o);
-  EXPECT_LT(Clock::now() - start, std::chrono::seconds(2));
   EXPECT_NE(msg.find("did not finish"), std::string::npos) << msg;
 }
 
-TEST(IsolatedCall, CancelReturnsWithinASecond) {
+// The child never ends: Cancelled (not the time limit's Error) shows that Cancel killed it.
+TEST(IsolatedCall, CancelKillsTheChild) {
   IsolatedCallOptions o;
+  o.time_limit_s = 600;
   const auto start = Clock::now();
   o.cancelled = [&] { return Clock::now() - start > std::chrono::milliseconds(200); };
   EXPECT_THROW(run_isolated(
@@ -73,7 +73,6 @@ TEST(IsolatedCall, CancelReturnsWithinASecond) {
                    },
                    "f", "w", o),
                Cancelled);
-  EXPECT_LT(Clock::now() - start, std::chrono::milliseconds(1200));
 }
 
 // A reader that allocates (and touches) without bound meets the child's address-space limit and

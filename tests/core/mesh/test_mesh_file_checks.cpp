@@ -11,6 +11,7 @@
 
 #include "core/base/error.hpp"
 #include "core/mesh/mesh_io.hpp"
+#include "tests/support/cpu_time.hpp"
 #include "tests/support/mesh_files.hpp"
 #include "tests/support/shapes.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -25,11 +26,12 @@ const Mesh& sphere() {
   return m;
 }
 
-// Refused, and quickly: a hostile file must not make the reader spin.
+// Refused, and cheaply: a hostile file must not make the reader spin. Counted in CPU seconds
+// (the reader's child and this process), which a busy machine does not stretch.
 void expect_refused(const std::filesystem::path& path, const std::string& fault) {
-  const auto start = std::chrono::steady_clock::now();
+  const double before = test::reaped_children_cpu_s() + test::own_cpu_s();
   test::expect_mesh_refused(path, fault);
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_LT(test::reaped_children_cpu_s() + test::own_cpu_s() - before, 5.0) << path;
 }
 
 }  // namespace
