@@ -377,6 +377,20 @@ EOF
     'test -s /tmp/paper.png && [ "$(head -c 8 /tmp/paper.png | od -An -tx1 | tr -d " ")" = 89504e470d0a1a0a ]'
   cp "$root/tmp/paper.png" "$out/package-sim-paper.png"
   say "the simulated paper: $out/package-sim-paper.png"
+  # The desktop integration as a file manager sees it (the tools are the desktop's, installed
+  # here only to ask them).
+  step "apt-get install desktop-file-utils xdg-utils libfile-mimeinfo-perl" \
+    "$out/apt-desktop.log" "$root" "export DEBIAN_FRONTEND=noninteractive;
+      apt-get install -y --no-install-recommends desktop-file-utils xdg-utils libfile-mimeinfo-perl"
+  check 'desktop-file-validate /usr/share/applications/suiboku.desktop: clean' "$root" \
+    'out=$(desktop-file-validate /usr/share/applications/suiboku.desktop 2>&1) && [ -z "$out" ]'
+  check 'xdg-mime query filetype of a .ply: model/x-ply' "$root" \
+    'cp /usr/share/suiboku/models/bunny.ply /tmp/bunny.ply
+     t=$(xdg-mime query filetype /tmp/bunny.ply); echo "$t"; [ "$t" = model/x-ply ]'
+  check 'xdg-mime query default model/x-ply: suiboku.desktop' "$root" \
+    't=$(xdg-mime query default model/x-ply); echo "$t"; [ "$t" = suiboku.desktop ]'
+  check 'man suiboku-cli, man dobot-sim, man suiboku' "$root" \
+    'for p in suiboku suiboku-cli dobot-sim; do test -s /usr/share/man/man1/$p.1.gz || exit 1; done'
 }
 
 # Only the root: the clone, the mounts, a pseudo-terminal, the archive.
