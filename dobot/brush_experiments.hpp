@@ -1,4 +1,4 @@
-// The brush-lag experiments on the simulated arm (issue 15), in-process: the programs' moves
+// The brush-lag experiments on the simulated arm, in-process: the programs' moves
 // painted by dobot/sim_painter.hpp with the arm's own truth (core/robot/brush_truth.hpp), the
 // planner knowing only its calibration.
 //

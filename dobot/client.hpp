@@ -88,7 +88,7 @@ class DobotClient {
   // Optional homing after connect: the home position set to `at` (the program's first point, at
   // the safe plane), SetHOMECmd queued, and waits until the arm is there (false: interrupted).
   bool home(const Eigen::Vector3d& at);
-  // Jogging (issue 14's probing): a straight move to `target` (a queued PTP MOVL, r kept) waited
+  // Jogging (probing): a straight move to `target` (a queued PTP MOVL, r kept) waited
   // for (false: interrupted); a continuous jog (SetJOGCmd: 0 stops, 1/2 X + / −, 3/4 Y, 5/6 Z,
   // 7/8 R; joint: J1–J4) that runs until the next jog(…, 0); the full pose.
   bool move_to(const Eigen::Vector3d& target);

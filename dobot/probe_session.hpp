@@ -1,4 +1,4 @@
-// Probing the calibration with the jogged arm (issue 14), shared by `suiboku-cli calibrate probe`
+// Probing the calibration with the jogged arm, shared by `suiboku-cli calibrate probe`
 // and the GUI's calibration wizard: fixed steps along x, y, z (mm) or r (degrees), a continuous jog
 // (a held key), straight moves refused out of the arm's reach, homing, and the probes — where the
 // tip is when the user says it is on a paper corner, touching the paper, or on an ink stone —

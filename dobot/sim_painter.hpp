@@ -12,7 +12,7 @@
 // Given a BrushTruth (core/robot/brush_truth.hpp) the stones, the touch plane and the width come
 // from it instead of the calibration: the arm paints as its brush is, not as it was calibrated;
 // the calibration still places the sheet.
-// With the truth's lag (BrushTruth::lag, issue 15) the brush bends: it paints at the contact, not
+// With the truth's lag (BrushTruth::lag) the brush bends: it paints at the contact, not
 // under the tool point. The simulator integrates the trail with its own code (not the planner's
 // core/robot/brush_lag.hpp), step by step as it walks the path, exactly over each step with the
 // step's heading t̂ and the lag ℓ(δ) of its descent held:

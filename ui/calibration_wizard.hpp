@@ -1,4 +1,4 @@
-// Robot → Calibrate…: issue 14's calibration of a real Magician as a QWizard, the same steps as
+// Robot → Calibrate…: calibration of a real Magician as a QWizard, the same steps as
 // `suiboku-cli calibrate probe | sheet | measure` (docs/calibration.md) through the same code
 // (dobot/probe_session, core/robot/probe_fit, calibration_sheet, sheet_measure):
 //   connect   the port (a serial port, or dobot-sim's pseudo-terminal), connect, home

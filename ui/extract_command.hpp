@@ -1,4 +1,4 @@
-// ExtractCommand: a new extraction (Extract, Open mesh) as one undo step (issue 16): it holds
+// ExtractCommand: a new extraction (Extract, Open mesh) as one undo step: it holds
 // the painting before and after — project, layers, vectorization — and swaps them exactly, so
 // Extract over edits never loses them and the edits before it stay undoable.
 #pragma once

@@ -1,10 +1,10 @@
 // The live ink preview (paper §V.B, the editor's right half): the picked strokes painted with the
 // ink model on the project's paper (core/ink/ink_painting.hpp), re-rendered whenever the strokes
 // change — a few milliseconds, so on the UI thread. While the arm paints, its position (paper
-// millimetres) is drawn over it. In its physical mode (issue 15) it shows instead what the
+// millimetres) is drawn over it. In its physical mode it shows instead what the
 // calibrated arm will paint: the plan's moves through the calibrated brush's lag on the calibrated
 // sheet (core/pipeline/physical_painting.hpp) — planned on every change, so tens of milliseconds.
-// While the user chooses a viewpoint (issue 20) it shows the automatically selected painting of
+// While the user chooses a viewpoint it shows the automatically selected painting of
 // the model view's view instead (show_view, a coarse 512² painting that is not the document's),
 // marked as such, until the document's strokes change (an edit, Extract) or show_document().
 #pragma once

@@ -1,4 +1,4 @@
-// Choosing the viewpoint live (issue 20): the warm view session (core/pipeline/view_session.hpp)
+// Choosing the viewpoint live: the warm view session (core/pipeline/view_session.hpp)
 // of the mesh the window shows, built in the background, and the two things it computes while
 // the user orbits — the model view's line overlay and, after a pause, the automatically selected
 // painting of the view at 512² — on worker threads, never the UI thread. Latest wins: each

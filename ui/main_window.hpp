@@ -100,7 +100,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent*) override;
-  // The docks keep their share of the window: each docked one scales with it (issue 18: at
+  // The docks keep their share of the window: each docked one scales with it (at
   // 2560 × 1440 the docks grow instead of the canvases taking all the new room).
   void resizeEvent(QResizeEvent*) override;
   void dragEnterEvent(QDragEnterEvent*) override;

@@ -101,7 +101,7 @@ void MainWindow::build_actions() {
   extract_action->setShortcut(QKeySequence("Ctrl+E"));
   build_tool_bar({undo, redo, extract_action});
   build_view_menu();
-  QMenu* robot = menuBar()->addMenu(tr("&Robot"));  // issue 14: ui/calibration_wizard.hpp
+  QMenu* robot = menuBar()->addMenu(tr("&Robot"));  // Calibrate…: ui/calibration_wizard.hpp
   QAction* calibrate = robot->addAction(tr("&Calibrate…"), this, [this] {
     guarded(this, tr("Calibrate"), [this] {
       CalibrationWizard wizard(default_calibration_path(), this);

@@ -1,6 +1,6 @@
 // A line edit for a file path (the robot panel's calibration file): while it is not being edited
 // it shows the path elided in the middle, so the start of the path and the file name both stay in
-// view, and its tooltip always gives the whole path (issue 18: the path was cut off on the left).
+// view, and its tooltip always gives the whole path, however narrow the field.
 // Focused, it is a plain QLineEdit; text() is always the whole path.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A command's outputs, all or none (issue 16). Constructed before any work, it refuses an output
+// A command's outputs, all or none. Constructed before any work, it refuses an output
 // that is one of the command's input files (same device and inode) or another output, or whose
 // folder is missing; then every atomic write the command makes is staged until commit(), so an
 // error part-way leaves every output as it was (core/io/atomic_file.hpp).

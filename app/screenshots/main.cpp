@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   if (!w.open_path(SUIBOKU_MODELS_DIR "/bunny.ply", true) || !done.wait(300000)) return 1;
   QTest::qWait(200);
   shoot(w, out.filePath("window.png"));
-  // Any screen (issue 18): the smallest window, and a 2560 × 1440 one.
+  // Any screen: the smallest window, and a 2560 × 1440 one.
   for (const auto& [size, name] : {std::pair{QSize(1000, 640), "window_1000x640.png"},
                                    std::pair{QSize(2560, 1440), "window_2560x1440.png"}}) {
     w.resize(size);

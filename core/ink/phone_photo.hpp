@@ -1,4 +1,4 @@
-// A sheet of paper as a phone would photograph it (issue 14: the calibration's measuring code is
+// A sheet of paper as a phone would photograph it (the calibration's measuring code is
 // tested on photos nobody took): the paper lying on a table, seen by a pinhole camera tilted
 // away from straight above, under uneven light, slightly out of focus, with sensor noise. The
 // JPEG compression is the writer's (core/io/image_io.hpp's write_jpeg).

@@ -2,7 +2,7 @@
 // is split into four at its edge midpoints, and the vertices are moved by Loop's masks so that
 // the surface converges to a smooth (C² away from extraordinary vertices) limit: curvature stays
 // meaningful, not faceted. Used to make big meshes from the shipped ones for the scaling
-// benchmarks (docs/benchmarks.md, issue 20).
+// benchmarks (docs/benchmarks.md).
 //
 //   in:  Mesh (n vertices, e edges, m faces)
 //   out: a new Mesh of n + e vertices and 4m faces, rebuilt (welded, renumbered along the Morton

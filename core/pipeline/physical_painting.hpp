@@ -1,4 +1,4 @@
-// A project's painting as the calibrated arm will paint it (issue 15): planned against the
+// A project's painting as the calibrated arm will paint it: planned against the
 // calibration (core/pipeline/project_program.hpp), its moves run through the calibrated brush's
 // lag (core/robot/physical_preview.hpp) and rendered on the calibrated sheet
 // (core/robot/robot_paper.hpp) — beside the digital preview of the same program on that sheet,

@@ -1,4 +1,4 @@
-// A warm view session (issue 20): one loaded mesh with what every view of it shares, kept while
+// A warm view session: one loaded mesh with what every view of it shares, kept while
 // the user orbits, so choosing the viewpoint is live. It holds the mesh, its curvature (computed
 // once), the mesh file's SHA-256, and two loaded simplifiers kept warm — one for the pause
 // preview's size, one for Extract's (OpenCV re-allocates a net's buffers when the input size

@@ -1,4 +1,4 @@
-// The bent brush (issue 15; the effect the paper measures in §VIII, Tables II–IV): a brush pressed
+// The bent brush (the effect the paper measures in §VIII, Tables II–IV): a brush pressed
 // δ below its touch plane bends, and the centre of its footprint on the paper — the contact —
 // trails the handle (the tool point the arm moves) and swings round the handle's turns, cutting
 // corners. Modelled after the compliant-footprint models of robot brush painting (Karimov et al.,

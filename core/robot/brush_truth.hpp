@@ -1,4 +1,4 @@
-// The simulated arm's own truth (issue 14): what a real brush, table and ink stones are, hidden
+// The simulated arm's own truth: what a real brush, table and ink stones are, hidden
 // from the planner, which knows only its calibration (core/robot/calibration.hpp). dobot-sim
 // paints with this, so a calibration that is wrong shows on its paper.
 //
@@ -10,7 +10,7 @@
 //   tip_mm        how far above the paper the tool point is when the hairs' tip touches it: the
 //                 true touch plane is the paper plane raised by tip_mm
 //   light, thick  the true ink stones (centre, radius, the z where the tip touches the ink)
-//   lag           the bending brush (issue 15): how far the contact — the centre of the footprint
+//   lag           the bending brush: how far the contact — the centre of the footprint
 //                 on the paper — trails the tool point on a straight run, per descent (a table,
 //                 piecewise linear, constant beyond its ends, never below zero: the truth need
 //                 not be the planner's line), how fast the hairs swing round (relax_ratio: the
@@ -18,9 +18,9 @@
 //                 order in the handle's arc length) and the droplet's tail (droplet_tail widths
 //                 long, trailing from the contact away from the handle). dobot/sim_painter.hpp
 //                 integrates it with its own code; without it the contact is under the tool
-//                 point and the footprint is today's (the renderer's cone before the first sample)
+//                 point and the footprint is the renderer's cone before the first sample
 // Without a brush file the truth is the calibration itself: Table I's fit inverted (linear, never
-// saturating), the probed plane, the calibrated stones — dobot-sim as before issue 14.
+// saturating), the probed plane, the calibrated stones: the arm paints exactly as planned.
 //
 // File (JSON): {"suiboku_brush": 1, "width_table": [[descent_mm, width_mm], ...],
 //   "tip_mm": 0, "paper": {"z_mm": -20, "tilt_x_deg": 0, "tilt_y_deg": 0},

@@ -239,7 +239,7 @@ CalibrationSheet parse_sheet(const std::string& text, const std::string& src) {
     }
   }
   s.mark_descent_mm = f.number("mark_descent_mm", 0.0, 60.0);
-  // A lag sheet has no width strokes; a width sheet (and any before issue 15) no lag strokes.
+  // A lag sheet has no width strokes; a width sheet (and any older sheet file) no lag strokes.
   if (f.has("lag_strokes")) s.lag_strokes = parse_strokes(f, "lag_strokes", src, 1, 24);
   s.strokes = parse_strokes(f, "strokes", src, s.lag_strokes.empty() ? 2 : 0, 10);
   const Fields curve = f.object("curve");

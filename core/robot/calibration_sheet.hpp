@@ -1,4 +1,4 @@
-// The calibration test sheet (issue 14; paper §VI.B, Table I): one straight stroke per descent
+// The calibration test sheet (paper §VI.B, Table I): one straight stroke per descent
 // (2 to 18 mm in 2 mm steps by default) below the calibrated touch plane, four registration
 // marks at known places, and the paper's test curve with six turning points — the layout, the
 // program that paints it, and its description (JSON) for the measuring step
@@ -13,7 +13,7 @@
 // The description holds the calibration that painted it: its plane is the one the descents are
 // measured from, and the measured fit belongs to it.
 //
-// The lag sheet (issue 15, SheetOptions::lag; `calibrate sheet --lag`), painted once the widths
+// The lag sheet (SheetOptions::lag; `calibrate sheet --lag`), painted once the widths
 // are calibrated: the marks, the curve, and for each of three descents (4, 10, 16 mm) four straight
 // strokes of lag_stroke_mm, +u, −u, +v and −v, each set down and lifted vertically. A descent's
 // ±u strokes start back to back (1.5 mm either side of a centre) and run apart, as do its ±v

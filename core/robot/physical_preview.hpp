@@ -1,4 +1,4 @@
-// What the arm will paint (issue 15, "what you see is what the arm paints"): a program's strokes as
+// What the arm will paint ("what you see is what the arm paints"): a program's strokes as
 // the pressed brush's contact draws them under the calibration's lag model
 // (core/robot/brush_lag.hpp), on the calibrated sheet (core/robot/robot_paper.hpp), so the
 // artist sees the corners the arm will produce — cut when the plan is not led

@@ -1,4 +1,4 @@
-// The probing step of the calibration (issue 14): what the user found with the jogged arm — the
+// The probing step of the calibration: what the user found with the jogged arm — the
 // paper's corners, the height where the tip touches the paper, the ink stones' surfaces — made
 // into a calibration, or refused naming the probe.
 //

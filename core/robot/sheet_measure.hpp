@@ -1,4 +1,4 @@
-// Measuring a photograph of the calibration sheet (issue 14; paper §VI.B, Table I): the four
+// Measuring a photograph of the calibration sheet (paper §VI.B, Table I): the four
 // registration marks found, the photo rectified by their homography onto the sheet's
 // millimetres, each stroke's width measured at its widest part (twice the distance transform's
 // largest value on the stroke's skeleton, in its middle), and the least-squares fit
@@ -13,7 +13,7 @@
 //     homography with the focal length it implies);
 //   - a photo of another sheet: a stroke, or the curve, not where the description puts it.
 //
-// On a lag sheet (issue 15; core/robot/calibration_sheet.hpp) each straight stroke's lag: the
+// On a lag sheet (core/robot/calibration_sheet.hpp) each straight stroke's lag: the
 // contact trails the handle by ℓ, so the ink ends ℓ short of where the handle stopped, plus the
 // footprint's half width: ℓ = (commanded end + w/2) − (ink end), along the stroke, w its width
 // measured as above, the ink end where the level crosses the same threshold as the width's edges,

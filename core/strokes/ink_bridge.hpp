@@ -1,4 +1,4 @@
-// Merge along the model (issue 18): the bridge between two strokes' ends follows the drawing's
+// Merge along the model: the bridge between two strokes' ends follows the drawing's
 // ink — the rough or simplified line image the strokes came from — instead of a straight chord.
 // ink_bridge() is a shortest path (A*, 8-connected, steps weighted by their length) over the
 // pixels that are ink or within `reach_px` of ink; a step off the ink itself costs

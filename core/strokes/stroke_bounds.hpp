@@ -1,6 +1,6 @@
 // Bounds on a painting's strokes, checked wherever strokes enter from outside (a project file,
 // before planning or rendering): no stroke may send the planner or the renderer off the paper or
-// make it allocate without bound (issue 16).
+// make it allocate without bound.
 //
 //   every point within the image (width × height pixels) widened by kStrokeMarginFraction of its
 //   larger side on each side; at least 2 points per stroke; at most kMaxStrokePoints per stroke,

@@ -1,4 +1,4 @@
-// What the cursor points at in the stroke editor (issue 18): among the strokes within a few screen
+// What the cursor points at in the stroke editor: among the strokes within a few screen
 // pixels, the one the user sees — picked strokes over unpicked ones, long strokes over specks
 // (the 3–20 px fragments a vectorization leaves along a long line): each of the two gives a head
 // start of half the tolerance, then the nearest wins (so a plainly nearer stroke still does). The
