@@ -1,6 +1,12 @@
+# The commands and their declarations (app/cli/command_specs.hpp) as a library, so that the tests
+# enumerate the same table the program parses with; main() alone is the executable's.
 file(GLOB SUIBOKU_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(suiboku-cli ${SUIBOKU_CLI_SOURCES})
-target_link_libraries(suiboku-cli PRIVATE suiboku_core suiboku_dobot)
+list(REMOVE_ITEM SUIBOKU_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(suiboku_cli_commands STATIC ${SUIBOKU_CLI_SOURCES})
+target_link_libraries(suiboku_cli_commands PUBLIC suiboku_core suiboku_dobot)
+target_compile_options(suiboku_cli_commands PRIVATE ${SUIBOKU_WARNINGS})
+add_executable(suiboku-cli cli/main.cpp)
+target_link_libraries(suiboku-cli PRIVATE suiboku_cli_commands)
 target_compile_options(suiboku-cli PRIVATE ${SUIBOKU_WARNINGS})
 target_compile_definitions(suiboku-cli PRIVATE SUIBOKU_VERSION="${PROJECT_VERSION}")
 

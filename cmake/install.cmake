@@ -39,12 +39,16 @@ set(suiboku_man_suiboku "desktop application: edit the brush strokes of a 3D mod
 set(suiboku_man_suiboku-cli "turn a 3D model into an ink painting and a robot program, headless")
 set(suiboku_man_dobot-sim "a simulated Dobot Magician robot arm on a pseudo-terminal")
 set(suiboku_man_pages)
+set(suiboku_man_help_suiboku --help)
+set(suiboku_man_help_suiboku-cli --help-all)  # every command's options, not only the synopses
+set(suiboku_man_help_dobot-sim --help)
 foreach(program suiboku suiboku-cli dobot-sim)
   set(page ${CMAKE_BINARY_DIR}/man/${program}.1)
   add_custom_command(OUTPUT ${page}.gz
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
     COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
       --unset=QT_QPA_PLATFORM ${SUIBOKU_HELP2MAN} --no-info --name=${suiboku_man_${program}}
+      --help-option=${suiboku_man_help_${program}}
       --output=${page} $<TARGET_FILE:${program}>
     COMMAND ${SUIBOKU_GZIP} -9nf ${page}
     DEPENDS ${program} VERBATIM

@@ -13,7 +13,10 @@ cd "$root"
 for ts in translations/suiboku_*.ts; do
   lang=${ts#translations/suiboku_}
   lang=${lang%.ts}
-  "$lupdate" -clang-parser build -project-roots "$root/ui" "$root/app/suiboku" \
+  # Core's option labels (core/base/option_spec.hpp) are marked with SUIBOKU_TRANSLATE_NOOP,
+  # which lupdate reads as QT_TRANSLATE_NOOP; core is a project root so that they are kept.
+  "$lupdate" -clang-parser build -project-roots "$root/ui" "$root/app/suiboku" "$root/core" \
+    -tr-function-alias QT_TRANSLATE_NOOP+=SUIBOKU_TRANSLATE_NOOP \
     -locations none -no-obsolete -target-language "$lang" \
     ui/*.cpp ui/*.hpp app/suiboku/main.cpp -ts "$ts"
 done

@@ -41,10 +41,14 @@ if(SUIBOKU_BUILD_TESTS)
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(suiboku_cli_tests cli/test_cli.cpp cli/test_cli_calibrate.cpp
-    cli/test_cli_brush_lag.cpp)
-  target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support GTest::gtest_main)
+    cli/test_cli_brush_lag.cpp cli/test_cli_options.cpp)
+  target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support suiboku_cli_commands
+    GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})
-  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim dobot-mitm)
+  target_compile_definitions(suiboku_cli_tests PRIVATE SUIBOKU_MAN_DIR="${CMAKE_BINARY_DIR}/man"
+    SUIBOKU_VERSION="${PROJECT_VERSION}")
+  # The man pages the options test reads (cmake/install.cmake).
+  add_dependencies(suiboku_cli_tests suiboku-cli dobot-sim dobot-mitm suiboku_man_pages)
   gtest_discover_tests(suiboku_cli_tests DISCOVERY_TIMEOUT 60)
 
 

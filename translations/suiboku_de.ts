@@ -70,6 +70,33 @@
     </message>
 </context>
 <context>
+    <name>suiboku::OptionSpec</name>
+    <message>
+        <source>Splitting ratio μ</source>
+        <translation>Teilungsverhältnis μ</translation>
+    </message>
+    <message>
+        <source>Detail</source>
+        <translation>Detail</translation>
+    </message>
+    <message>
+        <source>Min width t_min</source>
+        <translation>Kleinste Breite t_min</translation>
+    </message>
+    <message>
+        <source>Max width t_max</source>
+        <translation>Größte Breite t_max</translation>
+    </message>
+    <message>
+        <source>Dipped ratio λ</source>
+        <translation>Tauchverhältnis λ</translation>
+    </message>
+    <message>
+        <source>Dip time T_dip</source>
+        <translation>Tauchzeit T_dip</translation>
+    </message>
+</context>
+<context>
     <name>suiboku::ui::CalibrationWizard</name>
     <message>
         <source>Calibrate the arm</source>
@@ -976,28 +1003,8 @@ R² = %3
         <translation>Kasure (trockener Pinsel)</translation>
     </message>
     <message>
-        <source>Splitting ratio μ</source>
-        <translation>Teilungsverhältnis μ</translation>
-    </message>
-    <message>
-        <source>Max width t_max</source>
-        <translation>Größte Breite t_max</translation>
-    </message>
-    <message>
-        <source>Min width t_min</source>
-        <translation>Kleinste Breite t_min</translation>
-    </message>
-    <message>
         <source>Ink</source>
         <translation>Tusche</translation>
-    </message>
-    <message>
-        <source>Dipped ratio λ</source>
-        <translation>Tauchverhältnis λ</translation>
-    </message>
-    <message>
-        <source>Dip time T_dip</source>
-        <translation>Tauchzeit T_dip</translation>
     </message>
     <message>
         <source>Width</source>

@@ -25,15 +25,11 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
                        QWidget* parent)
     : QWidget(parent), doc_(doc), selection_(std::move(selection)) {
   auto* form = new QFormLayout(this);
-  detail_ = option_slider(kDetailRange);
-  detail_->setObjectName("detail");
+  detail_ = option_slider(kDetailOption);
   detail_->setToolTip(tr("Which inner lines the painting draws: 0 the outline only, 1 rich"));
-  mu_ = option_slider(kMuRange);
-  mu_->setObjectName("mu");
-  t_max_ = option_slider(kTMaxRange);
-  t_max_->setObjectName("t_max");
-  t_min_ = option_slider(kTMinRange);
-  t_min_->setObjectName("t_min");
+  mu_ = option_slider(kMuOption);
+  t_max_ = option_slider(kTMaxOption);
+  t_min_ = option_slider(kTMinOption);
   ink_ = new QComboBox;
   ink_->setObjectName("ink");
   // Readable names; the project file keeps core's ids (ink_style_name).
@@ -49,10 +45,8 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
                                         static_cast<qsizetype>(ink_style_name(style).size())),
                       Qt::ToolTipRole);
   }
-  lambda_ = option_slider(kDippedRatioRange);
-  lambda_->setObjectName("lambda");
-  t_dip_ = option_slider(kDipTimeRange);
-  t_dip_->setObjectName("t_dip");
+  lambda_ = option_slider(kDippedRatioOption);
+  t_dip_ = option_slider(kDipTimeOption);
   mu_value_ = value_label("0000.0");
   mu_value_->setObjectName("mu_value");
   auto* mu_row = new QHBoxLayout;
@@ -66,15 +60,15 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   mu_label_ = new QLabel;
   t_label_ = new QLabel;
   style_label_ = new QLabel;
-  form->addRow(tr("Detail"), detail_row);
-  form->addRow(tr("Splitting ratio μ"), mu_row);
+  form->addRow(option_label(kDetailOption), detail_row);
+  form->addRow(option_label(kMuOption), mu_row);
   form->addRow("", mu_label_);
-  form->addRow(tr("Max width t_max"), t_max_);
-  form->addRow(tr("Min width t_min"), t_min_);
+  form->addRow(option_label(kTMaxOption), t_max_);
+  form->addRow(option_label(kTMinOption), t_min_);
   form->addRow("", t_label_);
   form->addRow(tr("Ink"), ink_);
-  form->addRow(tr("Dipped ratio λ"), lambda_);
-  form->addRow(tr("Dip time T_dip"), t_dip_);
+  form->addRow(option_label(kDippedRatioOption), lambda_);
+  form->addRow(option_label(kDipTimeOption), t_dip_);
   form->addRow("", style_label_);
 
   for (QSlider* s : {detail_, mu_, t_max_, t_min_, lambda_, t_dip_})
@@ -82,14 +76,15 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   for (QSlider* s : {detail_, mu_, t_max_, t_min_, lambda_, t_dip_})
     connect(s, &QSlider::sliderReleased, this, [this] { drag_ = 0; });
   connect(detail_, &QSlider::valueChanged, this, [this](int v) {
-    detail_value_->setText(QString::number(static_cast<double>(kDetailRange.value(v)), 'f', 2));
+    detail_value_->setText(
+        QString::number(static_cast<double>(kDetailOption.range.value(v)), 'f', 2));
     if (refreshing_) return;
-    guarded(this, tr("Detail"), [&] { doc_.set_detail(kDetailRange.value(v), drag_); });
+    guarded(this, tr("Detail"), [&] { doc_.set_detail(kDetailOption.range.value(v), drag_); });
   });
   connect(mu_, &QSlider::valueChanged, this, [this](int v) {
-    mu_value_->setText(QString::number(static_cast<double>(kMuRange.value(v)), 'g', 4));
+    mu_value_->setText(QString::number(static_cast<double>(kMuOption.range.value(v)), 'g', 4));
     if (refreshing_) return;
-    doc_.set_mu(kMuRange.value(v), drag_);
+    doc_.set_mu(kMuOption.range.value(v), drag_);
   });
   connect(t_max_, &QSlider::valueChanged, this, [this] { apply_thickness(); });
   connect(t_min_, &QSlider::valueChanged, this, [this] { apply_thickness(); });
@@ -113,8 +108,8 @@ void StylePanel::apply_thickness() {
   if (refreshing_) return;
   const auto ids = targets();
   if (ids.empty()) return;
-  const float t_max = option_value(*t_max_, kTMaxRange);
-  const Thickness t{std::min(option_value(*t_min_, kTMinRange), t_max), t_max};
+  const float t_max = option_value(*t_max_, kTMaxOption);
+  const Thickness t{std::min(option_value(*t_min_, kTMinOption), t_max), t_max};
   guarded(this, tr("Width"), [&] {
     StrokeEdit e = edit_set_thickness(doc_.strokes(), ids, t);
     e.name = "Width";
@@ -128,8 +123,8 @@ void StylePanel::apply_style() {
   if (ids.empty()) return;
   StrokeStyle st;
   st.ink = static_cast<InkStyle>(ink_->currentData().toInt());
-  st.dipped_ratio = option_value(*lambda_, kDippedRatioRange);
-  st.dip_time_s = option_value(*t_dip_, kDipTimeRange);
+  st.dipped_ratio = option_value(*lambda_, kDippedRatioOption);
+  st.dip_time_s = option_value(*t_dip_, kDipTimeOption);
   guarded(this, tr("Style"), [&] {
     StrokeEdit e = edit_set_style(doc_.strokes(), ids, st);
     e.name = "Style";
@@ -141,12 +136,12 @@ void StylePanel::refresh() {
   refreshing_ = true;
   detail_->setEnabled(!doc_.strokes().strokes.empty());
   if (!detail_->isSliderDown())
-    set_option_value(*detail_, kDetailRange, doc_.project().options.selection.detail);
+    set_option_value(*detail_, kDetailOption, doc_.project().options.selection.detail);
   detail_value_->setText(
-      QString::number(static_cast<double>(option_value(*detail_, kDetailRange)), 'f', 2));
+      QString::number(static_cast<double>(option_value(*detail_, kDetailOption)), 'f', 2));
   mu_->setEnabled(doc_.can_split());
-  set_option_value(*mu_, kMuRange, doc_.project().options.vectorize.mu);
-  mu_value_->setText(QString::number(static_cast<double>(option_value(*mu_, kMuRange)), 'g', 4));
+  set_option_value(*mu_, kMuOption, doc_.project().options.vectorize.mu);
+  mu_value_->setText(QString::number(static_cast<double>(option_value(*mu_, kMuOption)), 'g', 4));
   mu_label_->setText(doc_.can_split() ? tr("%1 polylines").arg(doc_.project().polylines.size())
                                       : tr("extract to split again"));
   const auto ids = targets();
@@ -155,25 +150,25 @@ void StylePanel::refresh() {
     for (const Stroke& k : doc_.strokes().strokes)
       if (k.id == ids.front()) s = &k;
     if (!t_max_->isSliderDown() && !t_min_->isSliderDown()) {
-      set_option_value(*t_max_, kTMaxRange, s->thickness.t_max);
-      set_option_value(*t_min_, kTMinRange, s->thickness.t_min);
+      set_option_value(*t_max_, kTMaxOption, s->thickness.t_max);
+      set_option_value(*t_min_, kTMinOption, s->thickness.t_min);
     }
     if (!lambda_->isSliderDown() && !t_dip_->isSliderDown()) {
       ink_->setCurrentIndex(ink_->findData(static_cast<int>(s->style.ink)));
-      set_option_value(*lambda_, kDippedRatioRange, s->style.dipped_ratio);
-      set_option_value(*t_dip_, kDipTimeRange, s->style.dip_time_s);
+      set_option_value(*lambda_, kDippedRatioOption, s->style.dipped_ratio);
+      set_option_value(*t_dip_, kDipTimeOption, s->style.dip_time_s);
     }
   }
-  const float t_max = option_value(*t_max_, kTMaxRange);
+  const float t_max = option_value(*t_max_, kTMaxOption);
   t_label_->setText(
       tr("t_max %1 px, t_min %2 px on %3 strokes")
           .arg(static_cast<double>(t_max))
-          .arg(static_cast<double>(std::min(option_value(*t_min_, kTMinRange), t_max)))
+          .arg(static_cast<double>(std::min(option_value(*t_min_, kTMinOption), t_max)))
           .arg(ids.size()));
   style_label_->setText(tr("λ %1/%2, T_dip %3 s")
                             .arg(lambda_->value())
-                            .arg(static_cast<double>(kDippedRatioRange.steps_per_unit))
-                            .arg(static_cast<double>(option_value(*t_dip_, kDipTimeRange))));
+                            .arg(static_cast<double>(kDippedRatioOption.range.steps_per_unit))
+                            .arg(static_cast<double>(option_value(*t_dip_, kDipTimeOption))));
   refreshing_ = false;
 }
 

@@ -1,8 +1,9 @@
 // The stroke panel: the automatic selection's detail (0 outline only … 1 rich; picks anew,
 // core/pipeline/reselect.hpp), the splitting ratio μ, the maximum and minimum widths t_max and
 // t_min (Eq. 3), and the style of the selected strokes — Noutan gradient / thick / light or Kasure,
-// λ = L_dip / L_brush and T_dip. Every slider's range, default and scaling is core's (kMuRange,
-// kTMaxRange, kTMinRange, kDippedRatioRange, kDipTimeRange; ui/option_slider.hpp). Widths and
+// λ = L_dip / L_brush and T_dip. Every slider's range, default, scaling and label is core's
+// option declaration (kDetailOption, kMuOption, kTMaxOption, kTMinOption, kDippedRatioOption,
+// kDipTimeOption; ui/option_slider.hpp). Widths and
 // style act on the selection, or on every picked stroke when nothing is selected. Each slider drag
 // is one undo step; the preview follows while it moves.
 #pragma once

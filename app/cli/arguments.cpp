@@ -2,22 +2,37 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 namespace suiboku::cli {
 
-Arguments::Arguments(int argc, char** argv, int first, const std::vector<Flag>& flags) {
-  for (int i = first; i < argc; ++i) {
+namespace {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Arguments::Arguments(int argc, char** argv, const CommandSpec& command) : command_(&command) {
+  const std::vector<CommandOption> options = command.all_options();
+  for (int i = command.first_argument(); i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.size() > 1 && arg[0] == '-' &&
         !(arg.size() > 1 && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))) {
-      const Flag* flag = nullptr;
-      for (const Flag& f : flags)
-        if (f.name == arg) flag = &f;
-      if (!flag) throw UsageError("unknown option " + arg);
+      const OptionSpec* option = nullptr;
+      for (const CommandOption& o : options)
+        if (o.spec->flag == arg) option = o.spec;
+      if (!option) throw UsageError("unknown option " + arg);
       if (values_.count(arg)) throw UsageError(arg + " given twice");
-      if (flag->takes_value) {
+      if (option->takes_value()) {
         if (i + 1 >= argc) throw UsageError(arg + " needs a value");
         values_[arg] = argv[++i];
+        // Every value meets its declaration before the command runs (and reads no file).
+        if (option->numeric()) number(*option);
+        if (option->kind == OptionKind::Choice) choice(*option);
       } else {
         values_[arg] = "";
       }
@@ -25,32 +40,66 @@ Arguments::Arguments(int argc, char** argv, int first, const std::vector<Flag>& 
       positional_.push_back(arg);
     }
   }
+  for (const CommandOption& o : options)
+    if (o.required) required(*o.spec);
+}
+
+void Arguments::check_declared(const std::string& flag) const {
+  for (const CommandOption& o : command_->all_options())
+    if (o.spec->flag == flag) return;
+  throw std::logic_error("suiboku-cli " + std::string(command_->name) + " reads " + flag +
+                         ", which it does not declare");
+}
+
+bool Arguments::has(const std::string& flag) const {
+  check_declared(flag);
+  return values_.count(flag) > 0;
 }
 
 std::optional<std::string> Arguments::value(const std::string& flag) const {
+  check_declared(flag);
   const auto it = values_.find(flag);
   if (it == values_.end()) return std::nullopt;
   return it->second;
 }
 
-std::string Arguments::required(const std::string& flag) const {
-  const auto v = value(flag);
-  if (!v || v->empty()) throw UsageError(flag + " is required");
+std::string Arguments::required(const OptionSpec& option) const {
+  const auto v = value(option);
+  if (!v || v->empty()) throw UsageError(std::string(option.flag) + " is required");
   return *v;
 }
 
-std::optional<double> Arguments::number(const std::string& flag, double lo, double hi) const {
-  const auto v = value(flag);
+std::optional<double> Arguments::number(const OptionSpec& option) const {
+  const std::string flag(option.flag);
+  const auto v = value(option);
   if (!v) return std::nullopt;
   double x = 0.0;
   const char* end = v->data() + v->size();
   const auto [ptr, ec] = std::from_chars(v->data(), end, x);
   if (ec != std::errc() || ptr != end || !std::isfinite(x))
     throw UsageError(flag + ": expected a number, got '" + *v + "'");
-  if (x < lo || x > hi)
-    throw UsageError(flag + ": " + *v + " is out of range [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
+  if (option.kind == OptionKind::Integer && x != std::floor(x))
+    throw UsageError(flag + ": expected a whole number, got '" + *v + "'");
+  if (!option.range.contains(x))
+    throw UsageError(flag + ": " + *v + " is out of range [" + number_text(option.range.min) +
+                     ", " + number_text(option.range.max) + "]");
   return x;
+}
+
+std::optional<std::string> Arguments::choice(const OptionSpec& option) const {
+  const auto v = value(option);
+  if (!v) return std::nullopt;
+  std::string_view rest = option.choices;
+  for (;;) {
+    const auto bar = rest.find('|');
+    if (rest.substr(0, bar) == *v) return v;
+    if (bar == std::string_view::npos) break;
+    rest.remove_prefix(bar + 1);
+  }
+  std::string names(option.choices);
+  for (std::size_t k = names.find('|'); k != std::string::npos; k = names.find('|', k))
+    names.replace(k, 1, ", ");
+  throw UsageError(std::string(option.flag) + ": '" + *v + "' is not one of " + names);
 }
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& flag) {

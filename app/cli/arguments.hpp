@@ -1,4 +1,6 @@
-// A small, strict command-line parser for suiboku-cli: known flags only, every value checked,
+// A small, strict command-line parser for suiboku-cli, built from the command's declaration
+// (app/cli/command_specs.hpp): known flags only, each at most once, every declared-required flag
+// present, every value checked against its option's declaration (core/base/option_spec.hpp),
 // errors that name the flag. Usage errors exit with status 2.
 #pragma once
 
@@ -8,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/command_specs.hpp"
+
 namespace suiboku::cli {
 
 class UsageError : public std::runtime_error {
@@ -15,27 +19,33 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct Flag {
-  std::string name;  // "--azimuth", "-o"
-  bool takes_value;
-};
-
 class Arguments {
  public:
-  // Parses argv[first..argc) against `flags`; throws UsageError on unknown or repeated flags or a
-  // missing value.
-  Arguments(int argc, char** argv, int first, const std::vector<Flag>& flags);
+  // Parses argv[command.first_argument()..argc) against the command's options; throws
+  // UsageError on an unknown or repeated flag, a missing value, a value its option's declaration
+  // refuses (a number out of range, a choice not offered) or a missing required flag.
+  Arguments(int argc, char** argv, const CommandSpec& command);
 
+  const CommandSpec& command() const { return *command_; }
   const std::vector<std::string>& positional() const { return positional_; }
-  bool has(const std::string& flag) const { return values_.count(flag) > 0; }
+  bool has(const OptionSpec& option) const { return has(std::string(option.flag)); }
+  bool has(const std::string& flag) const;
+  std::optional<std::string> value(const OptionSpec& option) const {
+    return value(std::string(option.flag));
+  }
   std::optional<std::string> value(const std::string& flag) const;
-  std::string required(const std::string& flag) const;
-  // A finite number in [lo, hi]; nullopt when the flag is absent.
-  std::optional<double> number(const std::string& flag, double lo, double hi) const;
+  std::string required(const OptionSpec& option) const;
+  // A finite number within the option's range (a whole one for an Integer); nullopt when absent.
+  std::optional<double> number(const OptionSpec& option) const;
+  // One of a Choice option's values; nullopt when absent.
+  std::optional<std::string> choice(const OptionSpec& option) const;
 
  private:
+  const CommandSpec* command_;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
+  // A flag this command does not declare is the program's mistake, not the user's.
+  void check_declared(const std::string& flag) const;
 };
 
 // Parses "W" or "WxH" (each in [16, 16384]).

@@ -1,43 +1,38 @@
 #include "app/cli/camera_options.hpp"
 
+#include "app/cli/cli_options.hpp"
 #include "core/view/camera_io.hpp"
 
 namespace suiboku::cli {
 
-std::vector<Flag> camera_flags() {
-  return {{"--azimuth", true},     {"--elevation", true}, {"--distance", true}, {"--fov", true},
-          {"--margin", true},      {"--ortho", false},    {"--camera", true},   {"--size", true},
-          {"--save-camera", true}, {"--up", true}};
-}
-
 ViewRequest view_request_from_arguments(const Arguments& args) {
   ViewRequest r;
-  if (const auto size = args.value("--size"))
+  if (const auto size = args.value(kSizeOption))
     std::tie(r.width, r.height) = parse_size(*size, "--size");
-  if (const auto file = args.value("--camera")) {
+  if (const auto file = args.value(kCameraOption)) {
     for (const char* flag :
          {"--azimuth", "--elevation", "--distance", "--fov", "--margin", "--ortho", "--up"})
       if (args.has(flag)) throw UsageError(std::string(flag) + " cannot be combined with --camera");
     const CameraFile cf = load_camera_file(*file);
     r.orbit = cf.orbit;
     r.camera = cf.camera;
-    if (cf.camera && args.has("--size") &&
+    if (cf.camera && args.has(kSizeOption) &&
         (cf.camera->width != r.width || cf.camera->height != r.height))
       throw UsageError("--size differs from the image size in camera file " + *file);
     return r;
   }
   OrbitView view = default_painting_view();
-  view.azimuth_deg = args.number("--azimuth", -360.0, 360.0).value_or(view.azimuth_deg);
-  view.elevation_deg = args.number("--elevation", -90.0, 90.0).value_or(view.elevation_deg);
-  view.distance_radii = args.number("--distance", 1.01, 1000.0).value_or(view.distance_radii);
-  if (const auto fov = args.number("--fov", 1.0, 170.0)) {
+  view.azimuth_deg = args.number(kAzimuthOption).value_or(view.azimuth_deg);
+  view.elevation_deg = args.number(kElevationOption).value_or(view.elevation_deg);
+  view.distance_radii = args.number(kDistanceOption).value_or(view.distance_radii);
+  if (const auto fov = args.number(kFovOption)) {
     view.fov_deg = *fov;
     view.fit_margin = -1.0;  // an explicit field of view is kept, not refitted
-    if (args.has("--margin")) throw UsageError("--margin cannot be combined with --fov");
+    if (args.has(kMarginOption)) throw UsageError("--margin cannot be combined with --fov");
   }
-  view.fit_margin = args.number("--margin", 0.0, 0.45).value_or(view.fit_margin);
-  if (args.has("--ortho")) view.projection = Projection::Orthographic;
-  const std::string up = args.value("--up").value_or("auto");
+  view.fit_margin = args.number(kMarginOption).value_or(view.fit_margin);
+  if (args.has(kOrthoOption)) view.projection = Projection::Orthographic;
+  const std::string up = args.choice(kUpOption).value_or(std::string(kUpOption.default_text));
   if (up == "auto") {
     r.guess_up = true;  // from the mesh, in resolve_view
   } else if (const auto axis = parse_up_axis(up)) {
@@ -51,7 +46,7 @@ ViewRequest view_request_from_arguments(const Arguments& args) {
 
 void save_camera_if_asked(const Arguments& args, const Camera& camera,
                           const std::optional<OrbitView>& orbit) {
-  if (const auto save = args.value("--save-camera")) save_camera_file(*save, camera, orbit);
+  if (const auto save = args.value(kSaveCameraOption)) save_camera_file(*save, camera, orbit);
 }
 
 CameraChoice camera_choice_from_arguments(const Arguments& args, const Mesh& mesh) {

@@ -14,8 +14,6 @@
 
 namespace suiboku::cli {
 
-std::vector<Flag> camera_flags();
-
 struct CameraChoice {
   Camera camera;
   std::optional<OrbitView> orbit;  // when the camera came from an orbit view

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
@@ -45,30 +46,25 @@ std::vector<double> descents(const std::string& text) {
   return out;
 }
 
-int run_sheet(int argc, char** argv) {
-  const Arguments args(argc, argv, 3,
-                       {{"--port", true},
-                        {"-o", true},
-                        {"--calibration", true},
-                        {"--descents", true},
-                        {"--program", true},
-                        {"--lag", false},
-                        {"--home", false}});
+}  // namespace
+
+int run_calibrate_sheet(const Arguments& args) {
   if (!args.positional().empty()) throw UsageError("calibrate sheet takes no file");
-  const std::string port = args.required("--port"), out = args.required("-o");
+  const std::string port = args.required(kPortOption), out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--program"}, {"--calibration"});
   const Calibration c =
-      load_calibration(args.value("--calibration").value_or(default_calibration_path()));
+      load_calibration(args.value(kCalibrationOption).value_or(default_calibration_path()));
   SheetOptions o;
-  o.lag = args.has("--lag");
-  if (const auto d = args.value("--descents"))
+  o.lag = args.has(kLagOption);
+  if (const auto d = args.value(kDescentsOption))
     (o.lag ? o.lag_descents_mm : o.descents_mm) = descents(*d);
   const CalibrationSheet sheet = layout_calibration_sheet(c, o);
   const RobotProgram program = calibration_sheet_program(sheet);
-  if (const auto p = args.value("--program")) write_file_atomically(*p, program_to_json(program));
+  if (const auto p = args.value(kSheetProgramOption))
+    write_file_atomically(*p, program_to_json(program));
   dobot::DrawSessionOptions options;
   options.journal = out + ".journal";
-  options.home = args.has("--home");
+  options.home = args.has(kHomeOption);
   const auto link = dobot::open_link(port);
   const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, options);
   if (r.outcome != dobot::DrawOutcome::Finished)
@@ -87,6 +83,8 @@ int run_sheet(int argc, char** argv) {
             << out << " -o calibration.json --plot fit.png\n";
   return 0;
 }
+
+namespace {
 
 void print_lag(const SheetMeasurement& m) {
   std::cout << "lag strokes: descent_mm  direction  width_mm  lag_mm\n";
@@ -129,18 +127,17 @@ void print_measurement(const SheetMeasurement& m, std::size_t kept, std::size_t 
             << " entries once equal widths are merged), interpolated between its entries\n";
 }
 
-int run_measure(int argc, char** argv) {
-  const Arguments args(
-      argc, argv, 3,
-      {{"--sheet", true}, {"-o", true}, {"--plot", true}, {"--marks", true}, {"--max-tilt", true}});
+}  // namespace
+
+int run_calibrate_measure(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("calibrate measure needs one PHOTO");
-  const std::string photo_path = args.positional()[0], sheet_path = args.required("--sheet"),
-                    out = args.required("-o");
+  const std::string photo_path = args.positional()[0], sheet_path = args.required(kSheetOption),
+                    out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--plot", "--marks"}, {"--sheet"});
   const CalibrationSheet sheet = parse_sheet(read_text_file(sheet_path), sheet_path);
   const cv::Mat photo = read_color_image(photo_path);
   MeasureOptions o;
-  o.max_tilt_deg = args.number("--max-tilt", 0.0, 60.0).value_or(o.max_tilt_deg);
+  o.max_tilt_deg = args.number(kMaxTiltOption).value_or(o.max_tilt_deg);
   SheetMeasurement m;
   try {
     m = measure_sheet(photo, sheet, o);
@@ -154,24 +151,14 @@ int run_measure(int argc, char** argv) {
     throw file_error(photo_path, e.what());
   }
   write_file_atomically(out, calibration_to_json(c));
-  if (const auto plot = args.value("--plot"))
+  if (const auto plot = args.value(kPlotOption))
     write_png(*plot, sheet.strokes.empty() ? lag_plot(m) : fit_plot(m));
-  if (const auto marks = args.value("--marks")) write_png(*marks, marks_overlay(photo, m, sheet));
+  if (const auto marks = args.value(kMarksOption))
+    write_png(*marks, marks_overlay(photo, m, sheet));
   outputs.commit();
   print_measurement(m, c.descent_table.size(), c.monotone_table.size());
   std::cout << "wrote " << out << "\n";
   return 0;
-}
-
-}  // namespace
-
-int run_calibrate(int argc, char** argv) {
-  const std::string what = argc > 2 ? argv[2] : "";
-  if (what == "sheet") return run_sheet(argc, argv);
-  if (what == "measure") return run_measure(argc, argv);
-  if (what == "probe") return run_probe(argc, argv);
-  throw UsageError(what.empty() ? "calibrate needs sheet, measure or probe"
-                                : "calibrate: unknown step '" + what + "'");
 }
 
 }  // namespace suiboku::cli

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
@@ -78,20 +79,18 @@ bool run_command(dobot::ProbeSession& s, const std::string& line, std::ostream& 
 
 }  // namespace
 
-int run_probe(int argc, char** argv) {
-  const Arguments args(
-      argc, argv, 3, {{"--port", true}, {"-o", true}, {"--calibration", true}, {"--script", true}});
+int run_calibrate_probe(const Arguments& args) {
   if (!args.positional().empty()) throw UsageError("calibrate probe takes no file");
-  const std::string port = args.required("--port"), out = args.required("-o");
+  const std::string port = args.required(kPortOption), out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o"}, {"--calibration", "--script"});
   const Calibration base =
-      load_calibration(args.value("--calibration").value_or(default_calibration_path()));
+      load_calibration(args.value(kCalibrationOption).value_or(default_calibration_path()));
   std::ifstream script;
-  if (const auto f = args.value("--script")) {
+  if (const auto f = args.value(kScriptOption)) {
     script.open(*f);
     if (!script) throw file_error(*f, "cannot be opened for reading");
   }
-  std::istream& in = args.has("--script") ? static_cast<std::istream&>(script) : std::cin;
+  std::istream& in = args.has(kScriptOption) ? static_cast<std::istream&>(script) : std::cin;
   const auto link = dobot::open_link(port);
   dobot::DobotClient client(*link);
   client.connect(base);

@@ -16,6 +16,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
 #include "core/base/error.hpp"
@@ -55,7 +56,7 @@ DrawInput draw_input(const Arguments& args) {
   if (has("\"suiboku_program\"") || (has("\"motions\"") && !has("\"suiboku_project\""))) {
     DrawInput in;
     in.calibration =
-        load_calibration(args.value("--calibration").value_or(default_calibration_path()));
+        load_calibration(args.value(kCalibrationOption).value_or(default_calibration_path()));
     in.program = parse_program(text, path);
     for (std::size_t k = 0; k < in.program.motions.size(); ++k) {
       const Motion& m = in.program.motions[k];
@@ -84,15 +85,7 @@ void print_drawn(const dobot::DrawSessionResult& r, const std::string& port) {
 
 }  // namespace
 
-int run_draw(int argc, char** argv) {
-  std::vector<Flag> flags = plan_flags();
-  flags.insert(flags.end(), {{"--port", true},
-                             {"--in-flight", true},
-                             {"--resume", false},
-                             {"--journal", true},
-                             {"--home", false},
-                             {"--reply-timeout-ms", true}});
-  const Arguments args(argc, argv, 2, flags);
+int run_draw(const Arguments& args) {
   // From here on Ctrl-C pauses (then stops) instead of killing: planning included.
   interrupts = 0;
   std::signal(SIGINT, on_interrupt);
@@ -105,21 +98,21 @@ int run_draw(int argc, char** argv) {
 
   if (args.positional().size() != 1)
     throw UsageError("draw needs exactly one PROJECT or PROGRAM.json file");
-  const std::string port = args.required("--port");
+  const std::string port = args.required(kPortOption);
   const std::string journal_path =
-      args.value("--journal").value_or(args.positional()[0] + ".journal");
+      args.value(kJournalOption).value_or(args.positional()[0] + ".journal");
   dobot::ClientOptions client_options;
   client_options.max_in_flight =
-      static_cast<int>(args.number("--in-flight", 1, 32).value_or(client_options.max_in_flight));
-  client_options.reply_timeout_ms = static_cast<int>(
-      args.number("--reply-timeout-ms", 10, 60000).value_or(client_options.reply_timeout_ms));
+      static_cast<int>(args.number(kInFlightOption).value_or(client_options.max_in_flight));
+  client_options.reply_timeout_ms =
+      static_cast<int>(args.number(kReplyTimeoutOption).value_or(client_options.reply_timeout_ms));
   // Planned (or read) and checked in full before the port is even opened.
   const DrawInput in = draw_input(args);
   dobot::DrawSessionOptions options;
   options.client = client_options;
   options.journal = journal_path;
-  options.resume = args.has("--resume");
-  options.home = args.has("--home");
+  options.resume = args.has(kResumeOption);
+  options.home = args.has(kHomeOption);
   int last_percent = -1;
   dobot::DrawSessionEvents events;
   events.client_ready = [](dobot::DobotClient& c) {

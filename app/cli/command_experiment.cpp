@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
@@ -28,7 +29,7 @@ namespace suiboku::cli {
 namespace {
 
 Calibration planner_calibration(const Arguments& args) {
-  return load_calibration(args.value("--calibration").value_or(default_calibration_path()));
+  return load_calibration(args.value(kCalibrationOption).value_or(default_calibration_path()));
 }
 
 // Every run on its own sheet, cropped to the curve and tiled: a column per curve (raw … led), a row
@@ -51,32 +52,28 @@ cv::Mat experiment_sheet(const std::vector<dobot::ExperimentRow>& rows, const Ca
   return sheet;
 }
 
-int run_turning_points(int argc, char** argv) {
-  const Arguments args(
-      argc, argv, 3, {{"--brush", true}, {"--calibration", true}, {"-o", true}, {"--paper", true}});
+}  // namespace
+
+int run_experiment_turning_points(const Arguments& args) {
   if (!args.positional().empty()) throw UsageError("experiment turning-points takes no file");
   CommandOutputs outputs(args, {"-o", "--paper"}, {"--brush", "--calibration"});
   const Calibration planner = planner_calibration(args);
-  const BrushTruth truth = load_brush_truth(args.required("--brush"), planner);
+  const BrushTruth truth = load_brush_truth(args.required(kBrushOption), planner);
   const auto experiment = dobot::turning_point_experiment(planner, truth);
   const std::string tables = dobot::experiment_tables(experiment);
-  if (const auto out = args.value("-o")) write_file_atomically(*out, tables);
-  if (const auto paper = args.value("--paper"))
+  if (const auto out = args.value(kOutputOption)) write_file_atomically(*out, tables);
+  if (const auto paper = args.value(kPaperOption))
     write_png(*paper, experiment_sheet(experiment.rows, planner));
   outputs.commit();
   std::cout << tables;
   return 0;
 }
 
-int run_deviation(int argc, char** argv) {
-  std::vector<Flag> flags{{"--brush", true}, {"--paper", true}, {"--physical", true}};
-  const std::vector<Flag> plan = plan_flags();
-  flags.insert(flags.end(), plan.begin(), plan.end());
-  const Arguments args(argc, argv, 3, flags);
+int run_experiment_deviation(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("experiment deviation needs one PROJECT");
   CommandOutputs outputs(args, {"--paper", "--physical"}, {"--brush", "--calibration"});
   const PlanInputs in = plan_inputs_from_arguments(args);
-  const BrushTruth truth = load_brush_truth(args.required("--brush"), in.calibration);
+  const BrushTruth truth = load_brush_truth(args.required(kBrushOption), in.calibration);
   PlanChoices choices = in.choices;
   choices.lead_for_lag = false;
   const PhysicalPainting plain = physical_painting(in.project.project, in.calibration, choices);
@@ -94,8 +91,8 @@ int run_deviation(int argc, char** argv) {
   const InkRenderer renderer(led.options);
   const cv::Mat paper = renderer.render(kept.painted), physical = renderer.render(led.physical),
                 digital = renderer.render(led.digital);
-  if (const auto out = args.value("--paper")) write_png(*out, paper);
-  if (const auto out = args.value("--physical")) write_png(*out, physical);
+  if (const auto out = args.value(kPaperOption)) write_png(*out, paper);
+  if (const auto out = args.value(kPhysicalPictureOption)) write_png(*out, physical);
   outputs.commit();
   std::cout << std::fixed << std::setprecision(3);
   for (const auto& [name, d] : {std::pair{"led", &kept}, {"not led", &cut}})
@@ -106,15 +103,6 @@ int run_deviation(int argc, char** argv) {
             << dobot::ink_iou(paper, physical) << ", with the digital preview "
             << dobot::ink_iou(paper, digital) << "\n";
   return 0;
-}
-
-}  // namespace
-
-int run_experiment(int argc, char** argv) {
-  const std::string what = argc > 2 ? argv[2] : "";
-  if (what == "turning-points") return run_turning_points(argc, argv);
-  if (what == "deviation") return run_deviation(argc, argv);
-  throw UsageError("experiment needs turning-points or deviation");
 }
 
 }  // namespace suiboku::cli

@@ -80,8 +80,7 @@ void print_mesh(const std::string& path) {
 
 }  // namespace
 
-int run_info(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, {});
+int run_info(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("info needs exactly one FILE");
   const std::string path = args.positional()[0];
   if (std::filesystem::path(path).extension() == ".suiboku")

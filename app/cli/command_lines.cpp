@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/cli/camera_options.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
@@ -34,31 +35,20 @@ LineTypeSet parse_types(const std::string& text) {
 
 }  // namespace
 
-int run_lines(int argc, char** argv) {
-  std::vector<Flag> flags = camera_flags();
-  flags.insert(flags.end(), {{"-o", true},
-                             {"--svg", true},
-                             {"--json", true},
-                             {"--types", true},
-                             {"--sc-threshold", true},
-                             {"--ar-threshold", true},
-                             {"--crease-angle", true},
-                             {"--no-fade", false},
-                             {"--hidden", false}});
-  const Arguments args(argc, argv, 2, flags);
+int run_lines(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("lines needs exactly one MESH file");
-  const std::string out_png = args.required("-o");
+  const std::string out_png = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--svg", "--json", "--save-camera"}, {"--camera"});
 
   LineOptions options;
-  if (const auto t = args.value("--types")) options.types = parse_types(*t);
+  if (const auto t = args.value(kLineTypesOption)) options.types = parse_types(*t);
   options.sc_threshold =
-      static_cast<float>(args.number("--sc-threshold", 0.0, 10.0).value_or(options.sc_threshold));
+      static_cast<float>(args.number(kScThresholdOption).value_or(options.sc_threshold));
   options.ar_threshold =
-      static_cast<float>(args.number("--ar-threshold", 1e-6, 10.0).value_or(options.ar_threshold));
-  options.crease_angle_deg = static_cast<float>(
-      args.number("--crease-angle", 0.0, 180.0).value_or(options.crease_angle_deg));
-  options.fade = !args.has("--no-fade");
+      static_cast<float>(args.number(kArThresholdOption).value_or(options.ar_threshold));
+  options.crease_angle_deg =
+      static_cast<float>(args.number(kCreaseAngleOption).value_or(options.crease_angle_deg));
+  options.fade = !args.has(kNoFadeOption);
 
   const std::string mesh_path = args.positional()[0];
   const Mesh mesh = load_mesh(mesh_path);
@@ -67,11 +57,11 @@ int run_lines(int argc, char** argv) {
   const LineSet& lines = drawing.lines;
 
   RasterOptions raster;
-  raster.draw_hidden = args.has("--hidden");
+  raster.draw_hidden = args.has(kHiddenOption);
   write_png(out_png, render_lines(lines, camera.width, camera.height, raster));
-  if (const auto svg = args.value("--svg"))
+  if (const auto svg = args.value(kSvgOption))
     save_lines_svg(*svg, lines, camera.width, camera.height, raster);
-  if (const auto json = args.value("--json"))
+  if (const auto json = args.value(kJsonOption))
     save_lines_json(*json, lines, camera, {mesh_path, drawing.curvature.feature_size});
 
   outputs.commit();

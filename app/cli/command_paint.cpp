@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/cli/camera_options.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/data_files.hpp"
@@ -22,26 +23,18 @@ namespace {
 
 PaintOptions paint_options_from_arguments(const Arguments& args) {
   PaintOptions options;
-  options.vectorize.mu =
-      static_cast<float>(args.number("--mu", 1.0, 10000.0).value_or(options.vectorize.mu));
-  if (const auto pick = args.value("--pick")) {
-    const auto p = parse_default_pick(*pick);
-    if (!p) throw UsageError("--pick: '" + *pick + "' is not one of auto, outside, all, none");
-    options.pick = *p;
-  }
-  if (const auto d = args.number("--detail", kMinDetail, kMaxDetail)) {
+  options.vectorize.mu = static_cast<float>(args.number(kMuOption).value_or(options.vectorize.mu));
+  if (const auto pick = args.choice(kPickOption)) options.pick = *parse_default_pick(*pick);
+  if (const auto d = args.number(kDetailOption)) {
     if (options.pick != DefaultPick::Auto) throw UsageError("--detail needs --pick auto");
     options.selection.detail = static_cast<float>(*d);
   }
-  if (const auto mode = args.value("--simplifier")) {
-    const auto m = parse_simplifier_mode(*mode);
-    if (!m) throw UsageError("--simplifier: '" + *mode + "' is not one of neural, none");
-    options.simplifier = *m;
-  }
+  if (const auto mode = args.choice(kSimplifierOption))
+    options.simplifier = *parse_simplifier_mode(*mode);
   if (options.simplifier == SimplifierMode::None &&
-      (args.has("--model") || args.has("--threshold")))
+      (args.has(kModelOption) || args.has(kSimplifierThresholdOption)))
     throw UsageError("--model and --threshold need --simplifier neural");
-  if (const auto t = args.number("--threshold", 0.0, 1.0))
+  if (const auto t = args.number(kSimplifierThresholdOption))
     options.simplifier_threshold = static_cast<float>(*t);
   return options;
 }
@@ -88,22 +81,9 @@ class StageClock {
 
 }  // namespace
 
-int run_paint(int argc, char** argv) {
-  std::vector<Flag> flags = camera_flags();
-  flags.insert(flags.end(), {{"-o", true},
-                             {"--mu", true},
-                             {"--pick", true},
-                             {"--detail", true},
-                             {"--simplifier", true},
-                             {"--model", true},
-                             {"--threshold", true},
-                             {"--rough", true},
-                             {"--simplified", true},
-                             {"--preview", true},
-                             {"--timings", false}});
-  const Arguments args(argc, argv, 2, flags);
+int run_paint(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("paint needs exactly one MESH file");
-  const std::string out = args.required("-o");
+  const std::string out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--rough", "--simplified", "--preview", "--save-camera"},
                          {"--camera", "--model"});
 
@@ -111,7 +91,7 @@ int run_paint(int argc, char** argv) {
   request.mesh_path = args.positional()[0];
   request.view = view_request_from_arguments(args);
   request.options = paint_options_from_arguments(args);
-  request.model_path = args.value("--model").value_or(default_model_path());
+  request.model_path = args.value(kModelOption).value_or(default_model_path());
   request.shade = false;
   StageClock clock;
   StageHooks hooks;
@@ -121,12 +101,12 @@ int run_paint(int argc, char** argv) {
   clock.next("writing");
 
   save_camera_if_asked(args, project.camera, project.orbit);
-  if (const auto p = args.value("--rough")) write_png(*p, e.layers.rough);
-  if (const auto p = args.value("--simplified")) write_png(*p, e.layers.simplified);
-  if (const auto p = args.value("--preview")) write_png(*p, picks_preview(project));
+  if (const auto p = args.value(kRoughOption)) write_png(*p, e.layers.rough);
+  if (const auto p = args.value(kSimplifiedOption)) write_png(*p, e.layers.simplified);
+  if (const auto p = args.value(kPreviewOption)) write_png(*p, picks_preview(project));
   save_project(out, project);
   outputs.commit();
-  if (args.has("--timings")) {
+  if (args.has(kTimingsOption)) {
     clock.next("");
     std::cerr << clock.report();
   }

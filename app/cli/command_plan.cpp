@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
@@ -33,12 +34,9 @@ RobotProgram plan_for_project(const std::string& project_file, const PlanInputs&
 
 }  // namespace
 
-int run_plan(int argc, char** argv) {
-  std::vector<Flag> flags = plan_flags();
-  flags.insert(flags.end(), {{"-o", true}, {"--preview", true}, {"--dpi", true}});
-  const Arguments args(argc, argv, 2, flags);
+int run_plan(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("plan needs exactly one PROJECT file");
-  const std::string out = args.required("-o");
+  const std::string out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--preview"}, {"--calibration"});
   const PlanInputs in = plan_inputs_from_arguments(args);
   const Calibration& calibration = in.calibration;
@@ -46,17 +44,17 @@ int run_plan(int argc, char** argv) {
   const LoadedProject& loaded = in.project;
   const RobotProgram program = plan_for_project(args.positional()[0], in, options);
   write_file_atomically(out, program_to_json(program));
-  if (const auto preview = args.value("--preview")) {
+  if (const auto preview = args.value(kPreviewOption)) {
     PaintingOptions po;
     po.paper = robot_paper_layout(calibration);
-    po.dpi = static_cast<float>(args.number("--dpi", 10, 1200).value_or(150.0));
+    po.dpi = static_cast<float>(args.number(kDpiOption).value_or(kDpiOption.range.default_value));
     po.seed = loaded.project.painting.seed;
     const auto strokes =
         brush_strokes(loaded.project.strokes, image_to_robot_paper(program.image_map, calibration),
                       {}, loaded.project.painting.ink);
     write_png(*preview, render_painting(strokes, po));
     std::cout << "wrote " << *preview << ": the digital painting on the calibrated sheet\n";
-  } else if (args.has("--dpi")) {
+  } else if (args.has(kDpiOption)) {
     throw UsageError("--dpi goes with --preview");
   }
   outputs.commit();

@@ -10,8 +10,7 @@
 
 namespace suiboku::cli {
 
-int run_ports(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, {});
+int run_ports(const Arguments& args) {
   if (!args.positional().empty()) throw UsageError("ports takes no arguments");
   const auto ports = dobot::list_ports();
   if (ports.empty()) std::cout << "no serial ports found\n";

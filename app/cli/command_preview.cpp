@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/plan_options.hpp"
@@ -45,18 +46,14 @@ Rendered physical(const Arguments& args, double dpi) {
 
 }  // namespace
 
-int run_preview(int argc, char** argv) {
-  std::vector<Flag> flags = plan_flags();
-  flags.insert(flags.end(),
-               {{"-o", true}, {"--dpi", true}, {"--svg", true}, {"--physical", false}});
-  const Arguments args(argc, argv, 2, flags);
+int run_preview(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("preview needs exactly one PROJECT file");
-  const bool is_physical = args.has("--physical");
+  const bool is_physical = args.has(kPhysicalOption);
   for (const char* f : {"--calibration", "--order", "--keep-direction", "--no-lead"})
     if (!is_physical && args.has(f)) throw UsageError(std::string(f) + " goes with --physical");
-  const std::string out = args.required("-o");
+  const std::string out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--svg"}, {"--calibration"});
-  const double dpi = args.number("--dpi", 10.0, 1200.0).value_or(PaintingOptions{}.dpi);
+  const double dpi = args.number(kDpiOption).value_or(PaintingOptions{}.dpi);
   Rendered r;
   if (is_physical) {
     r = physical(args, dpi);
@@ -68,7 +65,7 @@ int run_preview(int argc, char** argv) {
   }
   const cv::Mat painting = InkRenderer(r.options).render(r.strokes);
   write_png(out, painting);
-  if (const auto svg = args.value("--svg")) save_painting_svg(*svg, r.strokes, r.options);
+  if (const auto svg = args.value(kSvgOption)) save_painting_svg(*svg, r.strokes, r.options);
   outputs.commit();
   std::cout << "wrote " << out << ": " << r.strokes.size() << r.what << " on "
             << r.options.paper.width_mm << " x " << r.options.paper.height_mm << " mm paper, "

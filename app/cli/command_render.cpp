@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/cli/camera_options.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
@@ -10,12 +11,9 @@
 
 namespace suiboku::cli {
 
-int run_render(int argc, char** argv) {
-  std::vector<Flag> flags = camera_flags();
-  flags.push_back({"-o", true});
-  const Arguments args(argc, argv, 2, flags);
+int run_render(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("render needs exactly one MESH file");
-  const std::string out_png = args.required("-o");
+  const std::string out_png = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--save-camera"}, {"--camera"});
   const Mesh mesh = load_mesh(args.positional()[0]);
   const Camera camera = camera_from_arguments(args, mesh);

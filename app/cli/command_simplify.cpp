@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/data_files.hpp"
@@ -12,20 +13,18 @@
 
 namespace suiboku::cli {
 
-int run_simplify(int argc, char** argv) {
-  const Arguments args(
-      argc, argv, 2, {{"-o", true}, {"--model", true}, {"--threshold", true}, {"--compare", true}});
+int run_simplify(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("simplify needs exactly one input image");
-  const std::string out = args.required("-o");
+  const std::string out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--compare"}, {"--model"});
-  const auto threshold = args.number("--threshold", 0.0, 1.0);
-  const std::string model = args.value("--model").value_or(default_model_path());
+  const auto threshold = args.number(kSimplifierThresholdOption);
+  const std::string model = args.value(kModelOption).value_or(default_model_path());
   const cv::Mat input = read_gray_image(args.positional()[0]);
   const Simplifier simplifier(model);
   const cv::Mat simplified = threshold ? simplifier.simplify(input, static_cast<float>(*threshold))
                                        : simplifier.simplify(input);
   write_png(out, simplified);
-  if (const auto compare = args.value("--compare")) {
+  if (const auto compare = args.value(kCompareOption)) {
     // Input and output side by side, with a grey rule between them.
     cv::Mat side(input.rows, 2 * input.cols + 4, CV_8UC1, cv::Scalar(160));
     input.copyTo(side(cv::Rect(0, 0, input.cols, input.rows)));

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
 #include "core/ink/ink_painting.hpp"
@@ -47,14 +48,14 @@ void label(cv::Mat& img, const std::string& text, float x_mm, float y_mm, float 
 
 }  // namespace
 
-int run_style_sheet(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, {{"-o", true}, {"--dpi", true}});
+int run_style_sheet(const Arguments& args) {
   if (!args.positional().empty()) throw UsageError("style-sheet takes no positional arguments");
-  const std::filesystem::path dir = args.required("-o");
+  const std::filesystem::path dir = args.required(kOutputOption);
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw file_error(dir.string(), "output directory does not exist");
-  const float dpi = static_cast<float>(args.number("--dpi", 10.0, 600.0).value_or(150.0));
+  const float dpi =
+      static_cast<float>(args.number(kDpiOption).value_or(kDpiOption.range.default_value));
   const auto shapes = sample_shapes();
   const float scale = 0.3f;  // mm per simulation pixel: the 600 px row is 180 mm wide
 

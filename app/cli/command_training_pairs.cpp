@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
 #include "core/io/image_io.hpp"
@@ -13,18 +14,18 @@
 
 namespace suiboku::cli {
 
-int run_training_pairs(int argc, char** argv) {
-  const Arguments args(
-      argc, argv, 2,
-      {{"-o", true}, {"--views", true}, {"--seed", true}, {"--size", true}, {"--prefix", true}});
+int run_training_pairs(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("training-pairs needs exactly one MESH file");
-  const std::filesystem::path dir = args.required("-o");
-  const int views = static_cast<int>(args.number("--views", 1, 100000).value_or(8));
-  const auto seed = static_cast<unsigned>(args.number("--seed", 0, 4294967295.0).value_or(1));
+  const std::filesystem::path dir = args.required(kOutputOption);
+  const int views =
+      static_cast<int>(args.number(kViewsOption).value_or(kViewsOption.range.default_value));
+  const auto seed =
+      static_cast<unsigned>(args.number(kSeedOption).value_or(kSeedOption.range.default_value));
   int width = 1024, height = 1024;
-  if (const auto size = args.value("--size")) std::tie(width, height) = parse_size(*size, "--size");
+  if (const auto size = args.value(kSizeOption))
+    std::tie(width, height) = parse_size(*size, "--size");
   const std::filesystem::path mesh_path = args.positional()[0];
-  const std::string prefix = args.value("--prefix").value_or(mesh_path.stem().string());
+  const std::string prefix = args.value(kPrefixOption).value_or(mesh_path.stem().string());
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
     throw file_error(dir.string(), "output directory does not exist");

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/io/image_io.hpp"
@@ -12,19 +13,17 @@
 
 namespace suiboku::cli {
 
-int run_vectorize(int argc, char** argv) {
-  const Arguments args(argc, argv, 2,
-                       {{"-o", true}, {"--mu", true}, {"--min-length", true}, {"--preview", true}});
+int run_vectorize(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("vectorize needs exactly one input image");
-  const std::string out = args.required("-o");
+  const std::string out = args.required(kOutputOption);
   CommandOutputs outputs(args, {"-o", "--preview"});
   VectorizeOptions options;
-  options.mu = static_cast<float>(args.number("--mu", 1.0, 10000.0).value_or(options.mu));
+  options.mu = static_cast<float>(args.number(kMuOption).value_or(options.mu));
   options.min_length_px =
-      static_cast<float>(args.number("--min-length", 0.0, 1e6).value_or(options.min_length_px));
+      static_cast<float>(args.number(kMinLengthOption).value_or(options.min_length_px));
   const cv::Mat drawing = read_gray_image(args.positional()[0]);
   const std::vector<Polyline2D> polylines = vectorize(drawing, options);
-  if (const auto preview = args.value("--preview"))
+  if (const auto preview = args.value(kPreviewOption))
     write_png(*preview, draw_polylines_coloured(polylines, drawing.cols, drawing.rows));
   save_polylines_json(out, polylines, drawing.cols, drawing.rows, options.mu);
   outputs.commit();

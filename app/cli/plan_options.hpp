@@ -13,8 +13,6 @@
 
 namespace suiboku::cli {
 
-std::vector<Flag> plan_flags();
-
 struct PlanInputs {
   Calibration calibration;
   LoadedProject project;

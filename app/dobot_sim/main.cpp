@@ -1,8 +1,3 @@
-// dobot-sim [--link PATH] [--calibration FILE] [--brush FILE] [--paper OUT.png] [--dpi D]
-//   [--photo OUT.jpg] [--photo-tilt DEG] [--trace OUT.json]
-//   [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop] [--drop-rate P]
-//   [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]] [--disconnect-after N]
-//   [--alarm-after N] [--alarm-code C] [--seed S]
 // The simulated Dobot Magician on a pseudo-terminal (dobot/sim_session.hpp): prints the port's
 // path, answers the Dobot protocol like the device, runs its queue in simulated time, paints the
 // calibrated paper with the brush, and on SIGINT / SIGTERM writes the paper and the trace.
@@ -15,7 +10,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
+#include "app/dobot_sim/sim_options.hpp"
 #include "core/base/error.hpp"
 #include "core/robot/brush_truth.hpp"
 #include "core/robot/calibration.hpp"
@@ -28,31 +25,39 @@ void on_signal(int) {
   stop = true;
 }
 
-constexpr const char* kUsage =
-    "usage: dobot-sim [--link PATH] [--calibration FILE] [--brush FILE] [--paper OUT.png]"
-    " [--dpi D] [--photo OUT.jpg] [--photo-tilt DEG]"
-    " [--trace OUT.json] [--time-scale X] [--queue N] [--queue-full no-ack|ack-drop]"
-    " [--drop-rate P] [--corrupt-rate P] [--corrupt-gap BYTES] [--reply-delay MIN_MS[:MAX_MS]]"
-    " [--disconnect-after N] [--alarm-after N] [--alarm-code C] [--seed S]\n";
+using namespace suiboku::sim;
 
-// --help: what the simulated arm is, then the usage (help2man makes the man page from it).
-constexpr const char* kHelp =
-    "A simulated Dobot Magician on a pseudo-terminal: prints the port's path, answers the Dobot\n"
-    "protocol like the device, runs its queue in simulated time and paints the paper with its own\n"
-    "brush (--brush), which the planner does not know. SIGINT or SIGTERM writes the paper, the\n"
-    "photo and the trace and ends it.\n";
+std::string usage() {
+  std::vector<std::string> words{"usage: dobot-sim"};
+  for (const suiboku::OptionSpec* o : sim_options()) words.push_back(suiboku::option_synopsis(*o));
+  return suiboku::wrap_words(words, 8);
+}
+
+// --help: the usage, what the simulated arm is, each option (help2man makes the man page of it).
+std::string help() {
+  std::string out = usage() +
+                    "\nA simulated Dobot Magician on a pseudo-terminal: prints the port's path, "
+                    "answers the Dobot\nprotocol like the device, runs its queue in simulated "
+                    "time and paints the paper with its own\nbrush (--brush), which the planner "
+                    "does not know. SIGINT or SIGTERM writes the paper, the\nphoto and the trace "
+                    "and ends it.\n\noptions:\n";
+  for (const suiboku::OptionSpec* o : sim_options()) out += suiboku::option_help_line(*o);
+  return out;
+}
 
 [[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "dobot-sim: " << message << '\n' << kUsage;
+  std::cerr << "dobot-sim: " << message << '\n' << usage();
   std::exit(2);
 }
 
-double number(const std::string& flag, const std::string& text, double lo, double hi) {
+double number(const suiboku::OptionSpec& o, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || !end || *end || !(v >= lo && v <= hi))
-    usage_error(flag + ": '" + text + "' must be a number in [" + std::to_string(lo) + ", " +
-                std::to_string(hi) + "]");
+  suiboku::OptionSpec as_number = o;  // a Text option's parts ("MIN:MAX") are numbers too
+  as_number.kind = o.kind == suiboku::OptionKind::Integer ? o.kind : suiboku::OptionKind::Real;
+  if (text.empty() || !end || *end || !o.range.contains(v))
+    usage_error(std::string(o.flag) + ": '" + text + "' must be " +
+                suiboku::describe_values(as_number));
   return v;
 }
 
@@ -61,7 +66,7 @@ bool printed_help_or_version(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "-h" || a == "--help") {
-      std::cout << kUsage << '\n' << kHelp;
+      std::cout << help();
       return true;
     }
     if (a == "--version") {
@@ -70,6 +75,23 @@ bool printed_help_or_version(int argc, char** argv) {
     }
   }
   return false;
+}
+
+// Reads the calibration and the brush, then runs the arm until SIGINT or SIGTERM.
+int run(suiboku::dobot::SimSessionOptions& o, const std::string& calibration,
+        const std::string& brush) {
+  try {
+    if (!calibration.empty()) o.calibration = suiboku::load_calibration(calibration);
+    if (!brush.empty()) o.brush = suiboku::load_brush_truth(brush, o.calibration);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    std::signal(SIGPIPE, SIG_IGN);  // a reader that stopped listening to the printed paths
+    suiboku::dobot::run_sim_session(o, stop, std::cout);
+  } catch (const suiboku::Error& e) {
+    std::cerr << "dobot-sim: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -85,28 +107,30 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) usage_error(a + " needs a value");
       return argv[++i];
     };
-    const auto count = [&] { return static_cast<std::uint64_t>(number(a, value(), 1, 1e15)); };
-    if (a == "--link")
+    const auto count = [&](const OptionSpec& o) {
+      return static_cast<std::uint64_t>(number(o, value()));
+    };
+    if (a == kLinkOption.flag)
       o.link = value();
-    else if (a == "--calibration")
+    else if (a == kCalibrationOption.flag)
       calibration = value();
-    else if (a == "--brush")
+    else if (a == kBrushOption.flag)
       brush = value();
-    else if (a == "--paper")
+    else if (a == kPaperOption.flag)
       o.paper_png = value();
-    else if (a == "--dpi")
-      o.dpi = static_cast<float>(number(a, value(), 10, 1200));
-    else if (a == "--photo")
+    else if (a == kDpiOption.flag)
+      o.dpi = static_cast<float>(number(kDpiOption, value()));
+    else if (a == kPhotoOption.flag)
       o.photo_jpg = value();
-    else if (a == "--photo-tilt")
-      o.photo.tilt_deg = number(a, value(), 0.0, 60.0);
-    else if (a == "--trace")
+    else if (a == kPhotoTiltOption.flag)
+      o.photo.tilt_deg = number(kPhotoTiltOption, value());
+    else if (a == kTraceOption.flag)
       o.trace_json = value();
-    else if (a == "--time-scale")
-      o.time_scale = number(a, value(), 0.01, 10000.0);
-    else if (a == "--queue")
-      o.device.queue_capacity = static_cast<std::size_t>(number(a, value(), 1, 1024));
-    else if (a == "--queue-full") {
+    else if (a == kTimeScaleOption.flag)
+      o.time_scale = number(kTimeScaleOption, value());
+    else if (a == kQueueOption.flag)
+      o.device.queue_capacity = static_cast<std::size_t>(number(kQueueOption, value()));
+    else if (a == kQueueFullOption.flag) {
       const std::string m = value();
       if (m == "no-ack")
         o.device.when_full = dobot::QueueFullMode::NoAck;
@@ -114,42 +138,31 @@ int main(int argc, char** argv) {
         o.device.when_full = dobot::QueueFullMode::AckAndDrop;
       else
         usage_error("--queue-full: '" + m + "' must be no-ack or ack-drop");
-    } else if (a == "--drop-rate")
-      o.wire.drop_rate = number(a, value(), 0.0, 0.5);
-    else if (a == "--corrupt-rate")
-      o.wire.corrupt_rate = number(a, value(), 0.0, 0.5);
-    else if (a == "--corrupt-gap")
-      o.wire.corrupt_min_gap = static_cast<std::size_t>(number(a, value(), 0, 1e6));
-    else if (a == "--reply-delay") {
+    } else if (a == kDropRateOption.flag)
+      o.wire.drop_rate = number(kDropRateOption, value());
+    else if (a == kCorruptRateOption.flag)
+      o.wire.corrupt_rate = number(kCorruptRateOption, value());
+    else if (a == kCorruptGapOption.flag)
+      o.wire.corrupt_min_gap = static_cast<std::size_t>(number(kCorruptGapOption, value()));
+    else if (a == kReplyDelayOption.flag) {
       const std::string v = value();
       const auto colon = v.find(':');
-      o.wire.reply_delay_min_ms = number(a, v.substr(0, colon), 0.0, 60000.0);
+      o.wire.reply_delay_min_ms = number(kReplyDelayOption, v.substr(0, colon));
       o.wire.reply_delay_max_ms = colon == std::string::npos
                                       ? o.wire.reply_delay_min_ms
-                                      : number(a, v.substr(colon + 1), 0.0, 60000.0);
+                                      : number(kReplyDelayOption, v.substr(colon + 1));
       if (o.wire.reply_delay_max_ms < o.wire.reply_delay_min_ms)
         usage_error("--reply-delay: MAX_MS must not be below MIN_MS");
-    } else if (a == "--disconnect-after")
-      o.disconnect_after = count();
-    else if (a == "--alarm-after")
-      o.device.inject_alarm_after = count();
-    else if (a == "--alarm-code")
-      o.device.inject_alarm_code = static_cast<int>(number(a, value(), 0, 255));
-    else if (a == "--seed")
-      o.wire.seed = o.seed = static_cast<std::uint64_t>(number(a, value(), 0, 1e15));
+    } else if (a == kDisconnectAfterOption.flag)
+      o.disconnect_after = count(kDisconnectAfterOption);
+    else if (a == kAlarmAfterOption.flag)
+      o.device.inject_alarm_after = count(kAlarmAfterOption);
+    else if (a == kAlarmCodeOption.flag)
+      o.device.inject_alarm_code = static_cast<int>(number(kAlarmCodeOption, value()));
+    else if (a == kSeedOption.flag)
+      o.wire.seed = o.seed = static_cast<std::uint64_t>(number(kSeedOption, value()));
     else
       usage_error("unknown option " + a);
   }
-  try {
-    if (!calibration.empty()) o.calibration = load_calibration(calibration);
-    if (!brush.empty()) o.brush = load_brush_truth(brush, o.calibration);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    std::signal(SIGPIPE, SIG_IGN);  // a reader that stopped listening to the printed paths
-    dobot::run_sim_session(o, stop, std::cout);
-  } catch (const Error& e) {
-    std::cerr << "dobot-sim: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  return run(o, calibration, brush);
 }

@@ -11,12 +11,16 @@
 
 namespace suiboku {
 
+// Doubles, so that one range serves a slider's fractions and a seed's 2³²; an options struct's
+// float member takes its default rounded once.
 struct OptionRange {
-  float min = 0.0f, max = 0.0f, default_value = 0.0f, steps_per_unit = 1.0f;
+  double min = 0.0, max = 0.0, default_value = 0.0, steps_per_unit = 1.0;
 
-  constexpr bool contains(float v) const { return v >= min && v <= max; }
-  int position(float v) const { return static_cast<int>(std::lround(v * steps_per_unit)); }
-  float value(int position) const { return static_cast<float>(position) / steps_per_unit; }
+  constexpr bool contains(double v) const { return v >= min && v <= max; }
+  int position(double v) const { return static_cast<int>(std::lround(v * steps_per_unit)); }
+  float value(int position) const {
+    return static_cast<float>(static_cast<double>(position) / steps_per_unit);
+  }
   int min_position() const { return position(min); }
   int max_position() const { return position(max); }
 };

@@ -24,9 +24,15 @@
 
 namespace suiboku {
 
+inline constexpr OptionSpec kDpiOption{
+    .flag = "--dpi",
+    .value_name = "N",
+    .range = {10, 1200, 150, 1},
+    .help = "the picture's resolution in dots per inch of the sheet"};
+
 struct PaintingOptions {
   PaperLayout paper;
-  float dpi = 150.0f;
+  float dpi = kDpiOption.range.default_value;
   std::uint64_t seed = 1;              // paper texture and bristles
   cv::Vec3f paper_bgr{228, 240, 246};  // warm rice paper
   cv::Vec3f ink_bgr{28, 22, 20};       // sumi ink

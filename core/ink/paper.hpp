@@ -9,20 +9,34 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
-#include "core/base/option_range.hpp"
+#include "core/base/option_spec.hpp"
 #include "core/strokes/stroke_bounds.hpp"
 
 namespace suiboku {
 
-// The sheet's sides and margin in millimetres (core/base/option_range.hpp): the defaults, and
+// The sheet's sides and margin in millimetres (core/base/option_spec.hpp): the defaults, and
 // the ranges a project file is held to (a margin must also leave room to paint).
-inline constexpr OptionRange kPaperSideRange{10.0f, 5000.0f, 200.0f, 1.0f};
-inline constexpr OptionRange kPaperMarginRange{0.0f, 1000.0f, 10.0f, 1.0f};
+inline constexpr OptionSpec kPaperWidthOption{.key = "width_mm",
+                                              .value_name = "MM",
+                                              .unit = "mm",
+                                              .range = {10, 5000, 200, 1},
+                                              .help = "the sheet's width"};
+inline constexpr OptionSpec kPaperHeightOption{.key = "height_mm",
+                                               .value_name = "MM",
+                                               .unit = "mm",
+                                               .range = {10, 5000, 200, 1},
+                                               .help = "the sheet's height"};
+inline constexpr OptionSpec kPaperMarginOption{
+    .key = "margin_mm",
+    .value_name = "MM",
+    .unit = "mm",
+    .range = {0, 1000, 10, 1},
+    .help = "the blank border the painting is fitted inside"};
 
 struct PaperLayout {
-  float width_mm = kPaperSideRange.default_value;
-  float height_mm = kPaperSideRange.default_value;
-  float margin_mm = kPaperMarginRange.default_value;
+  float width_mm = kPaperWidthOption.range.default_value;
+  float height_mm = kPaperHeightOption.range.default_value;
+  float margin_mm = kPaperMarginOption.range.default_value;
   bool operator==(const PaperLayout&) const = default;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/base/error.hpp"
+#include "core/base/option_spec.hpp"
 
 namespace suiboku {
 
@@ -112,15 +113,25 @@ class Fields {
     const nlohmann::json& v = get(key);
     if (!v.is_number()) throw field_error(file_, where(key), "must be a number");
     const double d = v.get<double>();
-    if (!std::isfinite(d) || d < lo || d > hi) {
-      std::ostringstream s;
-      s << "must lie in [" << lo << ", " << hi << "] (got " << d << ")";
-      throw field_error(file_, where(key), s.str());
-    }
+    if (!std::isfinite(d) || d < lo || d > hi) throw range_error(key, lo, hi, d);
     return d;
   }
   float real(const std::string& key, double lo, double hi) const {
     return static_cast<float>(number(key, lo, hi));
+  }
+  // The option's field (its key), held to its declared range (core/base/option_spec.hpp). The
+  // value is kept as a float, so the range is compared at float precision: a λ of 1/12 written
+  // as a float is within [1/12, 7/12].
+  float real(const OptionSpec& option) const {
+    const std::string key(option.key);
+    const nlohmann::json& v = get(key);
+    if (!v.is_number()) throw field_error(file_, where(key), "must be a number");
+    const double d = v.get<double>();
+    const auto f = static_cast<float>(d);
+    if (!(std::isfinite(d) && f >= static_cast<float>(option.range.min) &&
+          f <= static_cast<float>(option.range.max)))
+      throw range_error(key, option.range.min, option.range.max, d);
+    return f;
   }
   long long integer(const std::string& key, long long lo, long long hi) const {
     const nlohmann::json& v = get(key);
@@ -153,6 +164,19 @@ class Fields {
     const auto v = parse(string(key));
     if (!v) throw field_error(file_, where(key), std::string("must be one of ") + allowed);
     return *v;
+  }
+  // A Choice option's field: one of its declared values, parsed by `parse`.
+  template <typename T, typename Parse>
+  T name(const OptionSpec& option, Parse parse) const {
+    std::string allowed(option.choices);
+    for (std::size_t k = allowed.find('|'); k != std::string::npos; k = allowed.find('|', k))
+      allowed.replace(k, 1, ", ");
+    return name<T>(std::string(option.key), parse, allowed.c_str());
+  }
+  Error range_error(const std::string& key, double lo, double hi, double got) const {
+    std::ostringstream s;
+    s << "must lie in [" << lo << ", " << hi << "] (got " << got << ")";
+    return field_error(file_, where(key), s.str());
   }
   Error error(const std::string& key, const std::string& message) const {
     return field_error(file_, where(key), message);

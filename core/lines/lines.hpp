@@ -19,6 +19,7 @@
 #include <array>
 #include <vector>
 
+#include "core/base/option_spec.hpp"
 #include "core/lines/line_chaining.hpp"
 #include "core/lines/line_types.hpp"
 #include "core/mesh/curvature.hpp"
@@ -27,14 +28,45 @@
 
 namespace suiboku {
 
+// The line options a user sets (core/base/option_spec.hpp); the thresholds are rtsc's, scaled by
+// the feature size so that they do not depend on the mesh's units.
+inline constexpr OptionSpec kLineTypesOption{
+    .key = "types",
+    .flag = "--types",
+    .kind = OptionKind::Text,
+    .value_name = "LIST",
+    .default_text = "oc,sc,ar,boundary,crease",
+    .help =
+        "the line types drawn, comma-separated: oc (occluding contours), sc (suggestive "
+        "contours), ar (apparent ridges), boundary, crease"};
+inline constexpr OptionSpec kScThresholdOption{
+    .key = "sc_threshold",
+    .flag = "--sc-threshold",
+    .value_name = "X",
+    .range = {0, 10, 0.01, 1000},
+    .help = "the suggestive contours' threshold on the radial curvature's derivative"};
+inline constexpr OptionSpec kArThresholdOption{
+    .key = "ar_threshold",
+    .flag = "--ar-threshold",
+    .value_name = "X",
+    .range = {1e-6, 100, 0.1, 100},
+    .help = "the apparent ridges' threshold on the view-dependent curvature"};
+inline constexpr OptionSpec kCreaseAngleOption{
+    .key = "crease_angle_deg",
+    .flag = "--crease-angle",
+    .value_name = "DEG",
+    .unit = "deg",
+    .range = {0, 180, 60, 1},
+    .help = "edges whose faces meet at a sharper dihedral angle are creases"};
+
 struct LineOptions {
   LineTypeSet types = LineTypeSet::all();
-  float sc_threshold = 0.01f;  // rtsc sug_thresh
-  float sc_fade = 0.03f;       // rtsc fade; used when `fade`
-  float ar_threshold = 0.1f;   // rtsc ar_thresh
-  bool fade = true;            // SC and AR strengths fade in from their thresholds
+  float sc_threshold = kScThresholdOption.range.default_value;  // rtsc sug_thresh
+  float sc_fade = 0.03f;                                        // rtsc fade; used when `fade`
+  float ar_threshold = kArThresholdOption.range.default_value;  // rtsc ar_thresh
+  bool fade = true;           // SC and AR strengths fade in from their thresholds
   bool trim_contours = true;  // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
-  float crease_angle_deg = 60.0f;
+  float crease_angle_deg = kCreaseAngleOption.range.default_value;
   // ARs are dropped on faces with a vertex where |n·v| is below this: there q1 → ∞ and the AR
   // only doubles the occluding contour. 0 keeps them all, as rtsc does.
   float ar_min_ndotv = 0.0f;

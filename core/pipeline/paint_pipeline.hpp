@@ -30,6 +30,28 @@ enum class SimplifierMode : std::uint8_t { Neural, None };
 std::string_view simplifier_mode_name(SimplifierMode m);  // "neural", "none"
 std::optional<SimplifierMode> parse_simplifier_mode(std::string_view name);
 
+// The paint options a user chooses (core/base/option_spec.hpp).
+inline constexpr OptionSpec kPickOption{
+    .key = "pick",
+    .flag = "--pick",
+    .kind = OptionKind::Choice,
+    .value_name = "WHICH",
+    .choices = "auto|outside|all|none",
+    .default_text = "auto",
+    .help =
+        "the strokes picked at first: a painter's selection at --detail (auto), the outline "
+        "(outside), every stroke or none"};
+inline constexpr OptionSpec kSimplifierOption{
+    .key = "mode",
+    .flag = "--simplifier",
+    .kind = OptionKind::Choice,
+    .value_name = "MODE",
+    .choices = "neural|none",
+    .default_text = "neural",
+    .help =
+        "whether the CNN simplifier cleans the line drawing (neural; a missing model is an "
+        "error) or the drawing is thresholded as it is (none)"};
+
 struct PaintOptions {
   LineOptions lines;
   SimplifierMode simplifier = SimplifierMode::Neural;

@@ -92,15 +92,14 @@ StrokeStyle read_style(const Fields& f, const std::string& ink_key) {
   StrokeStyle s;
   s.ink = f.name<InkStyle>(ink_key, parse_ink_style,
                            "noutan-gradient, noutan-thick, noutan-light, kasure");
-  s.dipped_ratio = f.real("dipped_ratio", kMinDippedRatio - 1e-6, kMaxDippedRatio + 1e-6);
-  s.dip_time_s = f.real("dip_time_s", kMinDipTime, kMaxDipTime);
+  s.dipped_ratio = f.real(kDippedRatioOption);
+  s.dip_time_s = f.real(kDipTimeOption);
   return s;
 }
 
 Thickness read_thickness(const Fields& f) {
   // The widths the stroke panel offers (core/strokes/strokes.hpp): a wider stroke is no brush's.
-  Thickness t{f.real("t_min", kTMinRange.min, kTMinRange.max),
-              f.real("t_max", kTMaxRange.min, kTMaxRange.max)};
+  Thickness t{f.real(kTMinOption), f.real(kTMaxOption)};
   if (t.t_min > t.t_max) throw f.error("t_min", "must not exceed t_max");
   return t;
 }
@@ -108,14 +107,11 @@ Thickness read_thickness(const Fields& f) {
 // The painter's scale of the strokes; projects written before it have none (their pick is
 // never "auto").
 void read_painter_options(const Fields& f, PaintOptions& o) {
-  o.selection.detail = f.real("detail", kMinDetail, kMaxDetail);
+  o.selection.detail = f.real(kDetailOption);
   o.min_fragment_mm = f.real("min_fragment_mm", 0.0, 1000.0);
-  o.outline_join.max_gap_px = o.inner_join.max_gap_px =
-      f.real("join_max_gap_px", JoinOptions::kGapRange.min, JoinOptions::kGapRange.max);
-  o.outline_join.max_turn_deg =
-      f.real("outline_max_turn_deg", JoinOptions::kTurnRange.min, JoinOptions::kTurnRange.max);
-  o.inner_join.max_turn_deg =
-      f.real("inner_max_turn_deg", JoinOptions::kTurnRange.min, JoinOptions::kTurnRange.max);
+  o.outline_join.max_gap_px = o.inner_join.max_gap_px = f.real(JoinOptions::kGapOption);
+  o.outline_join.max_turn_deg = f.real(JoinOptions::kOutlineTurnOption);
+  o.inner_join.max_turn_deg = f.real(JoinOptions::kInnerTurnOption);
 }
 
 PaintOptions read_options(const Fields& f) {
@@ -128,21 +124,21 @@ PaintOptions read_options(const Fields& f) {
     if (!type) throw l.error("types", "entries must be oc, sc, ar, boundary or crease");
     o.lines.types.add(*type);
   }
-  o.lines.sc_threshold = l.real("sc_threshold", 0.0, 10.0);
+  o.lines.sc_threshold = l.real(kScThresholdOption);
   o.lines.sc_fade = l.real("sc_fade", 0.0, 10.0);
-  o.lines.ar_threshold = l.real("ar_threshold", 0.0, 100.0);
+  o.lines.ar_threshold = l.real(kArThresholdOption);
   o.lines.fade = l.boolean("fade");
   o.lines.trim_contours = l.boolean("trim_contours");
-  o.lines.crease_angle_deg = l.real("crease_angle_deg", 0.0, 180.0);
+  o.lines.crease_angle_deg = l.real(kCreaseAngleOption);
   o.lines.ar_min_ndotv = l.real("ar_min_ndotv", 0.0, 1.0);
 
   const Fields s = f.object("simplifier");
-  o.simplifier = s.name<SimplifierMode>("mode", parse_simplifier_mode, "neural, none");
-  if (!s.get("threshold").is_null()) o.simplifier_threshold = s.real("threshold", 0.0, 1.0);
+  o.simplifier = s.name<SimplifierMode>(kSimplifierOption, parse_simplifier_mode);
+  if (!s.get("threshold").is_null()) o.simplifier_threshold = s.real(kSimplifierThresholdOption);
 
   const Fields v = f.object("vectorize");
-  o.vectorize.mu = v.real("mu", 1.0, 10000.0);
-  o.vectorize.min_length_px = v.real("min_length_px", 0.0, 1e6);
+  o.vectorize.mu = v.real(kMuOption);
+  o.vectorize.min_length_px = v.real(kMinLengthOption);
   o.vectorize.corners.max_angle_deg = v.real("max_corner_angle_deg", 0.0, 180.0);
   o.vectorize.corners.min_spacing_px =
       static_cast<int>(v.integer("min_corner_spacing_px", 1, 1000));
@@ -151,7 +147,7 @@ PaintOptions read_options(const Fields& f) {
   const Fields h = f.object("silhouette");
   o.silhouette.max_distance_px = h.real("max_distance_px", 0.0, 1000.0);
   o.silhouette.min_fraction = h.real("min_fraction", 0.0, 1.0);
-  o.pick = f.name<DefaultPick>("pick", parse_default_pick, "outside, all, none, auto");
+  o.pick = f.name<DefaultPick>(kPickOption, parse_default_pick);
   if (f.has("painter") || o.pick == DefaultPick::Auto) read_painter_options(f.object("painter"), o);
   o.thickness = read_thickness(f.object("thickness"));
   o.style = read_style(f.object("style"), "ink");
@@ -179,9 +175,9 @@ json painting_json(const PaintingSettings& p) {
 PaintingSettings read_painting(const Fields& f) {
   PaintingSettings p;
   const Fields paper = f.object("paper");
-  p.paper.width_mm = paper.real("width_mm", kPaperSideRange.min, kPaperSideRange.max);
-  p.paper.height_mm = paper.real("height_mm", kPaperSideRange.min, kPaperSideRange.max);
-  p.paper.margin_mm = paper.real("margin_mm", kPaperMarginRange.min, kPaperMarginRange.max);
+  p.paper.width_mm = paper.real(kPaperWidthOption);
+  p.paper.height_mm = paper.real(kPaperHeightOption);
+  p.paper.margin_mm = paper.real(kPaperMarginOption);
   if (2.0f * p.paper.margin_mm >= std::min(p.paper.width_mm, p.paper.height_mm))
     throw paper.error("margin_mm", "leaves no room to paint");
   const Fields ink = f.object("ink");

@@ -14,7 +14,18 @@
 #include <memory>
 #include <opencv2/core.hpp>
 
+#include "core/base/option_spec.hpp"
+
 namespace suiboku {
+
+// The ink threshold on the network's output (core/base/option_spec.hpp).
+inline constexpr OptionSpec kSimplifierThresholdOption{
+    .key = "threshold",
+    .flag = "--threshold",
+    .value_name = "T",
+    .range = {0, 1, 0.5, 100},
+    .default_text = "the model's own",
+    .help = "ink where the simplifier's output is below T (default: the model's own)"};
 
 class Simplifier {
  public:

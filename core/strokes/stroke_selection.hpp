@@ -21,15 +21,26 @@
 
 #include <opencv2/core.hpp>
 
-#include "core/base/option_range.hpp"
+#include "core/base/option_spec.hpp"
 #include "core/strokes/side_by_side.hpp"
 #include "core/strokes/strokes.hpp"
 
 namespace suiboku {
 
+// How many inner lines the automatic selection keeps: 0 … 1 in the GUI's steps of 0.05, 0.5 by
+// default (core/base/option_spec.hpp).
+inline constexpr OptionSpec kDetailOption{
+    .key = "detail",
+    .flag = "--detail",
+    .value_name = "X",
+    .range = {0, 1, 0.5, 20},
+    .help = "with --pick auto, which inner lines the painting draws: 0 the outline only, 1 rich",
+    .label = SUIBOKU_TRANSLATE_NOOP("suiboku::OptionSpec", "Detail")};
+inline constexpr float kMinDetail = kDetailOption.range.min, kMaxDetail = kDetailOption.range.max;
+
 struct SelectionOptions {
-  float detail = 0.5f;            // 0 outline only … 1 rich
-  float min_length_mm = 10.0f;    // shorter inside strokes are never picked
+  float detail = kDetailOption.range.default_value;  // 0 outline only … 1 rich
+  float min_length_mm = 10.0f;                       // shorter inside strokes are never picked
   float score_sparse_mm = 60.0f;  // S at detail 0+ (a full-strength inner line this long)
   float score_rich_mm = 5.0f;     // S at detail 1
   int max_inside = 60;            // inside strokes at detail 1
@@ -44,10 +55,6 @@ struct SelectionOptions {
   SideBySideOptions clearance{.distance_mm = 3.0f, .min_fraction = 0.2f};
   SideBySideOptions side_by_side;  // the statistics' rule (1.5 mm), never broken either
 };
-
-inline constexpr float kMinDetail = 0.0f, kMaxDetail = 1.0f;
-// The GUI's detail slider: 0 … 1 in steps of 0.05, 0.5 by default (core/base/option_range.hpp).
-inline constexpr OptionRange kDetailRange{kMinDetail, kMaxDetail, 0.5f, 20.0f};
 
 // Mean darkness (0 paper … 1 black) of a CV_8UC1 drawing along the polyline, each point taking
 // the darkest pixel within `radius_px` (the vectorized line may sit a pixel off the drawn one).

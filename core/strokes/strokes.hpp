@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/base/enum_names.hpp"
-#include "core/base/option_range.hpp"
+#include "core/base/option_spec.hpp"
 #include "core/base/polyline2d.hpp"
 
 namespace suiboku {
@@ -48,30 +48,54 @@ inline constexpr auto& parse_ink_style = parse_enum<InkStyle>;
 inline constexpr auto& stroke_origin_name = enum_name<StrokeOrigin>;
 inline constexpr auto& parse_stroke_origin = parse_enum<StrokeOrigin>;
 
-// The editable ranges and defaults (core/base/option_range.hpp): widths t_min, t_max in
+// The editable options of a stroke (core/base/option_spec.hpp): widths t_min, t_max in
 // simulation pixels (the paper's 4 and 25), λ = L_dip / L_brush in twelfths within [1/12, 7/12],
-// T_dip in tenths of a second within [0.5, 3] s.
-inline constexpr OptionRange kTMinRange{1.0f, 80.0f, 4.0f, 1.0f};
-inline constexpr OptionRange kTMaxRange{2.0f, 80.0f, 25.0f, 1.0f};
-inline constexpr OptionRange kDippedRatioRange{1.0f / 12.0f, 7.0f / 12.0f, 4.0f / 12.0f, 12.0f};
-inline constexpr OptionRange kDipTimeRange{0.5f, 3.0f, 1.5f, 10.0f};
+// T_dip in tenths of a second within [0.5, 3] s (paper §VII, Eqs. 3–6).
+inline constexpr OptionSpec kTMinOption{
+    .key = "t_min",
+    .value_name = "PX",
+    .unit = "px",
+    .range = {1, 80, 4, 1},
+    .help = "the stroke's width at its ends (paper Eq. 3), in simulation pixels",
+    .label = SUIBOKU_TRANSLATE_NOOP("suiboku::OptionSpec", "Min width t_min")};
+inline constexpr OptionSpec kTMaxOption{
+    .key = "t_max",
+    .value_name = "PX",
+    .unit = "px",
+    .range = {2, 80, 25, 1},
+    .help = "the stroke's width in its middle (paper Eq. 3), in simulation pixels",
+    .label = SUIBOKU_TRANSLATE_NOOP("suiboku::OptionSpec", "Max width t_max")};
+inline constexpr OptionSpec kDippedRatioOption{
+    .key = "dipped_ratio",
+    .value_name = "LAMBDA",
+    .range = {1.0 / 12.0, 7.0 / 12.0, 4.0 / 12.0, 12},
+    .help = "λ = L_dip / L_brush, how deep the brush dips into the thick ink (paper Eq. 5)",
+    .label = SUIBOKU_TRANSLATE_NOOP("suiboku::OptionSpec", "Dipped ratio λ")};
+inline constexpr OptionSpec kDipTimeOption{
+    .key = "dip_time_s",
+    .value_name = "S",
+    .unit = "s",
+    .range = {0.5, 3, 1.5, 10},
+    .help = "T_dip, how long the brush stays in the thick ink (paper Eq. 5)",
+    .label = SUIBOKU_TRANSLATE_NOOP("suiboku::OptionSpec", "Dip time T_dip")};
 
 struct Thickness {
-  float t_min = kTMinRange.default_value;
-  float t_max = kTMaxRange.default_value;
+  float t_min = kTMinOption.range.default_value;
+  float t_max = kTMaxOption.range.default_value;
   bool operator==(const Thickness&) const = default;
 };
 
 struct StrokeStyle {
   InkStyle ink = InkStyle::NoutanGradient;
-  float dipped_ratio = kDippedRatioRange.default_value;  // λ
-  float dip_time_s = kDipTimeRange.default_value;        // T_dip
+  float dipped_ratio = kDippedRatioOption.range.default_value;  // λ
+  float dip_time_s = kDipTimeOption.range.default_value;        // T_dip
   bool operator==(const StrokeStyle&) const = default;
 };
 
-inline constexpr float kMinDippedRatio = kDippedRatioRange.min,
-                       kMaxDippedRatio = kDippedRatioRange.max;
-inline constexpr float kMinDipTime = kDipTimeRange.min, kMaxDipTime = kDipTimeRange.max;
+inline constexpr float kMinDippedRatio = kDippedRatioOption.range.min,
+                       kMaxDippedRatio = kDippedRatioOption.range.max;
+inline constexpr float kMinDipTime = kDipTimeOption.range.min,
+                       kMaxDipTime = kDipTimeOption.range.max;
 
 struct Stroke {
   std::uint64_t id = 0;

@@ -19,19 +19,35 @@
 
 #include <vector>
 
-#include "core/base/option_range.hpp"
+#include "core/base/option_spec.hpp"
 #include "core/base/polyline2d.hpp"
 
 namespace suiboku {
 
 struct JoinOptions {
-  // The gap and the turn a joint may bridge (core/base/option_range.hpp): the defaults, and the
+  // The gap and the turn a joint may bridge (core/base/option_spec.hpp): the defaults, and the
   // ranges a project file's painter options are held to.
-  static constexpr OptionRange kGapRange{0.0f, 1000.0f, 12.0f, 1.0f};
-  static constexpr OptionRange kTurnRange{0.0f, 180.0f, 35.0f, 1.0f};
+  static constexpr OptionSpec kGapOption{
+      .key = "join_max_gap_px",
+      .value_name = "PX",
+      .unit = "px",
+      .range = {0, 1000, 12, 1},
+      .help = "the widest gap between two pieces' ends that a joint bridges"};
+  static constexpr OptionSpec kOutlineTurnOption{
+      .key = "outline_max_turn_deg",
+      .value_name = "DEG",
+      .unit = "deg",
+      .range = {0, 180, 35, 1},
+      .help = "the sharpest turn a joint of two outline pieces may make"};
+  static constexpr OptionSpec kInnerTurnOption{
+      .key = "inner_max_turn_deg",
+      .value_name = "DEG",
+      .unit = "deg",
+      .range = {0, 180, 35, 1},
+      .help = "the sharpest turn a joint of two inner pieces may make"};
 
-  float max_gap_px = kGapRange.default_value;
-  float max_turn_deg = kTurnRange.default_value;
+  float max_gap_px = kGapOption.range.default_value;
+  float max_turn_deg = kOutlineTurnOption.range.default_value;
   float tangent_px = 8.0f;
   float fragment_px = 0.0f;  // 0: no fragment rule
   float fragment_max_turn_deg = 120.0f;

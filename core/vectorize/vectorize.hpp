@@ -15,19 +15,36 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/base/option_range.hpp"
+#include "core/base/option_spec.hpp"
 #include "core/base/polyline2d.hpp"
 #include "core/vectorize/corners.hpp"
 #include "core/vectorize/skeleton_chains.hpp"
 
 namespace suiboku {
 
-// The splitting ratio's editable range and default (the paper's 160), in whole percent.
-inline constexpr OptionRange kMuRange{20.0f, 600.0f, 160.0f, 1.0f};
+// The splitting ratio μ (the paper's slider, 160 by default) in whole percent, and the shortest
+// chain kept.
+inline constexpr OptionSpec kMuOption{
+    .key = "mu",
+    .flag = "--mu",
+    .value_name = "MU",
+    .unit = "%",
+    .range = {10, 1000, 160, 1},
+    .help =
+        "splitting ratio: a corner must be sharper than MU percent of the mean curvature "
+        "around it (paper Eq. 1); smaller splits the curves into more strokes",
+    .label = SUIBOKU_TRANSLATE_NOOP("suiboku::OptionSpec", "Splitting ratio μ")};
+inline constexpr OptionSpec kMinLengthOption{
+    .key = "min_length_px",
+    .flag = "--min-length",
+    .value_name = "PX",
+    .unit = "px",
+    .range = {0, 1e6, 10, 1},
+    .help = "skeleton chains shorter than this are dropped as specks"};
 
 struct VectorizeOptions {
-  float mu = kMuRange.default_value;  // splitting ratio, percent of the mean |κ| over the support
-  float min_length_px = 10.0f;        // shorter chains are dropped as specks
+  float mu = kMuOption.range.default_value;  // percent of the mean |κ| over the support
+  float min_length_px = kMinLengthOption.range.default_value;
   CornerOptions corners;
   SkeletonOptions skeleton;
 };

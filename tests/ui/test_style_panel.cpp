@@ -2,6 +2,7 @@
 // re-renders the preview), a real mouse drag on the μ slider too, the ink style restyles the
 // selection in one step; the detail slider picks anew in one step per drag.
 #include <QComboBox>
+#include <QFormLayout>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
@@ -11,9 +12,11 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include "core/pipeline/option_registry.hpp"
 #include "core/pipeline/project.hpp"
 #include "core/strokes/stroke_selection.hpp"
 #include "tests/ui/window_fixture.hpp"
+#include "ui/option_slider.hpp"
 
 using namespace suiboku;
 using namespace suiboku::ui;
@@ -145,26 +148,39 @@ class StylePanelTest : public BunnyWindowTest {
     undo->undo();
     QVERIFY(strokes() == before);
     QCOMPARE(w_->document().project().options.selection.detail, detail_before);
-    QCOMPARE(detail->value(), kDetailRange.position(detail_before));
+    QCOMPARE(detail->value(), kDetailOption.range.position(detail_before));
   }
 
   QString detail_value() { return w_->style_panel()->findChild<QLabel*>("detail_value")->text(); }
 
+  // Every option of core's registry that the GUI edits (it has a label) has its slider, named by
+  // its key, over exactly the declared range, labelled with the declared label.
   void theSlidersAreBuiltFromCoresOptionTables() {
     StylePanel* panel = w_->style_panel();
-    const struct {
-      QSlider* slider;
-      OptionRange range;
-    } sliders[] = {{panel->detail_slider(), kDetailRange},
-                   {panel->mu_slider(), kMuRange},
-                   {panel->t_max_slider(), kTMaxRange},
-                   {panel->t_min_slider(), kTMinRange},
-                   {panel->dipped_ratio_slider(), kDippedRatioRange},
-                   {panel->dip_time_slider(), kDipTimeRange}};
-    for (const auto& s : sliders) {
-      QCOMPARE(s.slider->minimum(), s.range.position(s.range.min));
-      QCOMPARE(s.slider->maximum(), s.range.position(s.range.max));
+    auto* form = qobject_cast<QFormLayout*>(panel->layout());
+    QVERIFY(form != nullptr);
+    int edited = 0;
+    for (const OptionSpec* o : core_options()) {
+      if (o->label.empty()) continue;
+      ++edited;
+      const QString key = QString::fromUtf8(o->key.data(), static_cast<qsizetype>(o->key.size()));
+      auto* slider = panel->findChild<QSlider*>(key);
+      QVERIFY2(slider != nullptr, qPrintable(key));
+      QCOMPARE(slider->minimum(), o->range.position(o->range.min));
+      QCOMPARE(slider->maximum(), o->range.position(o->range.max));
+      QWidget* label = nullptr;
+      for (int row = 0; row < form->rowCount() && !label; ++row) {
+        QLayoutItem* field = form->itemAt(row, QFormLayout::FieldRole);
+        const bool here = field && (field->widget() == slider ||
+                                    (field->layout() && field->layout()->indexOf(slider) >= 0));
+        if (here) label = form->itemAt(row, QFormLayout::LabelRole)->widget();
+      }
+      auto* text = qobject_cast<QLabel*>(label);
+      QVERIFY2(text != nullptr, qPrintable(key));
+      QCOMPARE(text->text(), option_label(*o));
     }
+    QCOMPARE(edited, 6);  // detail, μ, t_max, t_min, λ, T_dip
+    QCOMPARE(panel->mu_slider()->objectName(), QString("mu"));
     // A fresh panel starts at the published defaults (μ in percent, λ in twelfths, T_dip in
     // tenths of a second).
     Document empty;

@@ -26,11 +26,11 @@ TEST(OptionRange, PositionsAreWholeStepsAndRoundTrip) {
 TEST(OptionRange, TheOptionStructsStartAtTheirPublishedDefaults) {
   // The paper's defaults (§V, Table I): μ 160, t_min 4 and t_max 25 px, λ 4/12, T_dip 1.5 s.
   EXPECT_EQ(VectorizeOptions{}.mu, 160.0f);
-  EXPECT_EQ(kMuRange.default_value, VectorizeOptions{}.mu);
+  EXPECT_EQ(kMuOption.range.default_value, VectorizeOptions{}.mu);
   EXPECT_EQ(Thickness{}.t_min, 4.0f);
   EXPECT_EQ(Thickness{}.t_max, 25.0f);
-  EXPECT_EQ(kTMinRange.default_value, Thickness{}.t_min);
-  EXPECT_EQ(kTMaxRange.default_value, Thickness{}.t_max);
+  EXPECT_EQ(kTMinOption.range.default_value, Thickness{}.t_min);
+  EXPECT_EQ(kTMaxOption.range.default_value, Thickness{}.t_max);
   EXPECT_FLOAT_EQ(StrokeStyle{}.dipped_ratio, 4.0f / 12.0f);
   EXPECT_EQ(StrokeStyle{}.dip_time_s, 1.5f);
   // Every default lies in its range, and λ's and T_dip's ranges are the paper's.
@@ -39,12 +39,13 @@ TEST(OptionRange, TheOptionStructsStartAtTheirPublishedDefaults) {
   EXPECT_EQ(JoinOptions{}.max_gap_px, 12.0f);
   EXPECT_EQ(JoinOptions{}.max_turn_deg, 35.0f);
   for (const OptionRange& r :
-       {kMuRange, kTMinRange, kTMaxRange, kDippedRatioRange, kDipTimeRange, kPaperSideRange,
-        kPaperMarginRange, JoinOptions::kGapRange, JoinOptions::kTurnRange})
+       {kMuOption.range, kTMinOption.range, kTMaxOption.range, kDippedRatioOption.range,
+        kDipTimeOption.range, kPaperWidthOption.range, kPaperMarginOption.range,
+        JoinOptions::kGapOption.range, JoinOptions::kOutlineTurnOption.range})
     EXPECT_TRUE(r.contains(r.default_value));
-  EXPECT_FLOAT_EQ(kDippedRatioRange.min, 1.0f / 12.0f);
-  EXPECT_FLOAT_EQ(kDippedRatioRange.max, 7.0f / 12.0f);
-  EXPECT_EQ(kDipTimeRange.min, 0.5f);
-  EXPECT_EQ(kDipTimeRange.max, 3.0f);
-  EXPECT_EQ(kDipTimeRange.position(1.5f), 15);  // tenths of a second
+  EXPECT_FLOAT_EQ(kDippedRatioOption.range.min, 1.0f / 12.0f);
+  EXPECT_FLOAT_EQ(kDippedRatioOption.range.max, 7.0f / 12.0f);
+  EXPECT_EQ(kDipTimeOption.range.min, 0.5f);
+  EXPECT_EQ(kDipTimeOption.range.max, 3.0f);
+  EXPECT_EQ(kDipTimeOption.range.position(1.5f), 15);  // tenths of a second
 }
