@@ -129,6 +129,15 @@ if(SUIBOKU_BUILD_TESTS)
   add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh
     ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
   set_tests_properties(install_tree PROPERTIES TIMEOUT 300)
+  # Core's stages include only earlier stages (core/CMakeLists.txt), checked by the compiler.
+  string(REPLACE ";" " " stage_list "${SUIBOKU_CORE_STAGES}")
+  set(stage_system_includes)
+  foreach(dir ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+    list(APPEND stage_system_includes -isystem ${dir})
+  endforeach()
+  add_test(NAME stage_order COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core/stage_order_check.sh
+    ${CMAKE_CXX_COMPILER} ${CMAKE_BINARY_DIR}/core_stages "${stage_list}"
+    ${stage_system_includes})
   # The docs read whole in the source tree (install_tree checks the installed one).
   add_test(NAME doc_links COMMAND /usr/bin/python3
     ${CMAKE_CURRENT_SOURCE_DIR}/install/check_doc_links.py ${PROJECT_SOURCE_DIR})

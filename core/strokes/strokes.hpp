@@ -22,27 +22,22 @@
 #include "core/base/enum_names.hpp"
 #include "core/base/option_spec.hpp"
 #include "core/base/polyline2d.hpp"
+#include "core/base/region.hpp"
 
 namespace suiboku {
 
-enum class Region : std::uint8_t { Outside, Inside };
 enum class InkStyle : std::uint8_t { NoutanGradient, NoutanThick, NoutanLight, Kasure };
 // Where a stroke came from: the vectorizer (replaced by Split) or the artist (Insert, Merge of
 // the artist's strokes), which Split keeps.
 enum class StrokeOrigin : std::uint8_t { Vectorized, Drawn };
 
 // The names project files and flags use (core/base/enum_names.hpp).
-constexpr std::array<std::string_view, 2> enum_names(Region) {
-  return {"outside", "inside"};
-}
 constexpr std::array<std::string_view, 4> enum_names(InkStyle) {
   return {"noutan-gradient", "noutan-thick", "noutan-light", "kasure"};
 }
 constexpr std::array<std::string_view, 2> enum_names(StrokeOrigin) {
   return {"vectorized", "drawn"};
 }
-inline constexpr auto& region_name = enum_name<Region>;
-inline constexpr auto& parse_region = parse_enum<Region>;
 inline constexpr auto& ink_style_name = enum_name<InkStyle>;
 inline constexpr auto& parse_ink_style = parse_enum<InkStyle>;
 inline constexpr auto& stroke_origin_name = enum_name<StrokeOrigin>;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "core/base/polyline2d.hpp"
+#include "core/base/region.hpp"
 #include "core/mesh/mesh.hpp"
-#include "core/strokes/strokes.hpp"
 #include "core/view/camera.hpp"
 
 namespace suiboku {
