@@ -262,6 +262,18 @@ std::string command_help(const CommandSpec& c) {
   return out.str();
 }
 
+std::string group_help(std::string_view group) {
+  std::string out;
+  for (const CommandSpec& c : command_specs()) {
+    const auto space = c.name.find(' ');
+    if (space == std::string_view::npos || c.name.substr(0, space) != group) continue;
+    out.append(synopsis(c, "  suiboku-cli ")).append("        ").append(c.summary).append("\n");
+  }
+  return out.empty() ? out
+                     : "usage:\n" + out + "'suiboku-cli " + std::string(group) +
+                           " STEP --help' describes a step's options.\n";
+}
+
 std::string help_all() {
   std::string out = usage();
   for (const CommandSpec& c : command_specs()) out.append("\n").append(command_help(c));

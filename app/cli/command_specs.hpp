@@ -8,6 +8,8 @@
 //   usage()                the top-level usage: one synopsis a command, the exit statuses
 //   command_help(c)        `suiboku-cli COMMAND --help`: synopsis, summary, each option
 //   help_all()             usage() and every command's help (the man page's text)
+//   group_help(g)          `suiboku-cli calibrate --help`: the synopses of g's subcommands and
+//                          their summaries; empty when g names no group
 #pragma once
 
 #include <string>
@@ -52,5 +54,6 @@ const CommandSpec* find_command(std::string_view first, std::string_view second)
 std::string usage();
 std::string command_help(const CommandSpec& command);
 std::string help_all();
+std::string group_help(std::string_view group);
 
 }  // namespace suiboku::cli

@@ -49,6 +49,14 @@ int main(int argc, char** argv) {
       std::cout << "suiboku-cli " SUIBOKU_VERSION "\n";
       return 0;
     }
+    const std::string second = argc > 2 ? argv[2] : "";
+    if (second == "--help" || second == "-h") {  // calibrate --help: its steps
+      const std::string steps = suiboku::cli::group_help(command);
+      if (!steps.empty()) {
+        std::cout << steps;
+        return 0;
+      }
+    }
     const suiboku::cli::CommandSpec& c = command_named(argc, argv);
     if (asks_for_help(argc, argv, c)) {
       std::cout << suiboku::cli::command_help(c);

@@ -72,6 +72,15 @@ TEST(CliOptions, EveryCommandAnswersHelpWithEachOfItsOptions) {
   // Help after other arguments, and -h.
   EXPECT_EQ(suiboku::test::cli("paint bunny.ply -o x.suiboku --help").status, 0);
   EXPECT_EQ(suiboku::test::cli("calibrate measure -h").status, 0);
+  // A command with steps lists them.
+  for (const std::string group : {"calibrate", "experiment"}) {
+    const CliRun r = suiboku::test::cli(group + " --help");
+    EXPECT_EQ(r.status, 0) << r.output;
+    for (const CommandSpec& c : command_specs())
+      if (c.name.rfind(group + " ", 0) == 0) {
+        EXPECT_NE(r.output.find(std::string(c.name)), std::string::npos) << r.output;
+      }
+  }
   const CliRun top = suiboku::test::cli("--help");
   EXPECT_EQ(top.status, 0);
   EXPECT_NE(top.output.find("exit status: 0"), std::string::npos) << top.output;
