@@ -3,6 +3,9 @@ project(Suiboku VERSION 0.1.0 LANGUAGES CXX)
 
 option(SUIBOKU_BUILD_TESTS "Build the unit and integration tests" ON)
 option(SUIBOKU_BUILD_BENCHMARKS "Build the Google Benchmark suite in tests/bench" ON)
+# OFF: the headless programs alone (suiboku-cli, dobot-sim), without Qt; the GUI, its tests and
+# the desktop package need it ON.
+option(SUIBOKU_BUILD_GUI "Build the desktop application (needs Qt 6)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,7 +28,9 @@ pkg_check_modules(SERIALPORT REQUIRED IMPORTED_TARGET libserialport)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs dnn ximgproc)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
+if(SUIBOKU_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Concurrent Test LinguistTools)
+endif()
 
 # Install layout (GNUInstallDirs): executables in bin/, the shipped data (models/, resources/) in
 # share/suiboku/, found relative to the executable (core/io/data_files.hpp).
@@ -41,7 +46,9 @@ file(RELATIVE_PATH SUIBOKU_INSTALL_DOC_DIR_FROM_BIN
 set(SUIBOKU_CORE_STAGES base io mesh view lines simplify vectorize strokes ink robot pipeline)
 add_subdirectory(core)
 add_subdirectory(dobot)
-add_subdirectory(ui)
+if(SUIBOKU_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 include(cmake/install.cmake)
 

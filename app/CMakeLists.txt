@@ -21,13 +21,15 @@ target_link_libraries(dobot-sim PRIVATE suiboku_dobot nlohmann_json::nlohmann_js
 target_compile_options(dobot-sim PRIVATE ${SUIBOKU_WARNINGS})
 target_compile_definitions(dobot-sim PRIVATE SUIBOKU_VERSION="${PROJECT_VERSION}")
 
-# The desktop application.
-add_executable(suiboku suiboku/main.cpp)
-target_link_libraries(suiboku PRIVATE suiboku_ui)
-target_compile_options(suiboku PRIVATE ${SUIBOKU_WARNINGS})
+# The desktop application and its screenshot maker (scripts/make_user_guide_figures.sh).
+if(SUIBOKU_BUILD_GUI)
+  add_executable(suiboku suiboku/main.cpp)
+  target_link_libraries(suiboku PRIVATE suiboku_ui)
+  target_compile_options(suiboku PRIVATE ${SUIBOKU_WARNINGS})
 
-# The user guide's screenshots of the real application (scripts/make_user_guide_figures.sh).
-add_executable(suiboku-screenshots screenshots/main.cpp)
-target_link_libraries(suiboku-screenshots PRIVATE suiboku_ui Qt6::Test)
-target_compile_definitions(suiboku-screenshots PRIVATE SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-target_compile_options(suiboku-screenshots PRIVATE ${SUIBOKU_WARNINGS})
+  # The user guide's screenshots of the real application (scripts/make_user_guide_figures.sh).
+  add_executable(suiboku-screenshots screenshots/main.cpp)
+  target_link_libraries(suiboku-screenshots PRIVATE suiboku_ui Qt6::Test)
+  target_compile_definitions(suiboku-screenshots PRIVATE SUIBOKU_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  target_compile_options(suiboku-screenshots PRIVATE ${SUIBOKU_WARNINGS})
+endif()

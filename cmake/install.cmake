@@ -10,7 +10,13 @@
 #                                     the PLY and OFF mesh types bookworm does not define)
 #   share/man/man1/                   suiboku.1.gz, suiboku-cli.1.gz, dobot-sim.1.gz
 #   share/doc/suiboku/                copyright, changelog.gz (resources/debian/)
-install(TARGETS suiboku suiboku-cli dobot-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The headless build (SUIBOKU_BUILD_GUI OFF) installs the two headless programs, their data and
+# man pages; the desktop application, its icons and its desktop integration need the GUI.
+set(suiboku_programs suiboku-cli dobot-sim)
+if(SUIBOKU_BUILD_GUI)
+  list(PREPEND suiboku_programs suiboku)
+endif()
+install(TARGETS ${suiboku_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES
   models/bunny.ply models/elephant.ply models/teapot.ply
   models/simplifier.onnx models/simplifier.json models/simplifier.md models/README.md
@@ -25,11 +31,13 @@ install(DIRECTORY docs/ DESTINATION ${SUIBOKU_INSTALL_DOCDIR}/docs)
 install(FILES models/README.md models/simplifier.md models/simplifier_bunny.png
   models/simplifier_curve.png models/simplifier_examples.png
   DESTINATION ${SUIBOKU_INSTALL_DOCDIR}/models)
-install(FILES resources/desktop/suiboku.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES resources/desktop/suiboku.svg
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-install(FILES resources/desktop/suiboku-mime.xml
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME suiboku.xml)
+if(SUIBOKU_BUILD_GUI)
+  install(FILES resources/desktop/suiboku.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES resources/desktop/suiboku.svg
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+  install(FILES resources/desktop/suiboku-mime.xml
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME suiboku.xml)
+endif()
 
 # The man pages are each program's --help and --version, turned into roff by help2man, so the
 # usage is written once; gzipped (-n: no timestamp, reproducible) as Debian installs them.
@@ -42,7 +50,7 @@ set(suiboku_man_pages)
 set(suiboku_man_help_suiboku --help)
 set(suiboku_man_help_suiboku-cli --help-all)  # every command's options, not only the synopses
 set(suiboku_man_help_dobot-sim --help)
-foreach(program suiboku suiboku-cli dobot-sim)
+foreach(program ${suiboku_programs})
   set(page ${CMAKE_BINARY_DIR}/man/${program}.1)
   add_custom_command(OUTPUT ${page}.gz
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
@@ -85,7 +93,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The tool bar's SVG icons are drawn by Qt's SVG plugins, which no executable links.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6")
+if(SUIBOKU_BUILD_GUI)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6svg6")
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "shared-mime-info, desktop-file-utils, hicolor-icon-theme")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR DEB)

@@ -95,7 +95,7 @@ if(SUIBOKU_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-if(SUIBOKU_BUILD_TESTS)
+if(SUIBOKU_BUILD_TESTS AND SUIBOKU_BUILD_GUI)
   # The desktop application's widgets, driven on the offscreen platform: one QtTest executable
   # (and one ctest entry) per tests/ui/test_MODULE.cpp, mirroring ui/MODULE.hpp.
   file(GLOB SUIBOKU_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)

@@ -6,13 +6,15 @@ target_link_libraries(suiboku_bench PRIVATE suiboku_test_support suiboku_dobot b
 add_dependencies(suiboku_bench dobot-sim)
 target_compile_options(suiboku_bench PRIVATE ${SUIBOKU_WARNINGS})
 
-# The desktop application's responsiveness (its own main: a QApplication on the offscreen
-# platform).
-add_executable(suiboku_ui_bench bench_ui.cpp)
-set_target_properties(suiboku_ui_bench PROPERTIES AUTOMOC ON)
-target_link_libraries(suiboku_ui_bench PRIVATE suiboku_ui suiboku_test_support Qt6::Test
-  benchmark::benchmark)
-target_compile_options(suiboku_ui_bench PRIVATE ${SUIBOKU_WARNINGS})
+if(SUIBOKU_BUILD_GUI)
+  # The desktop application's responsiveness (its own main: a QApplication on the offscreen
+  # platform).
+  add_executable(suiboku_ui_bench bench_ui.cpp)
+  set_target_properties(suiboku_ui_bench PROPERTIES AUTOMOC ON)
+  target_link_libraries(suiboku_ui_bench PRIVATE suiboku_ui suiboku_test_support Qt6::Test
+    benchmark::benchmark)
+  target_compile_options(suiboku_ui_bench PRIVATE ${SUIBOKU_WARNINGS})
+endif()
 
 # Issue 20's scaling benchmarks and their mesh maker / memory meter (CGAL's edge collapse makes
 # the small sizes; header-only, used here only).
