@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs the libFuzzer targets for core's file readers with clang (ASan + UBSan): the
 # mesh loader (PLY, OFF, OBJ, STL), the project, calibration and program parsers, the image
-# readers (libpng, TurboJPEG) and the ONNX model loading path. suiboku_core is built once with the sanitizers into $FUZZ_BUILD_DIR/core.
+# readers (libpng, TurboJPEG) and the ONNX model loading path. Core's stage libraries are built
+# once with the sanitizers into $FUZZ_BUILD_DIR/core.
 #
 #   scripts/fuzz_core.sh [RUNS] [TARGET...]   (default 20000 runs each, every target;
 #                                              CI runs a bounded run, docs report long ones;
@@ -26,9 +27,14 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$out/core" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$flags -fsanitize=fuzzer-no-link" -DSUIBOKU_BUILD_TESTS=OFF \
-  -DSUIBOKU_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
-cmake --build "$out/core" --target suiboku_core >/dev/null
-libs="$out/core/core/libsuiboku_core.a -lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4 libpng libturbojpeg)"
+  -DSUIBOKU_BUILD_BENCHMARKS=OFF -DSUIBOKU_BUILD_GUI=OFF "${launcher[@]}" >/dev/null
+# The last stage depends on every other (core/CMakeLists.txt); they link latest first.
+cmake --build "$out/core" --target suiboku_core_pipeline >/dev/null
+libs=""
+for stage in pipeline robot ink strokes vectorize simplify lines view mesh io base; do
+  libs+="$out/core/core/libsuiboku_core_$stage.a "
+done
+libs+="-lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4 libpng libturbojpeg)"
 
 declare -A source=(
   [mesh_checks]=tests/core/mesh/fuzz_mesh_file_checks.cpp
