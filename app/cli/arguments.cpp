@@ -2,28 +2,17 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 
 namespace suiboku::cli {
 
-namespace {
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
-
-Arguments::Arguments(int argc, char** argv, const CommandSpec& command) : command_(&command) {
-  const std::vector<CommandOption> options = command.all_options();
+Arguments::Arguments(int argc, char** argv, const CommandSpec& command)
+    : command_(&command), options_(command.all_options()) {
   for (int i = command.first_argument(); i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.size() > 1 && arg[0] == '-' &&
         !(arg.size() > 1 && (std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.'))) {
       const OptionSpec* option = nullptr;
-      for (const CommandOption& o : options)
+      for (const CommandOption& o : options_)
         if (o.spec->flag == arg) option = o.spec;
       if (!option) throw UsageError("unknown option " + arg);
       if (values_.count(arg)) throw UsageError(arg + " given twice");
@@ -40,12 +29,12 @@ Arguments::Arguments(int argc, char** argv, const CommandSpec& command) : comman
       positional_.push_back(arg);
     }
   }
-  for (const CommandOption& o : options)
+  for (const CommandOption& o : options_)
     if (o.required) required(*o.spec);
 }
 
 void Arguments::check_declared(const std::string& flag) const {
-  for (const CommandOption& o : command_->all_options())
+  for (const CommandOption& o : options_)
     if (o.spec->flag == flag) return;
   throw std::logic_error("suiboku-cli " + std::string(command_->name) + " reads " + flag +
                          ", which it does not declare");
@@ -81,25 +70,15 @@ std::optional<double> Arguments::number(const OptionSpec& option) const {
   if (option.kind == OptionKind::Integer && x != std::floor(x))
     throw UsageError(flag + ": expected a whole number, got '" + *v + "'");
   if (!option.range.contains(x))
-    throw UsageError(flag + ": " + *v + " is out of range [" + number_text(option.range.min) +
-                     ", " + number_text(option.range.max) + "]");
+    throw UsageError(flag + ": " + *v + " is out of range " + range_text(option.range));
   return x;
 }
 
 std::optional<std::string> Arguments::choice(const OptionSpec& option) const {
   const auto v = value(option);
-  if (!v) return std::nullopt;
-  std::string_view rest = option.choices;
-  for (;;) {
-    const auto bar = rest.find('|');
-    if (rest.substr(0, bar) == *v) return v;
-    if (bar == std::string_view::npos) break;
-    rest.remove_prefix(bar + 1);
-  }
-  std::string names(option.choices);
-  for (std::size_t k = names.find('|'); k != std::string::npos; k = names.find('|', k))
-    names.replace(k, 1, ", ");
-  throw UsageError(std::string(option.flag) + ": '" + *v + "' is not one of " + names);
+  if (!v || offers_choice(option, *v)) return v;
+  throw UsageError(std::string(option.flag) + ": '" + *v + "' is not one of " +
+                   choice_list(option));
 }
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& flag) {

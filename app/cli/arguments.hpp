@@ -42,6 +42,7 @@ class Arguments {
 
  private:
   const CommandSpec* command_;
+  std::vector<CommandOption> options_;  // the command's own and its groups'
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
   // A flag this command does not declare is the program's mistake, not the user's.

@@ -8,14 +8,6 @@
 
 namespace suiboku::cli {
 
-constexpr OptionSpec path_option(std::string_view flag, std::string_view value_name,
-                                 std::string_view help) {
-  return {.flag = flag, .kind = OptionKind::Path, .value_name = value_name, .help = help};
-}
-constexpr OptionSpec switch_option(std::string_view flag, std::string_view help) {
-  return {.flag = flag, .kind = OptionKind::Switch, .help = help};
-}
-
 // Outputs and inputs.
 inline constexpr OptionSpec kOutputOption =
     path_option("-o", "OUT", "the file (or folder) to write");

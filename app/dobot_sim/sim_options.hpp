@@ -9,10 +9,6 @@
 
 namespace suiboku::sim {
 
-constexpr OptionSpec path_option(std::string_view flag, std::string_view value_name,
-                                 std::string_view help) {
-  return {.flag = flag, .kind = OptionKind::Path, .value_name = value_name, .help = help};
-}
 constexpr OptionSpec count_option(std::string_view flag, std::string_view help) {
   return {.flag = flag,
           .kind = OptionKind::Integer,

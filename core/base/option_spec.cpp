@@ -14,19 +14,38 @@ std::string number_text(double v) {
 
 }  // namespace
 
+std::string choice_list(const OptionSpec& spec) {
+  std::string out;
+  for (const char c : spec.choices) out += c == '|' ? std::string(", ") : std::string(1, c);
+  return out;
+}
+
+bool offers_choice(const OptionSpec& spec, std::string_view value) {
+  std::string_view rest = spec.choices;
+  for (;;) {
+    const auto bar = rest.find('|');
+    if (rest.substr(0, bar) == value) return true;
+    if (bar == std::string_view::npos) return false;
+    rest.remove_prefix(bar + 1);
+  }
+}
+
+std::string range_text(const OptionRange& range) {
+  return std::string("[")
+      .append(number_text(range.min))
+      .append(", ")
+      .append(number_text(range.max))
+      .append("]");
+}
+
 std::string describe_values(const OptionSpec& spec) {
   switch (spec.kind) {
     case OptionKind::Real:
-      return "a number in [" + number_text(spec.range.min) + ", " + number_text(spec.range.max) +
-             "]";
+      return std::string("a number in ").append(range_text(spec.range));
     case OptionKind::Integer:
-      return "a whole number in [" + number_text(spec.range.min) + ", " +
-             number_text(spec.range.max) + "]";
-    case OptionKind::Choice: {
-      std::string out = "one of ";
-      for (const char c : spec.choices) out += c == '|' ? std::string(", ") : std::string(1, c);
-      return out;
-    }
+      return std::string("a whole number in ").append(range_text(spec.range));
+    case OptionKind::Choice:
+      return std::string("one of ").append(choice_list(spec));
     case OptionKind::Switch:
       return "no value";
     case OptionKind::Text:

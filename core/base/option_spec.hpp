@@ -50,6 +50,20 @@ struct OptionSpec {
   constexpr bool numeric() const { return kind == OptionKind::Real || kind == OptionKind::Integer; }
 };
 
+// The declarations of a file path and of a switch, which need no more than these.
+constexpr OptionSpec path_option(std::string_view flag, std::string_view value_name,
+                                 std::string_view help) {
+  return {.flag = flag, .kind = OptionKind::Path, .value_name = value_name, .help = help};
+}
+constexpr OptionSpec switch_option(std::string_view flag, std::string_view help) {
+  return {.flag = flag, .kind = OptionKind::Switch, .help = help};
+}
+
+// A Choice option's values as prose ("auto, outside, all, none"), and whether `value` is one.
+std::string choice_list(const OptionSpec& spec);
+bool offers_choice(const OptionSpec& spec, std::string_view value);
+// "[10, 1000]", a range as errors and help print it.
+std::string range_text(const OptionRange& range);
 // "a number in [20, 600]" (or "a whole number", "one of a, b, c"), for errors and help.
 std::string describe_values(const OptionSpec& spec);
 // The default as help shows it ("160", "0.5"); empty for options without one.

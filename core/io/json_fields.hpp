@@ -168,10 +168,7 @@ class Fields {
   // A Choice option's field: one of its declared values, parsed by `parse`.
   template <typename T, typename Parse>
   T name(const OptionSpec& option, Parse parse) const {
-    std::string allowed(option.choices);
-    for (std::size_t k = allowed.find('|'); k != std::string::npos; k = allowed.find('|', k))
-      allowed.replace(k, 1, ", ");
-    return name<T>(std::string(option.key), parse, allowed.c_str());
+    return name<T>(std::string(option.key), parse, choice_list(option).c_str());
   }
   Error range_error(const std::string& key, double lo, double hi, double got) const {
     std::ostringstream s;
