@@ -43,7 +43,8 @@ file(RELATIVE_PATH SUIBOKU_INSTALL_DOC_DIR_FROM_BIN
   ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATAROOTDIR}/doc/suiboku)
 
 # core/'s stages in pipeline order: each a library that may include only the ones before it.
-set(SUIBOKU_CORE_STAGES base io mesh view lines simplify vectorize strokes ink robot pipeline)
+set(SUIBOKU_CORE_STAGES base io mesh view lines simplify vectorize strokes ink robot planning
+  calibration experiments figures pipeline)
 add_subdirectory(core)
 add_subdirectory(dobot)
 if(SUIBOKU_BUILD_GUI)

@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "core/base/polyline2d.hpp"
+#include "core/experiments/turning_points.hpp"
+#include "core/planning/image_to_robot.hpp"
+#include "core/planning/robot_paper.hpp"
+#include "core/planning/stroke_fit.hpp"
 #include "core/robot/brush_lag.hpp"
-#include "core/robot/image_to_robot.hpp"
-#include "core/robot/robot_paper.hpp"
-#include "core/robot/stroke_fit.hpp"
-#include "core/robot/turning_points.hpp"
 #include "core/view/camera.hpp"
 #include "dobot/sim_session.hpp"
 
@@ -24,7 +24,7 @@ constexpr double kArmMm = 5.0;
 constexpr int kLineWidthPx = 3;  // the simplified drawing's one width, 2.5 px, in whole pixels
 
 // The product's painting scale on this sheet: a default camera's image (1024²) planned onto the
-// calibrated paper (core/robot/image_to_robot.hpp), as `plan` maps a project's strokes.
+// calibrated paper (core/planning/image_to_robot.hpp), as `plan` maps a project's strokes.
 double painting_px_per_mm(const Calibration& c) {
   const Camera camera;
   PaintingFrame frame;

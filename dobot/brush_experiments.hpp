@@ -1,16 +1,16 @@
 // The brush-lag experiments on the simulated arm, in-process: the programs' moves
-// painted by dobot/sim_painter.hpp with the arm's own truth (core/robot/brush_truth.hpp), the
+// painted by dobot/sim_painter.hpp with the arm's own truth (dobot/brush_truth.hpp), the
 // planner knowing only its calibration.
 //
 //   turning_point_experiment  the paper's §VIII experiment (Tables II–IV): the six-turning-point
-//        curve (core/robot/turning_points.hpp) drawn as a line image at the product's painting
-//        scale (a default 1024² camera image planned onto the calibrated sheet), extracted by the
-//        product's vectorizer (extract_drawn_curve) and painted at each descent as
+//        curve (core/experiments/turning_points.hpp) drawn as a line image at the product's
+//        painting scale (a default 1024² camera image planned onto the calibrated sheet), extracted
+//        by the product's vectorizer (extract_drawn_curve) and painted at each descent as
 //          raw     the extracted polyline itself (straight moves between its pixels: the paper's
 //                  strokes "before B-spline fitting and optimization", §VI.A, VIII),
-//          plain   the plain B-spline on its pixels (core/robot/stroke_fit.hpp StrokeFit::initial),
-//          sdm     the SDM-optimized B-spline on them (StrokeFit::spline),
-//          led     the SDM spline with the handle led for the calibrated lag
+//          plain   the plain B-spline on its pixels (core/planning/stroke_fit.hpp
+//          StrokeFit::initial), sdm     the SDM-optimized B-spline on them (StrokeFit::spline), led
+//          the SDM spline with the handle led for the calibrated lag
 //                  (core/robot/brush_lag.hpp compensate_path, pivots included);
 //        the angles measured on the painted stroke's centre line (the brush's contact) with
 //        5 mm chords at the ideal curve's turning points, and their mean error against the
@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "core/experiments/turning_points.hpp"
 #include "core/ink/brush_stroke.hpp"
-#include "core/robot/brush_truth.hpp"
-#include "core/robot/robot_program.hpp"
-#include "core/robot/turning_points.hpp"
+#include "core/planning/robot_program.hpp"
+#include "dobot/brush_truth.hpp"
 #include "dobot/sim_engine.hpp"
 
 namespace suiboku::dobot {
@@ -42,7 +42,7 @@ struct ExperimentRow {
   double descent_mm = 0.0;
   std::vector<double> angles_deg;  // at the six turning points
   double mean_error_deg = 0.0;
-  std::vector<BrushStroke> painted;  // paper mm (core/robot/robot_paper.hpp)
+  std::vector<BrushStroke> painted;  // paper mm (core/planning/robot_paper.hpp)
 };
 
 struct TurningPointExperiment {

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "core/base/error.hpp"
-#include "core/robot/resume.hpp"
+#include "core/planning/resume.hpp"
 #include "dobot/resync_padding.hpp"
 
 namespace suiboku::dobot {

@@ -31,8 +31,8 @@
 #include <optional>
 #include <string>
 
+#include "core/planning/robot_program.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/robot_program.hpp"
 #include "dobot/program_frames.hpp"
 #include "dobot/protocol.hpp"
 #include "dobot/transport.hpp"

@@ -6,8 +6,8 @@
 #include "core/io/atomic_file.hpp"
 #include "core/io/file_hash.hpp"
 #include "core/io/text_file.hpp"
-#include "core/robot/draw_journal.hpp"
-#include "core/robot/resume.hpp"
+#include "core/planning/draw_journal.hpp"
+#include "core/planning/resume.hpp"
 
 namespace suiboku::dobot {
 namespace {

@@ -1,9 +1,9 @@
 // One drawing, journalled and resumable (what `suiboku-cli draw` and the GUI's robot panel both
 // run): a RobotProgram drawn through DobotClient (dobot/client.hpp) with the journal
-// (core/robot/draw_journal.hpp) written atomically at the start, after each finished stroke and at
-// the end — recording only what the arm's verified executed index proves; with `resume`, the
+// (core/planning/draw_journal.hpp) written atomically at the start, after each finished stroke and
+// at the end — recording only what the arm's verified executed index proves; with `resume`, the
 // journal's program continued after waiting for the arm and re-verifying how far it got
-// (core/robot/resume.hpp): an arm that restarted (its clock or its index began again) proves
+// (core/planning/resume.hpp): an arm that restarted (its clock or its index began again) proves
 // nothing, and the drawing goes on from the journal's last proven stroke.
 //
 // A stuck queue, or a link that stopped answering while the port stays open, is recovered in the
@@ -16,8 +16,8 @@
 #include <functional>
 #include <string>
 
+#include "core/planning/robot_program.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/robot_program.hpp"
 #include "dobot/client.hpp"
 
 namespace suiboku::dobot {

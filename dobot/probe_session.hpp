@@ -2,15 +2,15 @@
 // and the GUI's calibration wizard: fixed steps along x, y, z (mm) or r (degrees), a continuous jog
 // (a held key), straight moves refused out of the arm's reach, homing, and the probes — where the
 // tip is when the user says it is on a paper corner, touching the paper, or on an ink stone —
-// made into a calibration (core/robot/probe_fit.hpp). No Qt; every call waits for the arm.
+// made into a calibration (core/calibration/probe_fit.hpp). No Qt; every call waits for the arm.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 
+#include "core/calibration/probe_fit.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/probe_fit.hpp"
 #include "dobot/client.hpp"
 
 namespace suiboku::dobot {

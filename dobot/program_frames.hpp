@@ -8,8 +8,8 @@
 
 #include <vector>
 
+#include "core/planning/robot_program.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/robot_program.hpp"
 #include "dobot/protocol.hpp"
 
 namespace suiboku::dobot {

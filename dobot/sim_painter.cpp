@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 
 namespace suiboku::dobot {
 

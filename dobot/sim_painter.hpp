@@ -9,7 +9,7 @@
 //   - on the paper (tip at or below the paper plane, inside the sheet) it paints a line whose
 //     width is Table I's fit inverted: t = (descent − b) / w, at the brush's tone and dryness,
 //     spending ink by the area painted.
-// Given a BrushTruth (core/robot/brush_truth.hpp) the stones, the touch plane and the width come
+// Given a BrushTruth (dobot/brush_truth.hpp) the stones, the touch plane and the width come
 // from it instead of the calibration: the arm paints as its brush is, not as it was calibrated;
 // the calibration still places the sheet.
 // With the truth's lag (BrushTruth::lag) the brush bends: it paints at the contact, not
@@ -23,7 +23,8 @@
 // The path is followed in steps of at most step_mm and step_s, straight between a command's end
 // points and at uniform speed within it (the trapezoid changes when, not where).
 //
-//   paper: robot_paper_layout(calibration) (core/robot/robot_paper.hpp), strokes in its millimetres
+//   paper: robot_paper_layout(calibration) (core/planning/robot_paper.hpp), strokes in its
+//   millimetres
 #pragma once
 
 #include <Eigen/Core>
@@ -31,9 +32,9 @@
 
 #include "core/ink/brush_model.hpp"
 #include "core/ink/brush_stroke.hpp"
-#include "core/robot/brush_truth.hpp"
 #include "core/robot/calibration.hpp"
 #include "core/robot/descent_fit.hpp"
+#include "dobot/brush_truth.hpp"
 
 namespace suiboku::dobot {
 

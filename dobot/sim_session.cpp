@@ -9,7 +9,7 @@
 #include "core/ink/ink_painting.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/image_io.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 #include "dobot/pty.hpp"
 
 namespace suiboku::dobot {

@@ -53,7 +53,7 @@ void write_paper(const SimSessionOptions& options, const std::vector<ExecutedCom
 // The trace as JSON ("dobot_sim_trace": 1).
 std::string trace_to_json(const std::vector<ExecutedCommand>& trace);
 // The brush strokes the executed commands painted, in paper millimetres
-// (core/robot/robot_paper.hpp).
+// (core/planning/robot_paper.hpp).
 std::vector<BrushStroke> paint_trace(const std::vector<ExecutedCommand>& trace,
                                      const Calibration& calibration,
                                      const SimPainterOptions& options = {});

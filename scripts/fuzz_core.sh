@@ -40,7 +40,7 @@ declare -A source=(
   [mesh_checks]=tests/core/mesh/fuzz_mesh_file_checks.cpp
   [mesh_reader]=tests/core/mesh/fuzz_mesh_reader.cpp
   [mesh_loader]=tests/core/mesh/fuzz_mesh_loader.cpp [project]=tests/core/pipeline/fuzz_project.cpp
-  [calibration]=tests/core/robot/fuzz_calibration.cpp [program]=tests/core/robot/fuzz_program.cpp
+  [calibration]=tests/core/robot/fuzz_calibration.cpp [program]=tests/core/planning/fuzz_program.cpp
   [image]=tests/core/io/fuzz_image_io.cpp
   [simplifier]=tests/core/simplify/fuzz_simplifier.cpp)
 cli=${SUIBOKU_CLI:-$root/build/app/suiboku-cli}

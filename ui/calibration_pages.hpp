@@ -14,9 +14,9 @@
 #include <optional>
 #include <string>
 
+#include "core/calibration/calibration_sheet.hpp"
+#include "core/calibration/sheet_measure.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/calibration_sheet.hpp"
-#include "core/robot/sheet_measure.hpp"
 #include "ui/calibration_jog_pad.hpp"
 
 namespace suiboku::ui {

@@ -9,8 +9,9 @@
 #include <QtConcurrent>
 
 #include "core/base/error.hpp"
+#include "core/figures/calibration_plots.hpp"
 #include "core/io/image_io.hpp"
-#include "core/robot/robot_program.hpp"
+#include "core/planning/robot_program.hpp"
 #include "dobot/draw_session.hpp"
 #include "ui/calibration_pages.hpp"
 #include "ui/calibration_wizard.hpp"

@@ -23,9 +23,9 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
+#include "core/calibration/calibration_sheet.hpp"
+#include "core/calibration/sheet_measure.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/calibration_sheet.hpp"
-#include "core/robot/sheet_measure.hpp"
 #include "dobot/client.hpp"
 #include "dobot/probe_session.hpp"
 #include "dobot/transport.hpp"

@@ -5,7 +5,7 @@
 #include "core/base/error.hpp"
 #include "core/pipeline/physical_painting.hpp"
 #include "core/pipeline/project_painting.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {

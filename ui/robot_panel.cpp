@@ -15,7 +15,7 @@
 
 #include "core/io/data_files.hpp"
 #include "core/pipeline/project_program.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 #include "dobot/transport.hpp"
 #include "ui/failure_report.hpp"
 #include "ui/path_field.hpp"

@@ -22,7 +22,7 @@
 #include <atomic>
 #include <memory>
 
-#include "core/robot/robot_program.hpp"
+#include "core/planning/robot_program.hpp"
 #include "dobot/draw_session.hpp"
 #include "ui/document.hpp"
 #include "ui/ink_preview.hpp"

@@ -80,7 +80,7 @@ inline constexpr OptionSpec kSizeOption{.flag = "--size",
 inline constexpr OptionSpec kSaveCameraOption =
     path_option("--save-camera", "FILE", "also save the camera used, for --camera");
 
-// Planning (core/robot/robot_program.hpp).
+// Planning (core/planning/robot_program.hpp).
 inline constexpr OptionSpec kOrderOption{
     .flag = "--order",
     .kind = OptionKind::Choice,
@@ -123,7 +123,7 @@ inline constexpr OptionSpec kReplyTimeoutOption{
     .range = {10, 60000, 1000, 1},
     .help = "how long the client waits for the arm's reply to a command before it resends"};
 
-// Calibration (core/robot/calibration_sheet.hpp, sheet_measure.hpp).
+// Calibration (core/calibration/calibration_sheet.hpp, sheet_measure.hpp).
 inline constexpr OptionSpec kDescentsOption{
     .flag = "--descents",
     .kind = OptionKind::Text,

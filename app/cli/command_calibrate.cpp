@@ -3,10 +3,10 @@
 // suiboku-cli calibrate measure PHOTO --sheet SHEET.json -o CALIBRATION.json [--plot FIT.png]
 //   [--marks MARKS.png] [--max-tilt DEG]
 // Issue 14, the width ↔ descent calibration of paper §VI.B (Table I) on an arm: `sheet` paints the
-// test sheet (core/robot/calibration_sheet.hpp) and writes its description once it is painted;
-// `measure` reads a phone's photo of it (core/robot/sheet_measure.hpp), prints each stroke's
-// width and residual, the fit w, b, R² and the monotone table, and writes the calibration that
-// painted the sheet with the measured descent table and its monotone table, which the planner
+// test sheet (core/calibration/calibration_sheet.hpp) and writes its description once it is
+// painted; `measure` reads a phone's photo of it (core/calibration/sheet_measure.hpp), prints each
+// stroke's width and residual, the fit w, b, R² and the monotone table, and writes the calibration
+// that painted the sheet with the measured descent table and its monotone table, which the planner
 // then paints by (and the fit plot, the detected marks).
 // Issue 15: `sheet --lag` paints the lag sheet instead (--descents: its three lag descents, 4, 10
 // and 16 mm by default), painted with the widths calibrated; `measure` on it prints each straight
@@ -21,12 +21,13 @@
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
+#include "core/calibration/calibration_sheet.hpp"
+#include "core/calibration/sheet_measure.hpp"
+#include "core/figures/calibration_plots.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/data_files.hpp"
 #include "core/io/image_io.hpp"
 #include "core/io/text_file.hpp"
-#include "core/robot/calibration_sheet.hpp"
-#include "core/robot/sheet_measure.hpp"
 #include "dobot/draw_session.hpp"
 
 namespace suiboku::cli {

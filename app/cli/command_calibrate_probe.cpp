@@ -8,7 +8,7 @@
 //   pose                 prints where the tip is
 //   corner | tip | light | thick   the tip is on a paper corner / just touches the paper / is on
 //                        the light or thick stone's ink surface over its centre
-//   done                 fits (core/robot/probe_fit.hpp) and writes the calibration
+//   done                 fits (core/calibration/probe_fit.hpp) and writes the calibration
 // Implausible probes (not on a plane, a tilt over 5°, a stone out of reach) are refused naming the
 // probe; nothing is written then.
 #include <fstream>
@@ -21,9 +21,9 @@
 #include "app/cli/command_outputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/base/error.hpp"
+#include "core/calibration/probe_fit.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/data_files.hpp"
-#include "core/robot/probe_fit.hpp"
 #include "dobot/client.hpp"
 #include "dobot/probe_session.hpp"
 #include "dobot/transport.hpp"

@@ -4,10 +4,10 @@
 // Draws on a Dobot Magician — a real one on its serial port, or dobot-sim's pseudo-terminal — a
 // project's program (planned as `plan` does) or a program `plan` wrote, after checking every
 // target: an unsafe program sends no byte. Progress and ETA go to stderr. The journal (default
-// INPUT.journal, core/robot/draw_journal.hpp) is written when the drawing starts and after each
+// INPUT.journal, core/planning/draw_journal.hpp) is written when the drawing starts and after each
 // finished stroke; after any interruption `--resume` continues from the first unfinished stroke
-// (core/robot/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm at
-// once — at any moment, a resume's wait for the arm included — and the command exits with 3.
+// (core/planning/resume.hpp). Ctrl-C pauses at the next stroke end, a second Ctrl-C stops the arm
+// at once — at any moment, a resume's wait for the arm included — and the command exits with 3.
 // Errors say what happened: a port that cannot open or is not a Magician, and only a failure the
 // journal can continue from says to run the command again with --resume.
 #include <atomic>

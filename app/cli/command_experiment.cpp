@@ -3,7 +3,7 @@
 // suiboku-cli experiment deviation PROJECT --brush TRUTH.json [--calibration FILE]
 //   [--paper OUT.png] [--physical OUT.png]
 // Issue 15, on the simulated arm painting with the brush file's own truth (a bending, lagging
-// brush: core/robot/brush_truth.hpp) while the planner knows only the calibration
+// brush: dobot/brush_truth.hpp) while the planner knows only the calibration
 // (dobot/brush_experiments.hpp): `turning-points` is the paper's §VIII experiment, Tables II–IV's
 // layout for the raw polyline, the plain B-spline, the SDM fit and the SDM fit led for the
 // calibrated lag; `deviation` paints a project led and not led and prints how far the painted
@@ -22,7 +22,7 @@
 #include "core/io/data_files.hpp"
 #include "core/io/image_io.hpp"
 #include "core/pipeline/physical_painting.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 #include "dobot/brush_experiments.hpp"
 
 namespace suiboku::cli {

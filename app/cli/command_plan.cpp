@@ -1,10 +1,10 @@
 // suiboku-cli plan PROJECT [--calibration FILE] [--order travel|artist] [--keep-direction]
 //   -o PROGRAM.json [--preview OUT.png [--dpi D]]
-// Plans the robot program for the project's picked strokes (core/robot/robot_program.hpp) against a
-// calibration (default: resources/calibration.json) and prints its summary. An unsafe program is
-// refused whole, nothing written. --preview renders the digital painting where the program puts
-// it on the calibrated sheet (core/robot/robot_paper.hpp): the picture dobot-sim's --paper is
-// compared with.
+// Plans the robot program for the project's picked strokes (core/planning/robot_program.hpp)
+// against a calibration (default: resources/calibration.json) and prints its summary. An unsafe
+// program is refused whole, nothing written. --preview renders the digital painting where the
+// program puts it on the calibrated sheet (core/planning/robot_paper.hpp): the picture dobot-sim's
+// --paper is compared with.
 #include <iostream>
 
 #include "app/cli/arguments.hpp"
@@ -17,7 +17,7 @@
 #include "core/ink/ink_painting.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/image_io.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 
 namespace suiboku::cli {
 namespace {

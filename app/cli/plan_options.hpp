@@ -8,8 +8,8 @@
 #include "app/cli/arguments.hpp"
 #include "core/pipeline/project.hpp"
 #include "core/pipeline/project_program.hpp"
+#include "core/planning/robot_program.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/robot_program.hpp"
 
 namespace suiboku::cli {
 

@@ -1,7 +1,7 @@
 // The simulated Dobot Magician on a pseudo-terminal (dobot/sim_session.hpp): prints the port's
 // path, answers the Dobot protocol like the device, runs its queue in simulated time, paints the
 // calibrated paper with the brush, and on SIGINT / SIGTERM writes the paper and the trace.
-// --brush: the arm's own truth (core/robot/brush_truth.hpp) — its brush's width curve, the tip's
+// --brush: the arm's own truth (dobot/brush_truth.hpp) — its brush's width curve, the tip's
 // touch height, the true paper plane and ink stones — painted with instead of the calibration.
 // --photo: the paper as a phone photographs it (core/ink/phone_photo.hpp), JPEG, on exit too;
 // --photo-tilt DEG (default 12) tilts the camera from straight above.
@@ -14,8 +14,8 @@
 
 #include "app/dobot_sim/sim_options.hpp"
 #include "core/base/error.hpp"
-#include "core/robot/brush_truth.hpp"
 #include "core/robot/calibration.hpp"
+#include "dobot/brush_truth.hpp"
 #include "dobot/sim_session.hpp"
 
 namespace {

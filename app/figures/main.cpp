@@ -11,8 +11,8 @@
 
 #include "core/base/error.hpp"
 #include "core/io/image_io.hpp"
+#include "core/planning/stroke_fit.hpp"
 #include "core/robot/descent_fit.hpp"
-#include "core/robot/stroke_fit.hpp"
 #include "core/robot/trapezoid.hpp"
 
 using namespace suiboku;

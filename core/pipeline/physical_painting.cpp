@@ -1,7 +1,7 @@
 #include "core/pipeline/physical_painting.hpp"
 
-#include "core/robot/physical_preview.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/physical_preview.hpp"
+#include "core/planning/robot_paper.hpp"
 
 namespace suiboku {
 

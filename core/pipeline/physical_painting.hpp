@@ -1,7 +1,7 @@
 // A project's painting as the calibrated arm will paint it: planned against the
 // calibration (core/pipeline/project_program.hpp), its moves run through the calibrated brush's
-// lag (core/robot/physical_preview.hpp) and rendered on the calibrated sheet
-// (core/robot/robot_paper.hpp) — beside the digital preview of the same program on that sheet,
+// lag (core/planning/physical_preview.hpp) and rendered on the calibrated sheet
+// (core/planning/robot_paper.hpp) — beside the digital preview of the same program on that sheet,
 // which is what the arm would paint with a brush that did not bend.
 //
 //   digital   the picked strokes where the program puts them on the sheet

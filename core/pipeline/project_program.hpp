@@ -1,11 +1,11 @@
 // From a Project to the robot: the ProgramOptions both faces plan with (the CLI's `plan` / `draw`
 // flags, the GUI's robot panel) — the artist's choices of order and direction, and the project's
-// own ink model (core/robot/robot_program.hpp), so a painting is planned with the ink it was
+// own ink model (core/planning/robot_program.hpp), so a painting is planned with the ink it was
 // previewed with.
 #pragma once
 
 #include "core/pipeline/project.hpp"
-#include "core/robot/robot_program.hpp"
+#include "core/planning/robot_program.hpp"
 
 namespace suiboku {
 

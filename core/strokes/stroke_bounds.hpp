@@ -7,7 +7,7 @@
 //   kMaxStrokes strokes and kMaxPaintingPoints points in all.
 //
 // And the one frame that every image → paper mapping fits to the paper (the preview's digital
-// paper, core/ink/paper.hpp; the robot's calibrated sheet, core/robot/robot_program.hpp; the
+// paper, core/ink/paper.hpp; the robot's calibrated sheet, core/planning/robot_program.hpp; the
 // GUI's arm marker): centred on the image's centre, half extents the image's own or, where a
 // picked stroke reaches into the margin, that far. The scale therefore never grows past the
 // image's own fit (an 8 px line is not blown up to fill the paper), a stroke in the margin

@@ -8,7 +8,7 @@
 
 #include "core/mesh/mesh_io.hpp"
 #include "core/pipeline/paint_pipeline.hpp"
-#include "core/robot/robot_program.hpp"
+#include "core/planning/robot_program.hpp"
 
 using namespace suiboku;
 

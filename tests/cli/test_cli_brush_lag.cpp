@@ -146,8 +146,8 @@ TEST(CliBrushLag, TheTurningPointExperimentOnAHiddenBendingBrush) {
   EXPECT_LT(a.at("sdm"), a.at("plain"));
   EXPECT_LT(a.at("raw"), a.at("plain"));
   // Raw is the polyline the vectorizer extracted from the curve's line drawing, one point per
-  // skeleton pixel on the ink (tests/core/robot/test_turning_points.cpp checks its geometry), not
-  // the curve's 8 vertices.
+  // skeleton pixel on the ink (tests/core/experiments/test_turning_points.cpp checks its geometry),
+  // not the curve's 8 vertices.
   const std::string raw_key = "extracted by the vectorizer: ";
   const std::size_t raw_at = r.output.find(raw_key);
   ASSERT_NE(raw_at, std::string::npos) << r.output;

@@ -16,9 +16,9 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/planning/robot_paper.hpp"
+#include "core/planning/robot_program.hpp"
 #include "core/robot/calibration.hpp"
-#include "core/robot/robot_paper.hpp"
-#include "core/robot/robot_program.hpp"
 #include "tests/cli/cli_run.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -88,7 +88,7 @@ double ink_iou(const std::string& a_png, const std::string& b_png) {
 
 // Each stroke's centreline on the sheet in pixels at `dpi`: the program's Lower and Draw targets
 // of that stroke (what the arm was told to trace, not what either renderer drew), robot x, y
-// mapped onto the paper the calibration describes (core/robot/robot_paper.hpp).
+// mapped onto the paper the calibration describes (core/planning/robot_paper.hpp).
 std::map<std::uint64_t, std::vector<cv::Point>> stroke_centrelines(const std::string& program_json,
                                                                    const suiboku::Calibration& c,
                                                                    double dpi) {

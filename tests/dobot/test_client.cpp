@@ -8,7 +8,7 @@
 #include <thread>
 
 #include "core/base/error.hpp"
-#include "core/robot/resume.hpp"
+#include "core/planning/resume.hpp"
 #include "dobot/pty.hpp"
 #include "tests/dobot/engine_link.hpp"
 #include "tests/support/sim_process.hpp"

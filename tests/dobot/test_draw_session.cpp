@@ -7,7 +7,7 @@
 
 #include "core/base/error.hpp"
 #include "core/io/text_file.hpp"
-#include "core/robot/draw_journal.hpp"
+#include "core/planning/draw_journal.hpp"
 #include "tests/dobot/engine_link.hpp"
 #include "tests/support/strokes.hpp"
 #include "tests/support/temp_dir.hpp"

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/ink/ink_painting.hpp"
-#include "core/robot/robot_paper.hpp"
+#include "core/planning/robot_paper.hpp"
 
 using namespace suiboku;
 using namespace suiboku::dobot;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/robot/robot_program.hpp"
+#include "core/planning/robot_program.hpp"
 #include "tests/support/strokes.hpp"
 
 using namespace suiboku;
