@@ -113,7 +113,6 @@ class DobotClient {
   void emergency_stop() { stop_ = true; }
   bool interrupted() const { return pause_ || stop_; }
   bool stop_requested() const { return stop_; }
-  void clear_pause() { pause_ = false; }
   const LinkStats& stats() const { return stats_; }
   DrawFailure failure() const { return failure_; }
   std::size_t capacity() const { return capacity_; }

@@ -78,18 +78,4 @@ int probe_axis(const std::string& a) {
   throw Error("axis '" + a + "' must be x, y, z or r");
 }
 
-const char* probe_kind_name(ProbeKind kind) {
-  switch (kind) {
-    case ProbeKind::Corner:
-      return "corner";
-    case ProbeKind::Tip:
-      return "tip";
-    case ProbeKind::Light:
-      return "light";
-    case ProbeKind::Thick:
-      return "thick";
-  }
-  return "";
-}
-
 }  // namespace suiboku::dobot

@@ -57,6 +57,5 @@ class ProbeSession {
 
 // "x", "y", "z", "r" → 0 … 3; Error otherwise.
 int probe_axis(const std::string& name);
-const char* probe_kind_name(ProbeKind kind);  // "corner", "tip", "light", "thick"
 
 }  // namespace suiboku::dobot

@@ -171,17 +171,8 @@ Frame set_home_cmd() {
 Frame set_end_effector_params(float x, float y, float z, bool q) {
   return make(id::kEndEffectorParams, set_ctrl(q), Params().f32(x).f32(y).f32(z));
 }
-Frame set_ptp_joint_params(const float v[4], const float a[4], bool q) {
-  Params p;
-  for (int i = 0; i < 4; ++i) p.f32(v[i]);
-  for (int i = 0; i < 4; ++i) p.f32(a[i]);
-  return make(id::kPtpJointParams, set_ctrl(q), p);
-}
 Frame set_ptp_coordinate_params(float xv, float rv, float xa, float ra, bool q) {
   return make(id::kPtpCoordinateParams, set_ctrl(q), Params().f32(xv).f32(rv).f32(xa).f32(ra));
-}
-Frame set_ptp_jump_params(float h, float z, bool q) {
-  return make(id::kPtpJumpParams, set_ctrl(q), Params().f32(h).f32(z));
 }
 Frame set_ptp_common_params(float v, float a, bool q) {
   return make(id::kPtpCommonParams, set_ctrl(q), Params().f32(v).f32(a));
@@ -218,15 +209,6 @@ Frame set_jog_common_params(float velocity_ratio, float acceleration_ratio, bool
 }
 Frame set_jog_cmd(bool joint, std::uint8_t cmd) {
   return make(id::kJogCmd, set_ctrl(false), Params().u8(joint ? 1 : 0).u8(cmd));
-}
-Frame set_arc_params(float xv, float rv, float xa, float ra, bool q) {
-  return make(id::kArcParams, set_ctrl(q), Params().f32(xv).f32(rv).f32(xa).f32(ra));
-}
-Frame set_arc_cmd(const float via[4], const float to[4]) {
-  Params p;
-  for (int i = 0; i < 4; ++i) p.f32(via[i]);
-  for (int i = 0; i < 4; ++i) p.f32(to[i]);
-  return make(id::kArcCmd, kQueuedSet, p);
 }
 Frame set_wait_cmd(std::uint32_t ms) {
   return make(id::kWaitCmd, kQueuedSet, Params().u32(ms));

@@ -120,17 +120,12 @@ Frame clear_alarms();  // ID 20 with rw = 1, as hardware-tested clients send it
 Frame set_home_params(float x, float y, float z, float r, bool queued);
 Frame set_home_cmd();
 Frame set_end_effector_params(float x_bias, float y_bias, float z_bias, bool queued);
-Frame set_ptp_joint_params(const float velocity[4], const float acceleration[4], bool queued);
 Frame set_ptp_coordinate_params(float xyz_velocity, float r_velocity, float xyz_acceleration,
                                 float r_acceleration, bool queued);
-Frame set_ptp_jump_params(float jump_height, float z_limit, bool queued);
 Frame set_ptp_common_params(float velocity_ratio, float acceleration_ratio, bool queued);
 Frame set_ptp_cmd(PtpMode mode, float x, float y, float z, float r);
 Frame set_cp_params(float plan_acc, float junction_vel, float acc, bool real_time, bool queued);
 Frame set_cp_cmd(bool absolute, float x, float y, float z, float velocity);
-Frame set_arc_params(float xyz_velocity, float r_velocity, float xyz_acceleration,
-                     float r_acceleration, bool queued);
-Frame set_arc_cmd(const float via[4], const float to[4]);
 Frame set_wait_cmd(std::uint32_t milliseconds);
 // JOG (IDs 70–73): velocities and accelerations per axis (X, Y, Z, R or J1–J4), the common
 // ratios in %, and the jog itself: cmd 0 stops, 1/2 axis A + / −, … 7/8 axis D + / − (immediate).

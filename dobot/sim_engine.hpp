@@ -82,7 +82,6 @@ class SimulatedDobot {
   std::uint64_t executed_index() const { return executed_; }
   std::uint64_t taken_index() const { return next_index_ - 1; }  // last index given out
   std::size_t queued() const { return queue_.size(); }
-  bool executing() const { return executing_; }
   const std::vector<int>& alarms() const { return alarms_; }
   const std::vector<ExecutedCommand>& trace() const { return trace_; }
   Eigen::Vector3d position() const;  // tool position (firmware frame, tool bias included)

@@ -70,12 +70,6 @@ void ModelView::set_overlay(std::shared_ptr<const LineSet> lines, const Camera& 
   overlay_width_ = camera.width;
   ++overlay_count_;
   update();
-  emit overlay_changed();
-}
-
-void ModelView::clear_overlay() {
-  overlay_.reset();
-  update();
 }
 
 namespace {

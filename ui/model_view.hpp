@@ -41,7 +41,6 @@ class ModelView : public QWidget {
   // The camera the shading is rendered with (the widget's square, a fixed camera scaled to it).
   Camera camera() const;
   void set_overlay(std::shared_ptr<const LineSet> lines, const Camera& camera);
-  void clear_overlay();
   const std::shared_ptr<const LineSet>& overlay() const { return overlay_; }
   // How many overlays were set since the view was made (tests and benchmarks wait on it).
   int overlay_count() const { return overlay_count_; }
@@ -51,7 +50,6 @@ class ModelView : public QWidget {
  signals:
   void view_changed();  // by the user (drag, wheel)
   void rendered();      // the shading was rendered anew (any change of mesh, view or size)
-  void overlay_changed();
 
  protected:
   void paintEvent(QPaintEvent*) override;

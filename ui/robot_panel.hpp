@@ -45,7 +45,6 @@ class RobotPanel : public QWidget {
   QComboBox* ports() { return ports_; }
   QCheckBox* physical_preview() { return physical_; }
   QCheckBox* lead() { return lead_; }
-  QPushButton* draw_button() { return draw_; }
   QPushButton* resume_button() { return resume_; }
   QLabel* status() { return status_; }
   QLabel* summary() { return summary_; }

@@ -1,25 +1,25 @@
 #include "ui/stroke_edit_command.hpp"
 
 #include <QCoreApplication>
+#include <iterator>
 
 #include "ui/document.hpp"
 
 namespace suiboku::ui {
 namespace {
 
-// The names core gives its edits (core/strokes/stroke_edits.hpp) and the style panel gives its
-// own (ui/style_panel.cpp): the undo history shows them translated.
-[[maybe_unused]] const char* const kEditNames[] = {
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Split"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Pick"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Unpick"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Delete"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Merge"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Insert"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Extend"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Thickness"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Style"),
-    QT_TRANSLATE_NOOP("StrokeEditCommand", "Width")};
+// The undo history's text for each EditKind, in its order (core/strokes/stroke_edits.hpp).
+constexpr const char* kEditNames[] = {QT_TRANSLATE_NOOP("StrokeEditCommand", "Split"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Pick"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Unpick"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Delete"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Merge"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Insert"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Extend"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Thickness"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Style"),
+                                      QT_TRANSLATE_NOOP("StrokeEditCommand", "Width")};
+static_assert(std::size(kEditNames) == enum_names(EditKind{}).size());
 
 QString split_text(float mu) {
   return QCoreApplication::translate("SplitCommand", "Split (μ %1)").arg(static_cast<double>(mu));
@@ -27,9 +27,14 @@ QString split_text(float mu) {
 
 }  // namespace
 
+QString edit_text(EditKind kind) {
+  return QCoreApplication::translate("StrokeEditCommand",
+                                     kEditNames[static_cast<std::size_t>(kind)]);
+}
+
 StrokeEditCommand::StrokeEditCommand(Document& doc, StrokeEdit edit, int drag)
     : doc_(doc), edit_(std::move(edit)), drag_(drag) {
-  setText(QCoreApplication::translate("StrokeEditCommand", edit_.name.c_str()));
+  setText(edit_text(edit_.kind));
 }
 
 void StrokeEditCommand::redo() {
@@ -42,7 +47,7 @@ void StrokeEditCommand::undo() {
 
 bool StrokeEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = dynamic_cast<const StrokeEditCommand*>(other);
-  if (!o || o->drag_ != drag_ || o->edit_.name != edit_.name || !edits_chain(edit_, o->edit_))
+  if (!o || o->drag_ != drag_ || o->edit_.kind != edit_.kind || !edits_chain(edit_, o->edit_))
     return false;
   edit_ = chain_edits(edit_, o->edit_);
   return true;

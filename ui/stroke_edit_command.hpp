@@ -8,6 +8,7 @@
 // are the previous step's insertions (checked; otherwise they do not merge).
 #pragma once
 
+#include <QString>
 #include <QUndoCommand>
 #include <cstdint>
 #include <vector>
@@ -17,6 +18,9 @@
 namespace suiboku::ui {
 
 class Document;
+
+// An edit's name in the undo history, translated.
+QString edit_text(EditKind kind);
 
 class StrokeEditCommand : public QUndoCommand {
  public:

@@ -112,7 +112,7 @@ void StylePanel::apply_thickness() {
   const Thickness t{std::min(option_value(*t_min_, kTMinOption), t_max), t_max};
   guarded(this, tr("Width"), [&] {
     StrokeEdit e = edit_set_thickness(doc_.strokes(), ids, t);
-    e.name = "Width";
+    e.kind = EditKind::Width;
     doc_.push_edit(std::move(e), drag_);
   });
 }
@@ -127,7 +127,7 @@ void StylePanel::apply_style() {
   st.dip_time_s = option_value(*t_dip_, kDipTimeOption);
   guarded(this, tr("Style"), [&] {
     StrokeEdit e = edit_set_style(doc_.strokes(), ids, st);
-    e.name = "Style";
+    e.kind = EditKind::Style;
     doc_.push_edit(std::move(e), drag_);
   });
 }

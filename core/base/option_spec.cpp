@@ -112,10 +112,4 @@ std::string option_help_line(const OptionSpec& spec, std::string_view value_name
   return wrap_words(words, kColumn);
 }
 
-std::string range_message(const OptionSpec& spec) {
-  std::string m = "must be " + describe_values(spec);
-  if (!spec.unit.empty()) m += " (" + std::string(spec.unit) + ")";
-  return m;
-}
-
 }  // namespace suiboku

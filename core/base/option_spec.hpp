@@ -68,8 +68,6 @@ std::string range_text(const OptionRange& range);
 std::string describe_values(const OptionSpec& spec);
 // The default as help shows it ("160", "0.5"); empty for options without one.
 std::string describe_default(const OptionSpec& spec);
-// "must be a number in [20, 600] (%)", the message when `value` is refused.
-std::string range_message(const OptionSpec& spec);
 
 // Help text, as `--help` prints it and help2man reads it. `value_name` replaces the option's own
 // placeholder where a command names its value ("-o PROJECT.suiboku").

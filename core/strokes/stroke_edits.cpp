@@ -30,10 +30,10 @@ std::vector<std::size_t> positions_of(const StrokeSet& set, const std::vector<st
 
 // An edit that replaces the given strokes in place by changed copies.
 template <typename Change>
-StrokeEdit modify(const StrokeSet& set, const std::vector<std::uint64_t>& ids, std::string name,
+StrokeEdit modify(const StrokeSet& set, const std::vector<std::uint64_t>& ids, EditKind kind,
                   Change change) {
   StrokeEdit e;
-  e.name = std::move(name);
+  e.kind = kind;
   e.next_id_before = e.next_id_after = set.next_id;
   const std::vector<std::size_t> positions = positions_of(set, ids);
   for (const std::size_t p : positions) {
@@ -132,8 +132,8 @@ namespace {
 // apply and revert are this with the lists swapped.
 void exchange(StrokeSet& set, const std::vector<std::pair<std::size_t, Stroke>>& out,
               const std::vector<std::pair<std::size_t, Stroke>>& in, std::uint64_t id_from,
-              std::uint64_t id_to, const std::string& name) {
-  const Error changed(name + ": the strokes have changed since");
+              std::uint64_t id_to, EditKind kind) {
+  const Error changed(std::string(enum_name(kind)).append(": the strokes have changed since"));
   if (set.next_id != id_from) throw changed;
   for (auto it = out.rbegin(); it != out.rend(); ++it) {
     if (it->first >= set.strokes.size() || set.strokes[it->first].id != it->second.id)
@@ -150,11 +150,11 @@ void exchange(StrokeSet& set, const std::vector<std::pair<std::size_t, Stroke>>&
 }  // namespace
 
 void apply(StrokeSet& set, const StrokeEdit& e) {
-  exchange(set, e.removed, e.inserted, e.next_id_before, e.next_id_after, e.name);
+  exchange(set, e.removed, e.inserted, e.next_id_before, e.next_id_after, e.kind);
 }
 
 void revert(StrokeSet& set, const StrokeEdit& e) {
-  exchange(set, e.inserted, e.removed, e.next_id_after, e.next_id_before, e.name);
+  exchange(set, e.inserted, e.removed, e.next_id_after, e.next_id_before, e.kind);
 }
 
 StrokeEdit edit_split(const StrokeSet& set, const std::vector<Polyline2D>& polylines,
@@ -163,7 +163,7 @@ StrokeEdit edit_split(const StrokeSet& set, const std::vector<Polyline2D>& polyl
   check_thickness(d.thickness, "Split");
   check_style(d.style, "Split");
   StrokeEdit e;
-  e.name = "Split";
+  e.kind = EditKind::Split;
   e.next_id_before = set.next_id;
   std::size_t kept = 0;
   for (std::size_t i = 0; i < set.strokes.size(); ++i) {
@@ -213,7 +213,8 @@ std::optional<std::uint64_t> hit_test(const StrokeSet& set, const Eigen::Vector2
 
 StrokeEdit edit_set_picked(const StrokeSet& set, const std::vector<std::uint64_t>& ids,
                            bool picked) {
-  return modify(set, ids, picked ? "Pick" : "Unpick", [&](Stroke& s) { s.picked = picked; });
+  return modify(set, ids, picked ? EditKind::Pick : EditKind::Unpick,
+                [&](Stroke& s) { s.picked = picked; });
 }
 
 StrokeEdit edit_pick_at(const StrokeSet& set, const Eigen::Vector2f& point, float tolerance_px,
@@ -221,7 +222,7 @@ StrokeEdit edit_pick_at(const StrokeSet& set, const Eigen::Vector2f& point, floa
   const auto hit = hit_test(set, point, tolerance_px);
   if (!hit) {
     StrokeEdit e;
-    e.name = picked ? "Pick" : "Unpick";
+    e.kind = picked ? EditKind::Pick : EditKind::Unpick;
     e.next_id_before = e.next_id_after = set.next_id;
     return e;
   }
@@ -230,7 +231,7 @@ StrokeEdit edit_pick_at(const StrokeSet& set, const Eigen::Vector2f& point, floa
 
 StrokeEdit edit_delete(const StrokeSet& set, const std::vector<std::uint64_t>& ids) {
   StrokeEdit e;
-  e.name = "Delete";
+  e.kind = EditKind::Delete;
   e.next_id_before = e.next_id_after = set.next_id;
   const std::vector<std::size_t> positions = positions_of(set, ids);
   for (const std::size_t p : positions) e.removed.emplace_back(p, set.strokes[p]);
@@ -289,7 +290,7 @@ StrokeEdit edit_merge(const StrokeSet& set, std::uint64_t a_id, std::uint64_t b_
                       : StrokeOrigin::Vectorized;
 
   StrokeEdit e;
-  e.name = "Merge";
+  e.kind = EditKind::Merge;
   e.next_id_before = set.next_id;
   e.next_id_after = set.next_id + 1;
   const std::size_t ia = *set.index_of(a_id), ib = *set.index_of(b_id);
@@ -314,7 +315,7 @@ StrokeEdit edit_insert(const StrokeSet& set, const Polyline2D& shape, const Thic
   s.thickness = thickness;
   s.style = style;
   StrokeEdit e;
-  e.name = "Insert";
+  e.kind = EditKind::Insert;
   e.next_id_before = set.next_id;
   e.next_id_after = set.next_id + 1;
   e.inserted.emplace_back(set.strokes.size(), std::move(s));
@@ -325,7 +326,7 @@ StrokeEdit edit_extend(const StrokeSet& set, std::uint64_t id,
                        const std::vector<Eigen::Vector2f>& points, bool at_end) {
   check_points(points, 1, "Extend");
   if (stroke_or_throw(set, id).shape.closed) throw Error("Extend: a closed stroke has no end");
-  return modify(set, {id}, "Extend", [&](Stroke& s) {
+  return modify(set, {id}, EditKind::Extend, [&](Stroke& s) {
     auto& p = s.shape.points;
     if (at_end) {
       p.insert(p.end(), points.begin(), points.end());
@@ -338,13 +339,13 @@ StrokeEdit edit_extend(const StrokeSet& set, std::uint64_t id,
 StrokeEdit edit_set_thickness(const StrokeSet& set, const std::vector<std::uint64_t>& ids,
                               const Thickness& thickness) {
   check_thickness(thickness, "Thickness");
-  return modify(set, ids, "Thickness", [&](Stroke& s) { s.thickness = thickness; });
+  return modify(set, ids, EditKind::Thickness, [&](Stroke& s) { s.thickness = thickness; });
 }
 
 StrokeEdit edit_set_style(const StrokeSet& set, const std::vector<std::uint64_t>& ids,
                           const StrokeStyle& style) {
   check_style(style, "Style");
-  return modify(set, ids, "Style", [&](Stroke& s) { s.style = style; });
+  return modify(set, ids, EditKind::Style, [&](Stroke& s) { s.style = style; });
 }
 
 bool edits_chain(const StrokeEdit& a, const StrokeEdit& b) {

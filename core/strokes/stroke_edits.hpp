@@ -9,8 +9,10 @@
 // Bad arguments (unknown ids, too few points, thickness or style out of range) throw Error.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -18,8 +20,27 @@
 
 namespace suiboku {
 
+// What an edit does; it decides which steps of a drag merge, and names the edit in the undo
+// history (translated by the GUI) and in errors.
+enum class EditKind : std::uint8_t {
+  Split,
+  Pick,
+  Unpick,
+  Delete,
+  Merge,
+  Insert,
+  Extend,
+  Thickness,
+  Style,
+  Width
+};
+constexpr std::array<std::string_view, 10> enum_names(EditKind) {
+  return {"Split",  "Pick",   "Unpick",    "Delete", "Merge",
+          "Insert", "Extend", "Thickness", "Style",  "Width"};
+}
+
 struct StrokeEdit {
-  std::string name;  // "Split", "Pick", … (the undo stack's text)
+  EditKind kind = EditKind::Split;
   std::vector<std::pair<std::size_t, Stroke>> removed;
   std::vector<std::pair<std::size_t, Stroke>> inserted;
   std::uint64_t next_id_before = 0, next_id_after = 0;

@@ -40,6 +40,26 @@ class StrokeEditCommandTest : public QObject {
     start_ = doc_.strokes();
   }
 
+  // The history's untranslated text is the kind's own name, for every kind (the table the
+  // translations come from follows the enum's order).
+  void everyEditKindIsNamedInTheHistoryByItsName() {
+    const auto names = enum_names(EditKind{});
+    for (std::size_t k = 0; k < names.size(); ++k)
+      QCOMPARE(edit_text(static_cast<EditKind>(k)),
+               QString::fromUtf8(names[k].data(), static_cast<int>(names[k].size())));
+  }
+
+  // Steps of one drag merge only while they are the same kind of edit: the delete removes what
+  // the unpick inserted, so only the kinds tell them apart.
+  void stepsOfDifferentKindsDoNotMerge() {
+    QUndoStack& undo = *doc_.undo_stack();
+    undo.push(new StrokeEditCommand(doc_, edit_set_picked(doc_.strokes(), {1}, false), 7));
+    undo.push(new StrokeEditCommand(doc_, edit_delete(doc_.strokes(), {1}), 7));
+    QCOMPARE(undo.count(), 2);
+    QCOMPARE(undo.text(0), QString("Unpick"));
+    QCOMPARE(undo.text(1), QString("Delete"));
+  }
+
   void anEditIsAppliedAndRevertedExactly() {
     StrokeEditCommand delete_two(doc_, edit_delete(doc_.strokes(), {2}), 0);
     QCOMPARE(delete_two.text(), QString("Delete"));

@@ -33,9 +33,9 @@ void round_trip(const StrokeSet& before, const StrokeEdit& edit, Check check) {
   check(s);
   const StrokeSet after = s;
   revert(s, edit);
-  EXPECT_EQ(s, before) << edit.name << ": undo is not exact";
+  EXPECT_EQ(s, before) << enum_name(edit.kind) << ": undo is not exact";
   apply(s, edit);
-  EXPECT_EQ(s, after) << edit.name << ": redo differs";
+  EXPECT_EQ(s, after) << enum_name(edit.kind) << ": redo differs";
 
   const test::TempDir dir;
   Project p;
@@ -47,7 +47,7 @@ void round_trip(const StrokeSet& before, const StrokeEdit& edit, Check check) {
   p.polylines = {line({1, 2}, {3, 4})};
   const auto file = dir.file("p.suiboku");
   save_project(file, p);
-  EXPECT_EQ(project_from_json(test::read_text(file), file).strokes, after) << edit.name;
+  EXPECT_EQ(project_from_json(test::read_text(file), file).strokes, after) << enum_name(edit.kind);
 }
 
 }  // namespace
