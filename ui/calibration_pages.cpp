@@ -6,6 +6,7 @@
 #include "core/base/error.hpp"
 #include "ui/calibration_pages.hpp"
 #include "ui/calibration_wizard.hpp"
+#include "ui/failure_report.hpp"
 
 namespace suiboku::ui {
 namespace {
@@ -57,18 +58,19 @@ void ConnectPage::connect_arm() {
   s.link.reset();
   s.homed = false;
   const std::string port = port_->text().trimmed().toStdString();
-  try {
+  const QString failed = failure_of([&] {
     if (port.empty()) throw Error("name the arm's port");
     s.link = dobot::open_link(port);
     s.client = std::make_unique<dobot::DobotClient>(*s.link);
     if (!s.client->connect(s.base)) throw Error("the connection was interrupted");
     s.probe = std::make_unique<dobot::ProbeSession>(*s.client, s.base);
     status_->setText(tr("Connected to %1. Home the arm.").arg(port_->text()));
-  } catch (const Error& e) {
+  });
+  if (!failed.isEmpty()) {
     s.probe.reset();
     s.client.reset();
     s.link.reset();
-    status_->setText(QString::fromStdString(e.what()));
+    status_->setText(failed);
   }
   emit completeChanged();
 }
@@ -131,16 +133,14 @@ void CornersPage::report() {
   if (corners.size() < 3) {
     text += tr("%n more corner(s) needed", "", static_cast<int>(3 - corners.size()));
   } else {
-    try {
+    text += failure_of([&] {
       const ProbedPlane p = fit_probed_plane(corners);
       text += tr("paper plane from %1 corners: largest residual %2 mm, tilt %3 deg")
                   .arg(corners.size())
                   .arg(p.max_residual_mm, 0, 'f', 3)
                   .arg(p.tilt_deg, 0, 'f', 3);
       plane_ok_ = true;
-    } catch (const Error& e) {
-      text += QString::fromStdString(e.what());
-    }
+    });
   }
   report_->setText(text);
   emit completeChanged();
@@ -247,15 +247,14 @@ void TipPage::report() {
   if (!s.probes().tip) {
     report_->setText(tr("The tip's touch is not probed yet."));
   } else {
-    try {
+    const QString failed = failure_of([&] {
       const dobot::ProbeReport r = s.report();
       report_->setText(tr("tip touched at %1: it touches the paper at z = %2 mm at its centre")
                            .arg(point_text(*s.probes().tip))
                            .arg(r.tip_at_centre_z_mm, 0, 'f', 3));
       probes_ok_ = true;
-    } catch (const Error& e) {
-      report_->setText(QString::fromStdString(e.what()));
-    }
+    });
+    if (!failed.isEmpty()) report_->setText(failed);
   }
   emit completeChanged();
 }

@@ -15,6 +15,7 @@
 #include "dobot/draw_session.hpp"
 #include "ui/calibration_pages.hpp"
 #include "ui/calibration_wizard.hpp"
+#include "ui/failure_report.hpp"
 #include "ui/image_convert.hpp"
 
 namespace suiboku::ui {
@@ -67,11 +68,12 @@ void SheetPage::paint() {
   CalibrationState& s = wizard_.state();
   if (wizard_.painting() || !s.probe) return;
   RobotProgram program;
-  try {
+  const QString failed = failure_of([&] {
     painting_ = layout_calibration_sheet(s.probe->calibration());
     program = calibration_sheet_program(*painting_);
-  } catch (const Error& e) {
-    status_->setText(QString::fromStdString(e.what()));
+  });
+  if (!failed.isEmpty()) {
+    status_->setText(failed);
     return;
   }
   s.sheet.reset();
@@ -91,15 +93,13 @@ void SheetPage::paint() {
       QMetaObject::invokeMethod(
           this, [this, v] { progress_->setValue(v); }, Qt::QueuedConnection);
     };
-    try {
-      const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, o, ev);
-      wizard_.sheet_client() = nullptr;
-      return r.outcome == dobot::DrawOutcome::Finished ? QString()
-                                                       : tr("stopped before the sheet was done");
-    } catch (const Error& e) {
-      wizard_.sheet_client() = nullptr;
-      return QString::fromStdString(e.what());
-    }
+    dobot::DrawOutcome outcome = dobot::DrawOutcome::Stopped;
+    const QString failed =
+        failure_of([&] { outcome = dobot::run_draw_session(*link, program, c, o, ev).outcome; });
+    wizard_.sheet_client() = nullptr;
+    if (!failed.isEmpty()) return failed;
+    return outcome == dobot::DrawOutcome::Finished ? QString()
+                                                   : tr("stopped before the sheet was done");
   }));
 }
 
@@ -167,18 +167,17 @@ namespace {
 // On the worker: the photo read, measured and drawn over; an Error names the photo.
 PhotoPage::Measured measure_photo(const std::string& path, const CalibrationSheet& sheet) {
   PhotoPage::Measured m;
-  try {
+  const QString failed = failure_of([&] {
     m.photo = read_color_image(path);
-    try {
+    naming_file(path, [&] {
       m.measurement = measure_sheet(m.photo, sheet);
       m.result = measured_calibration(sheet, *m.measurement);
-    } catch (const Error& e) {
-      throw file_error(path, e.what());
-    }
+    });
     m.overlay = marks_overlay(m.photo, *m.measurement, sheet);
-  } catch (const Error& e) {
+  });
+  if (!failed.isEmpty()) {
     m = {};
-    m.error = e.what();
+    m.error = failed.toStdString();
   }
   return m;
 }
@@ -258,11 +257,11 @@ void FitPage::initializePage() {
            .arg(m.fit.w, 0, 'f', 3)
            .arg(m.fit.b, 0, 'f', 3)
            .arg(m.fit.r2, 0, 'f', 3);
-  if (s.probe) try {
+  if (s.probe)
+    t += failure_of([&] {
       t += tr("tip touches the paper at z = %1 mm at its centre")
                .arg(s.probe->report().tip_at_centre_z_mm, 0, 'f', 3);
-    } catch (const Error&) {
-    }
+    });
   numbers_->setText(t);
 }
 

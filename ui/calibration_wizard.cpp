@@ -3,6 +3,7 @@
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "ui/calibration_pages.hpp"
+#include "ui/failure_report.hpp"
 
 namespace suiboku::ui {
 
@@ -41,13 +42,9 @@ bool CalibrationWizard::with_arm(QLabel* status, const std::function<void()>& wh
     status->setText(tr("Not connected: go back and connect the arm."));
     return false;
   }
-  try {
-    what();
-    return true;
-  } catch (const Error& e) {
-    status->setText(QString::fromStdString(e.what()));
-    return false;
-  }
+  const QString failed = failure_of(what);
+  if (!failed.isEmpty()) status->setText(failed);
+  return failed.isEmpty();
 }
 
 void CalibrationWizard::accept() {
@@ -55,10 +52,10 @@ void CalibrationWizard::accept() {
     emit save_failed(tr("Nothing measured yet: nothing written."));
     return;
   }
-  try {
-    write_file_atomically(output_.toStdString(), calibration_to_json(*state_.result));
-  } catch (const Error& e) {
-    emit save_failed(QString::fromStdString(e.what()));
+  const QString failed = failure_of(
+      [&] { write_file_atomically(output_.toStdString(), calibration_to_json(*state_.result)); });
+  if (!failed.isEmpty()) {
+    emit save_failed(failed);
     return;
   }
   QWizard::accept();

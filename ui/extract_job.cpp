@@ -3,6 +3,7 @@
 #include <QPromise>
 #include <QtConcurrent>
 
+#include "ui/failure_report.hpp"
 #include "ui/job_watch.hpp"
 
 namespace suiboku::ui {
@@ -22,7 +23,7 @@ void ExtractJob::start(const ExtractRequest& request, std::shared_ptr<const View
   watcher_.setFuture(QtConcurrent::run(
       [this, request, session = std::move(session)](QPromise<std::shared_ptr<Extraction>>& p) {
         p.setProgressRange(0, 100);
-        try {
+        error_ = failure_of([&] {  // read on the UI thread after finished
           StageHooks hooks;
           hooks.progress = [&](int v, const char* what) {
             p.setProgressValueAndText(v, QString::fromUtf8(what));
@@ -30,9 +31,7 @@ void ExtractJob::start(const ExtractRequest& request, std::shared_ptr<const View
           hooks.cancelled = [&] { return p.isCanceled(); };
           auto e = session ? session->extract(request, hooks) : extract(request, hooks);
           if (e) p.addResult(std::make_shared<Extraction>(std::move(*e)));
-        } catch (const std::exception& ex) {
-          error_ = QString::fromStdString(ex.what());  // read on the UI thread after finished
-        }
+        });
       }));
 }
 

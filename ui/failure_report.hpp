@@ -7,13 +7,16 @@
 //                   changed since it was saved): the same non-blocking box, titled `title`,
 //                   named "warning_dialog";
 //   report_note     a passing note (a cancelled extract, a hint): the window's status bar only.
-// guarded() is the one try/catch: it runs an action and reports what it throws (core's Error, or
-// any std::exception) as that action's failure. Nothing is swallowed.
+// failure_of() is the one try/catch: it runs an action and returns the message of what it threw
+// (core's Error, or any std::exception). guarded() reports that message as the action's failure;
+// workers, which cannot report themselves, hand it to the UI thread, and the calibration pages
+// show it in their own status line. Nothing is swallowed.
 #pragma once
 
 #include <QString>
 #include <QWidget>
 #include <exception>
+#include <utility>
 
 namespace suiboku::ui {
 
@@ -25,20 +28,28 @@ void report_note(QWidget* from, const QString& note, int timeout_ms = 5000);
 // did not: an autosave, a port scan; or asked for no dialog).
 enum class Report { Dialog, StatusBar };
 
+// Runs `action`; empty when it returned, else the message of what it threw (never empty).
+template <class Action>
+QString failure_of(Action&& action) {
+  try {
+    action();
+    return {};
+  } catch (const std::exception& e) {
+    const QString message = QString::fromUtf8(e.what());
+    return message.isEmpty() ? QStringLiteral("failed") : message;
+  }
+}
+
 // Runs `action`; true when it returned, false (reported) when it threw.
 template <class Action>
 bool guarded(QWidget* from, const QString& what, Action&& action, Report how = Report::Dialog) {
-  try {
-    action();
-    return true;
-  } catch (const std::exception& e) {
-    const QString message = QString::fromUtf8(e.what());
-    if (how == Report::Dialog)
-      report_failure(from, what, message);
-    else
-      report_note(from, what + " failed: " + message, 0);
-    return false;
-  }
+  const QString message = failure_of(std::forward<Action>(action));
+  if (message.isEmpty()) return true;
+  if (how == Report::Dialog)
+    report_failure(from, what, message);
+  else
+    report_note(from, what + " failed: " + message, 0);
+  return false;
 }
 
 }  // namespace suiboku::ui

@@ -1,4 +1,5 @@
 #include "ui/ink_preview.hpp"
+#include "ui/failure_report.hpp"
 
 #include <QPainter>
 
@@ -47,11 +48,9 @@ void InkPreview::render() {
   if (physical_ && !view_) {
     o.paper = robot_paper_layout(*physical_);
     o.dpi = 150.0f;
-    try {
+    problem_ = failure_of([&] {  // shown over the empty sheet
       strokes = physical_painting(p, *physical_, choices_, o.dpi).physical;
-    } catch (const Error& e) {
-      problem_ = QString::fromStdString(e.what());  // shown over the empty sheet
-    }
+    });
   } else {
     strokes = painting_strokes(p);
   }

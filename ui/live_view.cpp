@@ -1,4 +1,5 @@
 #include "ui/live_view.hpp"
+#include "ui/failure_report.hpp"
 
 #include <QPromise>
 #include <QtConcurrent>
@@ -15,11 +16,12 @@ std::shared_ptr<const ViewSession> build_session(const std::filesystem::path& pa
                                                  const std::shared_ptr<const Mesh>& mesh,
                                                  const std::filesystem::path& model,
                                                  const ViewSessionOptions& o) {
-  try {
-    return std::make_shared<const ViewSession>(path, mesh, model, o);
-  } catch (const Error&) {
-    return std::make_shared<const ViewSession>(path, mesh, std::filesystem::path(), o);
-  }
+  std::shared_ptr<const ViewSession> with_model;
+  if (failure_of([&] {
+        with_model = std::make_shared<const ViewSession>(path, mesh, model, o);
+      }).isEmpty())
+    return with_model;
+  return std::make_shared<const ViewSession>(path, mesh, std::filesystem::path(), o);
 }
 
 }  // namespace
@@ -97,11 +99,9 @@ void LiveView::start_session() {
                     model = model_](QPromise<std::shared_ptr<const ViewSession>>& p) {
         ViewSessionOptions o;
         o.cancelled = [&p] { return p.isCanceled(); };
-        try {
-          p.addResult(build_session(path, mesh, model, o));
-        } catch (const std::exception&) {  // Cancelled: the window closes, or another mesh came
-          // the mesh file cannot be hashed: no session, Extract reads the file and says why
-        }
+        // No session when cancelled (the window closes, another mesh came) or when the mesh
+        // file cannot be hashed: Extract then reads the file and says why.
+        failure_of([&] { p.addResult(build_session(path, mesh, model, o)); });
       }));
 }
 
@@ -141,12 +141,10 @@ void LiveView::start_painting() {
                     generation = running_painting_](QPromise<std::shared_ptr<const Project>>& p) {
         StageHooks hooks;
         hooks.cancelled = [this, generation] { return generation != painting_generation_.load(); };
-        try {
+        painting_error_ = failure_of([&] {  // read after finished
           if (auto painted = session->painting(r, kPreviewPx, hooks))
             p.addResult(std::make_shared<const Project>(std::move(*painted)));
-        } catch (const std::exception& e) {
-          painting_error_ = QString::fromStdString(e.what());  // read after finished
-        }
+        });
       }));
 }
 

@@ -1,4 +1,5 @@
 #include "ui/mesh_job.hpp"
+#include "ui/failure_report.hpp"
 
 #include <QPromise>
 #include <QtConcurrent>
@@ -24,7 +25,7 @@ void MeshJob::start(const std::filesystem::path& mesh, const Camera& camera) {
   error_.clear();
   watcher_.setFuture(
       QtConcurrent::run([this, mesh, camera](QPromise<std::shared_ptr<LoadedMesh>>& p) {
-        try {
+        const QString failed = failure_of([&] {
           MeshLoadOptions load;
           load.cancelled = [&] { return p.isCanceled(); };
           auto out = std::make_shared<LoadedMesh>();
@@ -32,11 +33,10 @@ void MeshJob::start(const std::filesystem::path& mesh, const Camera& camera) {
           if (p.isCanceled()) return;
           out->shaded = render_shaded(*out->mesh, camera);
           p.addResult(std::move(out));
-        } catch (const Cancelled&) {
-          // nothing: the watcher reports the cancel
-        } catch (const std::exception& ex) {
-          error_ = QString::fromStdString(ex.what());  // read on the UI thread after finished
-        }
+        });
+        // Read on the UI thread after finished; a cancel (the load throws Cancelled only then)
+        // is the watcher's to report.
+        if (!p.isCanceled()) error_ = failed;
       }));
 }
 

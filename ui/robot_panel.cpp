@@ -283,20 +283,19 @@ void RobotPanel::draw(bool resume) {
       QMetaObject::invokeMethod(
           this, [=, this] { show_progress(p, done, strokes, arm); }, Qt::QueuedConnection);
     };
-    try {
+    dobot::DrawSessionResult r;
+    const QString failed = failure_of([&] {
       const auto link = dobot::open_link(port.toStdString());
-      const dobot::DrawSessionResult r = dobot::run_draw_session(*link, program, c, o, ev);
-      client_ = nullptr;
-      using Kind = DrawEnd::Kind;
-      if (r.already_complete) return DrawEnd{Kind::AlreadyComplete, 0, 0, {}};
-      const Kind kind = r.outcome == dobot::DrawOutcome::Finished ? Kind::Finished
-                        : r.outcome == dobot::DrawOutcome::Paused ? Kind::Paused
-                                                                  : Kind::Stopped;
-      return DrawEnd{kind, r.strokes_done, r.strokes, {}};
-    } catch (const std::exception& e) {
-      client_ = nullptr;
-      return DrawEnd{DrawEnd::Kind::Failed, 0, 0, QString::fromUtf8(e.what())};
-    }
+      r = dobot::run_draw_session(*link, program, c, o, ev);
+    });
+    client_ = nullptr;
+    using Kind = DrawEnd::Kind;
+    if (!failed.isEmpty()) return DrawEnd{Kind::Failed, 0, 0, failed};
+    if (r.already_complete) return DrawEnd{Kind::AlreadyComplete, 0, 0, {}};
+    const Kind kind = r.outcome == dobot::DrawOutcome::Finished ? Kind::Finished
+                      : r.outcome == dobot::DrawOutcome::Paused ? Kind::Paused
+                                                                : Kind::Stopped;
+    return DrawEnd{kind, r.strokes_done, r.strokes, {}};
   }));
   update_buttons();
 }

@@ -139,18 +139,9 @@ int run_calibrate_measure(const Arguments& args) {
   const cv::Mat photo = read_color_image(photo_path);
   MeasureOptions o;
   o.max_tilt_deg = args.number(kMaxTiltOption).value_or(o.max_tilt_deg);
-  SheetMeasurement m;
-  try {
-    m = measure_sheet(photo, sheet, o);
-  } catch (const Error& e) {
-    throw file_error(photo_path, e.what());
-  }
-  Calibration c;
-  try {
-    c = measured_calibration(sheet, m);
-  } catch (const Error& e) {
-    throw file_error(photo_path, e.what());
-  }
+  const SheetMeasurement m =
+      naming_file(photo_path, [&] { return measure_sheet(photo, sheet, o); });
+  const Calibration c = naming_file(photo_path, [&] { return measured_calibration(sheet, m); });
   write_file_atomically(out, calibration_to_json(c));
   if (const auto plot = args.value(kPlotOption))
     write_png(*plot, sheet.strokes.empty() ? lag_plot(m) : fit_plot(m));

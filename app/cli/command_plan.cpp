@@ -25,11 +25,9 @@ namespace {
 // plan_program's errors name the stroke or motion; the user also needs the project's name.
 RobotProgram plan_for_project(const std::string& project_file, const PlanInputs& in,
                               const ProgramOptions& options) {
-  try {
+  return naming_file(project_file, [&] {
     return plan_program(in.project.project.strokes, in.calibration, options);
-  } catch (const Error& e) {
-    throw file_error(project_file, e.what());
-  }
+  });
 }
 
 }  // namespace

@@ -21,4 +21,16 @@ class Error : public std::runtime_error {
   return Error(file + ": " + field + ": " + message);
 }
 
+// Runs `step` and returns what it returns; an Error it throws comes out as file_error(file, …):
+// for a step that reads nothing itself but whose failure is that file's (a photo's measurement,
+// a project's plan).
+template <class Step>
+decltype(auto) naming_file(const std::string& file, Step&& step) {
+  try {
+    return step();
+  } catch (const Error& e) {
+    throw file_error(file, e.what());
+  }
+}
+
 }  // namespace suiboku

@@ -50,6 +50,18 @@ class FailureReportTest : public QObject {
     QCOMPARE(ran, 1);
     QVERIFY(!dialog(&w));
   }
+
+  // What a worker hands to the UI thread: the message, or nothing when the action returned.
+  void failureOfIsTheMessageOrNothing() {
+    int ran = 0;
+    QVERIFY(failure_of([&] { ++ran; }).isEmpty());
+    QCOMPARE(ran, 1);
+    QCOMPARE(failure_of([] { throw Error("sheet.json: marks: missing"); }),
+             QString("sheet.json: marks: missing"));
+    QCOMPARE(failure_of([] { throw std::runtime_error("bad_alloc"); }), QString("bad_alloc"));
+    // A failure with no message still reads as one.
+    QCOMPARE(failure_of([] { throw Error(""); }), QString("failed"));
+  }
 };
 
 QTEST_MAIN(FailureReportTest)

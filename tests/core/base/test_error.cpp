@@ -18,3 +18,15 @@ TEST(Error, IsTheOneStandardExceptionEveryFaceCatches) {
     EXPECT_STREQ(e.what(), "c.json: paper.x_min: must be a number");
   }
 }
+
+TEST(Error, NamingFileGivesAStepsErrorTheFileAndPassesItsResultOn) {
+  EXPECT_EQ(naming_file("photo.jpg", [] { return 7; }), 7);
+  try {
+    naming_file("photo.jpg", []() -> int { throw Error("marks: 2 of 4 found"); });
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "photo.jpg: marks: 2 of 4 found");
+  }
+  // Only core's Error is named: anything else is not the file's fault and goes on as it is.
+  EXPECT_THROW(naming_file("photo.jpg", [] { throw std::bad_alloc(); }), std::bad_alloc);
+}
