@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 15's figures and tables (docs/brush-lag.md), on dobot-sim with a hidden brush that bends:
+# The figures and tables (docs/brush-lag.md), on dobot-sim with a hidden brush that bends:
 # its contact trails the handle by 0.6 mm at the touch plane to 3.0 mm at 16 mm down (not a line,
 # which is all the planner's model can be), its hairs swinging round over one lag, a droplet tail.
 # The widths are the default calibration's, so only the lag is unknown to the planner.

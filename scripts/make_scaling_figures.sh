@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 20's scaling table and plot (docs/benchmarks.md, "Scaling to 2×10⁶ faces"): meshes from
+# The scaling table and plot (docs/benchmarks.md, "Scaling to 2×10⁶ faces"): meshes from
 # 10⁴ to 2×10⁶ faces made from the shipped bunny (tests/bench/scaling_meshes.hpp: CGAL edge
 # collapse to a base size, then Loop subdivision), then
 #   1. suiboku_scaling_tool make: each size written as binary PLY

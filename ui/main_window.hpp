@@ -6,7 +6,7 @@
 // after a crash. Settings (recent files that opened, geometry, dock state) are kept with
 // QSettings. The menus and the tool bar: ui/main_window_actions.cpp.
 //
-// Issue 16's data-loss paths: Extract and Open mesh are one undo step each (ui/extract_command);
+// The data-loss paths: Extract and Open mesh are one undo step each (ui/extract_command);
 // opening a project over unsaved edits, and closing, ask Save / Discard / Cancel (Cancel the
 // default); a reopened project shows its mesh (found relative to the project first and checked
 // by SHA-256, the user asked to locate it when missing — locate_mesh(), replaceable for tests —
@@ -15,7 +15,7 @@
 // project with a fixed camera (no orbit) re-extracts that camera until the view is moved.
 // Closing cancels whatever runs (Extract, the mesh load, a drawing) and returns within 2 s.
 //
-// Issue 20, choosing the viewpoint live (ui/live_view.hpp): the mesh the document shows gets a
+// Choosing the viewpoint live (ui/live_view.hpp): the mesh the document shows gets a
 // warm view session, built in the background; while the user orbits, the model view shows the
 // view's visible lines, and 100 ms after the view last changed the preview shows the
 // automatically selected painting of that view at 512² — neither touches the document or the

@@ -2,13 +2,13 @@
 //   [--lag] [--program OUT.json] [--home]
 // suiboku-cli calibrate measure PHOTO --sheet SHEET.json -o CALIBRATION.json [--plot FIT.png]
 //   [--marks MARKS.png] [--max-tilt DEG]
-// Issue 14, the width ↔ descent calibration of paper §VI.B (Table I) on an arm: `sheet` paints the
+// The width ↔ descent calibration of paper §VI.B (Table I) on an arm: `sheet` paints the
 // test sheet (core/calibration/calibration_sheet.hpp) and writes its description once it is
 // painted; `measure` reads a phone's photo of it (core/calibration/sheet_measure.hpp), prints each
 // stroke's width and residual, the fit w, b, R² and the monotone table, and writes the calibration
 // that painted the sheet with the measured descent table and its monotone table, which the planner
 // then paints by (and the fit plot, the detected marks).
-// Issue 15: `sheet --lag` paints the lag sheet instead (--descents: its three lag descents, 4, 10
+// `sheet --lag` paints the lag sheet instead (--descents: its three lag descents, 4, 10
 // and 16 mm by default), painted with the widths calibrated; `measure` on it prints each straight
 // stroke's width and lag, the fit ℓ = lag_mm + lag_per_mm · δ with its RMS residual, and writes
 // the calibration with that brush_lag (the widths as they were; --plot: the lag plot).

@@ -1,5 +1,5 @@
 // suiboku-cli calibrate probe --port PATH -o CALIBRATION.json [--calibration FILE] [--script FILE]
-// Issue 14's probing, line by line from stdin (or --script): the user jogs the arm and says what
+// The probing, line by line from stdin (or --script): the user jogs the arm and says what
 // the tip is on. Commands:
 //   jog x|y|z|r MM       a fixed step (r: degrees)
 //   down [MM], up [MM]   the tip 0.5 mm (or MM) lower / higher

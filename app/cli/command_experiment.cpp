@@ -2,7 +2,7 @@
 //   [--paper OUT.png]
 // suiboku-cli experiment deviation PROJECT --brush TRUTH.json [--calibration FILE]
 //   [--paper OUT.png] [--physical OUT.png]
-// Issue 15, on the simulated arm painting with the brush file's own truth (a bending, lagging
+// On the simulated arm painting with the brush file's own truth (a bending, lagging
 // brush: dobot/brush_truth.hpp) while the planner knows only the calibration
 // (dobot/brush_experiments.hpp): `turning-points` is the paper's §VIII experiment, Tables II–IV's
 // layout for the raw polyline, the plain B-spline, the SDM fit and the SDM fit led for the

@@ -16,7 +16,7 @@ if(SUIBOKU_BUILD_GUI)
   target_compile_options(suiboku_ui_bench PRIVATE ${SUIBOKU_WARNINGS})
 endif()
 
-# Issue 20's scaling benchmarks and their mesh maker / memory meter (CGAL's edge collapse makes
+# The scaling benchmarks and their mesh maker / memory meter (CGAL's edge collapse makes
 # the small sizes; header-only, used here only).
 find_package(CGAL REQUIRED)
 add_library(suiboku_scaling_meshes STATIC scaling_meshes.cpp)

@@ -48,7 +48,7 @@ void BM_PlanBunnyProgram(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanBunnyProgram)->Unit(benchmark::kMillisecond);
 
-// Issue 15: the same plan on a calibration with a brush lag, the handle led for it (lead_path:
+// The same plan on a calibration with a brush lag, the handle led for it (lead_path:
 // curvature, the steady lead, pivots at sharp turns; budget ≤ 2 × the plain plan).
 void BM_PlanBunnyProgramLed(benchmark::State& state) {
   Calibration c;

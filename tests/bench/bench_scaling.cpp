@@ -1,4 +1,4 @@
-// Scaling benchmarks (issue 20): load, curvature, extraction per view and visibility at 1024²
+// Scaling benchmarks: load, curvature, extraction per view and visibility at 1024²
 // on meshes from 10⁴ to 2×10⁶ faces (tests/bench/scaling_meshes.hpp), one size at a time so
 // that only one big mesh is in memory. Names: BM_<stage>/<size>. Time is wall time; CPU time is
 // the whole process's (all threads), which on a busy 2-core machine is the steadier figure.

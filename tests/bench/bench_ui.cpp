@@ -7,7 +7,7 @@
 //                             (time scale 40)
 //   BM_OrbitStepToOverlay     one orbit step of the mouse (a left-button move on the model view)
 //                             → the shading rendered, the view's visible lines computed on the
-//                             live view's worker and the overlay repainted (issue 20)
+//                             live view's worker and the overlay repainted
 //   BM_OrbitPauseToPainting512  the last orbit step → the 100 ms pause → the auto-selected
 //                             painting of the view at 512² on the preview, repainted
 //   BM_ExtractToScreen1024    Extract at 1024² from the warm view session → strokes on the

@@ -1,4 +1,4 @@
-// Big meshes for the scaling benchmarks (issue 20), made reproducibly from the shipped bunny
+// Big meshes for the scaling benchmarks, made reproducibly from the shipped bunny
 // (models/bunny.ply, 75,408 faces): decimated with CGAL's edge collapse (Lindstrom–Turk) to a
 // base size where needed, then Loop-subdivided (core/mesh/subdivision.hpp), which keeps the
 // surface smooth, so that curvature and lines stay meaningful.

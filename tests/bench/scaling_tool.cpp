@@ -1,4 +1,4 @@
-// The scaling benchmarks' helper (issue 20, scripts/make_scaling_figures.sh):
+// The scaling benchmarks' helper (scripts/make_scaling_figures.sh):
 //   suiboku_scaling_tool make SIZE OUT.ply   writes the mesh of SIZE (scaling_meshes.hpp:
 //                                            10k 30k bunny 100k 300k 1M 2M) as binary PLY
 //   suiboku_scaling_tool measure IN.ply      one cold pass as a user's first view: load,

@@ -369,7 +369,7 @@ TEST(Cli, PlanWritesAProgramAndRefusesAnUnsafeOne) {
   const CliRun f = cli("plan " + project.string() + " --calibration " + bad.string() + " -o " +
                        refused.string());
   EXPECT_EQ(f.status, 1) << f.output;
-  // Named by the calibration's field when it is read, before any motion (issue 16).
+  // Named by the calibration's field when it is read, before any motion.
   EXPECT_NE(f.output.find("far.json: paper_rect"), std::string::npos) << f.output;
   EXPECT_NE(f.output.find("out of the arm's reach"), std::string::npos) << f.output;
   EXPECT_FALSE(std::filesystem::exists(refused));
@@ -891,7 +891,7 @@ std::string with_raw(const nlohmann::json& j, const std::string& raw) {
 
 }  // namespace
 
-// Issue 16's hostile inputs, each a clear error naming the file and the field (or what is wrong),
+// The hostile inputs, each a clear error naming the file and the field (or what is wrong),
 // exit status 1, and no output written; outputs that are inputs are refused and left intact.
 TEST(CliErrors, HostileMeshesProjectsAndOutputsAreRefusedByName) {
   TempDir dir;

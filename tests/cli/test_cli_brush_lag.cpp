@@ -1,4 +1,4 @@
-// Issue 15 on the command line: `preview --physical` (the calibrated sheet as the lagging brush
+// On the command line: `preview --physical` (the calibrated sheet as the lagging brush
 // paints it, led or not) and its flags' errors.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Issue 14's round trip, headless, through the command line and dobot-sim: an arm whose brush,
+// The round trip, headless, through the command line and dobot-sim: an arm whose brush,
 // tip and paper differ from the default calibration is probed, paints the test sheet, is
 // "photographed" by the simulator, and the photo is measured; then the bunny is painted on that
 // arm with the new calibration and with the default one: ink IoU with the preview, and each

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Seeded mutation corpus (issue 16): mutates the seed meshes and projects of make_seeds.py and
+"""Seeded mutation corpus: mutates the seed meshes and projects of make_seeds.py and
 runs every mutant through suiboku-cli `lines` and `info` (meshes) or `info`, `preview` and `plan`
 (projects). Each run must end by itself within the time limit with status 0 or 1, and a failure
 must print a message naming the mutated input. Prints the counts and the slowest run; exits 1 on

@@ -124,7 +124,7 @@ TEST(SimPainter, WithoutALagThePaperIsTodays) {
   const auto strokes = paint_line(c, truth, 6.0, 200.0, 240.0);
   ASSERT_EQ(strokes.size(), 1u);
   const BrushStroke& s = strokes[0];
-  EXPECT_TRUE(s.tail_mm.empty());  // the renderer's own droplet cone, as before issue 15
+  EXPECT_TRUE(s.tail_mm.empty());  // the renderer's own droplet cone
   // Every sample under the tool point: on the commanded line, from its start to its end.
   for (const Eigen::Vector2f& p : s.centre_mm) EXPECT_NEAR(p.x(), 60.0f, 1e-4f);  // y = 0 → u = 60
   EXPECT_NEAR(s.centre_mm.front().y(), 20.0f, 1e-4f);

@@ -39,7 +39,7 @@ class DocumentTest : public QObject {
     const Resplit expected =
         resplit(doc.project(), *extraction_.vectorization, extraction_.layers.mask, 60.0f);
     doc.set_mu(60.0f);
-    QCOMPARE(doc.undo_stack()->count(), 2);  // the extraction is a step too (issue 16)
+    QCOMPARE(doc.undo_stack()->count(), 2);  // the extraction is a step too
     QCOMPARE(doc.project().options.vectorize.mu, 60.0f);
     QVERIFY(doc.project().polylines == expected.polylines);
     StrokeSet applied = before;

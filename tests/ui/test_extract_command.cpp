@@ -1,4 +1,4 @@
-// Issue 16's data-loss paths in the editor (QtTest, offscreen): Extract over edits is one undo
+// The data-loss paths in the editor (QtTest, offscreen): Extract over edits is one undo
 // step that restores them exactly; the unsaved-changes prompt defaults to Cancel, on closing and
 // on opening a project over edits; a slow mesh load is abandoned when cancelled and when the
 // window closes while it runs (its reader uses a fraction of the CPU a whole read takes).

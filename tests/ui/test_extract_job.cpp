@@ -48,7 +48,7 @@ class ExtractJobTest : public BunnyWindowTest {
     QVERIFY(done.wait(180000));
     QVERIFY(progress.count() >= 5);  // stage by stage
     QVERIFY(strokes().strokes.size() > 20);
-    // The automatic selection (issue 13): a few long strokes picked, not every polyline.
+    // The automatic selection: a few long strokes picked, not every polyline.
     QVERIFY(strokes().num_picked() >= 3);
     QVERIFY(strokes().num_picked() < strokes().strokes.size());
     QVERIFY(!w_->document().layers().shaded.empty());

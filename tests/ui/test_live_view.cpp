@@ -1,4 +1,4 @@
-// Choosing the viewpoint live (ui/live_view.hpp, issue 20), on the real window with the bunny:
+// Choosing the viewpoint live (ui/live_view.hpp), on the real window with the bunny:
 // orbiting with the mouse updates the model view's line overlay (the visible lines of the view it
 // shows) and, after a pause, the preview shows the painting of that view at 512², while the undo
 // history and the document stay as they were and the UI thread is never blocked for more than

@@ -1,5 +1,5 @@
 // The main window (ui/main_window.hpp): a dropped project opens, save / reopen / export, an
-// autosave recovered after a "crash"; and issue 16's reopening: a saved project comes back with
+// autosave recovered after a "crash"; and the reopening: a saved project comes back with
 // its model shown at the saved orbit, pan and zoom, and Extract reproduces the saved view; a
 // project moved with its mesh reopens; a missing mesh is asked for, a changed one warned about;
 // a fixed camera is shown until the view moves; another mesh opened is an untitled painting.

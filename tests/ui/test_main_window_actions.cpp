@@ -1,4 +1,4 @@
-// The main window's menus and tool bar (ui/main_window_actions.cpp), issue 18: every standard key
+// The main window's menus and tool bar (ui/main_window_actions.cpp): every standard key
 // works (New, Open, Save, Save As, Close, Quit, Undo, Redo — Ctrl+Y too —, Delete on the selection,
 // Zoom, Fit on Ctrl+0 and on a new mesh); tooltips give the shortcut; the View menu toggles every
 // dock and resets the layout; Help lists the shortcuts; geometry and docks survive a restart;
@@ -265,7 +265,7 @@ class MainWindowActionsTest : public BunnyWindowTest {
     w_->resize(1500, 900);
   }
 
-  // Issue 18: from 1500 × 900 to 2560 × 1440 every dock keeps its share of the window (its width
+  // From 1500 × 900 to 2560 × 1440 every dock keeps its share of the window (its width
   // and height scale with it), and the canvases fill their panes keeping the image's aspect.
   void docksAndCanvasesGrowWithTheWindow() {
     action(w_.get(), "reset_layout")->trigger();

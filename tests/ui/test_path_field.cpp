@@ -1,4 +1,4 @@
-// The path field (ui/path_field.hpp), issue 18: the robot panel's calibration path shows its start
+// The path field (ui/path_field.hpp): the robot panel's calibration path shows its start
 // and its file name, elided in the middle, and the whole path in its tooltip.
 #include "ui/path_field.hpp"
 

@@ -54,7 +54,7 @@ class RobotPanelTest : public BunnyWindowTest {
     QVERIFY2(ended[0][0].toString().startsWith("paused"), qPrintable(ended[0][0].toString()));
     QVERIFY(saw_arm);                          // the arm's position was drawn over the preview
     QVERIFY(r->resume_button()->isEnabled());  // the journal holds an unfinished drawing
-    // Issue 18: the progress bar counts the whole plan's strokes: K of N at the pause, K of N
+    // The progress bar counts the whole plan's strokes: K of N at the pause, K of N
     // again right after Resume, never less while it goes on, all of it at the end.
     const auto* bar = r->findChild<QProgressBar*>();
     QVERIFY(bar);
@@ -119,7 +119,7 @@ class RobotPanelTest : public BunnyWindowTest {
     QVERIFY2(t.elapsed() < kCloseBoundMs, qPrintable(QString::number(t.elapsed()) + " ms"));
   }
 
-  // Issue 15: the preview as the arm paints it — the calibrated sheet, the lagging brush's
+  // The preview as the arm paints it — the calibrated sheet, the lagging brush's
   // contact, led or not — without touching the painting.
   void thePreviewShowsWhatTheLaggingBrushPaints() {
     if (!w_) QVERIFY(open_bunny());  // the slots before closed theirs

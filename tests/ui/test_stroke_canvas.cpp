@@ -178,7 +178,7 @@ class StrokeCanvasTest : public BunnyWindowTest {
     }
   }
 
-  // Issue 18: the stroke under the cursor is highlighted and told in the status bar, and where a
+  // The stroke under the cursor is highlighted and told in the status bar, and where a
   // speck lies on a long picked stroke the click takes the long one.
   void hoverHighlightsAndAClickPrefersTheLongStrokeOverASpeck() {
     use(Tool::Pick);
@@ -218,7 +218,7 @@ class StrokeCanvasTest : public BunnyWindowTest {
     QVERIFY(find(strokes(), long_id)->picked);
   }
 
-  // Issue 18: a merge over a curved gap of the outline bridges along the drawing's ink (every
+  // A merge over a curved gap of the outline bridges along the drawing's ink (every
   // point within 2 px of ink, off the straight chord); Undo gives back both strokes exactly.
   void mergeBridgesAlongTheInkOfACurvedGap() {
     const cv::Mat& ink = w_->document().layers().simplified;

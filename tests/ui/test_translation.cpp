@@ -1,4 +1,4 @@
-// The translations (ui/translation.hpp), issue 18: the German one compiled into the application
+// The translations (ui/translation.hpp): the German one compiled into the application
 // turns the menus, the tools, the undo history's names and the drawing's outcomes German; without
 // it (or for a language Suiboku lacks) the English source text stays.
 #include "ui/translation.hpp"

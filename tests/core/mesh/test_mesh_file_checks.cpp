@@ -1,4 +1,4 @@
-// Hostile mesh files (issue 16): each is refused by load_mesh with an Error naming the file and
+// Hostile mesh files: each is refused by load_mesh with an Error naming the file and
 // what is wrong, quickly, without a crash or a hang.
 #include "core/mesh/mesh_file_checks.hpp"
 

@@ -71,7 +71,7 @@ TEST(Project, SavesAndLoadsEveryField) {
   EXPECT_EQ(q.camera.focal_px, 900.0);
   ASSERT_TRUE(q.orbit.has_value());
   EXPECT_EQ(q.orbit->azimuth_deg, 30.0);
-  EXPECT_EQ(q.pan, p.pan);  // the model view's pan and zoom (issue 16)
+  EXPECT_EQ(q.pan, p.pan);  // the model view's pan and zoom
   EXPECT_EQ(q.zoom, 1.75);
   EXPECT_EQ(loaded.mesh.status, MeshStatus::Found);
   EXPECT_EQ(q.simplifier_model, p.simplifier_model);
