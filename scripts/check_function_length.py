@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Lists production functions longer than a limit (80 lines) in C++ sources.
+"""Lists production functions longer than a limit (60 lines) in C++ sources.
 
 A careful brace matcher, not a compiler: comments, string and character literals (raw strings
 included) and preprocessor lines are blanked first, then every `{` at namespace or class scope is
@@ -241,7 +241,7 @@ auto t() -> std::vector<int> {
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("paths", nargs="*")
-    ap.add_argument("--max", type=int, default=80)
+    ap.add_argument("--max", type=int, default=60)
     ap.add_argument("--allow", help="allow-list file: `path name` per line")
     ap.add_argument("--root", default=".", help="paths in the report are relative to this")
     ap.add_argument("--self-test", action="store_true")

@@ -58,7 +58,7 @@ if(SUIBOKU_BUILD_TESTS)
   set_tests_properties(dobot_parser_fuzz PROPERTIES TIMEOUT 300
     ENVIRONMENT "FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz")
 
-  # Issue 16: bounded libFuzzer runs of core's readers (the mesh loader's checks and the whole
+  # Bounded libFuzzer runs of core's readers (the mesh loader's checks and the whole
   # forked load, project, calibration and program parsers, ONNX loading): about a minute of
   # fuzzing after a few minutes of sanitizer build (cached by ccache); docs/benchmarks.md
   # reports the long runs.
@@ -74,7 +74,7 @@ if(SUIBOKU_BUILD_TESTS)
     --meshes 200 --projects 200 --seed 16)
   set_tests_properties(mutation_corpus PROPERTIES TIMEOUT 900)
 
-  # CI checks the code's shape: every tracked source formatted, no production function over 80
+  # CI checks the code's shape: every tracked source formatted, no production function over 60
   # lines (the allow-list names the ones still waiting for their owners' split).
   add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
   add_test(NAME function_length_check

@@ -97,6 +97,13 @@
     </message>
 </context>
 <context>
+    <name>suiboku::ui::Autosave</name>
+    <message>
+        <source>Autosave</source>
+        <translation>Automatisch sichern</translation>
+    </message>
+</context>
+<context>
     <name>suiboku::ui::CalibrationWizard</name>
     <message>
         <source>Calibrate the arm</source>
@@ -366,10 +373,6 @@ R² = %3
     <message>
         <source>Export SVG</source>
         <translation>SVG exportieren</translation>
-    </message>
-    <message>
-        <source>Autosave</source>
-        <translation>Automatisch sichern</translation>
     </message>
     <message>
         <source>Recovered %1; save it under a name to keep it</source>

@@ -2,9 +2,11 @@
 // preview (ui/ink_preview.hpp); tools as checkable actions with shortcuts; the stroke panel
 // (ui/style_panel.hpp); the undo history; Extract in the background (ui/extract_job.hpp) with
 // progress and cancel; files — open a mesh or a project (dialog, command line, drag and drop),
-// save / save as (atomic), recent files, export PNG / SVG — and autosave every 30 s with recovery
-// after a crash. Settings (recent files that opened, geometry, dock state) are kept with
-// QSettings. The menus and the tool bar: ui/main_window_actions.cpp.
+// save / save as (atomic), recent files (ui/recent_files.hpp), export PNG / SVG — and autosave
+// every 30 s with recovery after a crash (ui/autosave.hpp). Geometry and dock state are kept with
+// QSettings. The window is built here (ui/main_window.cpp: the centre, the docks, the jobs and
+// the live view), its menus and tool bar in ui/main_window_actions.cpp, its file operations in
+// ui/main_window_files.cpp.
 //
 // The data-loss paths: Extract and Open mesh are one undo step each (ui/extract_command);
 // opening a project over unsaved edits, and closing, ask Save / Discard / Cancel (Cancel the
@@ -32,13 +34,16 @@
 #include <QTimer>
 #include <QUndoView>
 #include <functional>
+#include <memory>
 
+#include "ui/autosave.hpp"
 #include "ui/document.hpp"
 #include "ui/extract_job.hpp"
 #include "ui/ink_preview.hpp"
 #include "ui/live_view.hpp"
 #include "ui/mesh_job.hpp"
 #include "ui/model_view.hpp"
+#include "ui/recent_files.hpp"
 #include "ui/robot_panel.hpp"
 #include "ui/stroke_canvas.hpp"
 #include "ui/style_panel.hpp"
@@ -107,6 +112,8 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent*) override;
 
  private:
+  void build_centre();
+  void build_docks();
   void build_actions();
   void build_file_menu();
   void build_tool_bar(const QList<QAction*>& edit_actions);
@@ -116,7 +123,6 @@ class MainWindow : public QMainWindow {
   bool save_as();
   void export_asked(const QString& format);
   QString suggested_name(const QString& suffix) const;
-  void remove_recent(const QString& path);
   void connect_extract_job();
   void connect_mesh_job();
   void connect_live_view();
@@ -126,8 +132,6 @@ class MainWindow : public QMainWindow {
   void show_document_view();
   void busy(bool on, int range);
   void update_title();
-  void add_recent(const QString& path);
-  void rebuild_recent_menu();
   bool confirm_discard();
   Document doc_;
   StrokeCanvas* canvas_;
@@ -147,8 +151,8 @@ class MainWindow : public QMainWindow {
   QPushButton* cancel_;
   QComboBox* layer_;
   QActionGroup* tools_;
-  QMenu* recent_menu_;
-  QTimer autosave_timer_;
+  std::unique_ptr<RecentFiles> recent_;
+  Autosave autosave_{doc_, this};
   QString mesh_path_;
   QString opening_mesh_;      // a mesh being opened: a recent file once extracted
   QByteArray default_state_;  // the docks as built: View → Reset layout

@@ -132,8 +132,8 @@ void MainWindow::build_file_menu() {
   });
   open->setObjectName("open");
   open->setShortcuts(keys(QKeySequence::Open));
-  recent_menu_ = file->addMenu(tr("Open &recent"));
-  rebuild_recent_menu();
+  recent_ = std::make_unique<RecentFiles>(file->addMenu(tr("Open &recent")),
+                                          [this](const QString& p) { return open_path(p); });
   QAction* save = file->addAction(tr("&Save"), this, [this] {
     if (doc_.file().empty())
       save_as();

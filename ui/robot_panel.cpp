@@ -72,6 +72,30 @@ void RobotPanel::add_plan_choices(QFormLayout* form) {
 RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
     : QWidget(parent), doc_(doc), preview_(preview) {
   auto* form = new QFormLayout(this);
+  add_link_rows(form);
+  add_plan_choices(form);
+  add_drawing_rows(form);
+  connect(&doc_, &Document::strokes_changed, this, [this] {
+    program_.reset();  // the plan is of strokes that changed
+    summary_->setText(tr("Not planned"));
+    update_buttons();
+  });
+  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
+    const DrawEnd end = watcher_.result();
+    const QString how = describe(end);
+    status_->setText(how);
+    if (end.kind == DrawEnd::Kind::Failed) report_failure(this, tr("Draw"), end.error);
+    preview_.set_arm(std::nullopt);
+    if (end.kind != DrawEnd::Kind::Paused) stop_sim();
+    update_buttons();
+    emit drawing_ended(how);
+  });
+  refresh_ports();
+  update_buttons();
+}
+
+// The port (with Refresh) and the calibration file (with a file dialog).
+void RobotPanel::add_link_rows(QFormLayout* form) {
   ports_ = new QComboBox;
   ports_->setObjectName("ports");
   auto* refresh = new QPushButton(tr("Refresh"));
@@ -86,7 +110,16 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   cal_row->addWidget(calibration_, 1);
   cal_row->addWidget(browse);
   form->addRow(tr("Calibration"), cal_row);
-  add_plan_choices(form);
+  connect(refresh, &QPushButton::clicked, this, &RobotPanel::refresh_ports);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Calibration"), {}, tr("JSON (*.json)"));
+    if (!p.isEmpty()) calibration_->setText(p);
+  });
+}
+
+// Plan and its summary; Draw, Pause, Resume, Stop; the progress, the status and the paper.
+void RobotPanel::add_drawing_rows(QFormLayout* form) {
   plan_ = new QPushButton(tr("Plan"));
   form->addRow(plan_);
   summary_ = new QLabel(tr("Not planned"));
@@ -113,35 +146,11 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
   paper_view_->setMinimumHeight(160);
   paper_view_->setAlignment(Qt::AlignCenter);
   form->addRow(paper_view_);
-
-  connect(refresh, &QPushButton::clicked, this, &RobotPanel::refresh_ports);
-  connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p =
-        QFileDialog::getOpenFileName(this, tr("Calibration"), {}, tr("JSON (*.json)"));
-    if (!p.isEmpty()) calibration_->setText(p);
-  });
   connect(plan_, &QPushButton::clicked, this, [this] { plan(); });
   connect(draw_, &QPushButton::clicked, this, [this] { draw(false); });
   connect(resume_, &QPushButton::clicked, this, [this] { draw(true); });
   connect(pause_, &QPushButton::clicked, this, &RobotPanel::pause);
   connect(stop_, &QPushButton::clicked, this, &RobotPanel::stop);
-  connect(&doc_, &Document::strokes_changed, this, [this] {
-    program_.reset();  // the plan is of strokes that changed
-    summary_->setText(tr("Not planned"));
-    update_buttons();
-  });
-  connect(&watcher_, &QFutureWatcherBase::finished, this, [this] {
-    const DrawEnd end = watcher_.result();
-    const QString how = describe(end);
-    status_->setText(how);
-    if (end.kind == DrawEnd::Kind::Failed) report_failure(this, tr("Draw"), end.error);
-    preview_.set_arm(std::nullopt);
-    if (end.kind != DrawEnd::Kind::Paused) stop_sim();
-    update_buttons();
-    emit drawing_ended(how);
-  });
-  refresh_ports();
-  update_buttons();
 }
 
 RobotPanel::~RobotPanel() {

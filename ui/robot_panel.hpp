@@ -63,7 +63,9 @@ class RobotPanel : public QWidget {
                      const Eigen::Vector3d& arm);
   void update_buttons();
   void apply_physical_preview();
+  void add_link_rows(QFormLayout* form);
   void add_plan_choices(QFormLayout* form);
+  void add_drawing_rows(QFormLayout* form);
   Document& doc_;
   InkPreview& preview_;
   QComboBox *ports_, *order_;

@@ -24,7 +24,16 @@ QLabel* value_label(const char* widest) {
 StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> selection,
                        QWidget* parent)
     : QWidget(parent), doc_(doc), selection_(std::move(selection)) {
-  auto* form = new QFormLayout(this);
+  build_widgets();
+  lay_out();
+  connect_widgets();
+  connect(&doc_, &Document::strokes_changed, this, &StylePanel::refresh);
+  connect(&doc_, &Document::layers_changed, this, &StylePanel::refresh);
+  refresh();
+}
+
+// The sliders are built from core's option declarations (ui/option_slider.hpp).
+void StylePanel::build_widgets() {
   detail_ = option_slider(kDetailOption);
   detail_->setToolTip(tr("Which inner lines the painting draws: 0 the outline only, 1 rich"));
   mu_ = option_slider(kMuOption);
@@ -49,17 +58,21 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   t_dip_ = option_slider(kDipTimeOption);
   mu_value_ = value_label("0000.0");
   mu_value_->setObjectName("mu_value");
-  auto* mu_row = new QHBoxLayout;
-  mu_row->addWidget(mu_, 1);
-  mu_row->addWidget(mu_value_);
   detail_value_ = value_label("0.00");
   detail_value_->setObjectName("detail_value");
-  auto* detail_row = new QHBoxLayout;
-  detail_row->addWidget(detail_, 1);
-  detail_row->addWidget(detail_value_);
   mu_label_ = new QLabel;
   t_label_ = new QLabel;
   style_label_ = new QLabel;
+}
+
+void StylePanel::lay_out() {
+  auto* form = new QFormLayout(this);
+  auto* mu_row = new QHBoxLayout;
+  mu_row->addWidget(mu_, 1);
+  mu_row->addWidget(mu_value_);
+  auto* detail_row = new QHBoxLayout;
+  detail_row->addWidget(detail_, 1);
+  detail_row->addWidget(detail_value_);
   form->addRow(option_label(kDetailOption), detail_row);
   form->addRow(option_label(kMuOption), mu_row);
   form->addRow("", mu_label_);
@@ -70,7 +83,10 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   form->addRow(option_label(kDippedRatioOption), lambda_);
   form->addRow(option_label(kDipTimeOption), t_dip_);
   form->addRow("", style_label_);
+}
 
+// A slider's drag is one undo step (Document::begin_drag); each value is applied as it changes.
+void StylePanel::connect_widgets() {
   for (QSlider* s : {detail_, mu_, t_max_, t_min_, lambda_, t_dip_})
     connect(s, &QSlider::sliderPressed, this, [this] { drag_ = doc_.begin_drag(); });
   for (QSlider* s : {detail_, mu_, t_max_, t_min_, lambda_, t_dip_})
@@ -91,9 +107,6 @@ StylePanel::StylePanel(Document& doc, std::function<std::set<std::uint64_t>()> s
   connect(lambda_, &QSlider::valueChanged, this, [this] { apply_style(); });
   connect(t_dip_, &QSlider::valueChanged, this, [this] { apply_style(); });
   connect(ink_, &QComboBox::currentIndexChanged, this, [this] { apply_style(); });
-  connect(&doc_, &Document::strokes_changed, this, &StylePanel::refresh);
-  connect(&doc_, &Document::layers_changed, this, &StylePanel::refresh);
-  refresh();
 }
 
 std::vector<std::uint64_t> StylePanel::targets() const {

@@ -36,6 +36,9 @@ class StylePanel : public QWidget {
   void refresh();
 
  private:
+  void build_widgets();
+  void lay_out();
+  void connect_widgets();
   std::vector<std::uint64_t> targets() const;
   void apply_thickness();
   void apply_style();

@@ -83,6 +83,61 @@ void print_drawn(const dobot::DrawSessionResult& r, const std::string& port) {
             << r.recoveries << " stuck-queue recoveries\n";
 }
 
+dobot::DrawSessionOptions session_options(const Arguments& args, const std::string& journal) {
+  dobot::ClientOptions client_options;
+  client_options.max_in_flight =
+      static_cast<int>(args.number(kInFlightOption).value_or(client_options.max_in_flight));
+  client_options.reply_timeout_ms =
+      static_cast<int>(args.number(kReplyTimeoutOption).value_or(client_options.reply_timeout_ms));
+  dobot::DrawSessionOptions options;
+  options.client = client_options;
+  options.journal = journal;
+  options.resume = args.has(kResumeOption);
+  options.home = args.has(kHomeOption);
+  return options;
+}
+
+// Hands the client to the Ctrl-C handler, notes to stderr and a progress bar redrawn on stderr
+// whenever the percentage changes (last_percent remembers the one shown).
+dobot::DrawSessionEvents session_events(int& last_percent) {
+  dobot::DrawSessionEvents events;
+  events.client_ready = [](dobot::DobotClient& c) {
+    active_client = &c;
+    apply_interrupts(c);
+  };
+  events.note = [](const std::string& n) { std::cerr << "suiboku-cli: " << n << '\n'; };
+  events.progress = [&last_percent](const dobot::DrawProgress& p, int done, int strokes,
+                                    const Eigen::Vector3d&) {
+    const int percent =
+        static_cast<int>(100 * p.motions_done / std::max<std::size_t>(p.motions, 1));
+    if (percent == last_percent) return;
+    last_percent = percent;
+    const std::string bar(static_cast<std::size_t>(percent / 4), '#');
+    std::cerr << "\r[" << bar << std::string(25 - bar.size(), '.') << "] " << percent << " %, "
+              << done << " of " << strokes << " strokes, about "
+              << static_cast<int>(std::ceil(p.estimated_left_s)) << " s left   " << std::flush;
+  };
+  return events;
+}
+
+// What the session's end tells the user, and the exit status: 3 when it can be resumed.
+int report_outcome(const dobot::DrawSessionResult& r, const std::string& port,
+                   const std::string& journal_path) {
+  if (r.already_complete) {
+    std::cout << "the drawing in " << journal_path << " is already complete\n";
+    return 0;
+  }
+  std::cerr << '\n';
+  if (r.outcome != dobot::DrawOutcome::Finished) {
+    std::cout << (r.outcome == dobot::DrawOutcome::Paused ? "paused" : "stopped") << " after "
+              << r.strokes_done << " of " << r.strokes << " strokes; continue with --resume"
+              << " (journal " << journal_path << ")\n";
+    return 3;
+  }
+  print_drawn(r, port);
+  return 0;
+}
+
 }  // namespace
 
 int run_draw(const Arguments& args) {
@@ -101,36 +156,11 @@ int run_draw(const Arguments& args) {
   const std::string port = args.required(kPortOption);
   const std::string journal_path =
       args.value(kJournalOption).value_or(args.positional()[0] + ".journal");
-  dobot::ClientOptions client_options;
-  client_options.max_in_flight =
-      static_cast<int>(args.number(kInFlightOption).value_or(client_options.max_in_flight));
-  client_options.reply_timeout_ms =
-      static_cast<int>(args.number(kReplyTimeoutOption).value_or(client_options.reply_timeout_ms));
+  const dobot::DrawSessionOptions options = session_options(args, journal_path);
   // Planned (or read) and checked in full before the port is even opened.
   const DrawInput in = draw_input(args);
-  dobot::DrawSessionOptions options;
-  options.client = client_options;
-  options.journal = journal_path;
-  options.resume = args.has(kResumeOption);
-  options.home = args.has(kHomeOption);
   int last_percent = -1;
-  dobot::DrawSessionEvents events;
-  events.client_ready = [](dobot::DobotClient& c) {
-    active_client = &c;
-    apply_interrupts(c);
-  };
-  events.note = [](const std::string& n) { std::cerr << "suiboku-cli: " << n << '\n'; };
-  events.progress = [&](const dobot::DrawProgress& p, int done, int strokes,
-                        const Eigen::Vector3d&) {
-    const int percent =
-        static_cast<int>(100 * p.motions_done / std::max<std::size_t>(p.motions, 1));
-    if (percent == last_percent) return;
-    last_percent = percent;
-    const std::string bar(static_cast<std::size_t>(percent / 4), '#');
-    std::cerr << "\r[" << bar << std::string(25 - bar.size(), '.') << "] " << percent << " %, "
-              << done << " of " << strokes << " strokes, about "
-              << static_cast<int>(std::ceil(p.estimated_left_s)) << " s left   " << std::flush;
-  };
+  const dobot::DrawSessionEvents events = session_events(last_percent);
   const auto link = dobot::open_link(port);
   if (interrupts > 0) {
     std::cout << "interrupted before drawing: nothing was sent to " << port << "\n";
@@ -143,19 +173,7 @@ int run_draw(const Arguments& args) {
     std::cerr << '\n';
     throw;
   }
-  if (r.already_complete) {
-    std::cout << "the drawing in " << journal_path << " is already complete\n";
-    return 0;
-  }
-  std::cerr << '\n';
-  if (r.outcome != dobot::DrawOutcome::Finished) {
-    std::cout << (r.outcome == dobot::DrawOutcome::Paused ? "paused" : "stopped") << " after "
-              << r.strokes_done << " of " << r.strokes << " strokes; continue with --resume"
-              << " (journal " << journal_path << ")\n";
-    return 3;
-  }
-  print_drawn(r, port);
-  return 0;
+  return report_outcome(r, port, journal_path);
 }
 
 }  // namespace suiboku::cli

@@ -46,6 +46,63 @@ void label(cv::Mat& img, const std::string& text, float x_mm, float y_mm, float 
               std::max(1, static_cast<int>(0.25f * px_per_mm)), cv::LINE_AA);
 }
 
+// DIR/ink_styles.png: the four styles, one a row, on the same strokes.
+void write_ink_styles(const std::filesystem::path& dir, float dpi,
+                      const std::vector<Polyline2D>& shapes) {
+  const float scale = 0.3f;  // mm per simulation pixel: the 600 px row is 180 mm wide
+  PaintingOptions o;
+  o.dpi = dpi;
+  o.paper = {200.0f, 4 * 70.0f, 0.0f};
+  const InkRenderer renderer(o);
+  std::vector<BrushStroke> strokes;
+  const InkStyle styles[4] = {InkStyle::NoutanGradient, InkStyle::NoutanThick,
+                              InkStyle::NoutanLight, InkStyle::Kasure};
+  for (int row = 0; row < 4; ++row) {
+    const ImageToPaper at{scale, {10.0f, 8.0f + 70.0f * static_cast<float>(row)}};
+    const StrokeStyle style{styles[row], styles[row] == InkStyle::Kasure ? 3.0f / 12 : 5.0f / 12,
+                            styles[row] == InkStyle::Kasure ? 1.0f : 2.0f};
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+      strokes.push_back(make_brush_stroke(make(shapes[k], style, 10 * row + k + 1), at));
+  }
+  cv::Mat img = renderer.render(strokes);
+  for (int row = 0; row < 4; ++row)
+    label(img, std::string(ink_style_name(styles[row])), 4.0f,
+          6.0f + 70.0f * static_cast<float>(row), renderer.px_per_mm());
+  write_png(dir / "ink_styles.png", img);
+}
+
+// DIR/ink_grid_<style>.png: `shape` in one style, dipped ratio across, dipping time down.
+void write_ink_grid(const std::filesystem::path& dir, float dpi, const Polyline2D& shape,
+                    InkStyle ink) {
+  const float lambdas[6] = {2.0f / 12, 3.0f / 12, 4.0f / 12, 5.0f / 12, 6.0f / 12, 7.0f / 12};
+  const float times[6] = {0.5f, 1.0f, 1.5f, 2.0f, 2.5f, 3.0f};
+  PaintingOptions o;
+  o.dpi = dpi;
+  const float cw = 62.0f, ch = 30.0f, left = 16.0f, top = 10.0f;
+  o.paper = {left + 6 * cw, top + 6 * ch, 0.0f};
+  const InkRenderer renderer(o);
+  std::vector<BrushStroke> strokes;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      const ImageToPaper at{
+          0.17f,
+          {left + cw * static_cast<float>(c) + 8.0f, top + ch * static_cast<float>(r) - 3.0f}};
+      strokes.push_back(make_brush_stroke(
+          make(shape, {ink, lambdas[c], times[r]}, static_cast<std::uint64_t>(6 * r + c + 1)), at));
+    }
+  cv::Mat img = renderer.render(strokes);
+  const float k = renderer.px_per_mm();
+  for (int c = 0; c < 6; ++c)
+    label(img, "l=" + std::to_string(c + 2) + "/12", left + cw * static_cast<float>(c) + 12.0f,
+          6.0f, k);
+  for (int r = 0; r < 6; ++r) {
+    char t[16];
+    std::snprintf(t, sizeof t, "T=%.1fs", static_cast<double>(times[r]));
+    label(img, t, 1.0f, top + ch * static_cast<float>(r) + 16.0f, k);
+  }
+  write_png(dir / ("ink_grid_" + std::string(ink_style_name(ink)) + ".png"), img);
+}
+
 }  // namespace
 
 int run_style_sheet(const Arguments& args) {
@@ -57,61 +114,10 @@ int run_style_sheet(const Arguments& args) {
   const float dpi =
       static_cast<float>(args.number(kDpiOption).value_or(kDpiOption.range.default_value));
   const auto shapes = sample_shapes();
-  const float scale = 0.3f;  // mm per simulation pixel: the 600 px row is 180 mm wide
-
-  {  // The four styles on the same strokes.
-    PaintingOptions o;
-    o.dpi = dpi;
-    o.paper = {200.0f, 4 * 70.0f, 0.0f};
-    const InkRenderer renderer(o);
-    std::vector<BrushStroke> strokes;
-    const InkStyle styles[4] = {InkStyle::NoutanGradient, InkStyle::NoutanThick,
-                                InkStyle::NoutanLight, InkStyle::Kasure};
-    for (int row = 0; row < 4; ++row) {
-      const ImageToPaper at{scale, {10.0f, 8.0f + 70.0f * static_cast<float>(row)}};
-      const StrokeStyle style{styles[row], styles[row] == InkStyle::Kasure ? 3.0f / 12 : 5.0f / 12,
-                              styles[row] == InkStyle::Kasure ? 1.0f : 2.0f};
-      for (std::size_t k = 0; k < shapes.size(); ++k)
-        strokes.push_back(make_brush_stroke(make(shapes[k], style, 10 * row + k + 1), at));
-    }
-    cv::Mat img = renderer.render(strokes);
-    for (int row = 0; row < 4; ++row)
-      label(img, std::string(ink_style_name(styles[row])), 4.0f,
-            6.0f + 70.0f * static_cast<float>(row), renderer.px_per_mm());
-    write_png(dir / "ink_styles.png", img);
-  }
-
-  const float lambdas[6] = {2.0f / 12, 3.0f / 12, 4.0f / 12, 5.0f / 12, 6.0f / 12, 7.0f / 12};
-  const float times[6] = {0.5f, 1.0f, 1.5f, 2.0f, 2.5f, 3.0f};
+  write_ink_styles(dir, dpi, shapes);
   for (const InkStyle ink :
-       {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight, InkStyle::Kasure}) {
-    PaintingOptions o;
-    o.dpi = dpi;
-    const float cw = 62.0f, ch = 30.0f, left = 16.0f, top = 10.0f;
-    o.paper = {left + 6 * cw, top + 6 * ch, 0.0f};
-    const InkRenderer renderer(o);
-    std::vector<BrushStroke> strokes;
-    for (int r = 0; r < 6; ++r)
-      for (int c = 0; c < 6; ++c) {
-        const ImageToPaper at{
-            0.17f,
-            {left + cw * static_cast<float>(c) + 8.0f, top + ch * static_cast<float>(r) - 3.0f}};
-        Polyline2D one = shapes[0];
-        strokes.push_back(make_brush_stroke(
-            make(one, {ink, lambdas[c], times[r]}, static_cast<std::uint64_t>(6 * r + c + 1)), at));
-      }
-    cv::Mat img = renderer.render(strokes);
-    const float k = renderer.px_per_mm();
-    for (int c = 0; c < 6; ++c)
-      label(img, "l=" + std::to_string(c + 2) + "/12", left + cw * static_cast<float>(c) + 12.0f,
-            6.0f, k);
-    for (int r = 0; r < 6; ++r) {
-      char t[16];
-      std::snprintf(t, sizeof t, "T=%.1fs", static_cast<double>(times[r]));
-      label(img, t, 1.0f, top + ch * static_cast<float>(r) + 16.0f, k);
-    }
-    write_png(dir / ("ink_grid_" + std::string(ink_style_name(ink)) + ".png"), img);
-  }
+       {InkStyle::NoutanGradient, InkStyle::NoutanThick, InkStyle::NoutanLight, InkStyle::Kasure})
+    write_ink_grid(dir, dpi, shapes[0], ink);
   std::cout << "wrote " << (dir / "ink_styles.png").string() << " and four ink_grid_*.png\n";
   return 0;
 }

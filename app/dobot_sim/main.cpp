@@ -77,6 +77,88 @@ bool printed_help_or_version(int argc, char** argv) {
   return false;
 }
 
+// The command line, read left to right; i is the word being read.
+struct Words {
+  int argc;
+  char** argv;
+  int i = 1;
+
+  // The word after option `a`, its value.
+  std::string value(const std::string& a) {
+    if (i + 1 >= argc) usage_error(a + " needs a value");
+    return argv[++i];
+  }
+};
+
+suiboku::dobot::QueueFullMode queue_full_mode(const std::string& m) {
+  if (m == "no-ack") return suiboku::dobot::QueueFullMode::NoAck;
+  if (m == "ack-drop") return suiboku::dobot::QueueFullMode::AckAndDrop;
+  usage_error("--queue-full: '" + m + "' must be no-ack or ack-drop");
+}
+
+// --reply-delay MIN_MS[:MAX_MS]: one value is a fixed delay.
+void set_reply_delay(suiboku::dobot::SimSessionOptions& o, const std::string& v) {
+  const auto colon = v.find(':');
+  o.wire.reply_delay_min_ms = number(kReplyDelayOption, v.substr(0, colon));
+  o.wire.reply_delay_max_ms = colon == std::string::npos
+                                  ? o.wire.reply_delay_min_ms
+                                  : number(kReplyDelayOption, v.substr(colon + 1));
+  if (o.wire.reply_delay_max_ms < o.wire.reply_delay_min_ms)
+    usage_error("--reply-delay: MAX_MS must not be below MIN_MS");
+}
+
+// The options of what the arm writes and how fast it runs; false when `a` is none of them.
+bool set_output_option(const std::string& a, Words& w, suiboku::dobot::SimSessionOptions& o) {
+  if (a == kLinkOption.flag)
+    o.link = w.value(a);
+  else if (a == kPaperOption.flag)
+    o.paper_png = w.value(a);
+  else if (a == kDpiOption.flag)
+    o.dpi = static_cast<float>(number(kDpiOption, w.value(a)));
+  else if (a == kPhotoOption.flag)
+    o.photo_jpg = w.value(a);
+  else if (a == kPhotoTiltOption.flag)
+    o.photo.tilt_deg = number(kPhotoTiltOption, w.value(a));
+  else if (a == kTraceOption.flag)
+    o.trace_json = w.value(a);
+  else if (a == kTimeScaleOption.flag)
+    o.time_scale = number(kTimeScaleOption, w.value(a));
+  else
+    return false;
+  return true;
+}
+
+// The options of the device's queue and the faults it and the wire inject; false when `a` is
+// none of them.
+bool set_fault_option(const std::string& a, Words& w, suiboku::dobot::SimSessionOptions& o) {
+  const auto count = [&](const suiboku::OptionSpec& spec) {
+    return static_cast<std::uint64_t>(number(spec, w.value(a)));
+  };
+  if (a == kQueueOption.flag)
+    o.device.queue_capacity = static_cast<std::size_t>(number(kQueueOption, w.value(a)));
+  else if (a == kQueueFullOption.flag)
+    o.device.when_full = queue_full_mode(w.value(a));
+  else if (a == kDropRateOption.flag)
+    o.wire.drop_rate = number(kDropRateOption, w.value(a));
+  else if (a == kCorruptRateOption.flag)
+    o.wire.corrupt_rate = number(kCorruptRateOption, w.value(a));
+  else if (a == kCorruptGapOption.flag)
+    o.wire.corrupt_min_gap = static_cast<std::size_t>(number(kCorruptGapOption, w.value(a)));
+  else if (a == kReplyDelayOption.flag)
+    set_reply_delay(o, w.value(a));
+  else if (a == kDisconnectAfterOption.flag)
+    o.disconnect_after = count(kDisconnectAfterOption);
+  else if (a == kAlarmAfterOption.flag)
+    o.device.inject_alarm_after = count(kAlarmAfterOption);
+  else if (a == kAlarmCodeOption.flag)
+    o.device.inject_alarm_code = static_cast<int>(number(kAlarmCodeOption, w.value(a)));
+  else if (a == kSeedOption.flag)
+    o.wire.seed = o.seed = static_cast<std::uint64_t>(number(kSeedOption, w.value(a)));
+  else
+    return false;
+  return true;
+}
+
 // Reads the calibration and the brush, then runs the arm until SIGINT or SIGTERM.
 int run(suiboku::dobot::SimSessionOptions& o, const std::string& calibration,
         const std::string& brush) {
@@ -101,67 +183,13 @@ int main(int argc, char** argv) {
   if (printed_help_or_version(argc, argv)) return 0;
   dobot::SimSessionOptions o;
   std::string calibration, brush;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage_error(a + " needs a value");
-      return argv[++i];
-    };
-    const auto count = [&](const OptionSpec& o) {
-      return static_cast<std::uint64_t>(number(o, value()));
-    };
-    if (a == kLinkOption.flag)
-      o.link = value();
-    else if (a == kCalibrationOption.flag)
-      calibration = value();
+  for (Words w{argc, argv}; w.i < argc; ++w.i) {
+    const std::string a = argv[w.i];
+    if (a == kCalibrationOption.flag)
+      calibration = w.value(a);
     else if (a == kBrushOption.flag)
-      brush = value();
-    else if (a == kPaperOption.flag)
-      o.paper_png = value();
-    else if (a == kDpiOption.flag)
-      o.dpi = static_cast<float>(number(kDpiOption, value()));
-    else if (a == kPhotoOption.flag)
-      o.photo_jpg = value();
-    else if (a == kPhotoTiltOption.flag)
-      o.photo.tilt_deg = number(kPhotoTiltOption, value());
-    else if (a == kTraceOption.flag)
-      o.trace_json = value();
-    else if (a == kTimeScaleOption.flag)
-      o.time_scale = number(kTimeScaleOption, value());
-    else if (a == kQueueOption.flag)
-      o.device.queue_capacity = static_cast<std::size_t>(number(kQueueOption, value()));
-    else if (a == kQueueFullOption.flag) {
-      const std::string m = value();
-      if (m == "no-ack")
-        o.device.when_full = dobot::QueueFullMode::NoAck;
-      else if (m == "ack-drop")
-        o.device.when_full = dobot::QueueFullMode::AckAndDrop;
-      else
-        usage_error("--queue-full: '" + m + "' must be no-ack or ack-drop");
-    } else if (a == kDropRateOption.flag)
-      o.wire.drop_rate = number(kDropRateOption, value());
-    else if (a == kCorruptRateOption.flag)
-      o.wire.corrupt_rate = number(kCorruptRateOption, value());
-    else if (a == kCorruptGapOption.flag)
-      o.wire.corrupt_min_gap = static_cast<std::size_t>(number(kCorruptGapOption, value()));
-    else if (a == kReplyDelayOption.flag) {
-      const std::string v = value();
-      const auto colon = v.find(':');
-      o.wire.reply_delay_min_ms = number(kReplyDelayOption, v.substr(0, colon));
-      o.wire.reply_delay_max_ms = colon == std::string::npos
-                                      ? o.wire.reply_delay_min_ms
-                                      : number(kReplyDelayOption, v.substr(colon + 1));
-      if (o.wire.reply_delay_max_ms < o.wire.reply_delay_min_ms)
-        usage_error("--reply-delay: MAX_MS must not be below MIN_MS");
-    } else if (a == kDisconnectAfterOption.flag)
-      o.disconnect_after = count(kDisconnectAfterOption);
-    else if (a == kAlarmAfterOption.flag)
-      o.device.inject_alarm_after = count(kAlarmAfterOption);
-    else if (a == kAlarmCodeOption.flag)
-      o.device.inject_alarm_code = static_cast<int>(number(kAlarmCodeOption, value()));
-    else if (a == kSeedOption.flag)
-      o.wire.seed = o.seed = static_cast<std::uint64_t>(number(kSeedOption, value()));
-    else
+      brush = w.value(a);
+    else if (!set_output_option(a, w, o) && !set_fault_option(a, w, o))
       usage_error("unknown option " + a);
   }
   return run(o, calibration, brush);

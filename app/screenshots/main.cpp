@@ -27,26 +27,8 @@ const Stroke* longest(const StrokeSet& set, bool picked) {
   return best;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QCoreApplication::setOrganizationName("SuibokuScreenshots");
-  QCoreApplication::setApplicationName("suiboku-screenshots");
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: suiboku-screenshots OUTDIR\n");
-    return 2;
-  }
-  const QDir out(argv[1]);
-  QDir().mkpath(out.path());
-  MainWindow w;
-  w.resize(1600, 1000);
-  w.show();
-  QSignalSpy done(w.extract_job(), &ExtractJob::done);
-  if (!w.open_path(SUIBOKU_MODELS_DIR "/bunny.ply", true) || !done.wait(300000)) return 1;
-  QTest::qWait(200);
-  shoot(w, out.filePath("window.png"));
-  // Any screen: the smallest window, and a 2560 × 1440 one.
+// Any screen: the smallest window, and a 2560 × 1440 one; then back to the usual size.
+void shoot_window_sizes(MainWindow& w, const QDir& out) {
   for (const auto& [size, name] : {std::pair{QSize(1000, 640), "window_1000x640.png"},
                                    std::pair{QSize(2560, 1440), "window_2560x1440.png"}}) {
     w.resize(size);
@@ -55,6 +37,10 @@ int main(int argc, char** argv) {
   }
   w.resize(1600, 1000);
   QTest::qWait(300);
+}
+
+// Each tool in use on the canvas, clicking the middle of the longest picked or unpicked stroke.
+void shoot_tools(MainWindow& w, const QDir& out) {
   StrokeCanvas& canvas = *w.canvas();
   const auto click = [&](const Eigen::Vector2f& p) {
     QTest::mouseClick(&canvas, Qt::LeftButton, {}, canvas.to_widget(p).toPoint());
@@ -86,11 +72,11 @@ int main(int argc, char** argv) {
     click({x0 + 60.0f * static_cast<float>(k), y0 - 25.0f * static_cast<float>(k % 2)});
   shoot(w, out.filePath("tool_insert.png"));
   QTest::keyClick(&canvas, Qt::Key_Return);
-  // The splitting ratio moved to 320.
-  w.style_panel()->mu_slider()->setValue(320);
-  shoot(w, out.filePath("mu_320.png"));
-  w.document().undo_stack()->undo();
-  // The robot panel, drawing on the simulated Dobot, then done with its paper.
+}
+
+// The robot panel, drawing on the simulated Dobot, then done with its paper; false when the
+// drawing does not end.
+bool shoot_robot(MainWindow& w, const QDir& out) {
   RobotPanel& robot = *w.robot_panel();
   robot.set_sim_time_scale(20);
   robot.plan();
@@ -99,9 +85,38 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 400 && !w.preview()->arm(); ++k) QTest::qWait(10);
   QTest::qWait(1500);
   shoot(w, out.filePath("robot_drawing.png"));
-  if (!ended.wait(300000)) return 1;
+  if (!ended.wait(300000)) return false;
   QTest::qWait(200);
   shoot(robot, out.filePath("robot_done.png"));
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName("SuibokuScreenshots");
+  QCoreApplication::setApplicationName("suiboku-screenshots");
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: suiboku-screenshots OUTDIR\n");
+    return 2;
+  }
+  const QDir out(argv[1]);
+  QDir().mkpath(out.path());
+  MainWindow w;
+  w.resize(1600, 1000);
+  w.show();
+  QSignalSpy done(w.extract_job(), &ExtractJob::done);
+  if (!w.open_path(SUIBOKU_MODELS_DIR "/bunny.ply", true) || !done.wait(300000)) return 1;
+  QTest::qWait(200);
+  shoot(w, out.filePath("window.png"));
+  shoot_window_sizes(w, out);
+  shoot_tools(w, out);
+  // The splitting ratio moved to 320.
+  w.style_panel()->mu_slider()->setValue(320);
+  shoot(w, out.filePath("mu_320.png"));
+  w.document().undo_stack()->undo();
+  if (!shoot_robot(w, out)) return 1;
   w.document().undo_stack()->setClean();
   return 0;
 }

@@ -40,9 +40,10 @@ std::vector<Eigen::Vector2f> stroke_outline(const BrushStroke& s, float droplet_
   return out;
 }
 
-std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const PaintingOptions& o) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(3);
+namespace {
+
+// The document, the millimetre viewBox and the paper-coloured background, up to <defs>.
+void write_svg_header(std::ostringstream& s, const PaintingOptions& o) {
   const PaperLayout& p = o.paper;
   s << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" "
@@ -51,6 +52,12 @@ std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const Paint
     << p.height_mm << "\">\n"
     << "<rect id=\"paper\" width=\"" << p.width_mm << "\" height=\"" << p.height_mm << "\" fill=\""
     << colour(o, 0.0f) << "\"/>\n<defs>\n";
+}
+
+// One linear gradient per noutan stroke, from its first to its last centre point, sampled at
+// five evenly spaced tones; the stroke's path fills with it by id.
+void write_gradients(std::ostringstream& s, const std::vector<BrushStroke>& strokes,
+                     const PaintingOptions& o) {
   for (const BrushStroke& b : strokes) {
     if (b.style.ink != InkStyle::NoutanGradient || b.centre_mm.size() < 2) continue;
     s << "<linearGradient id=\"g" << b.id << "\" gradientUnits=\"userSpaceOnUse\" x1=\""
@@ -63,35 +70,36 @@ std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const Paint
     s << "</linearGradient>\n";
   }
   s << "</defs>\n";
-  for (int style = 0; style < 4; ++style) {
-    const auto ink = static_cast<InkStyle>(style);
-    s << "<g id=\"" << ink_style_name(ink) << "\" inkscape:groupmode=\"layer\" inkscape:label=\""
-      << ink_style_name(ink) << "\">\n";
-    for (const BrushStroke& b : strokes) {
-      if (b.style.ink != ink || b.centre_mm.size() < 2) continue;
-      float mean_tone = 0.0f;
-      for (float t : b.tone) mean_tone += t;
-      mean_tone /= static_cast<float>(b.tone.size());
-      std::string fill = colour(o, mean_tone);
-      if (ink == InkStyle::NoutanGradient) fill = "url(#g" + std::to_string(b.id) + ")";
-      float opacity = 1.0f;
-      if (ink == InkStyle::Kasure && !b.dryness.empty()) {
-        // Mean share of bristles still wet along the stroke (thresholds uniform on
-        // [dry_onset, dry_onset + 1)).
-        const InkOptions defaults;
-        float wet = 0.0f;
-        for (float d : b.dryness) wet += std::clamp(1.0f - (d - defaults.dry_onset), 0.0f, 1.0f);
-        opacity = wet / static_cast<float>(b.dryness.size());
-      }
-      s << "<path id=\"stroke-" << b.id << "\" fill=\"" << fill << "\" fill-opacity=\"" << opacity
-        << "\" d=\"";
-      const auto outline = stroke_outline(b, o.droplet_tail);
-      for (std::size_t i = 0; i < outline.size(); ++i)
-        s << (i ? " L" : "M") << outline[i].x() << ' ' << outline[i].y();
-      s << " Z\"/>\n";
-    }
-    s << "</g>\n";
-  }
+}
+
+// A kasure stroke's opacity: the mean share of bristles still wet along it (thresholds uniform
+// on [dry_onset, dry_onset + 1)); every other stroke is opaque.
+float stroke_opacity(const BrushStroke& b) {
+  if (b.style.ink != InkStyle::Kasure || b.dryness.empty()) return 1.0f;
+  const InkOptions defaults;
+  float wet = 0.0f;
+  for (float d : b.dryness) wet += std::clamp(1.0f - (d - defaults.dry_onset), 0.0f, 1.0f);
+  return wet / static_cast<float>(b.dryness.size());
+}
+
+// A stroke as a filled outline: the colour of its mean tone, or its gradient for noutan.
+void write_stroke_path(std::ostringstream& s, const BrushStroke& b, const PaintingOptions& o) {
+  float mean_tone = 0.0f;
+  for (float t : b.tone) mean_tone += t;
+  mean_tone /= static_cast<float>(b.tone.size());
+  std::string fill = colour(o, mean_tone);
+  if (b.style.ink == InkStyle::NoutanGradient) fill = "url(#g" + std::to_string(b.id) + ")";
+  const float opacity = stroke_opacity(b);
+  s << "<path id=\"stroke-" << b.id << "\" fill=\"" << fill << "\" fill-opacity=\"" << opacity
+    << "\" d=\"";
+  const auto outline = stroke_outline(b, o.droplet_tail);
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    s << (i ? " L" : "M") << outline[i].x() << ' ' << outline[i].y();
+  s << " Z\"/>\n";
+}
+
+// A hidden layer of every stroke's centre line, for checking the outlines against in Inkscape.
+void write_centre_lines(std::ostringstream& s, const std::vector<BrushStroke>& strokes) {
   s << "<g id=\"centre-lines\" inkscape:groupmode=\"layer\" inkscape:label=\"centre lines\" "
        "style=\"display:none\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.2\">\n";
   for (const BrushStroke& b : strokes) {
@@ -100,7 +108,26 @@ std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const Paint
       s << (i ? " " : "") << b.centre_mm[i].x() << ',' << b.centre_mm[i].y();
     s << "\"/>\n";
   }
-  s << "</g>\n</svg>\n";
+  s << "</g>\n";
+}
+
+}  // namespace
+
+std::string painting_to_svg(const std::vector<BrushStroke>& strokes, const PaintingOptions& o) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3);
+  write_svg_header(s, o);
+  write_gradients(s, strokes, o);
+  for (int style = 0; style < 4; ++style) {
+    const auto ink = static_cast<InkStyle>(style);
+    s << "<g id=\"" << ink_style_name(ink) << "\" inkscape:groupmode=\"layer\" inkscape:label=\""
+      << ink_style_name(ink) << "\">\n";
+    for (const BrushStroke& b : strokes)
+      if (b.style.ink == ink && b.centre_mm.size() >= 2) write_stroke_path(s, b, o);
+    s << "</g>\n";
+  }
+  write_centre_lines(s, strokes);
+  s << "</svg>\n";
   return s.str();
 }
 

@@ -84,6 +84,82 @@ void isoline_in_face(const Mesh& m, int f, const std::vector<float>& field,
   emit_trimmed(c0.p, c1.p, m.FE(f, k), m.FE(f, k2), n0, n1, d0, d1, fade, out);
 }
 
+// Face f's corners as the apparent-ridge test sees them.
+struct RidgeFace {
+  int v[3];
+  float q[3];    // q1
+  float D[3];    // derivative of q1 along t1, with t1 made consistent with corner 0's t1
+  Vec3 grad[3];  // sign-free: the direction q1 grows in
+  Vec3 normal;
+};
+
+RidgeFace ridge_face(const Mesh& m, const ViewFields& vf, int f) {
+  RidgeFace r;
+  for (int i = 0; i < 3; ++i) r.v[i] = m.F(f, i);
+  const Vec3& t0 = vf.t1[static_cast<std::size_t>(r.v[0])];
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& ti = vf.t1[static_cast<std::size_t>(r.v[i])];
+    const float d = vf.dt1q1[static_cast<std::size_t>(r.v[i])];
+    r.q[i] = vf.q1[static_cast<std::size_t>(r.v[i])];
+    r.D[i] = ti.dot(t0) < 0.0f ? -d : d;
+    r.grad[i] = d * ti;
+  }
+  r.normal = m.FN.row(f);
+  return r;
+}
+
+// An end of a ridge segment: its point, q1 there and its chaining key.
+struct RidgeEnd {
+  Vec3 p;
+  float q;
+  int key;
+};
+
+// Where D changes sign along the face's edges, each interpolated from the lower vertex id so
+// that both faces of an edge produce the very same point; returns how many there are.
+int ridge_crossings(const Mesh& m, int f, const RidgeFace& r, RidgeEnd (&ends)[3]) {
+  int nz = 0;
+  for (int e = 0; e < 3; ++e) {
+    const int i = e, j = (e + 1) % 3;  // edge e runs from corner e to e+1: FE(f, e)
+    if (r.D[i] * r.D[j] > 0.0f || (r.D[i] == 0.0f && r.D[j] == 0.0f)) continue;
+    int a = i, b = j;
+    if (r.v[a] > r.v[b]) std::swap(a, b);
+    const float s = std::abs(r.D[a]) / (std::abs(r.D[a]) + std::abs(r.D[b]));
+    ends[nz].p = Vec3(m.V.row(r.v[a])) + s * (Vec3(m.V.row(r.v[b])) - Vec3(m.V.row(r.v[a])));
+    ends[nz].q = r.q[a] + s * (r.q[b] - r.q[a]);
+    ends[nz].key = m.FE(f, e);
+    ++nz;
+  }
+  return nz;
+}
+
+// Emits segment (a, b) where q1 is above thresh at either end and a maximum across it.
+void emit_ridge_segment(const Mesh& m, const RidgeFace& r, const RidgeEnd& a, const RidgeEnd& b,
+                        float thresh, bool fade, std::vector<LineSegment>& out) {
+  const float ka_str = a.q - thresh, kb_str = b.q - thresh;
+  if (ka_str <= 0.0f && kb_str <= 0.0f) return;
+  // Maximum test: the gradients on each side of the segment point towards it.
+  const Vec3 perp = r.normal.cross(b.p - a.p);
+  Vec3 pos = Vec3::Zero(), negs = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const float side = (Vec3(m.V.row(r.v[i])) - a.p).dot(perp);
+    (side > 0.0f ? pos : negs) += r.grad[i];
+  }
+  if (pos.dot(perp) > 0.0f || negs.dot(perp) < 0.0f) return;
+  LineSegment seg;
+  seg.p[0] = a.p;
+  seg.p[1] = b.p;
+  seg.key[0] = a.key;
+  seg.key[1] = b.key;
+  const auto alpha = [&](float k) {
+    k = std::max(k, 0.0f);
+    return fade ? k / (k + thresh) : (k > 0.0f ? 1.0f : 0.0f);
+  };
+  seg.strength[0] = alpha(ka_str);
+  seg.strength[1] = alpha(kb_str);
+  out.push_back(seg);
+}
+
 // Apparent ridge in face f (Judd et al. 2007): where the derivative of q1 along t1 changes sign,
 // q1 is above the threshold, and q1 is a maximum across the segment.
 void apparent_ridge_in_face(const Mesh& m, const ViewFields& vf, int f, float thresh, bool fade,
@@ -93,63 +169,17 @@ void apparent_ridge_in_face(const Mesh& m, const ViewFields& vf, int f, float th
   if (q(0) <= thresh && q(1) <= thresh && q(2) <= thresh) return;
   for (int i : v)
     if (std::abs(vf.ndotv[static_cast<std::size_t>(i)]) < min_ndotv) return;
-  // Signed derivatives with t1 made consistent with corner 0's t1.
-  const Vec3& t0 = vf.t1[static_cast<std::size_t>(v[0])];
-  float D[3];
-  Vec3 grad[3];
-  for (int i = 0; i < 3; ++i) {
-    const Vec3& ti = vf.t1[static_cast<std::size_t>(v[i])];
-    const float d = vf.dt1q1[static_cast<std::size_t>(v[i])];
-    D[i] = ti.dot(t0) < 0.0f ? -d : d;
-    grad[i] = d * ti;  // sign-free: the direction q1 grows in
-  }
-  Vec3 pts[3];
-  float qs[3];
-  int keys[3], nz = 0;
-  for (int e = 0; e < 3; ++e) {
-    const int i = e, j = (e + 1) % 3;  // edge e runs from corner e to e+1: FE(f, e)
-    if (D[i] * D[j] > 0.0f || (D[i] == 0.0f && D[j] == 0.0f)) continue;
-    int a = i, b = j;
-    if (v[a] > v[b]) std::swap(a, b);
-    const float s = std::abs(D[a]) / (std::abs(D[a]) + std::abs(D[b]));
-    pts[nz] = Vec3(m.V.row(v[a])) + s * (Vec3(m.V.row(v[b])) - Vec3(m.V.row(v[a])));
-    qs[nz] = q(a) + s * (q(b) - q(a));
-    keys[nz] = m.FE(f, e);
-    ++nz;
-  }
+  const RidgeFace r = ridge_face(m, vf, f);
+  RidgeEnd ends[3];
+  const int nz = ridge_crossings(m, f, r, ends);
   if (nz < 2) return;
-  const Vec3 fn = m.FN.row(f);
-  const auto emit = [&](const Vec3& pa, const Vec3& pb, float qa, float qb, int ka, int kb) {
-    const float ka_str = qa - thresh, kb_str = qb - thresh;
-    if (ka_str <= 0.0f && kb_str <= 0.0f) return;
-    // Maximum test: the gradients on each side of the segment point towards it.
-    const Vec3 perp = fn.cross(pb - pa);
-    Vec3 pos = Vec3::Zero(), negs = Vec3::Zero();
-    for (int i = 0; i < 3; ++i) {
-      const float side = (Vec3(m.V.row(v[i])) - pa).dot(perp);
-      (side > 0.0f ? pos : negs) += grad[i];
-    }
-    if (pos.dot(perp) > 0.0f || negs.dot(perp) < 0.0f) return;
-    LineSegment seg;
-    seg.p[0] = pa;
-    seg.p[1] = pb;
-    seg.key[0] = ka;
-    seg.key[1] = kb;
-    const auto alpha = [&](float k) {
-      k = std::max(k, 0.0f);
-      return fade ? k / (k + thresh) : (k > 0.0f ? 1.0f : 0.0f);
-    };
-    seg.strength[0] = alpha(ka_str);
-    seg.strength[1] = alpha(kb_str);
-    out.push_back(seg);
-  };
   if (nz == 2) {
-    emit(pts[0], pts[1], qs[0], qs[1], keys[0], keys[1]);
+    emit_ridge_segment(m, r, ends[0], ends[1], thresh, fade, out);
   } else {
+    // Three crossings: a Y through the centroid, whose key no edge shares.
     const Vec3 centroid = (Vec3(m.V.row(v[0])) + Vec3(m.V.row(v[1])) + Vec3(m.V.row(v[2]))) / 3.0f;
-    const float qc = (q(0) + q(1) + q(2)) / 3.0f;
-    const int center_key = m.num_edges() + f;
-    for (int i = 0; i < 3; ++i) emit(pts[i], centroid, qs[i], qc, keys[i], center_key);
+    const RidgeEnd centre{centroid, (q(0) + q(1) + q(2)) / 3.0f, m.num_edges() + f};
+    for (const RidgeEnd& end : ends) emit_ridge_segment(m, r, end, centre, thresh, fade, out);
   }
 }
 

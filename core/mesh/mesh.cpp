@@ -215,13 +215,15 @@ void compute_point_areas(Mesh& m) {
   }
 }
 
-void compute_adjacency(Mesh& m) {
+struct HalfEdge {
+  int lo, hi, face, corner;
+};
+
+// Every face's half-edges sorted by (lo, hi, face) in linear time: a counting sort by lo, stable
+// in face order, then each lo's few half-edges by hi (a comparison sort of 3·nf structs was half
+// of build_mesh).
+std::vector<HalfEdge> sorted_half_edges(const Mesh& m) {
   const int nf = m.num_faces(), nv = m.num_vertices();
-  struct HalfEdge {
-    int lo, hi, face, corner;
-  };
-  // Sorted by (lo, hi, face) in linear time: a counting sort by lo, stable in face order, then
-  // each lo's few half-edges by hi (a comparison sort of 3·nf structs was half of build_mesh).
   std::vector<int> group(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
@@ -243,9 +245,16 @@ void compute_adjacency(Mesh& m) {
   for (int v = 0; v < nv; ++v)
     std::sort(half.begin() + group[static_cast<std::size_t>(v)],
               half.begin() + group[static_cast<std::size_t>(v) + 1], by_hi_then_face);
+  return half;
+}
+
+// Merges each run of equal (lo, hi) half-edges into one edge and fills FE, E, EF,
+// non_manifold_edges and boundary_edges; returns whether every two-face edge is crossed in
+// opposite directions by its faces (the orientation is consistent).
+bool merge_half_edges(Mesh& m, const std::vector<HalfEdge>& half) {
   std::vector<Eigen::Vector4i> edges;  // lo, hi, face0, face1
   edges.reserve(half.size() / 2 + 16);
-  m.FE.resize(nf, 3);
+  m.FE.resize(m.num_faces(), 3);
   m.non_manifold_edges = 0;
   bool oriented = true;
   for (std::size_t i = 0; i < half.size();) {
@@ -271,14 +280,23 @@ void compute_adjacency(Mesh& m) {
     m.EF.row(r) << edges[i][2], edges[i][3];
     if (edges[i][3] < 0) m.boundary_edges.push_back(static_cast<int>(i));
   }
+  return oriented;
+}
+
+// Six times the enclosed volume, in double: positive when the faces wind outwards.
+double six_times_volume(const Mesh& m) {
   double volume = 0.0;
-  for (int f = 0; f < nf; ++f)
+  for (int f = 0; f < m.num_faces(); ++f)
     volume += Eigen::Vector3d(m.V.row(m.F(f, 0)).cast<double>())
                   .dot(Eigen::Vector3d(m.V.row(m.F(f, 1)).cast<double>())
                            .cross(Eigen::Vector3d(m.V.row(m.F(f, 2)).cast<double>())));
-  m.closed_outward =
-      oriented && m.boundary_edges.empty() && m.non_manifold_edges == 0 && volume > 0.0;
+  return volume;
+}
 
+// Each vertex's faces (CSR, in face order) and, per entry, the face's other two vertices in
+// winding order.
+void compute_vertex_faces(Mesh& m) {
+  const int nf = m.num_faces(), nv = m.num_vertices();
   m.vertex_face_offsets.assign(static_cast<std::size_t>(nv) + 1, 0);
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) ++m.vertex_face_offsets[static_cast<std::size_t>(m.F(f, k)) + 1];
@@ -293,6 +311,14 @@ void compute_adjacency(Mesh& m) {
       m.vertex_faces[slot] = f;
       m.vertex_face_opposite[slot] = Eigen::Vector2i(m.F(f, (k + 1) % 3), m.F(f, (k + 2) % 3));
     }
+}
+
+void compute_adjacency(Mesh& m) {
+  const bool oriented = merge_half_edges(m, sorted_half_edges(m));
+  const double volume = six_times_volume(m);
+  m.closed_outward =
+      oriented && m.boundary_edges.empty() && m.non_manifold_edges == 0 && volume > 0.0;
+  compute_vertex_faces(m);
 }
 
 void compute_bounding_sphere(Mesh& m) {

@@ -14,15 +14,11 @@ double knot(int m, int i) {
   return static_cast<double>(i - 3) / spans;
 }
 
-}  // namespace
-
-BasisAt cubic_basis(int m, double t) {
+// The Piegl & Tiller table ndu of span `span` at t: the basis functions of every degree up to 3
+// on and above the diagonal, the knot differences below it (A2.3's first half).
+void basis_triangle(int m, int span, double t, double (&ndu)[4][4]) {
   constexpr int p = 3;
-  t = std::clamp(t, 0.0, 1.0);
-  const int spans = m - 3;
-  const int span = std::min(3 + static_cast<int>(std::floor(t * spans)), m - 1);  // knot index
-  // A2.3: basis functions and derivatives.
-  double ndu[p + 1][p + 1], left[p + 1], right[p + 1];
+  double left[p + 1], right[p + 1];
   ndu[0][0] = 1.0;
   for (int j = 1; j <= p; ++j) {
     left[j] = t - knot(m, span + 1 - j);
@@ -36,6 +32,18 @@ BasisAt cubic_basis(int m, double t) {
     }
     ndu[j][j] = saved;
   }
+}
+
+}  // namespace
+
+BasisAt cubic_basis(int m, double t) {
+  constexpr int p = 3;
+  t = std::clamp(t, 0.0, 1.0);
+  const int spans = m - 3;
+  const int span = std::min(3 + static_cast<int>(std::floor(t * spans)), m - 1);  // knot index
+  // A2.3: basis functions and derivatives.
+  double ndu[p + 1][p + 1];
+  basis_triangle(m, span, t, ndu);
   double ders[3][p + 1] = {};
   for (int j = 0; j <= p; ++j) ders[0][j] = ndu[j][p];
   double a[2][p + 1];

@@ -58,6 +58,57 @@ std::vector<bool> stroke_ends(const RobotProgram& p) {
   return ends;
 }
 
+namespace {
+
+void add(ResumedProgram& out, Motion mo, long origin) {
+  out.program.motions.push_back(std::move(mo));
+  out.origin.push_back(origin);
+}
+
+// A run cut short: reload as the run was loaded, travel above its last drawn point, lower onto
+// it and go on from `next`.
+void rejoin_run(const std::vector<Motion>& m, std::size_t next, const Motion& lift, double safe,
+                ResumedProgram& out) {
+  const auto [l0, l1] = governing_load(m, next);
+  for (std::size_t i = l0; i < l1; ++i) add(out, m[i], -1);
+  const Eigen::Vector3d& last = m[next - 1].target;  // the last point drawn
+  Motion above = lift;
+  above.kind = MotionKind::Travel;
+  above.target = {last.x(), last.y(), safe};
+  above.action = "A_tran";
+  add(out, above, -1);
+  Motion lower = above;
+  lower.kind = MotionKind::Lower;
+  lower.target = last;
+  lower.action = "stroke";
+  add(out, lower, -1);
+}
+
+// Back to the start of the piece `next` lies in: just after the previous lift or run; reloads
+// first unless the piece loads the brush itself. Returns where the piece starts.
+std::size_t rejoin_piece(const std::vector<Motion>& m, std::size_t next, ResumedProgram& out) {
+  std::size_t from = next;
+  while (from > 1 && m[from - 1].kind != MotionKind::Lift && m[from - 1].kind != MotionKind::Draw)
+    --from;
+  bool has_load = false;
+  for (std::size_t i = from; i < m.size() && m[i].kind != MotionKind::Lower; ++i)
+    has_load |= is_load(m, i);
+  if (!has_load) {
+    const auto [l0, l1] = governing_load(m, from);
+    for (std::size_t i = l0; i < l1; ++i) add(out, m[i], -1);
+  }
+  return from;
+}
+
+void check_resumed(const std::vector<Motion>& r, const Calibration& c) {
+  for (std::size_t i = 0; i < r.size(); ++i)
+    check_motion(r[i], c,
+                 "resumed motion " + std::to_string(i) + " (" +
+                     std::string(motion_kind_name(r[i].kind)) + ")");
+}
+
+}  // namespace
+
 ResumedProgram resume_program(const RobotProgram& p, std::size_t done,
                               const Eigen::Vector3d& arm_at, const Calibration& c) {
   const std::vector<Motion>& m = p.motions;
@@ -73,59 +124,26 @@ ResumedProgram resume_program(const RobotProgram& p, std::size_t done,
   const double safe =
       std::max(plane.z(arm_at.head<2>()), std::max(c.light.surface_z_mm, c.thick.surface_z_mm)) +
       c.safe_height_mm;
-  std::vector<Motion>& r = out.program.motions;
-  const auto add = [&](Motion mo, long origin) {
-    r.push_back(std::move(mo));
-    out.origin.push_back(origin);
-  };
   Motion lift;
   lift.kind = MotionKind::Lift;
   lift.target = {arm_at.x(), arm_at.y(), std::max(arm_at.z(), safe)};
   lift.speed_mm_s = c.travel_speed_mm_s;
   lift.action = "resume lift";
-  add(lift, -1);
+  add(out, lift, -1);
   std::size_t next = std::min(done, m.size());
   while (next < m.size() && m[next].kind == MotionKind::Lift) ++next;  // lifted already
   if (next < m.size()) {
     lift.stroke_id = m[next].stroke_id;
-    r.front().stroke_id = m[next].stroke_id;
-    std::size_t from;
-    if (m[next].kind == MotionKind::Draw) {
-      const auto [l0, l1] = governing_load(m, next);
-      for (std::size_t i = l0; i < l1; ++i) add(m[i], -1);
-      const Eigen::Vector3d& last = m[next - 1].target;  // the last point drawn
-      Motion above = lift;
-      above.kind = MotionKind::Travel;
-      above.target = {last.x(), last.y(), safe};
-      above.action = "A_tran";
-      add(above, -1);
-      Motion lower = above;
-      lower.kind = MotionKind::Lower;
-      lower.target = last;
-      lower.action = "stroke";
-      add(lower, -1);
-      from = next;
-    } else {
-      // Back to the start of the piece `next` lies in: just after the previous lift or run.
-      from = next;
-      while (from > 1 && m[from - 1].kind != MotionKind::Lift &&
-             m[from - 1].kind != MotionKind::Draw)
-        --from;
-      bool has_load = false;
-      for (std::size_t i = from; i < m.size() && m[i].kind != MotionKind::Lower; ++i)
-        has_load |= is_load(m, i);
-      if (!has_load) {
-        const auto [l0, l1] = governing_load(m, from);
-        for (std::size_t i = l0; i < l1; ++i) add(m[i], -1);
-      }
-    }
-    for (std::size_t i = from; i < m.size(); ++i) add(m[i], static_cast<long>(i));
+    out.program.motions.front().stroke_id = m[next].stroke_id;
+    std::size_t from = next;
+    if (m[next].kind == MotionKind::Draw)
+      rejoin_run(m, next, lift, safe, out);
+    else
+      from = rejoin_piece(m, next, out);
+    for (std::size_t i = from; i < m.size(); ++i) add(out, m[i], static_cast<long>(i));
   }
   retime(out.program, c);
-  for (std::size_t i = 0; i < r.size(); ++i)
-    check_motion(r[i], c,
-                 "resumed motion " + std::to_string(i) + " (" +
-                     std::string(motion_kind_name(r[i].kind)) + ")");
+  check_resumed(out.program.motions, c);
   return out;
 }
 

@@ -92,32 +92,59 @@ void append_line(const Polyline2D& l, bool reversed, Polyline2D& out) {
   out.points.insert(out.points.end(), pts.begin(), pts.end());
 }
 
-}  // namespace
-
-std::vector<Polyline2D> join_polylines(const std::vector<Polyline2D>& lines,
-                                       const JoinOptions& options,
-                                       std::vector<std::vector<int>>* sources) {
-  const int n = static_cast<int>(lines.size());
+// Both ends of every line, front then back; closed and one-point lines get placeholders that
+// candidate_joints skips.
+std::vector<End> line_ends(const std::vector<Polyline2D>& lines, float tangent_px) {
   std::vector<End> ends;
   ends.reserve(2 * lines.size());
   for (const Polyline2D& l : lines) {
     const bool usable = !l.closed && l.points.size() >= 2;
-    ends.push_back(usable ? end_of(l, false, options.tangent_px) : End{});
-    ends.push_back(usable ? end_of(l, true, options.tangent_px) : End{});
+    ends.push_back(usable ? end_of(l, false, tangent_px) : End{});
+    ends.push_back(usable ? end_of(l, true, tangent_px) : End{});
   }
-  std::vector<int> partner(ends.size(), -1), parent(lines.size());
+  return ends;
+}
+
+// The chosen joints: each end's partner end (-1 when free), and the lines' union-find forest
+// with, per root, whether its chain closed on itself.
+struct Joining {
+  std::vector<int> partner, parent;
+  std::vector<char> loop;
+};
+
+// Takes the candidate joints greedily, best first, each end joined at most once.
+Joining join_ends(const std::vector<Polyline2D>& lines, const std::vector<End>& ends,
+                  const JoinOptions& options) {
+  Joining r;
+  std::vector<int>& partner = r.partner;
+  std::vector<int>& parent = r.parent;
+  partner.assign(ends.size(), -1);
+  parent.resize(lines.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::vector<char> loop(lines.size(), 0);  // per root: the chain closed on itself
+  r.loop.assign(lines.size(), 0);
   for (const Joint& j : candidate_joints(lines, ends, options)) {
     if (partner[static_cast<std::size_t>(j.a)] >= 0 || partner[static_cast<std::size_t>(j.b)] >= 0)
       continue;
     const int ra = find_root(parent, j.a / 2), rb = find_root(parent, j.b / 2);
     partner[static_cast<std::size_t>(j.a)] = j.b;
     partner[static_cast<std::size_t>(j.b)] = j.a;
-    if (ra == rb) loop[static_cast<std::size_t>(ra)] = 1;
+    if (ra == rb) r.loop[static_cast<std::size_t>(ra)] = 1;
     parent[static_cast<std::size_t>(rb)] = ra;
-    if (loop[static_cast<std::size_t>(rb)]) loop[static_cast<std::size_t>(ra)] = 1;
+    if (r.loop[static_cast<std::size_t>(rb)]) r.loop[static_cast<std::size_t>(ra)] = 1;
   }
+  return r;
+}
+
+}  // namespace
+
+std::vector<Polyline2D> join_polylines(const std::vector<Polyline2D>& lines,
+                                       const JoinOptions& options,
+                                       std::vector<std::vector<int>>* sources) {
+  const int n = static_cast<int>(lines.size());
+  Joining joining = join_ends(lines, line_ends(lines, options.tangent_px), options);
+  std::vector<int>& partner = joining.partner;
+  std::vector<int>& parent = joining.parent;
+  const std::vector<char>& loop = joining.loop;
 
   std::vector<Polyline2D> out;
   std::vector<char> used(lines.size(), 0);
