@@ -61,8 +61,7 @@ DrawInput draw_input(const Arguments& args) {
     for (std::size_t k = 0; k < in.program.motions.size(); ++k) {
       const Motion& m = in.program.motions[k];
       check_motion(m, in.calibration,
-                   path + ": motion " + std::to_string(k) + " (" +
-                       std::string(motion_kind_name(m.kind)) +
+                   path + ": motion " + std::to_string(k) + " (" + std::string(enum_name(m.kind)) +
                        (m.stroke_id ? ", stroke " + std::to_string(m.stroke_id) : "") + ")");
     }
     return in;

@@ -4,10 +4,12 @@
 //
 //   enum_name(e)           the name of e
 //   parse_enum<E>(name)    the value named `name`, or nothing
+//   enum_list<E>()         "a, b, c": the names, for a message that lists what is allowed
 #pragma once
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace suiboku {
@@ -23,6 +25,16 @@ constexpr std::optional<E> parse_enum(std::string_view name) {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<E>(i);
   return std::nullopt;
+}
+
+template <typename E>
+std::string enum_list() {
+  std::string list;
+  for (const std::string_view name : enum_names(E{})) {
+    if (!list.empty()) list += ", ";
+    list += name;
+  }
+  return list;
 }
 
 }  // namespace suiboku

@@ -27,27 +27,17 @@ Eigen::Vector3d read_xyz(const Fields& f, const std::string& key) {
   return {v[0], v[1], v[2]};
 }
 
-// The actions the planner and the resume writer name (core/planning/robot_program.cpp, resume.cpp).
-const char* const kActions[] = {"A_tran", "A_dip", "A_scrape",   "stroke",
-                                "lift",   "home",  "resume lift"};
-
-std::optional<MotionKind> parse_kind(const std::string& name) {
-  for (int k = 0; k <= static_cast<int>(MotionKind::Dwell); ++k)
-    if (motion_kind_name(static_cast<MotionKind>(k)) == name) return static_cast<MotionKind>(k);
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::string program_to_json(const RobotProgram& p) {
   json motions = json::array();
   for (const Motion& m : p.motions)
-    motions.push_back({{"kind", std::string(motion_kind_name(m.kind))},
+    motions.push_back({{"kind", std::string(enum_name(m.kind))},
                        {"target", xyz(m.target)},
                        {"speed_mm_s", m.speed_mm_s},
                        {"duration_s", m.duration_s},
                        {"stroke", m.stroke_id},
-                       {"action", m.action}});
+                       {"action", std::string(enum_name(m.action))}});
   const ProgramSummary& s = p.summary;
   const ImageToRobot& map = p.image_map;
   json j{{"suiboku_program", 1},
@@ -102,16 +92,17 @@ RobotProgram parse_program(const std::string& text, const std::string& source) {
   for (std::size_t i = 0; i < motions.size(); ++i) {
     const Fields mf(motions[i], source, "motions[" + std::to_string(i) + "]");
     Motion mo;
-    mo.kind =
-        mf.name<MotionKind>("kind", parse_kind, "travel, lower, draw, lift, dip, scrape, dwell");
+    mo.kind = mf.name<MotionKind>("kind", parse_enum<MotionKind>, enum_list<MotionKind>().c_str());
     mo.target = read_xyz(mf, "target");
     mo.speed_mm_s = mf.number("speed_mm_s", 0.0, 1000.0);
     mo.duration_s = mf.number("duration_s", 0.0, 1e6);
     mo.stroke_id = static_cast<std::uint64_t>(mf.integer("stroke", 0, 1LL << 62));
-    mo.action = mf.string("action");
-    if (std::find(std::begin(kActions), std::end(kActions), mo.action) == std::end(kActions))
-      throw mf.error("action", "unknown action '" + mo.action +
-                                   "' (A_tran, A_dip, A_scrape, stroke, lift, home, resume lift)");
+    const std::string action = mf.string("action");
+    const auto known = parse_enum<MotionAction>(action);
+    if (!known)
+      throw mf.error("action",
+                     "unknown action '" + action + "' (" + enum_list<MotionAction>() + ")");
+    mo.action = *known;
     if (mo.kind != MotionKind::Dwell && mo.speed_mm_s <= 0.0)
       throw mf.error("speed_mm_s", "a move needs a speed above 0");
     p.motions.push_back(std::move(mo));

@@ -75,12 +75,12 @@ void rejoin_run(const std::vector<Motion>& m, std::size_t next, const Motion& li
   Motion above = lift;
   above.kind = MotionKind::Travel;
   above.target = {last.x(), last.y(), safe};
-  above.action = "A_tran";
+  above.action = MotionAction::Travel;
   add(out, above, -1);
   Motion lower = above;
   lower.kind = MotionKind::Lower;
   lower.target = last;
-  lower.action = "stroke";
+  lower.action = MotionAction::Stroke;
   add(out, lower, -1);
 }
 
@@ -102,9 +102,9 @@ std::size_t rejoin_piece(const std::vector<Motion>& m, std::size_t next, Resumed
 
 void check_resumed(const std::vector<Motion>& r, const Calibration& c) {
   for (std::size_t i = 0; i < r.size(); ++i)
-    check_motion(r[i], c,
-                 "resumed motion " + std::to_string(i) + " (" +
-                     std::string(motion_kind_name(r[i].kind)) + ")");
+    check_motion(
+        r[i], c,
+        "resumed motion " + std::to_string(i) + " (" + std::string(enum_name(r[i].kind)) + ")");
 }
 
 }  // namespace
@@ -128,7 +128,7 @@ ResumedProgram resume_program(const RobotProgram& p, std::size_t done,
   lift.kind = MotionKind::Lift;
   lift.target = {arm_at.x(), arm_at.y(), std::max(arm_at.z(), safe)};
   lift.speed_mm_s = c.travel_speed_mm_s;
-  lift.action = "resume lift";
+  lift.action = MotionAction::ResumeLift;
   add(out, lift, -1);
   std::size_t next = std::min(done, m.size());
   while (next < m.size() && m[next].kind == MotionKind::Lift) ++next;  // lifted already

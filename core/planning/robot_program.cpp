@@ -16,12 +16,9 @@
 namespace suiboku {
 namespace {
 
-constexpr std::array<std::string_view, 7> kKinds{"travel", "lower",  "draw", "lift",
-                                                 "dip",    "scrape", "dwell"};
-
 // Appends a straight move to `target` at `speed` (timed later, by time_motions).
 void move(std::vector<Motion>& out, MotionKind kind, const Eigen::Vector3d& target, double speed,
-          std::uint64_t stroke, const char* action) {
+          std::uint64_t stroke, MotionAction action) {
   Motion m;
   m.kind = kind;
   m.target = target;
@@ -31,7 +28,7 @@ void move(std::vector<Motion>& out, MotionKind kind, const Eigen::Vector3d& targ
   out.push_back(m);
 }
 
-void dwell(std::vector<Motion>& out, double seconds, const char* action) {
+void dwell(std::vector<Motion>& out, double seconds, MotionAction action) {
   Motion m = out.back();
   m.kind = MotionKind::Dwell;
   m.speed_mm_s = 0.0;
@@ -50,28 +47,24 @@ void dip(std::vector<Motion>& out, const Calibration& c, const PaperPlane& plane
          const InkStone& stone, const Eigen::Vector2d& at, double lambda, double seconds) {
   const double high = safe_z(c, plane, at);
   const double v = c.travel_speed_mm_s;
-  move(out, MotionKind::Travel, {at.x(), at.y(), high}, v, 0, "A_tran");
+  move(out, MotionKind::Travel, {at.x(), at.y(), high}, v, 0, MotionAction::Travel);
   move(out, MotionKind::Dip, {at.x(), at.y(), stone.surface_z_mm - lambda * c.brush_length_mm}, v,
-       0, "A_dip");
-  dwell(out, seconds, "A_dip");
+       0, MotionAction::Dip);
+  dwell(out, seconds, MotionAction::Dip);
 }
 
 // A_scrape: from inside the stone at its surface, drag over the rim point and out, rising.
 void scrape(std::vector<Motion>& out, const Calibration& c, const InkStone& stone,
             const Eigen::Vector2d& rim) {
   const double v = 0.5 * c.travel_speed_mm_s;
-  move(out, MotionKind::Scrape, {rim.x(), rim.y(), stone.surface_z_mm}, v, 0, "A_scrape");
+  move(out, MotionKind::Scrape, {rim.x(), rim.y(), stone.surface_z_mm}, v, 0, MotionAction::Scrape);
   const Eigen::Vector2d out_dir = (rim - stone.centre).normalized();
   const Eigen::Vector2d beyond = stone.centre + out_dir * stone.radius_mm * 0.98;
   move(out, MotionKind::Scrape, {beyond.x(), beyond.y(), stone.surface_z_mm + 3.0}, v, 0,
-       "A_scrape");
+       MotionAction::Scrape);
 }
 
 }  // namespace
-
-std::string_view motion_kind_name(MotionKind k) {
-  return kKinds[static_cast<std::size_t>(k)];
-}
 
 ImageToRobot fit_image_to_robot(const std::vector<Eigen::Vector2d>& pts, const Calibration& c) {
   if (pts.empty()) throw Error("nothing to paint: no picked stroke");
@@ -110,7 +103,7 @@ std::vector<Motion> noutan_motions(const Calibration& c, const PaperPlane& plane
     const double v = 0.5 * c.travel_speed_mm_s;
     move(out, MotionKind::Dip,
          {rim.x(), rim.y(), c.light.surface_z_mm - style.dipped_ratio * c.brush_length_mm}, v, 0,
-         "A_tran");
+         MotionAction::Travel);
     scrape(out, c, c.light, rim);
   }
   dip(out, c, plane, c.thick, c.thick.centre, style.dipped_ratio, style.dip_time_s);
@@ -310,10 +303,10 @@ void pivot(std::vector<Motion>& out, const Eigen::Vector3d& from, const Eigen::V
   constexpr double kClearMm = 1.5;
   const double v = c.drawing_speed_mm_s;
   move(out, MotionKind::Lift, {from.x(), from.y(), plane.z(from.head<2>()) + kClearMm}, v, stroke,
-       "pivot");
+       MotionAction::Pivot);
   move(out, MotionKind::Travel, {corner.x(), corner.y(), plane.z(corner.head<2>()) + kClearMm}, v,
-       stroke, "pivot");
-  move(out, MotionKind::Lower, corner, v, stroke, "pivot");
+       stroke, MotionAction::Pivot);
+  move(out, MotionKind::Lower, corner, v, stroke, MotionAction::Pivot);
 }
 
 // One CP run of `p` from sample `i`: down, draw until the end or until the brush is spent
@@ -324,8 +317,8 @@ std::size_t draw_run(InkedMotions& r, const RobotPath& p, std::size_t i, const C
   const double v = c.travel_speed_mm_s;
   const Eigen::Vector3d& first = p.contact.empty() ? p.points[i] : p.contact[i];
   move(out, MotionKind::Travel, {first.x(), first.y(), safe_z(c, plane, first.head<2>())}, v, p.id,
-       "A_tran");
-  move(out, MotionKind::Lower, first, v, p.id, "stroke");
+       MotionAction::Travel);
+  move(out, MotionKind::Lower, first, v, p.id, MotionAction::Stroke);
   std::size_t j = i + 1;
   for (; j < p.points.size(); ++j) {
     if (!p.pivot.empty() && p.pivot[j]) {
@@ -335,13 +328,13 @@ std::size_t draw_run(InkedMotions& r, const RobotPath& p, std::size_t i, const C
     const double seg = (p.points[j].head<2>() - p.points[j - 1].head<2>()).norm();
     painted += 0.5 * (p.width_mm[j] + p.width_mm[j - 1]) * seg;
     r.drawn_mm += seg;
-    move(out, MotionKind::Draw, p.points[j], c.drawing_speed_mm_s, p.id, "stroke");
+    move(out, MotionKind::Draw, p.points[j], c.drawing_speed_mm_s, p.id, MotionAction::Stroke);
     if (p.style.ink != InkStyle::Kasure && painted >= capacity && j + 1 < p.points.size())
       break;  // the brush is spent: re-dip and resume
   }
   const Eigen::Vector3d last = out.back().target;
   move(out, MotionKind::Lift, {last.x(), last.y(), safe_z(c, plane, last.head<2>())}, v, p.id,
-       "lift");
+       MotionAction::Lift);
   return j;
 }
 
@@ -352,7 +345,7 @@ InkedMotions ink_paths(const std::vector<RobotPath>& paths, const std::vector<Or
   InkedMotions r;
   const Eigen::Vector2d home = c.light.centre;
   move(r.motions, MotionKind::Travel, {home.x(), home.y(), safe_z(c, plane, home)},
-       c.travel_speed_mm_s, 0, "home");
+       c.travel_speed_mm_s, 0, MotionAction::Home);
   double painted = std::numeric_limits<double>::infinity();  // area painted since the last dip
   for (const OrderedStroke& os : order) {
     RobotPath p = paths[os.index];
@@ -407,7 +400,7 @@ void check_program(const std::vector<Motion>& motions, const Calibration& c,
     const std::string problem = motion_problem(motions[k], c, plane);
     if (problem.empty()) continue;
     std::ostringstream what;
-    what << "motion " << k << " (" << motion_kind_name(motions[k].kind);
+    what << "motion " << k << " (" << enum_name(motions[k].kind);
     if (motions[k].stroke_id) what << ", stroke " << motions[k].stroke_id;
     what << ")";
     throw Error(what.str() + problem);

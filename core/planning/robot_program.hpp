@@ -26,9 +26,12 @@
 // the image would otherwise be sampled every millimetre into hundreds of millions of moves).
 #pragma once
 
+#include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "core/base/enum_names.hpp"
 #include "core/ink/ink_model.hpp"
 #include "core/planning/stroke_fit.hpp"
 #include "core/planning/stroke_order.hpp"
@@ -40,8 +43,28 @@ namespace suiboku {
 inline constexpr double kMaxStrokeDrawnMm = 5000.0;     // 5 m: 25 widths of an A4 sheet
 inline constexpr double kMaxProgramDrawnMm = 200000.0;  // 200 m: hours of drawing
 
+// How the arm moves: what the safety check and the simulator tell apart.
 enum class MotionKind : std::uint8_t { Travel, Lower, Draw, Lift, Dip, Scrape, Dwell };
-std::string_view motion_kind_name(MotionKind k);
+constexpr std::array<std::string_view, 7> enum_names(MotionKind) {
+  return {"travel", "lower", "draw", "lift", "dip", "scrape", "dwell"};
+}
+
+// Which step of the plan a motion belongs to: the paper's actions (Eq. 4: A_tran to a place,
+// A_dip into a stone, A_scrape on its rim), the stroke itself, the pivot that turns the bent brush
+// before a led stroke, the lift after it, the way home, and the lift that starts a resumed drawing.
+enum class MotionAction : std::uint8_t {
+  Travel,
+  Dip,
+  Scrape,
+  Stroke,
+  Pivot,
+  Lift,
+  Home,
+  ResumeLift
+};
+constexpr std::array<std::string_view, 8> enum_names(MotionAction) {
+  return {"A_tran", "A_dip", "A_scrape", "stroke", "pivot", "lift", "home", "resume lift"};
+}
 
 struct Motion {
   MotionKind kind = MotionKind::Travel;
@@ -49,7 +72,7 @@ struct Motion {
   double speed_mm_s = 0.0;
   double duration_s = 0.0;      // trapezoidal estimate (or the dwell)
   std::uint64_t stroke_id = 0;  // 0: not part of a stroke
-  std::string action;           // "A_noutan", "A_dip", "A_scrape", "stroke", …
+  MotionAction action = MotionAction::Travel;
 };
 
 struct ProgramOptions {

@@ -56,8 +56,9 @@ void BM_PlanBunnyProgramLed(benchmark::State& state) {
   std::size_t pivots = 0;
   for (auto _ : state) {
     const RobotProgram p = plan_program(bunny_painting(), c);
-    pivots = static_cast<std::size_t>(std::count_if(
-        p.motions.begin(), p.motions.end(), [](const Motion& m) { return m.action == "pivot"; }));
+    pivots = static_cast<std::size_t>(
+        std::count_if(p.motions.begin(), p.motions.end(),
+                      [](const Motion& m) { return m.action == MotionAction::Pivot; }));
     benchmark::DoNotOptimize(p.motions.data());
   }
   state.counters["pivot_moves"] = static_cast<double>(pivots);

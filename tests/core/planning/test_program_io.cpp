@@ -1,10 +1,15 @@
 // core/planning/program_io.cpp: the program file (RobotProgram ↔ JSON).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <iterator>
+
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.hpp"
 #include "core/planning/robot_program.hpp"
+#include "tests/support/strokes.hpp"
 
 using namespace suiboku;
 using nlohmann::json;
@@ -23,7 +28,7 @@ RobotProgram sample_program() {
     m.speed_mm_s = kinds[k] == MotionKind::Dwell ? 0.0 : 10.0 * (k + 1);
     m.duration_s = 0.125 * k;
     m.stroke_id = static_cast<std::uint64_t>(k % 3);
-    m.action = k == 4 ? "A_dip" : "stroke";
+    m.action = k == 4 ? MotionAction::Dip : MotionAction::Stroke;
     p.motions.push_back(m);
   }
   p.summary.strokes = 2;
@@ -72,4 +77,41 @@ TEST(ProgramIo, ABadMotionKindNamesTheFileAndTheField) {
     EXPECT_NE(what.find("kind"), std::string::npos) << what;
   }
   EXPECT_THROW(parse_program("{not json", "p.json"), Error);
+}
+
+// Each action is written by its name in the program file and read back.
+TEST(ProgramIo, EveryActionIsWrittenByItsNameAndReadBack) {
+  const char* const documented[] = {"A_tran", "A_dip", "A_scrape", "stroke",
+                                    "pivot",  "lift",  "home",     "resume lift"};
+  RobotProgram p = sample_program();
+  const Motion model = p.motions[1];
+  p.motions.clear();
+  for (std::size_t a = 0; a < std::size(documented); ++a) {
+    Motion m = model;
+    m.action = static_cast<MotionAction>(a);
+    p.motions.push_back(m);
+  }
+  const std::string text = program_to_json(p);
+  const json j = json::parse(text);
+  for (std::size_t a = 0; a < std::size(documented); ++a)
+    EXPECT_EQ(j["motions"][a]["action"], documented[a]);
+  const RobotProgram q = parse_program(text, "p.json");
+  for (std::size_t a = 0; a < std::size(documented); ++a)
+    EXPECT_EQ(q.motions[a].action, static_cast<MotionAction>(a));
+}
+
+// A plan led for a bent brush pivots before its strokes; its file reads back as written.
+TEST(ProgramIo, ALedPlanWithPivotsRoundTrips) {
+  Calibration c;
+  c.lag = {0.5, 0.3, 1.0};
+  StrokeSet set = test::wavy_strokes(InkStyle::NoutanThick, 2);
+  set.strokes[0].shape.points.clear();  // a V: a turn of 90° in the middle
+  for (int i = 0; i <= 200; ++i)
+    set.strokes[0].shape.points.emplace_back(100.0f + 2.0f * static_cast<float>(i),
+                                             500.0f - 2.0f * static_cast<float>(std::abs(i - 100)));
+  const RobotProgram p = plan_program(set, c);
+  ASSERT_TRUE(std::any_of(p.motions.begin(), p.motions.end(),
+                          [](const Motion& m) { return m.action == MotionAction::Pivot; }));
+  const std::string text = program_to_json(p);
+  EXPECT_EQ(program_to_json(parse_program(text, "led.json")), text);
 }

@@ -24,7 +24,7 @@ TEST(RobotProgram, NoutanHasExactlyTheStructureOfEquation4) {
   for (int n = 1; n <= 4; ++n) {
     const std::size_t b = static_cast<std::size_t>(6 * (n - 1));
     EXPECT_EQ(m[b].kind, MotionKind::Travel);
-    EXPECT_EQ(m[b].action, "A_tran");
+    EXPECT_EQ(m[b].action, MotionAction::Travel);
     EXPECT_LT((m[b].target.head<2>() - c.light.centre).norm(), 1e-9);
     EXPECT_EQ(m[b + 1].kind, MotionKind::Dip);
     EXPECT_NEAR(m[b + 1].target.z(), depth, 1e-9);
@@ -34,7 +34,7 @@ TEST(RobotProgram, NoutanHasExactlyTheStructureOfEquation4) {
     const Eigen::Vector2d rim =
         c.light.centre + Eigen::Vector2d(std::pow(-1.0, n) * r * std::cos(k),
                                          std::pow(-1.0, n / 2) * r * std::sin(k));
-    EXPECT_EQ(m[b + 3].action, "A_tran");
+    EXPECT_EQ(m[b + 3].action, MotionAction::Travel);
     EXPECT_LT((m[b + 3].target.head<2>() - rim).norm(), 1e-9) << "n = " << n;
     EXPECT_EQ(m[b + 4].kind, MotionKind::Scrape);
     EXPECT_EQ(m[b + 5].kind, MotionKind::Scrape);

@@ -141,7 +141,7 @@ TEST(ProgramPhases, InkLoadsKasureBeforeEveryStrokeAndDrawsEverySample) {
   for (const RobotPath& path : m.paths) samples += path.points.size() - 1;
   for (const Motion& mo : ink.motions) draws += mo.kind == MotionKind::Draw;
   EXPECT_EQ(draws, samples);  // Kasure never re-dips inside a stroke
-  EXPECT_EQ(ink.motions.front().action, "home");
+  EXPECT_EQ(ink.motions.front().action, MotionAction::Home);
   for (const Motion& mo : ink.motions) {  // untimed: only the dwells carry a duration
     if (mo.kind != MotionKind::Dwell) {
       EXPECT_EQ(mo.duration_s, 0.0);
