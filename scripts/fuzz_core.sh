@@ -30,9 +30,13 @@ cmake -S "$root" -B "$out/core" -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_COM
   -DSUIBOKU_BUILD_BENCHMARKS=OFF -DSUIBOKU_BUILD_GUI=OFF "${launcher[@]}" >/dev/null
 # The last stage depends on every other (core/CMakeLists.txt); they link latest first.
 cmake --build "$out/core" --target suiboku_core_pipeline >/dev/null
+# The stages as the top CMakeLists.txt lists them (SUIBOKU_CORE_STAGES), linked in reverse.
+read -r -a stages <<<"$(sed -n '/^set(SUIBOKU_CORE_STAGES/,/)/p' "$root/CMakeLists.txt" |
+  tr -d '()\n' | sed 's/set//; s/SUIBOKU_CORE_STAGES//')"
+[ ${#stages[@]} -gt 5 ] || { echo "fuzz_core.sh: cannot read SUIBOKU_CORE_STAGES" >&2; exit 1; }
 libs=""
-for stage in pipeline robot ink strokes vectorize simplify lines view mesh io base; do
-  libs+="$out/core/core/libsuiboku_core_$stage.a "
+for ((i = ${#stages[@]} - 1; i >= 0; i--)); do
+  libs+="$out/core/core/libsuiboku_core_${stages[i]}.a "
 done
 libs+="-lassimp -lnlopt -lcrypto $(pkg-config --libs opencv4 libpng libturbojpeg)"
 

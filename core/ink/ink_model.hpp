@@ -15,19 +15,57 @@
 
 #include <vector>
 
+#include "core/base/option_spec.hpp"
 #include "core/strokes/strokes.hpp"
 
 namespace suiboku {
 
+// The ink model's constants, stored in a project's painting settings (not on the command line).
+inline constexpr OptionSpec kInkC1Option{.key = "c1",
+                                         .unit = "1/s",
+                                         .range = {1e-4, 100, 1.2, 100},
+                                         .help = "the ink's soak rate while dipped (paper Eq. 5)"};
+inline constexpr OptionSpec kInkC2Option{
+    .key = "c2",
+    .unit = "1/mm2",
+    .range = {0, 100, 0.0008, 10000},
+    .help = "how fast a stroke's painted area spends its ink (paper Eq. 6)"};
+inline constexpr OptionSpec kInkC3Option{
+    .key = "c3",
+    .unit = "1/s",
+    .range = {1e-4, 100, 1.5, 100},
+    .help = "the ink's spend rate over the stroke's time (paper Eq. 6)"};
+inline constexpr OptionSpec kLightToneOption{
+    .key = "light_tone",
+    .range = {0, 1, 0.30, 100},
+    .help = "the light ink's darkness, 0 paper to 1 black"};
+inline constexpr OptionSpec kThickToneOption{
+    .key = "thick_tone",
+    .range = {0, 1, 0.95, 100},
+    .help = "the thick ink's darkness, 0 paper to 1 black"};
+inline constexpr OptionSpec kSpendAreaOption{
+    .key = "spend_area_mm2",
+    .unit = "mm2",
+    .range = {1e-3, 1e9, 900, 1},
+    .help = "Noutan gradient: the painted area over which the thick ink is spent"};
+inline constexpr OptionSpec kBristlesOption{.key = "bristles",
+                                            .kind = OptionKind::Integer,
+                                            .range = {1, 1000, 24, 1},
+                                            .help = "Kasure: the bristles across the brush"};
+inline constexpr OptionSpec kDryOnsetOption{
+    .key = "dry_onset",
+    .range = {0, 100, 0.35, 100},
+    .help = "Kasure: the dryness D_kasure at which the first bristles run dry"};
+
 struct InkOptions {
-  float c1 = 1.2f;             // 1/s, Eq. 5
-  float c2 = 0.0008f;          // 1/mm², Eq. 6 (with t in mm and C in mm)
-  float c3 = 1.5f;             // 1/s, Eq. 6
-  float light_tone = 0.30f;    // darkness of the light ink
-  float thick_tone = 0.95f;    // darkness of the thick ink
-  float spend_area_mm2 = 900;  // Noutan gradient: thick ink spent over this painted area
-  int bristles = 24;           // Kasure: bristles across the brush
-  float dry_onset = 0.35f;     // Kasure: D_kasure at which the first bristles run dry
+  float c1 = static_cast<float>(kInkC1Option.range.default_value);
+  float c2 = static_cast<float>(kInkC2Option.range.default_value);  // with t in mm and C in mm
+  float c3 = static_cast<float>(kInkC3Option.range.default_value);
+  float light_tone = static_cast<float>(kLightToneOption.range.default_value);
+  float thick_tone = static_cast<float>(kThickToneOption.range.default_value);
+  float spend_area_mm2 = static_cast<float>(kSpendAreaOption.range.default_value);
+  int bristles = static_cast<int>(kBristlesOption.range.default_value);
+  float dry_onset = static_cast<float>(kDryOnsetOption.range.default_value);
 };
 
 float noutan_degree(float dipped_ratio, float dip_time_s, const InkOptions& o = {});

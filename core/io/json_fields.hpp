@@ -133,6 +133,11 @@ class Fields {
       throw range_error(key, option.range.min, option.range.max, d);
     return f;
   }
+  // An Integer option's field, held to its declared range.
+  long long integer(const OptionSpec& option) const {
+    return integer(std::string(option.key), std::llround(option.range.min),
+                   std::llround(option.range.max));
+  }
   long long integer(const std::string& key, long long lo, long long hi) const {
     const nlohmann::json& v = get(key);
     if (!v.is_number_integer()) throw field_error(file_, where(key), "must be an integer");

@@ -51,6 +51,14 @@ inline constexpr OptionSpec kArThresholdOption{
     .value_name = "X",
     .range = {1e-6, 100, 0.1, 100},
     .help = "the apparent ridges' threshold on the view-dependent curvature"};
+inline constexpr OptionSpec kScFadeOption{
+    .key = "sc_fade",
+    .range = {0, 10, 0.03, 100},
+    .help = "how far past their threshold suggestive contours fade in to full strength"};
+inline constexpr OptionSpec kArMinNdotVOption{
+    .key = "ar_min_ndotv",
+    .range = {0, 1, 0, 100},
+    .help = "apparent ridges are dropped on faces with a vertex whose |n.v| is below this"};
 inline constexpr OptionSpec kCreaseAngleOption{
     .key = "crease_angle_deg",
     .flag = "--crease-angle",
@@ -61,15 +69,15 @@ inline constexpr OptionSpec kCreaseAngleOption{
 
 struct LineOptions {
   LineTypeSet types = LineTypeSet::all();
-  float sc_threshold = kScThresholdOption.range.default_value;  // rtsc sug_thresh
-  float sc_fade = 0.03f;                                        // rtsc fade; used when `fade`
-  float ar_threshold = kArThresholdOption.range.default_value;  // rtsc ar_thresh
+  float sc_threshold = kScThresholdOption.range.default_value;            // rtsc sug_thresh
+  float sc_fade = static_cast<float>(kScFadeOption.range.default_value);  // used when `fade`
+  float ar_threshold = kArThresholdOption.range.default_value;            // rtsc ar_thresh
   bool fade = true;           // SC and AR strengths fade in from their thresholds
   bool trim_contours = true;  // drop contour pieces with κr ≤ 0 (always hidden on closed meshes)
   float crease_angle_deg = kCreaseAngleOption.range.default_value;
   // ARs are dropped on faces with a vertex where |n·v| is below this: there q1 → ∞ and the AR
   // only doubles the occluding contour. 0 keeps them all, as rtsc does.
-  float ar_min_ndotv = 0.0f;
+  float ar_min_ndotv = static_cast<float>(kArMinNdotVOption.range.default_value);
 };
 
 // Per-vertex view-dependent quantities (rtsc's compute_perview), exposed for tests.

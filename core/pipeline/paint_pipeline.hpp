@@ -52,6 +52,12 @@ inline constexpr OptionSpec kSimplifierOption{
         "whether the CNN simplifier cleans the line drawing (neural; a missing model is an "
         "error) or the drawing is thresholded as it is (none)"};
 
+inline constexpr OptionSpec kMinFragmentOption{
+    .key = "min_fragment_mm",
+    .unit = "mm",
+    .range = {0, 1000, 6, 10},
+    .help = "pieces of a line shorter than this join a neighbour, or are dropped as specks"};
+
 struct PaintOptions {
   LineOptions lines;
   SimplifierMode simplifier = SimplifierMode::Neural;
@@ -63,7 +69,7 @@ struct PaintOptions {
   JoinOptions inner_join{.max_gap_px = 20.0f, .max_turn_deg = 40.0f};
   // Pieces shorter than this join their neighbour at any reasonable turn; what is still shorter
   // after joining is dropped as a speck.
-  float min_fragment_mm = 6.0f;
+  float min_fragment_mm = static_cast<float>(kMinFragmentOption.range.default_value);
   SilhouetteOptions silhouette;
   DefaultPick pick = DefaultPick::Auto;
   SelectionOptions selection;  // the automatic pick's detail and score (pick Auto)

@@ -108,7 +108,7 @@ Thickness read_thickness(const Fields& f) {
 // never "auto").
 void read_painter_options(const Fields& f, PaintOptions& o) {
   o.selection.detail = f.real(kDetailOption);
-  o.min_fragment_mm = f.real("min_fragment_mm", 0.0, 1000.0);
+  o.min_fragment_mm = f.real(kMinFragmentOption);
   o.outline_join.max_gap_px = o.inner_join.max_gap_px = f.real(JoinOptions::kGapOption);
   o.outline_join.max_turn_deg = f.real(JoinOptions::kOutlineTurnOption);
   o.inner_join.max_turn_deg = f.real(JoinOptions::kInnerTurnOption);
@@ -125,12 +125,12 @@ PaintOptions read_options(const Fields& f) {
     o.lines.types.add(*type);
   }
   o.lines.sc_threshold = l.real(kScThresholdOption);
-  o.lines.sc_fade = l.real("sc_fade", 0.0, 10.0);
+  o.lines.sc_fade = l.real(kScFadeOption);
   o.lines.ar_threshold = l.real(kArThresholdOption);
   o.lines.fade = l.boolean("fade");
   o.lines.trim_contours = l.boolean("trim_contours");
   o.lines.crease_angle_deg = l.real(kCreaseAngleOption);
-  o.lines.ar_min_ndotv = l.real("ar_min_ndotv", 0.0, 1.0);
+  o.lines.ar_min_ndotv = l.real(kArMinNdotVOption);
 
   const Fields s = f.object("simplifier");
   o.simplifier = s.name<SimplifierMode>(kSimplifierOption, parse_simplifier_mode);
@@ -139,14 +139,13 @@ PaintOptions read_options(const Fields& f) {
   const Fields v = f.object("vectorize");
   o.vectorize.mu = v.real(kMuOption);
   o.vectorize.min_length_px = v.real(kMinLengthOption);
-  o.vectorize.corners.max_angle_deg = v.real("max_corner_angle_deg", 0.0, 180.0);
-  o.vectorize.corners.min_spacing_px =
-      static_cast<int>(v.integer("min_corner_spacing_px", 1, 1000));
-  o.vectorize.skeleton.spur_length_px = static_cast<int>(v.integer("spur_length_px", 0, 1000));
+  o.vectorize.corners.max_angle_deg = v.real(kMaxCornerAngleOption);
+  o.vectorize.corners.min_spacing_px = static_cast<int>(v.integer(kMinCornerSpacingOption));
+  o.vectorize.skeleton.spur_length_px = static_cast<int>(v.integer(kSpurLengthOption));
 
   const Fields h = f.object("silhouette");
-  o.silhouette.max_distance_px = h.real("max_distance_px", 0.0, 1000.0);
-  o.silhouette.min_fraction = h.real("min_fraction", 0.0, 1.0);
+  o.silhouette.max_distance_px = h.real(kSilhouetteDistanceOption);
+  o.silhouette.min_fraction = h.real(kSilhouetteFractionOption);
   o.pick = f.name<DefaultPick>(kPickOption, parse_default_pick);
   if (f.has("painter") || o.pick == DefaultPick::Auto) read_painter_options(f.object("painter"), o);
   o.thickness = read_thickness(f.object("thickness"));
@@ -181,14 +180,14 @@ PaintingSettings read_painting(const Fields& f) {
   if (2.0f * p.paper.margin_mm >= std::min(p.paper.width_mm, p.paper.height_mm))
     throw paper.error("margin_mm", "leaves no room to paint");
   const Fields ink = f.object("ink");
-  p.ink.c1 = ink.real("c1", 1e-4, 100.0);
-  p.ink.c2 = ink.real("c2", 0.0, 100.0);
-  p.ink.c3 = ink.real("c3", 1e-4, 100.0);
-  p.ink.light_tone = ink.real("light_tone", 0.0, 1.0);
-  p.ink.thick_tone = ink.real("thick_tone", 0.0, 1.0);
-  p.ink.spend_area_mm2 = ink.real("spend_area_mm2", 1e-3, 1e9);
-  p.ink.bristles = static_cast<int>(ink.integer("bristles", 1, 1000));
-  p.ink.dry_onset = ink.real("dry_onset", 0.0, 100.0);
+  p.ink.c1 = ink.real(kInkC1Option);
+  p.ink.c2 = ink.real(kInkC2Option);
+  p.ink.c3 = ink.real(kInkC3Option);
+  p.ink.light_tone = ink.real(kLightToneOption);
+  p.ink.thick_tone = ink.real(kThickToneOption);
+  p.ink.spend_area_mm2 = ink.real(kSpendAreaOption);
+  p.ink.bristles = static_cast<int>(ink.integer(kBristlesOption));
+  p.ink.dry_onset = ink.real(kDryOnsetOption);
   p.seed = static_cast<std::uint64_t>(f.integer("seed", 0, (1LL << 53)));
   return p;
 }

@@ -19,11 +19,25 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/base/option_spec.hpp"
+
 namespace suiboku {
 
+inline constexpr OptionSpec kMaxCornerAngleOption{
+    .key = "max_corner_angle_deg",
+    .unit = "deg",
+    .range = {0, 180, 160, 1},
+    .help = "a corner turns the chain by more than this (He and Yung, step 4)"};
+inline constexpr OptionSpec kMinCornerSpacingOption{
+    .key = "min_corner_spacing_px",
+    .kind = OptionKind::Integer,
+    .unit = "px",
+    .range = {1, 1000, 5, 1},
+    .help = "the least distance along the chain between two corners"};
+
 struct CornerOptions {
-  float max_angle_deg = 160.0f;
-  int min_spacing_px = 5;
+  float max_angle_deg = static_cast<float>(kMaxCornerAngleOption.range.default_value);
+  int min_spacing_px = static_cast<int>(kMinCornerSpacingOption.range.default_value);
 };
 
 // A candidate that passed the μ-independent checks (steps 1, 2, 4 and the spacing).

@@ -17,6 +17,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/base/option_spec.hpp"
+
 namespace suiboku {
 
 struct PixelChain {
@@ -24,8 +26,15 @@ struct PixelChain {
   bool closed = false;
 };
 
+inline constexpr OptionSpec kSpurLengthOption{
+    .key = "spur_length_px",
+    .kind = OptionKind::Integer,
+    .unit = "px",
+    .range = {0, 1000, 6, 1},
+    .help = "skeleton branches shorter than this are spurs and pruned"};
+
 struct SkeletonOptions {
-  int spur_length_px = 6;
+  int spur_length_px = static_cast<int>(kSpurLengthOption.range.default_value);
 };
 
 std::vector<PixelChain> trace_skeleton(const cv::Mat& skeleton,

@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/base/option_spec.hpp"
 #include "core/base/polyline2d.hpp"
 #include "core/base/region.hpp"
 #include "core/mesh/mesh.hpp"
@@ -19,9 +20,19 @@
 
 namespace suiboku {
 
+inline constexpr OptionSpec kSilhouetteDistanceOption{
+    .key = "max_distance_px",
+    .unit = "px",
+    .range = {0, 1000, 3, 10},
+    .help = "how near the silhouette's edge a point of an outside line lies"};
+inline constexpr OptionSpec kSilhouetteFractionOption{
+    .key = "min_fraction",
+    .range = {0, 1, 0.5, 100},
+    .help = "the share of a line's points near the silhouette's edge for it to be outside"};
+
 struct SilhouetteOptions {
-  float max_distance_px = 3.0f;  // how near the silhouette edge an outside point lies
-  float min_fraction = 0.5f;     // of a polyline's points, for it to be outside
+  float max_distance_px = static_cast<float>(kSilhouetteDistanceOption.range.default_value);
+  float min_fraction = static_cast<float>(kSilhouetteFractionOption.range.default_value);
 };
 
 cv::Mat silhouette_mask(const Mesh& mesh, const Camera& camera);
