@@ -24,6 +24,13 @@
 // Pause stops sending at the next stroke end and waits for the arm; emergency stop force-stops and
 // clears the queue at once; both work in every wait (connect, homing, a resume's wait). Both are
 // flags, safe to set from another thread or a signal handler.
+//
+// Inputs   a Link (the serial port's bytes), ClientOptions (ms, s); a Calibration and the
+//          RobotProgram to draw (robot mm, mm/s); move_to and home targets in robot mm
+// Outputs  draw: DrawOutcome (Finished, Paused, Stopped), progress through the DrawListener;
+//          connect / home / move_to / wait_until_idle: false when paused or stopped; Pose (mm, °)
+// Errors   Error when the link is lost, the device falls silent, refuses, alarms or its queue is
+//          stuck; failure() then says which (DrawFailure)
 #pragma once
 
 #include <atomic>

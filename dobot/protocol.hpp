@@ -7,6 +7,13 @@
 // like the official DLL (a byte that is not AA is dropped; AA followed by not-AA drops both; a
 // Len ≥ 0xAA drops one byte; a bad checksum drops three), never reads past what it was given, and
 // counts what it dropped. No Qt, no I/O.
+//
+// Inputs   Frames (ID, Ctrl, at most 167 param bytes); request fields as floats in mm, °, mm/s,
+//          mm/s², % or ms; FrameParser::feed: the wire's bytes, in any split
+// Outputs  encode: the frame's wire bytes; FrameParser::next: the next whole Frame; decode_*: a
+//          Pose (mm, °), a queue index, the left space or the latched alarm codes
+// Errors   Error from encode when the params do not fit, and from Reader and decode_* on a reply
+//          too short or of another command; FrameParser never throws (it drops and counts)
 #pragma once
 
 #include <cstdint>

@@ -31,6 +31,13 @@
 // arrive while a run is still before its deceleration join it (the profile up to there is the
 // same for the longer run); a client that falls behind makes the arm slow down and stop, as a
 // starved controller does.
+//
+// Inputs   receive: the client's bytes, in any split; advance / run_until_idle: simulated seconds;
+//          SimOptions (queue capacity, full-queue mode, an alarm to inject, joint limits, start)
+// Outputs  receive: the reply bytes (whole frames; empty when nothing is answered); the state:
+//          indices, alarms, tool position (firmware frame, mm), the trace (mm, simulated s)
+// Errors   receive never throws (bad frames are dropped or counted); advance / run_until_idle
+//          throw Error (core/robot/trapezoid.hpp) when a move starts at a speed or acceleration ≤ 0
 #pragma once
 
 #include <Eigen/Core>

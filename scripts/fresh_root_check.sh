@@ -235,31 +235,32 @@ in_root_wait() {
   return "$rc"
 }
 
+# run_or_die LABEL LOG ROOT COMMAND LINES: runs COMMAND in ROOT, its output added to LOG; when it
+# fails, the last LINES lines of LOG, and the script ends.
+run_or_die() {
+  local label=$1 log=$2 root=$3 cmd=$4 lines=$5 rc=0
+  in_root_wait "$root" "$cmd" "$log" || rc=$?
+  [[ $rc -eq 0 ]] && return 0
+  echo "fresh_root: $label FAILED (exit $rc); the end of $log:" >&2
+  tail -n "$lines" "$log" >&2
+  exit 1
+}
+
 # step NAME LOG ROOT COMMAND: runs, times and logs COMMAND; a failure ends the script.
 step() {
-  local name=$1 log=$2 root=$3 cmd=$4 t0 rc=0
+  local name=$1 log=$2 root=$3 cmd=$4 t0
   say "running $name (log: $log)"
   t0=$(date +%s)
   : >"$log"
-  in_root_wait "$root" "$cmd" "$log" || rc=$?
-  if [[ $rc -ne 0 ]]; then
-    echo "fresh_root: $name FAILED (exit $rc) after $(($(date +%s) - t0)) s; the end of $log:" >&2
-    tail -n 40 "$log" >&2
-    exit 1
-  fi
+  run_or_die "$name" "$log" "$root" "$cmd" 40
   say "$name passed in $(($(date +%s) - t0)) s"
 }
 
 # check NAME ROOT COMMAND: one line per check; the output goes to $out/checks.log.
 check() {
-  local name=$1 root=$2 cmd=$3 rc=0
+  local name=$1 root=$2 cmd=$3
   echo "=== $name: $cmd" >>"$out/checks.log"
-  in_root_wait "$root" "$cmd" "$out/checks.log" || rc=$?
-  if [[ $rc -ne 0 ]]; then
-    echo "fresh_root: check FAILED (exit $rc): $name; the end of $out/checks.log:" >&2
-    tail -n 30 "$out/checks.log" >&2
-    exit 1
-  fi
+  run_or_die "check $name" "$out/checks.log" "$root" "$cmd" 30
   say "check ok: $name"
 }
 

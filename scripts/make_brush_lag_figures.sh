@@ -13,10 +13,7 @@
 #   scripts/make_brush_lag_figures.sh [SUIBOKU-CLI]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/figures_setup.sh" "$@"
-sim=$(dirname "$cli")/dobot-sim
-[[ -x $sim ]] || { echo "$figures_script: no dobot-sim beside $cli" >&2; exit 1; }
-sim_pid=
-trap '[[ -n $sim_pid ]] && kill $sim_pid 2>/dev/null; rm -rf "$tmp"' EXIT
+needs_dobot_sim
 cat >"$tmp/brush.json" <<'JSON'
 {"suiboku_brush": 1,
  "width_table": [[0, 0.68], [18, 15.96]],

@@ -9,10 +9,7 @@
 #   scripts/make_calibration_figures.sh [SUIBOKU-CLI]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/figures_setup.sh" "$@"
-sim=$(dirname "$cli")/dobot-sim
-[[ -x $sim ]] || { echo "$figures_script: no dobot-sim beside $cli" >&2; exit 1; }
-sim_pid=
-trap '[[ -n $sim_pid ]] && kill $sim_pid 2>/dev/null; rm -rf "$tmp"' EXIT
+needs_dobot_sim
 cat >"$tmp/brush.json" <<'JSON'
 {"suiboku_brush": 1,
  "width_table": [[0, 0.5], [2, 1.9], [4, 3.3], [8, 6.0], [12, 8.4], [16, 10.2], [20, 11.2], [24, 11.6]],

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_library(suiboku_test_support STATIC support/shapes.cpp support/strokes.cpp support/temp_dir.cpp
   support/line_sets.cpp
   support/mesh_files.cpp
+  support/projects.cpp
   support/sim_process.cpp)
 target_include_directories(suiboku_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(suiboku_test_support PUBLIC suiboku_core GTest::gtest opencv_imgcodecs
@@ -84,6 +85,12 @@ if(SUIBOKU_BUILD_TESTS)
       ${PROJECT_SOURCE_DIR}/app)
   add_test(NAME function_length_check_self_test
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py --self-test)
+  # The largest headers of core/ and dobot/ open with an Inputs / Outputs / Errors block.
+  add_test(NAME header_blocks_check
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_header_blocks.py
+      --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME header_blocks_check_self_test
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_header_blocks.py --self-test)
 
   # The training script must not rot: a few iterations on a tiny generated set, in a temp dir.
   add_test(NAME simplifier_training_smoke

@@ -24,11 +24,21 @@ QString point_text(const Eigen::Vector3d& p) {
 
 }  // namespace
 
-ConnectPage::ConnectPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("Connect the arm"));
-  setSubTitle(
-      tr("Mount the brush, lay the sheet and the two ink stones where they will stay, "
-         "connect the Magician and home it."));
+void CalibrationPage::lay_out_probing(QWidget* pad, std::initializer_list<QPushButton*> buttons,
+                                      QLabel* report) {
+  auto* row = new QHBoxLayout;
+  for (QPushButton* b : buttons) row->addWidget(b);
+  auto* v = new QVBoxLayout(this);
+  v->addWidget(pad);
+  v->addLayout(row);
+  v->addWidget(report);
+}
+
+ConnectPage::ConnectPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("Connect the arm"),
+          tr("Mount the brush, lay the sheet and the two ink stones where they will stay, "
+             "connect the Magician and home it.")) {
   port_ = new QLineEdit;
   port_->setObjectName("port");
   port_->setPlaceholderText("/dev/ttyUSB0");
@@ -88,24 +98,18 @@ bool ConnectPage::isComplete() const {
   return wizard_.state().probe && wizard_.state().homed;
 }
 
-CornersPage::CornersPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("The paper's corners"));
-  setSubTitle(
-      tr("Jog the tip over each corner of the sheet (at least 3; all 4 is better), lower "
-         "it until the bristles just touch, say so, lift it."));
+CornersPage::CornersPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("The paper's corners"),
+          tr("Jog the tip over each corner of the sheet (at least 3; all 4 is better), lower "
+             "it until the bristles just touch, say so, lift it.")) {
   pad_ = new JogPad(w);
   auto* corner = named_button(tr("The tip touches a &corner"), "corner");
   auto* forget = named_button(tr("&Forget the last corner"), "forget_corner");
   report_ = new QLabel;
   report_->setObjectName("corners_report");
   report_->setWordWrap(true);
-  auto* row = new QHBoxLayout;
-  row->addWidget(corner);
-  row->addWidget(forget);
-  auto* v = new QVBoxLayout(this);
-  v->addWidget(pad_);
-  v->addLayout(row);
-  v->addWidget(report_);
+  lay_out_probing(pad_, {corner, forget}, report_);
   connect(corner, &QPushButton::clicked, this, [this] {
     if (wizard_.with_arm(pad_->status(),
                          [&] { wizard_.state().probe->record(dobot::ProbeKind::Corner); }))
@@ -150,23 +154,17 @@ bool CornersPage::isComplete() const {
   return plane_ok_;
 }
 
-StonesPage::StonesPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("The ink stones"));
-  setSubTitle(
-      tr("Lower the tip onto the ink's surface over each stone's centre and say which "
-         "stone it is on. A stone not probed keeps the base calibration's place."));
+StonesPage::StonesPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("The ink stones"),
+          tr("Lower the tip onto the ink's surface over each stone's centre and say which "
+             "stone it is on. A stone not probed keeps the base calibration's place.")) {
   pad_ = new JogPad(w);
   auto* light = named_button(tr("On the &light stone"), "light");
   auto* thick = named_button(tr("On the &thick stone"), "thick");
   report_ = new QLabel;
   report_->setObjectName("stones_report");
-  auto* row = new QHBoxLayout;
-  row->addWidget(light);
-  row->addWidget(thick);
-  auto* v = new QVBoxLayout(this);
-  v->addWidget(pad_);
-  v->addLayout(row);
-  v->addWidget(report_);
+  lay_out_probing(pad_, {light, thick}, report_);
   // A pair, not a structured binding: lupdate's clang cannot capture those (translations).
   for (const auto& button :
        {std::pair{light, dobot::ProbeKind::Light}, {thick, dobot::ProbeKind::Thick}})
@@ -193,11 +191,11 @@ void StonesPage::report() {
                    line(tr("thick"), p.probes().thick, p.base().thick));
 }
 
-TipPage::TipPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("The tip's height"));
-  setSubTitle(
-      tr("Over the middle of the sheet, step the tip down 0.5 mm at a time until it "
-         "touches the paper, and say so."));
+TipPage::TipPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("The tip's height"),
+          tr("Over the middle of the sheet, step the tip down 0.5 mm at a time until it "
+             "touches the paper, and say so.")) {
   auto* centre = named_button(tr("Over the &centre"), "centre");
   auto* down = named_button(tr("&Down 0.5 mm"), "down");
   auto* up = named_button(tr("&Up 0.5 mm"), "up");

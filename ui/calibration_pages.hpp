@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QWizardPage>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,10 +29,16 @@ class CalibrationPage : public QWizardPage {
   Q_OBJECT
 
  public:
-  explicit CalibrationPage(CalibrationWizard& w) : wizard_(w) {}
+  CalibrationPage(CalibrationWizard& w, const QString& title, const QString& subtitle)
+      : wizard_(w) {
+    setTitle(title);
+    setSubTitle(subtitle);
+  }
   void cleanupPage() override {}
 
  protected:
+  // The probing pages' layout: the jog pad, a row of `buttons` under it, the report under them.
+  void lay_out_probing(QWidget* pad, std::initializer_list<QPushButton*> buttons, QLabel* report);
   CalibrationWizard& wizard_;
 };
 

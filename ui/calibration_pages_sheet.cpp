@@ -27,11 +27,11 @@ QPixmap scaled(const cv::Mat& image, int width) {
 
 }  // namespace
 
-SheetPage::SheetPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("Paint the test sheet"));
-  setSubTitle(
-      tr("One stroke per descent (paper Table I), four registration marks and the test "
-         "curve, on the sheet just probed."));
+SheetPage::SheetPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("Paint the test sheet"),
+          tr("One stroke per descent (paper Table I), four registration marks and the test "
+             "curve, on the sheet just probed.")) {
   paint_ = new QPushButton(tr("&Paint the test sheet"));
   paint_->setObjectName("paint");
   status_ = new QLabel;
@@ -123,11 +123,11 @@ bool SheetPage::isComplete() const {
   return wizard_.state().sheet && !wizard_.painting();
 }
 
-PhotoPage::PhotoPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("The sheet's photo"));
-  setSubTitle(
-      tr("Open the phone's photo of the sheet: its registration marks are found and each "
-         "stroke's width measured."));
+PhotoPage::PhotoPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("The sheet's photo"),
+          tr("Open the phone's photo of the sheet: its registration marks are found and each "
+             "stroke's width measured.")) {
   path_ = new QLineEdit;
   path_->setObjectName("photo_path");
   auto* open = new QPushButton(tr("&Open…"));
@@ -225,11 +225,11 @@ bool PhotoPage::isComplete() const {
   return wizard_.state().result.has_value();
 }
 
-FitPage::FitPage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("The fit"));
-  setSubTitle(
-      tr("The measured widths, the line h − h_tip = w·t + b and the monotone table the "
-         "planner paints by."));
+FitPage::FitPage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("The fit"),
+          tr("The measured widths, the line h − h_tip = w·t + b and the monotone table the "
+             "planner paints by.")) {
   plot_ = new QLabel;
   plot_->setObjectName("fit_view");
   numbers_ = new QLabel;
@@ -265,11 +265,11 @@ void FitPage::initializePage() {
   numbers_->setText(t);
 }
 
-SavePage::SavePage(CalibrationWizard& w) : CalibrationPage(w) {
-  setTitle(tr("Save the calibration"));
-  setSubTitle(
-      tr("Nothing has been written yet: Finish writes the calibration here. Pass it to "
-         "the robot panel (or --calibration FILE)."));
+SavePage::SavePage(CalibrationWizard& w)
+    : CalibrationPage(
+          w, tr("Save the calibration"),
+          tr("Nothing has been written yet: Finish writes the calibration here. Pass it to "
+             "the robot panel (or --calibration FILE).")) {
   setFinalPage(true);
   path_ = new QLineEdit(QDir::home().filePath("calibration.json"));
   path_->setObjectName("save_path");

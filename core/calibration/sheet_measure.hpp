@@ -29,6 +29,13 @@
 // ratio stored. Where the curve cannot be read (under 20 columns of ink) the ratio stays 1.
 //
 //   photo  CV_8UC3 (BGR) or CV_8UC1, any size; the rectified sheet at px_per_mm
+//
+// Inputs   the photo (CV_8UC3 BGR or CV_8UC1, any size) and the CalibrationSheet it shows (mm);
+//          MeasureOptions (px per mm, °, mm)
+// Outputs  SheetMeasurement: marks (photo px), the homography sheet mm → photo px, the rectified
+//          CV_8UC1 sheet, widths, fit and lags in mm; measured_calibration: a Calibration
+// Errors   Error for each refusal above, an empty photo or widths that admit no descent fit;
+//          fit_lag without samples; measured_calibration when under two strokes grow wider
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -4,96 +4,95 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <string>
 
 namespace suiboku {
 
+namespace {
+
+const cv::Scalar kAxis(60, 60, 60), kLine(40, 40, 200), kTable(0, 150, 230), kDot(30, 30, 30);
+constexpr int kLeft = 80, kRight = 30, kTop = 50, kBottom = 60;  // the margins, px
+
+void label(cv::Mat& img, const std::string& text, cv::Point at, double scale,
+           const cv::Scalar& colour) {
+  cv::putText(img, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+}
+
+// A plot's frame on a white image: x in [0, max_x] and y in [0, max_y] inside the margins, the
+// two axes numbered every x_step and y_step (with tick marks when `ticks`), their titles.
+struct PlotFrame {
+  cv::Mat img;
+  double max_x, max_y;
+
+  cv::Point at(double x, double y) const {
+    return cv::Point(
+        static_cast<int>(kLeft + x / max_x * (img.cols - kLeft - kRight)),
+        static_cast<int>(img.rows - kBottom - y / max_y * (img.rows - kTop - kBottom)));
+  }
+};
+
+PlotFrame plot_frame(cv::Size size, double max_x, double max_y, int x_step, int y_step, bool ticks,
+                     const std::string& x_title, const std::string& y_title) {
+  PlotFrame f{cv::Mat(size, CV_8UC3, cv::Scalar(255, 255, 255)), max_x, max_y};
+  cv::line(f.img, f.at(0, 0), f.at(max_x, 0), kAxis, 1, cv::LINE_AA);
+  cv::line(f.img, f.at(0, 0), f.at(0, max_y), kAxis, 1, cv::LINE_AA);
+  for (int k = 0; k <= static_cast<int>(max_x); k += x_step) {
+    if (ticks) cv::line(f.img, f.at(k, 0), f.at(k, 0) + cv::Point(0, 5), kAxis);
+    label(f.img, std::to_string(k), f.at(k, 0) + cv::Point(-6, 22), 0.45, kAxis);
+  }
+  for (int k = 0; k <= static_cast<int>(max_y); k += y_step) {
+    if (ticks) cv::line(f.img, f.at(0, k), f.at(0, k) - cv::Point(5, 0), kAxis);
+    label(f.img, std::to_string(k), f.at(0, k) + cv::Point(-30, 5), 0.45, kAxis);
+  }
+  label(f.img, x_title, {size.width / 2 - 80, size.height - 15}, 0.55, kAxis);
+  label(f.img, y_title, {10, 30}, 0.55, kAxis);
+  return f;
+}
+
+}  // namespace
+
 cv::Mat fit_plot(const SheetMeasurement& m, cv::Size size) {
-  cv::Mat img(size, CV_8UC3, cv::Scalar(255, 255, 255));
   double max_t = 1.0, max_d = 1.0;
   for (const StrokeMeasure& s : m.strokes) {
     max_t = std::max(max_t, s.width_mm);
     max_d = std::max(max_d, s.descent_mm);
   }
-  max_t = std::ceil(max_t * 1.15);
-  max_d = std::ceil(max_d * 1.15);
-  const int l = 80, r = 30, t = 50, b = 60;
-  const auto at = [&](double width, double descent) {
-    return cv::Point(static_cast<int>(l + width / max_t * (size.width - l - r)),
-                     static_cast<int>(size.height - b - descent / max_d * (size.height - t - b)));
-  };
-  const cv::Scalar axis(60, 60, 60), line(40, 40, 200), table(0, 150, 230), dot(30, 30, 30);
-  cv::line(img, at(0, 0), at(max_t, 0), axis, 1, cv::LINE_AA);
-  cv::line(img, at(0, 0), at(0, max_d), axis, 1, cv::LINE_AA);
-  for (int k = 0; k <= static_cast<int>(max_t); k += 2) {
-    cv::line(img, at(k, 0), at(k, 0) + cv::Point(0, 5), axis);
-    cv::putText(img, std::to_string(k), at(k, 0) + cv::Point(-6, 22), cv::FONT_HERSHEY_SIMPLEX,
-                0.45, axis, 1, cv::LINE_AA);
-  }
-  for (int k = 0; k <= static_cast<int>(max_d); k += 2) {
-    cv::line(img, at(0, k), at(0, k) - cv::Point(5, 0), axis);
-    cv::putText(img, std::to_string(k), at(0, k) + cv::Point(-30, 5), cv::FONT_HERSHEY_SIMPLEX,
-                0.45, axis, 1, cv::LINE_AA);
-  }
-  cv::putText(img, "stroke width t (mm)", {size.width / 2 - 80, size.height - 15},
-              cv::FONT_HERSHEY_SIMPLEX, 0.55, axis, 1, cv::LINE_AA);
-  cv::putText(img, "descent h - h_tip (mm)", {10, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.55, axis, 1,
-              cv::LINE_AA);
+  PlotFrame f = plot_frame(size, std::ceil(max_t * 1.15), std::ceil(max_d * 1.15), 2, 2, true,
+                           "stroke width t (mm)", "descent h - h_tip (mm)");
   const double t0 = std::max(0.0, -m.fit.b / m.fit.w);
-  cv::line(img, at(t0, m.fit.descent_for(t0)), at(max_t, m.fit.descent_for(max_t)), line, 2,
-           cv::LINE_AA);
+  cv::line(f.img, f.at(t0, m.fit.descent_for(t0)), f.at(f.max_x, m.fit.descent_for(f.max_x)), kLine,
+           2, cv::LINE_AA);
   for (std::size_t i = 1; i < m.monotone.size(); ++i)
-    cv::line(img, at(m.monotone[i - 1].width_mm, m.monotone[i - 1].descent_mm),
-             at(m.monotone[i].width_mm, m.monotone[i].descent_mm), table, 1, cv::LINE_AA);
+    cv::line(f.img, f.at(m.monotone[i - 1].width_mm, m.monotone[i - 1].descent_mm),
+             f.at(m.monotone[i].width_mm, m.monotone[i].descent_mm), kTable, 1, cv::LINE_AA);
   for (const StrokeMeasure& s : m.strokes)
-    cv::circle(img, at(s.width_mm, s.descent_mm), 5, dot, cv::FILLED, cv::LINE_AA);
+    cv::circle(f.img, f.at(s.width_mm, s.descent_mm), 5, kDot, cv::FILLED, cv::LINE_AA);
   std::ostringstream text;
   text.precision(3);
   text << std::fixed << "w = " << m.fit.w << "   b = " << m.fit.b << "   R^2 = " << m.fit.r2;
-  cv::putText(img, text.str(), {l + 20, t + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, line, 1,
-              cv::LINE_AA);
-  cv::putText(img, "monotone table", {l + 20, t + 35}, cv::FONT_HERSHEY_SIMPLEX, 0.5, table, 1,
-              cv::LINE_AA);
-  return img;
+  label(f.img, text.str(), {kLeft + 20, kTop + 10}, 0.6, kLine);
+  label(f.img, "monotone table", {kLeft + 20, kTop + 35}, 0.5, kTable);
+  return f.img;
 }
 
 cv::Mat lag_plot(const SheetMeasurement& m, cv::Size size) {
-  cv::Mat img(size, CV_8UC3, cv::Scalar(255, 255, 255));
   double max_l = 1.0, max_d = 1.0;
   for (const LagMeasure& l : m.lags) {
     max_l = std::max(max_l, l.lag_mm);
     max_d = std::max(max_d, l.descent_mm);
   }
-  max_l = std::ceil(max_l * 1.25);
-  max_d = std::ceil(max_d * 1.15);
-  const int l = 80, r = 30, t = 50, b = 60;
-  const auto at = [&](double descent, double lag) {
-    return cv::Point(static_cast<int>(l + descent / max_d * (size.width - l - r)),
-                     static_cast<int>(size.height - b - lag / max_l * (size.height - t - b)));
-  };
-  const cv::Scalar axis(60, 60, 60), line(40, 40, 200), dot(30, 30, 30);
-  cv::line(img, at(0, 0), at(max_d, 0), axis, 1, cv::LINE_AA);
-  cv::line(img, at(0, 0), at(0, max_l), axis, 1, cv::LINE_AA);
-  for (int k = 0; k <= static_cast<int>(max_d); k += 2)
-    cv::putText(img, std::to_string(k), at(k, 0) + cv::Point(-6, 22), cv::FONT_HERSHEY_SIMPLEX,
-                0.45, axis, 1, cv::LINE_AA);
-  for (int k = 0; k <= static_cast<int>(max_l); ++k)
-    cv::putText(img, std::to_string(k), at(0, k) + cv::Point(-30, 5), cv::FONT_HERSHEY_SIMPLEX,
-                0.45, axis, 1, cv::LINE_AA);
-  cv::putText(img, "descent h - h_tip (mm)", {size.width / 2 - 80, size.height - 15},
-              cv::FONT_HERSHEY_SIMPLEX, 0.55, axis, 1, cv::LINE_AA);
-  cv::putText(img, "lag of the contact behind the handle (mm)", {10, 30}, cv::FONT_HERSHEY_SIMPLEX,
-              0.55, axis, 1, cv::LINE_AA);
-  cv::line(img, at(0, m.lag.lag_mm), at(max_d, m.lag.lag_mm + m.lag.lag_per_mm * max_d), line, 2,
-           cv::LINE_AA);
+  PlotFrame f = plot_frame(size, std::ceil(max_d * 1.15), std::ceil(max_l * 1.25), 2, 1, false,
+                           "descent h - h_tip (mm)", "lag of the contact behind the handle (mm)");
+  cv::line(f.img, f.at(0, m.lag.lag_mm), f.at(f.max_x, m.lag.lag_mm + m.lag.lag_per_mm * f.max_x),
+           kLine, 2, cv::LINE_AA);
   for (const LagMeasure& s : m.lags)
-    cv::circle(img, at(s.descent_mm, s.lag_mm), 5, dot, cv::FILLED, cv::LINE_AA);
+    cv::circle(f.img, f.at(s.descent_mm, s.lag_mm), 5, kDot, cv::FILLED, cv::LINE_AA);
   std::ostringstream text;
   text.precision(3);
   text << std::fixed << "lag = " << m.lag.lag_mm << " + " << m.lag.lag_per_mm << " d   rms "
        << m.lag.rms_mm << " mm   relax ratio " << m.lag.relax_ratio;
-  cv::putText(img, text.str(), {l + 20, t + 10}, cv::FONT_HERSHEY_SIMPLEX, 0.6, line, 1,
-              cv::LINE_AA);
-  return img;
+  label(f.img, text.str(), {kLeft + 20, kTop + 10}, 0.6, kLine);
+  return f.img;
 }
 
 cv::Mat marks_overlay(const cv::Mat& photo, const SheetMeasurement& m,

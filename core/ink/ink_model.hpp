@@ -11,6 +11,12 @@
 // light ink's to the thick ink's: so a painting gets darker as λ and T_dip grow (the paper's
 // Fig. 15). The defaults of c1, c2, c3 make λ matter more than T_dip for Kasure (Fig. 17): the
 // exponential saturates within the T_dip range while λ enters linearly.
+//
+// Inputs   λ (dipped ratio) and T_dip (s); a stroke's n centre points C and n widths t (mm);
+//          InkOptions (c1, c3 in 1/s, c2 in 1/mm²); a seed for the bristles
+// Outputs  D_noutan (a scalar); per sample D_kasure (0 at the first) or the tone in [0, 1];
+//          o.bristles dryness thresholds (at least one)
+// Errors   none thrown and nothing checked: C and t must be of the same length
 #pragma once
 
 #include <vector>

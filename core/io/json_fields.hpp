@@ -1,6 +1,13 @@
 // Strict reading of JSON documents (projects, programs, journals): every read names the file and
 // the field's path when it fails ("f.suiboku: strokes[3].thickness.t_min: missing"). For .cpp
 // files only: it brings nlohmann/json along.
+//
+// Inputs   JSON text and the file's name (for messages); Fields: a parsed object, that name and
+//          its path; each read: a key with its range [lo, hi], or an OptionSpec
+// Outputs  the nlohmann::json document; reads return double, float, long long, bool, string, a
+//          nested Fields, the array or the parsed name, as stored (no default, no clamping)
+// Errors   Error "FILE[: FIELD]: why" from parse_json_document, the constructor and every read:
+//          not valid JSON, not an object, missing, of the wrong type, out of range, not allowed
 #pragma once
 
 #include <cmath>

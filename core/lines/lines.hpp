@@ -14,6 +14,12 @@
 //   occluding contour is never lost there: on those faces it is the mesh edges between a face
 //   turned to the eye and one turned away (by face normals), except edges drawn as creases.
 // View vectors are per vertex, towards the eye (perspective) or along the axis (orthographic).
+//
+// Inputs   a Mesh (world units), its Curvature, a Camera (world → W × H image px), LineOptions
+//          (thresholds relative to the feature size, crease angle in °); a LineWorkspace per mesh
+// Outputs  a LineSet: chained polylines by type, each k world points, k image px and k strengths
+//          in [0, 1], none hidden yet; ViewFields per vertex; crease_edges: edge indices
+// Errors   none thrown: the mesh and its curvature are trusted to match
 #pragma once
 
 #include <array>

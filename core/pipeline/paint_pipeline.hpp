@@ -6,6 +6,14 @@
 // The simplifier is explicit: SimplifierMode::Neural needs a loaded Simplifier (no silent
 // fallback when it is missing); SimplifierMode::None vectorizes the rough drawing itself,
 // binarised at half ink.
+//
+// Inputs   a Mesh, its Curvature, a Camera (W × H px), PaintOptions (lengths in mm on its paper),
+//          the loaded Simplifier (null for SimplifierMode::None), StageHooks (progress, cancel)
+// Outputs  PaintResult: rough, simplified (0 ink, 255 paper) and mask, CV_8UC1 of W × H each; the
+//          Vectorization; polylines in image px, one Region each; the StrokeSet with its picks;
+//          nullopt when cancelled between stages
+// Errors   Error when Neural has no simplifier or its model cannot run (naming the model's file),
+//          the paper's margins leave no room, or the selection's detail is outside [0, 1]
 #pragma once
 
 #include <functional>

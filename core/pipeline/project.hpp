@@ -23,6 +23,13 @@
 // or a newer schema version is an Error naming the file and the field. A mesh whose SHA-256
 // changed (or that is missing) is a warning naming the file and both hashes — the strokes are
 // still the artist's work. Saving is atomic.
+//
+// Inputs   a .suiboku path, or its JSON text and the path it lives at; a Project (mesh path and
+//          SHA-256, Camera, options, polylines and strokes in image px)
+// Outputs  load_project: a LoadedProject (the mesh found, warnings); project_to_json: JSON text;
+//          project_from_json: a Project; save_project writes the file atomically
+// Errors   Error naming the file and the field for an invalid project, the file alone when it is
+//          missing, a folder, unreadable or unwritable; a missing or changed mesh only warns
 #pragma once
 
 #include <filesystem>

@@ -24,6 +24,13 @@
 // the stroke and the point. Before any robot sample is made, the drawn length on the sheet is held
 // to kMaxStrokeDrawnMm per stroke and kMaxProgramDrawnMm in all (20000 strokes zigzagging across
 // the image would otherwise be sampled every millimetre into hundreds of millions of moves).
+//
+// Inputs   a StrokeSet (shapes in image px, widths in simulation px), a Calibration (robot mm,
+//          mm/s, s), ProgramOptions; parse_program: JSON text and its source's name
+// Outputs  a RobotProgram: Motions (targets in robot mm, speeds in mm/s, durations in s), its
+//          summary and the image → robot map; program_to_json: the JSON text
+// Errors   Error: nothing picked, no room inside the margin, a drawn length over its cap, an
+//          unsafe target (naming motion and stroke); parse_program: naming `source` and the field
 #pragma once
 
 #include <array>

@@ -7,6 +7,13 @@
 //   StrokeEdit.inserted  (position in the set after the edit, stroke), positions ascending
 // A changed stroke is removed and inserted at the same position with the same id.
 // Bad arguments (unknown ids, too few points, thickness or style out of range) throw Error.
+//
+// Inputs   the StrokeSet as it is, stroke ids, points in image px (tolerances in px), and the
+//          Thickness (simulation px) or StrokeStyle to set
+// Outputs  a StrokeEdit (empty when nothing changes; the set is untouched); hit_test: the nearest
+//          id within tolerance or nullopt; apply / revert change the set in place
+// Errors   Error: unknown id, too few or non-finite points, bad Merge / Extend / Split arguments,
+//          thickness or style out of range; apply / revert: a set changed since the edit
 #pragma once
 
 #include <array>

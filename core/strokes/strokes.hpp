@@ -11,6 +11,12 @@
 //                     λ = L_dip / L_brush ∈ [1/12, 7/12] and the dipping time T_dip ∈ [0.5, 3] s
 //                     (§VII)
 // Every stroke has an id that stays with it through edits; StrokeSet.next_id hands out new ones.
+//
+// Inputs   make_strokes: polylines in image px, one Region each, a DefaultPick, and the Thickness
+//          (simulation px) and StrokeStyle every stroke gets
+// Outputs  a StrokeSet: ids 1 … n in the polylines' order, next_id n + 1; find / index_of: the
+//          stroke with an id, or null / nullopt
+// Errors   make_strokes throws Error when regions and polylines differ in number; nothing else
 #pragma once
 
 #include <array>

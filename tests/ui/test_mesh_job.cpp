@@ -45,6 +45,14 @@ class MeshJobTest : public QObject {
   QString slow_project_;
   double whole_read_cpu_s_ = 0;  // what reading the slow mesh to the end costs its reader
 
+  // The reader's child used under half the CPU of a whole read since `before` (its CPU time
+  // then): the read was abandoned, on a busy machine too.
+  bool read_was_abandoned(double before) const {
+    const double used = test::reaped_children_cpu_s() - before;
+    qInfo("reader CPU %.3f s, a whole read %.3f s", used, whole_read_cpu_s_);
+    return used < 0.5 * whole_read_cpu_s_;
+  }
+
  private slots:
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
@@ -93,12 +101,7 @@ class MeshJobTest : public QObject {
     QVERIFY(w.mesh_job()->running());
     w.mesh_job()->cancel();
     QVERIFY(cancelled.wait(60000));
-    const double used = test::reaped_children_cpu_s() - before;
-    qInfo("reader CPU %.3f s, a whole read %.3f s", used, whole_read_cpu_s_);
-    QVERIFY2(used < 0.5 * whole_read_cpu_s_,
-             qPrintable(QString("reader used %1 s of CPU, a whole read %2 s")
-                            .arg(used)
-                            .arg(whole_read_cpu_s_)));
+    QVERIFY(read_was_abandoned(before));
     QVERIFY(!w.model_view()->has_mesh());
   }
 
@@ -111,12 +114,7 @@ class MeshJobTest : public QObject {
     QTest::qWait(30);
     QVERIFY(w->close());  // nothing edited: no prompt
     w.reset();            // the load is cancelled and joined here
-    const double used = test::reaped_children_cpu_s() - before;
-    qInfo("reader CPU %.3f s, a whole read %.3f s", used, whole_read_cpu_s_);
-    QVERIFY2(used < 0.5 * whole_read_cpu_s_,
-             qPrintable(QString("reader used %1 s of CPU, a whole read %2 s")
-                            .arg(used)
-                            .arg(whole_read_cpu_s_)));
+    QVERIFY(read_was_abandoned(before));
   }
 };
 

@@ -19,6 +19,23 @@ using namespace suiboku;
 using test::only_lines;
 using test::square_camera;
 
+namespace {
+
+// The same lines, polyline by polyline: type, visibility, loop, points, image points, strength.
+void expect_same_lines(const LineSet& a, const LineSet& b) {
+  ASSERT_EQ(a.polylines.size(), b.polylines.size());
+  for (std::size_t i = 0; i < a.polylines.size(); ++i) {
+    EXPECT_EQ(a.polylines[i].type, b.polylines[i].type) << i;
+    EXPECT_EQ(a.polylines[i].visible, b.polylines[i].visible) << i;
+    EXPECT_EQ(a.polylines[i].closed, b.polylines[i].closed) << i;
+    EXPECT_EQ(a.polylines[i].points, b.polylines[i].points) << i;
+    EXPECT_EQ(a.polylines[i].image, b.polylines[i].image) << i;
+    EXPECT_EQ(a.polylines[i].strength, b.polylines[i].strength) << i;
+  }
+}
+
+}  // namespace
+
 TEST(Lines, SphereContourIsACircleOfTheExpectedRadiusOrthographic) {
   const float R = 1.0f;
   const Mesh m = test::make_icosphere(5, R);
@@ -204,13 +221,7 @@ TEST(Lines, BunnyLinesAreStableFromRunToRun) {
   const Camera cam = square_camera(m, {.azimuth_deg = 30.0, .elevation_deg = 10.0}, 1024);
   const LineSet a = extract_visible_lines(m, c1, cam, {}),
                 b = extract_visible_lines(m, c2, cam, {});
-  ASSERT_EQ(a.polylines.size(), b.polylines.size());
-  for (std::size_t i = 0; i < a.polylines.size(); ++i) {
-    EXPECT_EQ(a.polylines[i].type, b.polylines[i].type);
-    EXPECT_EQ(a.polylines[i].visible, b.polylines[i].visible);
-    EXPECT_EQ(a.polylines[i].points, b.polylines[i].points);
-    EXPECT_EQ(a.polylines[i].strength, b.polylines[i].strength);
-  }
+  expect_same_lines(a, b);
   // Every line type the bunny has shows up, and most contour chains are long.
   int count[kLineTypeCount] = {};
   for (const Polyline& p : a.polylines)
@@ -262,13 +273,6 @@ TEST(Lines, BigMeshLinesAreTheSameOnOneThreadAndOnMany) {
   cv::setNumThreads(saved);
   ASSERT_GT(serial.polylines.size(), 100u);
   for (const LineSet& p : parallel) {
-    ASSERT_EQ(p.polylines.size(), serial.polylines.size());
-    for (std::size_t i = 0; i < serial.polylines.size(); ++i) {
-      EXPECT_EQ(p.polylines[i].type, serial.polylines[i].type);
-      EXPECT_EQ(p.polylines[i].closed, serial.polylines[i].closed);
-      EXPECT_EQ(p.polylines[i].points, serial.polylines[i].points);
-      EXPECT_EQ(p.polylines[i].image, serial.polylines[i].image);
-      EXPECT_EQ(p.polylines[i].strength, serial.polylines[i].strength);
-    }
+    expect_same_lines(p, serial);
   }
 }

@@ -11,8 +11,8 @@
 #include <set>
 
 #include "core/base/error.hpp"
-#include "core/io/file_hash.hpp"
 #include "core/pipeline/project.hpp"
+#include "tests/support/projects.hpp"
 #include "tests/support/strokes.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -22,10 +22,7 @@ using nlohmann::json;
 namespace {
 
 Project sample_project(const test::TempDir& dir) {
-  const auto mesh = dir.write("mesh.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  Project p;
-  p.mesh_path = mesh;
-  p.mesh_sha256 = sha256_file(mesh);
+  Project p = test::project_over_triangle(dir);
   p.camera.width = p.camera.height = 512;
   p.camera.focal_px = 600.0;
   p.camera.principal_px = {256.0, 256.0};

@@ -7,6 +7,7 @@
 #include "core/base/error.hpp"
 #include "core/io/file_hash.hpp"
 #include "core/strokes/stroke_edits.hpp"
+#include "tests/support/projects.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace suiboku;
@@ -15,10 +16,7 @@ using nlohmann::json;
 namespace {
 
 Project sample_project(const test::TempDir& dir) {
-  const auto mesh = dir.write("mesh.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  Project p;
-  p.mesh_path = mesh;
-  p.mesh_sha256 = sha256_file(mesh);
+  Project p = test::project_over_triangle(dir);
   OrbitView view;
   view.azimuth_deg = 30;
   p.orbit = view;
@@ -129,7 +127,7 @@ TEST(Project, AMeshMovedAlongWithItsProjectIsFoundRelativeToTheProject) {
   namespace fs = std::filesystem;
   fs::create_directories(dir.file("a/models"));
   fs::create_directories(dir.file("a/projects"));
-  const std::string mesh_text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string mesh_text = test::kTriangleObj;
   const auto mesh = dir.write("a/models/m.obj", mesh_text);
   Project p = sample_project(dir);
   p.mesh_path = mesh;
