@@ -198,6 +198,23 @@ void RobotPanel::apply_physical_preview() {
   preview_.set_physical(calibration_data_, lead_->isChecked());
 }
 
+// Strokes whose widths the calibration cannot paint: told under the summary (a few), and each
+// in the status bar's note, so the artist sees what the arm will really paint.
+void RobotPanel::show_width_warnings() {
+  const auto& warnings = program_->width_warnings;
+  if (warnings.empty()) return;
+  const WidthLaw law = width_law(calibration_data_);
+  QStringList lines;
+  for (std::size_t i = 0; i < warnings.size() && i < 3; ++i)
+    lines << QString::fromStdString(suiboku::describe(warnings[i], law));
+  if (warnings.size() > 3)
+    lines << tr("… and %n more stroke(s)", "", static_cast<int>(warnings.size() - 3));
+  summary_->setText(summary_->text() + "\n" + lines.join("\n"));
+  summary_->setToolTip(lines.join("\n"));
+  report_note(this, tr("%n stroke(s) want widths the calibration did not measure", "",
+                       static_cast<int>(warnings.size())));
+}
+
 bool RobotPanel::plan() {
   program_.reset();
   const bool planned = guarded(this, tr("Plan"), [&] {
@@ -214,6 +231,7 @@ bool RobotPanel::plan() {
                           .arg(s.drawn_mm, 0, 'f', 0)
                           .arg(s.travel_mm, 0, 'f', 0)
                           .arg(s.time_s, 0, 'f', 0));
+    show_width_warnings();
     if (const auto r = dobot::resumable_drawing(journal_path(), *program_))
       status_->setText(tr("An unfinished drawing of this plan: %1 of %2 strokes done — Resume "
                           "continues it")

@@ -62,6 +62,7 @@ class RobotPanel : public QWidget {
   void show_progress(const dobot::DrawProgress& p, int done, int strokes,
                      const Eigen::Vector3d& arm);
   void update_buttons();
+  void show_width_warnings();
   void apply_physical_preview();
   void add_link_rows(QFormLayout* form);
   void add_plan_choices(QFormLayout* form);

@@ -17,6 +17,7 @@
 #include "core/ink/ink_painting.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/image_io.hpp"
+#include "core/pipeline/physical_painting.hpp"
 #include "core/planning/robot_paper.hpp"
 
 namespace suiboku::cli {
@@ -47,10 +48,8 @@ int run_plan(const Arguments& args) {
     po.paper = robot_paper_layout(calibration);
     po.dpi = static_cast<float>(args.number(kDpiOption).value_or(kDpiOption.range.default_value));
     po.seed = loaded.project.painting.seed;
-    const auto strokes =
-        brush_strokes(loaded.project.strokes, image_to_robot_paper(program.image_map, calibration),
-                      {}, loaded.project.painting.ink);
-    write_png(*preview, render_painting(strokes, po));
+    write_png(*preview,
+              render_painting(digital_on_sheet(loaded.project, program, calibration), po));
     std::cout << "wrote " << *preview << ": the digital painting on the calibrated sheet\n";
   } else if (args.has(kDpiOption)) {
     throw UsageError("--dpi goes with --preview");
@@ -61,6 +60,9 @@ int run_plan(const Arguments& args) {
   naive_options.artist_order = true;
   naive_options.dip_every_stroke = true;
   const ProgramSummary naive = plan_for_project(args.positional()[0], in, naive_options).summary;
+  const WidthLaw law = width_law(calibration);
+  for (const WidthWarning& w : program.width_warnings)
+    std::cerr << "warning: " << describe(w, law) << "\n";
   const ProgramSummary& s = program.summary;
   std::cout << "wrote " << out << ": " << s.strokes << " strokes, " << s.dips << " dips, drawn "
             << s.drawn_mm << " mm, travel " << s.travel_mm << " mm (pen-up: artist order "

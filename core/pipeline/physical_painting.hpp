@@ -23,6 +23,12 @@ struct PhysicalPainting {
   PaintingOptions options;  // the calibrated sheet, the project's seed
 };
 
+// The project's brush strokes on the calibrated sheet, where `program` put them, each width made
+// the one the arm paints for it (the calibration's WidthLaw::painted_width): the digital preview
+// on the sheet shows no width the arm cannot paint.
+std::vector<BrushStroke> digital_on_sheet(const Project& project, const RobotProgram& program,
+                                          const Calibration& calibration);
+
 PhysicalPainting physical_painting(const Project& project, const Calibration& calibration,
                                    const PlanChoices& choices = {},
                                    float dpi = PaintingOptions{}.dpi);

@@ -8,15 +8,6 @@
 
 namespace suiboku {
 
-double width_for_descent(const DescentCurve& curve, double descent_mm) {
-  double lo = 0.0, hi = 200.0;  // descent_for never decreases with the width
-  for (int k = 0; k < 50; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (curve.descent_for(mid) < descent_mm ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 std::vector<ContactRun> contact_runs(const std::vector<Motion>& motions, const Calibration& c,
                                      double step_mm) {
   const PaperPlane plane = fit_paper_plane(c.paper_probes);
@@ -63,7 +54,7 @@ std::map<std::uint64_t, double> painted_lengths(const std::vector<ContactRun>& r
 
 std::vector<BrushStroke> physical_strokes(const std::vector<ContactRun>& runs, const Calibration& c,
                                           const std::vector<BrushStroke>& digital) {
-  const DescentCurve curve = descent_curve(c);
+  const WidthLaw law = width_law(c);
   const std::map<std::uint64_t, double> length = painted_lengths(runs);
   std::map<std::uint64_t, double> done;
   std::vector<BrushStroke> out;
@@ -83,7 +74,7 @@ std::vector<BrushStroke> physical_strokes(const std::vector<ContactRun>& runs, c
       if (i) at += (r.contact[i] - r.contact[i - 1]).norm();
       const double share = length.at(r.stroke_id) > 0.0 ? at / length.at(r.stroke_id) : 0.0;
       s.centre_mm.push_back(robot_to_paper_mm(r.contact[i], c));
-      s.width_mm.push_back(static_cast<float>(width_for_descent(curve, r.descent_mm[i])));
+      s.width_mm.push_back(static_cast<float>(law.width_at(r.descent_mm[i])));
       const std::size_t j =
           from ? std::min(from->tone.size() - 1,
                           static_cast<std::size_t>(std::lround(share * (from->tone.size() - 1))))

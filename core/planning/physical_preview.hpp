@@ -35,7 +35,4 @@ std::vector<ContactRun> contact_runs(const std::vector<Motion>& motions, const C
 std::vector<BrushStroke> physical_strokes(const std::vector<ContactRun>& runs, const Calibration& c,
                                           const std::vector<BrushStroke>& digital);
 
-// The width the brush paints at a descent: the calibration's width → descent curve inverted.
-double width_for_descent(const DescentCurve& curve, double descent_mm);
-
 }  // namespace suiboku

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/base/error.hpp"
@@ -210,6 +211,51 @@ void check_drawn_length(const std::vector<FittedStroke>& fitted, double mm_per_p
                 std::to_string(std::lround(kMaxProgramDrawnMm)) + " mm");
 }
 
+namespace {
+
+// The widths of `p` outside the law's range (a small tolerance: the table's own ends are in it).
+std::optional<WidthWarning> width_warning(const RobotPath& p, const WidthLaw& law) {
+  constexpr double kTolerance = 0.01;  // mm
+  WidthWarning w{p.id, 1e9, -1e9, 1e9, -1e9};
+  for (const double t : p.width_mm) {
+    if (t >= law.narrowest_mm() - kTolerance && t <= law.widest_mm() + kTolerance) continue;
+    w.wanted_min_mm = std::min(w.wanted_min_mm, t);
+    w.wanted_max_mm = std::max(w.wanted_max_mm, t);
+    w.painted_min_mm = std::min(w.painted_min_mm, law.painted_width(t));
+    w.painted_max_mm = std::max(w.painted_max_mm, law.painted_width(t));
+  }
+  if (w.wanted_max_mm < w.wanted_min_mm) return std::nullopt;
+  return w;
+}
+
+std::string mm(double v) {
+  std::ostringstream s;
+  s.precision(2);
+  s << std::fixed << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string describe(const WidthWarning& w, const WidthLaw& law) {
+  const bool narrow = w.wanted_min_mm < law.narrowest_mm();
+  std::string range = mm(w.wanted_min_mm);
+  if (w.wanted_max_mm > w.wanted_min_mm + 0.005) range.append("–").append(mm(w.wanted_max_mm));
+  std::string painted = mm(w.painted_min_mm);
+  if (w.painted_max_mm > w.painted_min_mm + 0.005) painted.append("–").append(mm(w.painted_max_mm));
+  return std::string("stroke ")
+      .append(std::to_string(w.stroke_id))
+      .append(": widths ")
+      .append(range)
+      .append(" mm are ")
+      .append(narrow ? "narrower" : "wider")
+      .append(" than the calibration measured (")
+      .append(mm(narrow ? law.narrowest_mm() : law.widest_mm()))
+      .append(" mm): the arm paints them ")
+      .append(painted)
+      .append(" mm wide");
+}
+
 MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& c,
                            const PaperPlane& plane, const ProgramOptions& o) {
   std::vector<Eigen::Vector2d> all;
@@ -221,7 +267,7 @@ MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& 
                    : fit_image_to_robot(all, c);
   const ImageToRobot& map = mapped.map;
   check_drawn_length(fitted, map.s);
-  const DescentCurve descent = descent_curve(c);
+  const WidthLaw law = width_law(c);
   for (FittedStroke& f : fitted) {
     // Robot samples every sample_step_mm along the fitted curve: dense enough to follow it, sparse
     // enough that the controller's queue (which bounds its CP look-ahead) holds more than the
@@ -232,10 +278,10 @@ MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& 
     for (std::size_t i = 0; i < f.fit.samples.size(); ++i) {
       const Eigen::Vector2d xy = map.map(f.fit.samples[i]);
       const double t_mm = map.s * f.fit.thickness[i];
-      const double depth = std::clamp(descent.descent_for(t_mm), 0.0, c.max_descent_mm);
-      p.points.emplace_back(xy.x(), xy.y(), plane.z(xy) - depth);
+      p.points.emplace_back(xy.x(), xy.y(), plane.z(xy) - law.descent_for(t_mm));
       p.width_mm.push_back(t_mm);
     }
+    if (auto w = width_warning(p, law)) mapped.width_warnings.push_back(*w);
     mapped.paths.push_back(std::move(p));
   }
   return mapped;
@@ -418,6 +464,7 @@ RobotProgram plan_program(const StrokeSet& set, const Calibration& c, const Prog
   RobotProgram prog;
   prog.motions = std::move(inked.motions);
   prog.image_map = mapped.map;
+  prog.width_warnings = std::move(mapped.width_warnings);
   ProgramSummary& s = prog.summary;
   s.strokes = inked.strokes;
   s.dips = inked.dips;

@@ -122,10 +122,22 @@ struct ImageToRobot {
             (robot_xy.x() - origin_mm.x()) / s + centroid_px.y()};
   }
 };
+// A stroke whose wanted widths the calibration's width law cannot paint: narrower than the
+// narrowest it measured, or wider than the widest (core/robot/descent_fit.hpp WidthLaw).
+struct WidthWarning {
+  std::uint64_t stroke_id = 0;
+  double wanted_min_mm = 0.0, wanted_max_mm = 0.0;    // the stroke's widths outside the law
+  double painted_min_mm = 0.0, painted_max_mm = 0.0;  // what the arm paints for them
+};
+// "stroke 3: widths 1.62–2.01 mm are narrower than the calibration measured (2.96 mm): the arm
+// paints them 2.96 mm wide".
+std::string describe(const WidthWarning& w, const WidthLaw& law);
+
 struct RobotProgram {
   std::vector<Motion> motions;
   ProgramSummary summary;
-  ImageToRobot image_map;  // where the strokes' image pixels went
+  ImageToRobot image_map;                    // where the strokes' image pixels went
+  std::vector<WidthWarning> width_warnings;  // not stored in the program file
 };
 
 // Without an image (ProgramOptions::image_width_px 0): centred on the points' centroid, scaled so
@@ -169,6 +181,7 @@ struct RobotPath {
 struct MappedStrokes {
   ImageToRobot map;
   std::vector<RobotPath> paths;  // in the fitted strokes' order
+  std::vector<WidthWarning> width_warnings;
 };
 // Throws Error when nothing is picked or the paper leaves no room.
 MappedStrokes map_to_robot(std::vector<FittedStroke> fitted, const Calibration& c,

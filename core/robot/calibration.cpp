@@ -109,8 +109,8 @@ std::vector<DescentSample> descent_pairs(const json& j, const std::string& key,
 
 }  // namespace
 
-DescentCurve descent_curve(const Calibration& c) {
-  return {fit_descent(c.descent_table), c.monotone_table};
+WidthLaw width_law(const Calibration& c) {
+  return {fit_descent(c.descent_table), c.monotone_table, c.max_descent_mm};
 }
 
 PaperPlane fit_paper_plane(const std::vector<Eigen::Vector3d>& probes) {

@@ -72,9 +72,9 @@ struct Calibration {
 // Least squares through ≥ 3 probes that are not on one line; throws Error otherwise.
 PaperPlane fit_paper_plane(const std::vector<Eigen::Vector3d>& probes);
 
-// What the planner turns widths into descents with: the monotone table when there is one, the
-// line fitted through descent_table otherwise.
-DescentCurve descent_curve(const Calibration& c);
+// The calibration's width law (core/robot/descent_fit.hpp): its monotone table when there is one,
+// the line fitted through descent_table otherwise; the planner and every preview paint by it.
+WidthLaw width_law(const Calibration& c);
 
 // Throws Error naming the file and the field.
 Calibration parse_calibration(const std::string& text, const std::string& source);

@@ -26,14 +26,32 @@ double interpolate_descent(const std::vector<DescentSample>& t, double width_mm)
   return a.descent_mm + f * (b.descent_mm - a.descent_mm);
 }
 
-double DescentCurve::descent_for(double width_mm) const {
-  if (table.empty()) return line.descent_for(width_mm);
-  // Thinner than the sheet's thinnest stroke: on along the fitted line's slope from the table's
-  // first entry, not stuck at its descent (which paints every thinner taper that wide). Wider
-  // than the widest: the brush is saturated, the last entry.
-  if (width_mm < table.front().width_mm && line.w > 0.0)
-    return table.front().descent_mm + line.w * (width_mm - table.front().width_mm);
-  return interpolate_descent(table, width_mm);
+double WidthLaw::descent_for(double width_mm) const {
+  const double d =
+      table.empty() ? line.descent_for(width_mm) : interpolate_descent(table, width_mm);
+  return std::clamp(d, 0.0, max_descent_mm);
+}
+
+double WidthLaw::width_at(double descent_mm) const {
+  const double d = std::clamp(descent_mm, 0.0, max_descent_mm);
+  if (table.empty()) return line.w > 0.0 ? std::max(0.0, (d - line.b) / line.w) : 0.0;
+  if (!(d > table.front().descent_mm)) return table.front().width_mm;
+  if (!(d < table.back().descent_mm)) return table.back().width_mm;
+  const auto hi =
+      std::upper_bound(table.begin(), table.end(), d,
+                       [](double x, const DescentSample& s) { return x < s.descent_mm; });
+  const DescentSample& a = *(hi - 1);
+  const DescentSample& b = *hi;
+  const double f = (d - a.descent_mm) / (b.descent_mm - a.descent_mm);
+  return a.width_mm + f * (b.width_mm - a.width_mm);
+}
+
+double WidthLaw::narrowest_mm() const {
+  return table.empty() ? width_at(0.0) : table.front().width_mm;
+}
+
+double WidthLaw::widest_mm() const {
+  return table.empty() ? width_at(max_descent_mm) : table.back().width_mm;
 }
 
 std::vector<DescentSample> collapse_plateaus(const std::vector<DescentSample>& m) {

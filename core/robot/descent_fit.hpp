@@ -18,14 +18,26 @@ struct DescentFit {
   double descent_for(double width_mm) const { return w * width_mm + b; }
 };
 
-// The planner's width → descent: piecewise-linear through a monotone table (descents and widths
-// both increasing) when there is one, the fitted line otherwise. Below the table's narrowest
-// width the descent goes on down along the line's slope from the first entry (the planner clamps
-// it at 0, the tip touching); above its widest it stays at the last entry (a saturated brush).
-struct DescentCurve {
+// The brush's width law: the one mapping between a descent and the width it paints, which the
+// planner (width → descent) and every preview (descent → width) use.
+//   table  the measured monotone table (descents and widths both increasing): piecewise linear
+//          through it and never beyond it — a width narrower than its narrowest is painted at its
+//          first descent, as narrow as the brush was seen to go; one wider than its widest at
+//          its last, the brush saturated there;
+//   line   without a table, the fitted line h − h_tip = w·t + b (paper §VI.B), between the
+//          widths it gives at the touch (descent 0) and at max_descent_mm.
+// painted_width() is what the arm really paints for a wanted width; a wanted width outside
+// [narrowest_mm(), widest_mm()] is not what the arm will paint, and the planner says so.
+struct WidthLaw {
   DescentFit line;
   std::vector<DescentSample> table;  // empty: the line
-  double descent_for(double width_mm) const;
+  double max_descent_mm = 18.0;
+
+  double descent_for(double width_mm) const;  // in [0, max_descent_mm]
+  double width_at(double descent_mm) const;   // clamped to the law's range
+  double painted_width(double width_mm) const { return width_at(descent_for(width_mm)); }
+  double narrowest_mm() const;
+  double widest_mm() const;
 };
 
 // Piecewise-linear interpolation of the descent for `width_mm` through `table` (≥ 1 entry, both

@@ -98,12 +98,12 @@ TEST(PhysicalPreview, ThePhysicalStrokesPaintTheContactAtTheCalibratedWidth) {
   ASSERT_EQ(runs.size(), 2u);
   const std::vector<BrushStroke> strokes = physical_strokes(runs, c, {});
   ASSERT_EQ(strokes.size(), 2u);
-  const DescentCurve curve = descent_curve(c);
+  const WidthLaw law = width_law(c);
   for (std::size_t k = 0; k < 2; ++k) {
     ASSERT_EQ(strokes[k].centre_mm.size(), runs[k].contact.size());
     const std::size_t mid = runs[k].contact.size() / 2;
     // The width round trips through the calibration's line: descent = w·t + b.
-    EXPECT_NEAR(curve.descent_for(strokes[k].width_mm[mid]), runs[k].descent_mm[mid], 1e-4);
+    EXPECT_NEAR(law.descent_for(strokes[k].width_mm[mid]), runs[k].descent_mm[mid], 1e-4);
     const double u = runs[k].contact[mid].y() - c.paper.y_min;
     EXPECT_NEAR(strokes[k].centre_mm[mid].x(), u, 1e-4);
     // The contact trails the handle by up to the line's lag at that descent (a little less on
@@ -112,5 +112,41 @@ TEST(PhysicalPreview, ThePhysicalStrokesPaintTheContactAtTheCalibratedWidth) {
     EXPECT_LE(trail, c.lag.lag_at(runs[k].descent_mm[mid]) + 1e-9);
     EXPECT_GT(trail, 0.9 * c.lag.lag_at(runs[k].descent_mm[mid]));
   }
-  EXPECT_NEAR(width_for_descent(curve, curve.descent_for(6.5)), 6.5, 1e-9);
+  EXPECT_NEAR(law.width_at(law.descent_for(6.5)), 6.5, 1e-9);
+}
+
+// A measured table that starts wider than the painting's thin tapers (the sheet's narrowest stroke
+// 2.96 mm): the planner paints them at the table's first descent, not at a descent extrapolated
+// below it, the physical preview draws them as wide as that descent paints, and the plan says so
+// stroke by stroke.
+TEST(PhysicalPreview, ThePlanAndThePreviewPaintOneWidthOutsideTheMeasuredTable) {
+  Calibration c;
+  c.monotone_table = {{2.0, 2.96}, {4.0, 5.0}, {8.0, 8.0}, {12.0, 9.0}};
+  const WidthLaw law = width_law(c);
+  ProgramOptions off;
+  off.compensate_lag = false;
+  const StrokeSet s = test::wavy_strokes(InkStyle::NoutanThick, 2);
+  const RobotProgram p = plan_program(s, c, off);
+  const PaperPlane plane = fit_paper_plane(c.paper_probes);
+  for (const Motion& m : p.motions) {
+    if (m.kind != MotionKind::Draw) continue;
+    // Every drawn descent is one the table measured a width for.
+    EXPECT_GE(plane.z(m.target.head<2>()) - m.target.z(), 2.0 - 1e-9);
+  }
+  const std::vector<ContactRun> runs = contact_runs(p.motions, c);
+  const std::vector<BrushStroke> strokes = physical_strokes(runs, c, {});
+  float narrowest = 1e9f;
+  for (const BrushStroke& b : strokes)
+    for (const float w : b.width_mm) narrowest = std::min(narrowest, w);
+  EXPECT_NEAR(narrowest, 2.96, 1e-3);  // not the 2.18 mm an extrapolated line would preview
+  // The ends of each stroke wanted less than the table measured: each stroke is warned about.
+  ASSERT_EQ(p.width_warnings.size(), 2u);
+  for (const WidthWarning& w : p.width_warnings) {
+    EXPECT_LT(w.wanted_min_mm, 2.96);
+    EXPECT_NEAR(w.painted_min_mm, 2.96, 1e-9);
+    const std::string text = describe(w, law);
+    EXPECT_NE(text.find("stroke " + std::to_string(w.stroke_id)), std::string::npos) << text;
+    EXPECT_NE(text.find("narrower than the calibration measured (2.96 mm)"), std::string::npos)
+        << text;
+  }
 }

@@ -79,7 +79,7 @@ TEST(ProgramPhases, MapPaintsByTheMonotoneTableWhenThereIsOne) {
   Planned p;
   // A brush that saturates: 1 mm more descent buys less and less width.
   p.c.monotone_table = {{1.0, 1.0}, {3.0, 3.0}, {6.0, 5.0}, {10.0, 6.0}, {16.0, 6.5}};
-  const DescentCurve curve = descent_curve(p.c);
+  const WidthLaw curve = width_law(p.c);
   for (const DescentSample& node : p.c.monotone_table)  // the nodes reproduce the table
     EXPECT_NEAR(curve.descent_for(node.width_mm), node.descent_mm, 1e-12);
   const MappedStrokes m = map_to_robot(
@@ -110,9 +110,10 @@ TEST(ProgramPhases, MapPaintsByTheMonotoneTableWhenThereIsOne) {
 TEST(ProgramPhases, ACalibrationWithoutATablePaintsByTheLineAsBefore) {
   const Planned p;
   ASSERT_TRUE(p.c.monotone_table.empty());
-  const DescentCurve curve = descent_curve(p.c);
+  const WidthLaw curve = width_law(p.c);
   const DescentFit line = fit_descent(p.c.descent_table);
-  for (double t = 0.0; t < 20.0; t += 0.37) EXPECT_EQ(curve.descent_for(t), line.descent_for(t));
+  for (double t = 0.0; t < 20.0; t += 0.37)
+    EXPECT_EQ(curve.descent_for(t), std::clamp(line.descent_for(t), 0.0, p.c.max_descent_mm));
 }
 
 TEST(ProgramPhases, OrderIsTheArtistsOrTheShorterTravel) {

@@ -43,7 +43,7 @@ TEST(Calibration, TheMonotoneTableIsOptionalAndSurvivesTheFile) {
   ASSERT_EQ(back.monotone_table.size(), 3u);
   EXPECT_EQ(back.monotone_table[2].descent_mm, 14.0);
   EXPECT_EQ(back.monotone_table[2].width_mm, 7.25);
-  EXPECT_EQ(descent_curve(back).descent_for(6.0), 8.0);
+  EXPECT_EQ(width_law(back).descent_for(6.0), 8.0);
 }
 
 TEST(Calibration, TheBrushLagIsOptionalAndSurvivesTheFile) {

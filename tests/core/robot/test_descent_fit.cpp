@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/base/error.hpp"
 
 using namespace suiboku;
@@ -42,14 +44,40 @@ TEST(DescentFit, TheTableIsInterpolatedPiecewiseLinearlyAndClampedToItsEnds) {
   EXPECT_DOUBLE_EQ(interpolate_descent(t, 0.2), 2.0);    // clamped below
   EXPECT_DOUBLE_EQ(interpolate_descent(t, 30.0), 14.0);  // and above
   EXPECT_THROW(interpolate_descent({}, 1.0), Error);
-  // The curve takes the table when it has one, the line otherwise.
+}
+
+TEST(WidthLaw, TheTableIsTheLawAndNeverExtrapolated) {
+  const std::vector<DescentSample> t{{2.0, 1.0}, {6.0, 5.0}, {14.0, 7.0}};
   const DescentFit line{1.5, -1.0, 1.0};
-  EXPECT_DOUBLE_EQ((DescentCurve{line, {}}).descent_for(6.5), 1.5 * 6.5 - 1.0);
-  EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(6.5), 12.0);
-  // Thinner than the table's first width: on down along the line's slope from the first entry
-  // (2 mm at 1 mm wide; 0.6 mm thinner is 1.5 · 0.6 mm shallower); wider: saturated.
-  EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(0.4), 2.0 - 1.5 * 0.6);
-  EXPECT_DOUBLE_EQ((DescentCurve{line, t}).descent_for(30.0), 14.0);
+  const WidthLaw law{line, t, 18.0};
+  EXPECT_DOUBLE_EQ(law.descent_for(6.5), 12.0);
+  // Thinner than the table's first width: its first descent, not the line's slope below it (the
+  // brush was never seen thinner); wider than its last: saturated.
+  EXPECT_DOUBLE_EQ(law.descent_for(0.4), 2.0);
+  EXPECT_DOUBLE_EQ(law.descent_for(30.0), 14.0);
+  EXPECT_DOUBLE_EQ(law.narrowest_mm(), 1.0);
+  EXPECT_DOUBLE_EQ(law.widest_mm(), 7.0);
+  // Descent → width is the same table read the other way, clamped to its ends.
+  EXPECT_DOUBLE_EQ(law.width_at(4.0), 3.0);
+  EXPECT_DOUBLE_EQ(law.width_at(10.0), 6.0);
+  EXPECT_DOUBLE_EQ(law.width_at(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(law.width_at(17.0), 7.0);
+  // So what the arm paints for a wanted width is the wanted width inside the law, its nearest end
+  // outside it.
+  for (double w = 0.0; w < 10.0; w += 0.25)
+    EXPECT_NEAR(law.painted_width(w), std::clamp(w, 1.0, 7.0), 1e-12) << w;
+}
+
+TEST(WidthLaw, WithoutATableTheLineBetweenTheTouchAndTheDeepestDescent) {
+  const DescentFit line{1.5, -1.0, 1.0};  // descent = 1.5 t − 1: the touch paints 2/3 mm
+  const WidthLaw law{line, {}, 11.0};
+  EXPECT_DOUBLE_EQ(law.descent_for(6.5), 1.5 * 6.5 - 1.0);
+  EXPECT_DOUBLE_EQ(law.descent_for(0.2), 0.0);    // below the touch's width: the touch
+  EXPECT_DOUBLE_EQ(law.descent_for(30.0), 11.0);  // never deeper than max_descent
+  EXPECT_NEAR(law.narrowest_mm(), 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(law.widest_mm(), 8.0, 1e-12);
+  for (double w = 0.0; w < 12.0; w += 0.25)
+    EXPECT_NEAR(law.painted_width(w), std::clamp(w, 2.0 / 3.0, 8.0), 1e-12) << w;
 }
 
 TEST(DescentFit, PlateausOfAMonotoneTableBecomeOneEntryAtTheirMeanDescent) {
