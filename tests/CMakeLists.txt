@@ -42,7 +42,8 @@ if(SUIBOKU_BUILD_TESTS)
   gtest_discover_tests(suiboku_dobot_tests DISCOVERY_TIMEOUT 60)
 
   add_executable(suiboku_cli_tests cli/test_cli.cpp cli/test_cli_calibrate.cpp
-    cli/test_cli_brush_lag.cpp cli/test_cli_options.cpp)
+    cli/test_cli_brush_lag.cpp cli/test_cli_options.cpp cli/test_cli_brush_battery.cpp
+    cli/paper_compare.cpp)
   target_link_libraries(suiboku_cli_tests PRIVATE suiboku_test_support suiboku_cli_commands
     GTest::gtest_main)
   target_compile_options(suiboku_cli_tests PRIVATE ${SUIBOKU_WARNINGS})

@@ -38,6 +38,29 @@ RobotPath straight_path(const Eigen::Vector2d& a, const Eigen::Vector2d& b, doub
   return p;
 }
 
+// A mark: a disc filled by an Archimedean spiral out to kMarkSpiralMm, its turns closer than
+// any brush is narrow, so that the mark is a disc about 2 · kMarkSpiralMm plus one brush width
+// across on every brush — far larger than the dots the probing's touches leave, yet clear of the
+// sheet's edge on a brush that spreads wide (a dab pressed deep enough to be seen is neither).
+constexpr double kMarkSpiralMm = 2.0, kMarkPitchMm = 0.35, kMarkStepMm = 0.3;
+
+RobotPath mark_path(const Eigen::Vector2d& centre, double descent, const Calibration& c,
+                    const PaperPlane& plane, std::uint64_t id) {
+  RobotPath p = straight_path(centre, centre, descent, c, plane, id);
+  p.points.clear();
+  p.width_mm.clear();
+  const double k = kMarkPitchMm / (2.0 * M_PI);  // r = k θ
+  for (double theta = 0.0; k * theta <= kMarkSpiralMm;) {
+    const double r = k * theta;
+    const Eigen::Vector2d xy =
+        sheet_to_robot(centre + r * Eigen::Vector2d(std::cos(theta), std::sin(theta)), c);
+    p.points.emplace_back(xy.x(), xy.y(), plane.z(xy) - descent);
+    p.width_mm.push_back(1.0);
+    theta += kMarkStepMm / std::max(r, kMarkStepMm);  // about kMarkStepMm along the spiral
+  }
+  return p;
+}
+
 Eigen::Vector2d pair(const json& v, const Fields& f, const std::string& key) {
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
       !std::isfinite(v[0].get<double>()) || !std::isfinite(v[1].get<double>()))
@@ -131,8 +154,27 @@ Eigen::Vector2d sheet_to_robot(const Eigen::Vector2d& paper_mm, const Calibratio
   return {paper_mm.y() + c.paper.x_min, paper_mm.x() + c.paper.y_min};
 }
 
-CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptions& o) {
-  if (o.lag) return layout_lag_sheet(c, o);
+std::vector<double> fine_descents(const Calibration& c) {
+  constexpr int kCount = 10;
+  constexpr double kShallowest = 0.5;
+  const double deepest = std::max(c.max_descent_mm, 2.0 * kShallowest);
+  std::vector<double> d;
+  for (int i = 0; i < kCount; ++i) {
+    const double t = static_cast<double>(i) / (kCount - 1);
+    d.push_back(std::round(kShallowest * std::pow(deepest / kShallowest, t) * 20.0) / 20.0);
+  }
+  d.back() = std::min(d.back(), c.max_descent_mm);
+  return d;
+}
+
+std::vector<double> paper_table_descents() {
+  return {2, 4, 6, 8, 10, 12, 14, 16, 18};
+}
+
+CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptions& given) {
+  if (given.lag) return layout_lag_sheet(c, given);
+  SheetOptions o = given;
+  if (o.descents_mm.empty()) o.descents_mm = fine_descents(c);
   CalibrationSheet s;
   s.width_mm = c.paper.y_max - c.paper.y_min;
   s.height_mm = c.paper.x_max - c.paper.x_min;
@@ -167,9 +209,8 @@ RobotProgram calibration_sheet_program(const CalibrationSheet& s) {
   const PaperPlane plane = fit_paper_plane(c.paper_probes);
   std::vector<RobotPath> paths;
   std::uint64_t id = 1;
-  for (const SheetMark& m : s.marks)  // a dab: pressed on the spot, a hair's breadth along
-    paths.push_back(straight_path(m.centre_mm, m.centre_mm + Eigen::Vector2d(0.0, 0.2),
-                                  s.mark_descent_mm, c, plane, id++));
+  for (const SheetMark& m : s.marks)
+    paths.push_back(mark_path(m.centre_mm, s.mark_descent_mm, c, plane, id++));
   for (const SheetStroke& st : s.strokes)
     paths.push_back(straight_path(st.from_mm, st.to_mm, st.descent_mm, c, plane, id++));
   for (const SheetStroke& st : s.lag_strokes)

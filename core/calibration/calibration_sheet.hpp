@@ -1,5 +1,8 @@
-// The calibration test sheet (paper §VI.B, Table I): one straight stroke per descent
-// (2 to 18 mm in 2 mm steps by default) below the calibrated touch plane, four registration
+// The calibration test sheet (paper §VI.B, Table I): one straight stroke per descent below the
+// calibrated touch plane — by default ten from 0.5 mm to the deepest allowed, each about 1.5 times
+// the one before (fine near the tip, where a painting's thin tapers are, up to where the brush
+// saturates; the paper's own 2 … 18 mm in 2 mm steps miss every width below the 2 mm stroke's and
+// leave the planner to guess them) — four registration
 // marks at known places, and the paper's test curve with six turning points — the layout, the
 // program that paints it, and its description (JSON) for the measuring step
 // (core/calibration/sheet_measure.hpp).
@@ -7,7 +10,8 @@
 // Everything is in the sheet's paper millimetres (core/planning/robot_paper.hpp: u = y − y_min to
 // the right, v = x − x_min down), the way the sheet is photographed: upright, its "top-left"
 // mark at the photo's top left.
-//   marks    dabs — the brush pressed to mark_descent_mm on one spot — 6 mm in from each corner
+//   marks    discs about 4 mm plus a brush width across — a spiral at mark_descent_mm — 6 mm in
+//            from each corner
 //   strokes  two rows across the sheet, each stroke straight down (along v), stroke_mm long
 //   curve    a sine of three periods (six turning points) across the bottom, at curve_descent_mm
 // The description holds the calibration that painted it: its plane is the one the descents are
@@ -28,6 +32,12 @@
 //   curve         at the smallest lag descent (not curve_descent_mm): pressed enough that the
 //                 contact cuts its turns visibly, which measures how fast the hairs swing round
 // Its program is painted as commanded: the calibration's brush lag is never compensated here.
+//
+// Inputs   a Calibration (its paper rectangle, touch plane and max_descent_mm) and SheetOptions
+//          (descents, lengths; mm); a sheet description's JSON text
+// Outputs  the CalibrationSheet in paper mm, the RobotProgram that paints it, its JSON
+// Errors   Error when the paper is too small or a descent is out of range (layout), and naming the
+//          file and the field (parse_sheet); the program is checked like any other
 #pragma once
 
 #include <Eigen/Core>
@@ -50,9 +60,9 @@ struct SheetStroke {
 };
 
 struct SheetOptions {
-  std::vector<double> descents_mm{2, 4, 6, 8, 10, 12, 14, 16, 18};
+  std::vector<double> descents_mm;  // empty: fine_descents(the calibration)
   double stroke_mm = 24.0;
-  double mark_descent_mm = 6.0;
+  double mark_descent_mm = 1.0;  // the marks' spirals (shallow: a wide brush stays clear)
   double curve_descent_mm = 2.0;
   bool lag = false;  // the lag sheet instead (no width strokes)
   std::vector<double> lag_descents_mm{4, 10, 16};
@@ -68,6 +78,12 @@ struct CalibrationSheet {
   double mark_descent_mm = 0.0, curve_descent_mm = 0.0;
   Calibration calibration;  // the one that painted it
 };
+
+// Ten descents from 0.5 mm to the calibration's max_descent_mm, in a geometric progression,
+// rounded to 0.05 mm.
+std::vector<double> fine_descents(const Calibration& c);
+// The paper's Table I: 2 to 18 mm in 2 mm steps.
+std::vector<double> paper_table_descents();
 
 // Throws Error when the paper is too small for the layout (under 80 × 80 mm; the lag sheet's under
 // 120 × 100), a descent is not in (0, max_descent_mm] or there are not 2 … 10 of them (the lag

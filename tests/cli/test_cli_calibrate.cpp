@@ -20,10 +20,12 @@
 #include "core/planning/robot_program.hpp"
 #include "core/robot/calibration.hpp"
 #include "tests/cli/cli_run.hpp"
+#include "tests/cli/paper_compare.hpp"
 #include "tests/support/sim_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using suiboku::test::read_text;
+using namespace suiboku::test::paper_compare;
 using suiboku::test::TempDir;
 
 namespace {
@@ -45,135 +47,12 @@ std::string hidden_brush(double w, double b, double tip, double tilt_deg) {
       .dump();
 }
 
-// Where the hidden tip touches the paper (the sheet's centre is (230, 0)).
-double touch_z(double x, double tip, double tilt_deg) {
-  return -20.0 + tip + std::tan(tilt_deg * M_PI / 180.0) * (x - 230.0);
-}
-
-// The user's answers: jog onto each corner until the tip touches, step down 0.5 mm onto the
-// centre until it touches, then onto each stone's ink.
-std::string probe_script(double tip, double tilt_deg) {
-  std::ostringstream s;
-  for (const auto& [x, y] : {std::pair{180.0, -60.0}, {280.0, -60.0}, {280.0, 60.0}, {180.0, 60.0}})
-    s << "goto " << x << ' ' << y << ' ' << touch_z(x, tip, tilt_deg) + 5.0 << "\ngoto " << x << ' '
-      << y << ' ' << touch_z(x, tip, tilt_deg) << "\ncorner\njog z 5\n";
-  // Down in 0.5 mm steps until it touches, back up one, then 0.1 mm steps until it touches.
-  const double touch = touch_z(230.0, tip, tilt_deg), start = touch + 2.6;
-  s << "goto 230 0 " << start << '\n';
-  double z = start;
-  for (; z > touch; z -= 0.5) s << "down\n";
-  s << "up\n";
-  for (z += 0.5; z > touch + 1e-9; z -= 0.1) s << "down 0.1\n";
-  s << "tip\njog z 10\n"
-    << "goto 205 110 -5\ngoto 205 110 -15\nlight\njog z 10\n"
-    << "goto 255 110 -5\ngoto 255 110 -15\nthick\njog z 10\ndone\n";
-  return s.str();
-}
-
-// Ink: darker than 85 % of the preview's median (its bare paper).
-double ink_threshold(const cv::Mat& preview) {
-  std::vector<std::uint8_t> v(preview.begin<std::uint8_t>(), preview.end<std::uint8_t>());
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return 0.85 * v[v.size() / 2];
-}
-
-double ink_iou(const std::string& a_png, const std::string& b_png) {
-  const cv::Mat a = cv::imread(a_png, cv::IMREAD_GRAYSCALE),
-                b = cv::imread(b_png, cv::IMREAD_GRAYSCALE);
-  if (a.empty() || a.size() != b.size()) return -1.0;
-  const double thr = ink_threshold(b);
-  const cv::Mat ia = a < thr, ib = b < thr;
-  return cv::countNonZero(ia & ib) / std::max(1.0, double(cv::countNonZero(ia | ib)));
-}
-
-// Each stroke's centreline on the sheet in pixels at `dpi`: the program's Lower and Draw targets
-// of that stroke (what the arm was told to trace, not what either renderer drew), robot x, y
-// mapped onto the paper the calibration describes (core/planning/robot_paper.hpp).
-std::map<std::uint64_t, std::vector<cv::Point>> stroke_centrelines(const std::string& program_json,
-                                                                   const suiboku::Calibration& c,
-                                                                   double dpi) {
-  const suiboku::RobotProgram program =
-      suiboku::parse_program(read_text(program_json), program_json);
-  std::map<std::uint64_t, std::vector<cv::Point>> lines;
-  for (const suiboku::Motion& m : program.motions) {
-    if (m.stroke_id == 0 ||
-        (m.kind != suiboku::MotionKind::Lower && m.kind != suiboku::MotionKind::Draw))
-      continue;
-    const Eigen::Vector2f mm = suiboku::robot_to_paper_mm(m.target.head<2>(), c);
-    lines[m.stroke_id].emplace_back(static_cast<int>(std::lround(mm.x() * dpi / 25.4)),
-                                    static_cast<int>(std::lround(mm.y() * dpi / 25.4)));
-  }
-  return lines;
-}
-
-// The ink's width in mm at every pixel: twice the distance to the nearest bare pixel, less the
-// pixel the centre stands on (a line n pixels wide is n pixels from edge to edge, its centre
-// (n + 1) / 2 from the first bare pixel).
-cv::Mat ink_width_mm(const cv::Mat& gray, double threshold, double dpi) {
-  const cv::Mat ink = gray < threshold;
-  cv::Mat d;
-  cv::distanceTransform(ink, d, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::Mat w = cv::max(2.0 * d - 1.0, 0.0);
-  return w * (25.4 / dpi);
-}
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-// Per stroke, the median along its centreline of (width on the simulated paper − width on the
-// preview). The median and not the 90th percentile: where a stroke crosses or runs beside another
-// the ink merges and the distance transform measures both (on both images, but not equally where
-// one is wider), and its tapered ends are narrower than its body; those are a minority of a
-// stroke's samples, which the median ignores and a 90th percentile would report. Strokes of
-// fewer than 5 samples (5 mm) are all ends and are left out.
-std::vector<double> stroke_width_errors(const std::string& paper_png,
-                                        const std::string& preview_png,
-                                        const std::string& program_json,
-                                        const suiboku::Calibration& c, double dpi) {
-  const cv::Mat paper = cv::imread(paper_png, cv::IMREAD_GRAYSCALE),
-                preview = cv::imread(preview_png, cv::IMREAD_GRAYSCALE);
-  if (paper.empty() || paper.size() != preview.size()) return {};
-  const double thr = ink_threshold(preview);
-  const cv::Mat wp = ink_width_mm(paper, thr, dpi), wv = ink_width_mm(preview, thr, dpi);
-  const cv::Rect inside({0, 0}, paper.size());
-  std::vector<double> errors;
-  for (const auto& [id, line] : stroke_centrelines(program_json, c, dpi)) {
-    std::vector<double> diff;
-    for (const cv::Point& p : line)
-      if (inside.contains(p)) diff.push_back(wp.at<float>(p) - wv.at<float>(p));
-    if (diff.size() >= 5) errors.push_back(median(diff));
-  }
-  return errors;
-}
-
-struct WidthFigures {
-  std::size_t strokes = 0, within = 0;
-  double worst = 0.0, p90 = 0.0, mean = 0.0;
-};
-WidthFigures width_figures(const std::vector<double>& errors) {
-  WidthFigures f;
-  f.strokes = errors.size();
-  std::vector<double> a;
-  for (const double e : errors) {
-    a.push_back(std::abs(e));
-    f.mean += e / std::max<std::size_t>(1, errors.size());
-    if (std::abs(e) <= 0.5) ++f.within;
-  }
-  if (a.empty()) return f;
-  std::sort(a.begin(), a.end());
-  f.worst = a.back();
-  f.p90 = a[std::min(a.size() - 1, a.size() * 9 / 10)];
-  return f;
-}
-
 }  // namespace
 
 TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
   TempDir dir;
   const std::string brush = dir.write("brush.json", hidden_brush(kW, kB, kTip, kTiltDeg)).string();
-  const std::string script = dir.write("probe.txt", probe_script(kTip, kTiltDeg)).string();
+  const std::string script = dir.write("probe.txt", probe_script(kTip, kTiltDeg, 0.0)).string();
   const std::string probed = dir.file("probed.json").string(),
                     sheet = dir.file("sheet.json").string(), photo = dir.file("photo.jpg").string(),
                     cal = dir.file("cal.json").string();
@@ -202,14 +81,14 @@ TEST(CliCalibrate, ProbeSheetPhotoMeasureRecoversAHiddenBrush) {
   // b is measured from the probed tip, which the 0.5 mm steps leave up to 0.5 mm above the true
   // touch; referred to the true touch plane (what the painting depends on) it is the hidden b.
   const suiboku::PaperPlane plane = suiboku::fit_paper_plane(c.paper_probes);
-  const double tip_error = plane.z({230.0, 0.0}) - touch_z(230.0, kTip, kTiltDeg);
+  const double tip_error = plane.z({230.0, 0.0}) - touch_z(230.0, 0.0, kTip, kTiltDeg, 0.0);
   std::printf("b from the probed tip %.4f; referred to the true touch plane %.4f\n", fit.b,
               fit.b - tip_error);
   EXPECT_NEAR(fit.b - tip_error, kB, 0.05 * std::abs(kB));
   for (const double x : {180.0, 230.0, 280.0}) {
     std::printf("tip touch at x = %.0f: %.3f mm (hidden %.3f)\n", x, plane.z({x, 0.0}),
-                touch_z(x, kTip, kTiltDeg));
-    EXPECT_NEAR(plane.z({x, 0.0}), touch_z(x, kTip, kTiltDeg), 0.3);
+                touch_z(x, 0.0, kTip, kTiltDeg, 0.0));
+    EXPECT_NEAR(plane.z({x, 0.0}), touch_z(x, 0.0, kTip, kTiltDeg, 0.0), 0.3);
   }
   EXPECT_FALSE(cv::imread(dir.file("fit.png").string()).empty());
   // The bunny on that arm, planned with the new calibration and with the default one: the
@@ -290,7 +169,9 @@ TEST(CliCalibrate, TableIPaintedByTheSimulatorMeasuresAsThePaper) {
     suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
                                   {"--brush", brush, "--time-scale", "20", "--photo", photo});
     ASSERT_FALSE(sim.port().empty());
-    const CliRun s = cli("calibrate sheet --port " + sim.port() + " -o " + sheet);
+    // The paper's own sheet: Table I's nine descents.
+    const CliRun s = cli("calibrate sheet --port " + sim.port() + " -o " + sheet +
+                         " --descents 2,4,6,8,10,12,14,16,18");
     ASSERT_EQ(s.status, 0) << s.output;
     ASSERT_EQ(sim.stop(), 0);
   }

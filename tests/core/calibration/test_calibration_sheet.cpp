@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "core/base/error.hpp"
@@ -11,7 +12,9 @@ using namespace suiboku;
 
 TEST(CalibrationSheet, LaysOutTableIsStrokesMarksAndCurveOnThePaper) {
   const Calibration c;
-  const CalibrationSheet s = layout_calibration_sheet(c);
+  SheetOptions paper;
+  paper.descents_mm = paper_table_descents();
+  const CalibrationSheet s = layout_calibration_sheet(c, paper);
   EXPECT_DOUBLE_EQ(s.width_mm, 120.0);
   EXPECT_DOUBLE_EQ(s.height_mm, 100.0);
   ASSERT_EQ(s.strokes.size(), 9u);
@@ -42,6 +45,33 @@ TEST(CalibrationSheet, LaysOutTableIsStrokesMarksAndCurveOnThePaper) {
   EXPECT_EQ(p.summary.dips, 14);  // thick ink before each
 }
 
+// By default the sheet measures from near the touch to the deepest descent, finely near the tip:
+// ten strokes, each descent about 1.49 times the one before, the widest still apart.
+TEST(CalibrationSheet, TheDefaultDescentsRunFromNearTheTouchToTheDeepest) {
+  Calibration c;
+  const CalibrationSheet s = layout_calibration_sheet(c);
+  ASSERT_EQ(s.strokes.size(), 10u);
+  EXPECT_DOUBLE_EQ(s.strokes.front().descent_mm, 0.5);
+  EXPECT_DOUBLE_EQ(s.strokes.back().descent_mm, c.max_descent_mm);
+  int below_2mm = 0;
+  for (std::size_t i = 1; i < s.strokes.size(); ++i) {
+    const double ratio = s.strokes[i].descent_mm / s.strokes[i - 1].descent_mm;
+    EXPECT_NEAR(ratio, std::pow(36.0, 1.0 / 9.0), 0.06) << i;
+    below_2mm += s.strokes[i - 1].descent_mm < 2.0;
+  }
+  EXPECT_EQ(below_2mm, 4);  // four strokes where the paper's sheet has none
+  for (std::size_t i = 0; i < s.strokes.size(); ++i)
+    for (std::size_t j = i + 1; j < s.strokes.size(); ++j)
+      EXPECT_GE((s.strokes[i].from_mm - s.strokes[j].from_mm).norm(), 19.9);
+  // A shallower arm limit: the same progression up to it.
+  c.max_descent_mm = 8.0;
+  const std::vector<double> d = fine_descents(c);
+  ASSERT_EQ(d.size(), 10u);
+  EXPECT_DOUBLE_EQ(d.front(), 0.5);
+  EXPECT_DOUBLE_EQ(d.back(), 8.0);
+  EXPECT_TRUE(std::is_sorted(d.begin(), d.end()));
+}
+
 TEST(CalibrationSheet, DescriptionRoundTripsAndBadOnesNameTheField) {
   const CalibrationSheet s = layout_calibration_sheet(Calibration{});
   const CalibrationSheet t = parse_sheet(sheet_to_json(s), "sheet.json");
@@ -64,7 +94,7 @@ TEST(CalibrationSheet, DescriptionRoundTripsAndBadOnesNameTheField) {
     return x;
   };
   EXPECT_NE(
-      error(swap("\"descent_mm\": 4.0", "\"descent_mm\": \"4\"")).find("strokes[1].descent_mm"),
+      error(swap("\"descent_mm\": 0.75", "\"descent_mm\": \"0.75\"")).find("strokes[1].descent_mm"),
       std::string::npos);
   const std::string north = error(swap("\"top-right\"", "\"north\""));
   EXPECT_NE(north.find("marks[1].name"), std::string::npos) << north;

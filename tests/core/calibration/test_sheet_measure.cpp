@@ -61,10 +61,17 @@ std::string refusal(const cv::Mat& photo, const CalibrationSheet& sheet) {
 
 const std::vector<double> kWidths{3, 4, 5, 6.5, 10.5, 12, 13, 14, 14.5};  // Table I
 
+// The paper's sheet: Table I's nine descents, which kWidths are the widths of.
+CalibrationSheet paper_sheet() {
+  SheetOptions o;
+  o.descents_mm = paper_table_descents();
+  return layout_calibration_sheet(Calibration{}, o);
+}
+
 }  // namespace
 
 TEST(SheetMeasure, TableIsWidthsFromAPhoneShotGiveThePapersFit) {
-  const CalibrationSheet sheet = layout_calibration_sheet(Calibration{});
+  const CalibrationSheet sheet = paper_sheet();
   PhonePhotoOptions o;
   o.tilt_deg = 15.0;
   const cv::Mat photo = as_jpeg(phone_photo(painted_sheet(sheet, kWidths), o).image);
@@ -85,7 +92,7 @@ TEST(SheetMeasure, TableIsWidthsFromAPhoneShotGiveThePapersFit) {
 }
 
 TEST(SheetMeasure, RefusesBadPhotosNamingTheMark) {
-  const CalibrationSheet sheet = layout_calibration_sheet(Calibration{});
+  const CalibrationSheet sheet = paper_sheet();
   const cv::Mat paper = painted_sheet(sheet, kWidths);
   const double px_per_mm = 300.0 / 25.4;
   PhonePhotoOptions o;
@@ -147,7 +154,7 @@ TEST(SheetMeasure, MonotoneTableAndTiltOfAFlatView) {
 }
 
 TEST(SheetMeasure, TheMeasuredCalibrationKeepsTheGrowingPairsAndTheCollapsedMonotoneTable) {
-  const CalibrationSheet sheet = layout_calibration_sheet(Calibration{});
+  const CalibrationSheet sheet = paper_sheet();
   SheetMeasurement m;
   const double widths[5] = {2.0, 4.0, 3.0, 6.0, 6.0};  // a dip at 6 mm, saturated at 8 and 10
   for (int i = 0; i < 5; ++i) m.strokes.push_back({2.0 + 2.0 * i, widths[i], {}});
