@@ -121,6 +121,14 @@
         <source>Nothing measured yet: nothing written.</source>
         <translation>Noch nichts gemessen: nichts geschrieben.</translation>
     </message>
+    <message>
+        <source>Cancel the calibration</source>
+        <translation>Kalibrierung abbrechen</translation>
+    </message>
+    <message>
+        <source>The probes made so far are lost. Cancel the calibration?</source>
+        <translation>Die bisherigen Messpunkte gehen verloren. Kalibrierung abbrechen?</translation>
+    </message>
 </context>
 <context>
     <name>suiboku::ui::ConnectPage</name>
@@ -642,6 +650,18 @@ R² = %3
         <source>No preview: %1</source>
         <translation>Keine Vorschau: %1</translation>
     </message>
+    <message>
+        <source>Use the new calibration</source>
+        <translation>Neue Kalibrierung verwenden</translation>
+    </message>
+    <message>
+        <source>Use %1 in the robot panel for plans and the preview?</source>
+        <translation>%1 im Roboterbereich für Pläne und die Vorschau verwenden?</translation>
+    </message>
+    <message>
+        <source>The robot panel uses %1</source>
+        <translation>Der Roboterbereich verwendet %1</translation>
+    </message>
 </context>
 <context>
     <name>suiboku::ui::ModelView</name>
@@ -821,6 +841,24 @@ R² = %3
     <message>
         <source>The ink preview through the calibrated brush: its lag, its widths, on the calibrated sheet</source>
         <translation>Die Tuschevorschau durch den kalibrierten Pinsel: sein Nachlauf, seine Breiten, auf dem kalibrierten Blatt</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more stroke(s)</source>
+        <translation>
+            <numerusform>… und %n weiterer Strich</numerusform>
+            <numerusform>… und %n weitere Striche</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n stroke(s) want widths the calibration did not measure</source>
+        <translation>
+            <numerusform>%n Strich verlangt Breiten, die die Kalibrierung nicht gemessen hat</numerusform>
+            <numerusform>%n Striche verlangen Breiten, die die Kalibrierung nicht gemessen hat</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>name the arm&apos;s port</source>
+        <translation>den Anschluss des Arms angeben</translation>
     </message>
 </context>
 <context>

@@ -1,9 +1,11 @@
 // The calibration wizard's pages on the arm: connect and home, the paper's corners, the ink
 // stones, the tip's height (ui/calibration_pages.hpp).
 #include <QHBoxLayout>
+#include <QScrollArea>
 #include <QVBoxLayout>
 
 #include "core/base/error.hpp"
+#include "core/calibration/calibration_sheet.hpp"
 #include "ui/calibration_pages.hpp"
 #include "ui/calibration_wizard.hpp"
 #include "ui/failure_report.hpp"
@@ -22,10 +24,19 @@ QString point_text(const Eigen::Vector3d& p) {
   return QString("(%1, %2, %3)").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2).arg(p.z(), 0, 'f', 2);
 }
 
+// The rectangle the probed corners span (robot x, y).
+PaperRect corner_bounds(const std::vector<Eigen::Vector3d>& corners) {
+  PaperRect r{1e300, -1e300, 1e300, -1e300};
+  for (const Eigen::Vector3d& q : corners)
+    r = {std::min(r.x_min, q.x()), std::max(r.x_max, q.x()), std::min(r.y_min, q.y()),
+         std::max(r.y_max, q.y())};
+  return r;
+}
+
 }  // namespace
 
 void CalibrationPage::lay_out_probing(QWidget* pad, std::initializer_list<QPushButton*> buttons,
-                                      QLabel* report) {
+                                      QWidget* report) {
   auto* row = new QHBoxLayout;
   for (QPushButton* b : buttons) row->addWidget(b);
   auto* v = new QVBoxLayout(this);
@@ -109,7 +120,15 @@ CornersPage::CornersPage(CalibrationWizard& w)
   report_ = new QLabel;
   report_->setObjectName("corners_report");
   report_->setWordWrap(true);
-  lay_out_probing(pad_, {corner, forget}, report_);
+  // The list grows a line a corner: it scrolls, so the jog pad and the buttons keep their size.
+  report_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  auto* scroll = new QScrollArea;
+  scroll->setObjectName("corners_report_scroll");
+  scroll->setWidget(report_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setMinimumHeight(3 * report_->fontMetrics().lineSpacing());
+  lay_out_probing(pad_, {corner, forget}, scroll);
   connect(corner, &QPushButton::clicked, this, [this] {
     if (wizard_.with_arm(pad_->status(),
                          [&] { wizard_.state().probe->record(dobot::ProbeKind::Corner); }))
@@ -142,7 +161,10 @@ void CornersPage::report() {
       text += tr("paper plane from %1 corners: largest residual %2 mm, tilt %3 deg")
                   .arg(corners.size())
                   .arg(p.max_residual_mm, 0, 'f', 3)
-                  .arg(p.tilt_deg, 0, 'f', 3);
+                  .arg(p.tilt_deg, 0, 'f', 3) +
+              "\n";
+      // Refused here, where the corners are probed, not three pages on.
+      check_sheet_fits(corner_bounds(corners));
       plane_ok_ = true;
     });
   }

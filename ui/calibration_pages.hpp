@@ -38,7 +38,7 @@ class CalibrationPage : public QWizardPage {
 
  protected:
   // The probing pages' layout: the jog pad, a row of `buttons` under it, the report under them.
-  void lay_out_probing(QWidget* pad, std::initializer_list<QPushButton*> buttons, QLabel* report);
+  void lay_out_probing(QWidget* pad, std::initializer_list<QPushButton*> buttons, QWidget* report);
   CalibrationWizard& wizard_;
 };
 

@@ -1,5 +1,7 @@
 #include "ui/calibration_wizard.hpp"
 
+#include <QMessageBox>
+
 #include "core/base/error.hpp"
 #include "core/io/atomic_file.hpp"
 #include "ui/calibration_pages.hpp"
@@ -58,12 +60,30 @@ void CalibrationWizard::accept() {
     emit save_failed(failed);
     return;
   }
+  emit saved(output_);
   QWizard::accept();
 }
 
 void CalibrationWizard::reject() {
+  if (has_probes() && !confirm_cancel_()) return;
   stop_painting();
   QWizard::reject();
+}
+
+bool CalibrationWizard::has_probes() const {
+  if (!state_.probe) return false;
+  const Probes& p = state_.probe->probes();
+  return !p.corners.empty() || p.tip || p.light || p.thick;
+}
+
+bool CalibrationWizard::ask_before_cancel() {
+  QMessageBox box(QMessageBox::Question, tr("Cancel the calibration"),
+                  tr("The probes made so far are lost. Cancel the calibration?"),
+                  QMessageBox::Yes | QMessageBox::No, this);
+  box.setObjectName("cancel_calibration");
+  box.setDefaultButton(QMessageBox::No);
+  box.setEscapeButton(QMessageBox::No);
+  return box.exec() == QMessageBox::Yes;
 }
 
 }  // namespace suiboku::ui

@@ -63,15 +63,23 @@ class CalibrationWizard : public QWizard {
   QFutureWatcher<QString>& sheet_watcher() { return sheet_watcher_; }
   // Where Finish writes; set by the save page.
   void set_output(const QString& path) { output_ = path; }
+  const QString& output() const { return output_; }
   void accept() override;  // writes the calibration, then closes; an error keeps it open
-  void reject() override;  // stops a sheet being painted; writes nothing
+  // Asks first when probes exist (No the default); stops a sheet being painted; writes nothing.
+  void reject() override;
+  bool has_probes() const;
+  // What Cancel asks when probes exist: a message box unless replaced (tests answer it).
+  void set_confirm_cancel(std::function<bool()> ask) { confirm_cancel_ = std::move(ask); }
 
  signals:
   void save_failed(const QString& why);
+  void saved(const QString& path);  // Finish wrote the calibration there
 
  private:
   void stop_painting();
+  bool ask_before_cancel();
   CalibrationState state_;
+  std::function<bool()> confirm_cancel_ = [this] { return ask_before_cancel(); };
   bool painting_ = false;
   std::atomic<dobot::DobotClient*> sheet_client_{nullptr};
   QFutureWatcher<QString> sheet_watcher_;

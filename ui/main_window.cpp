@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QResizeEvent>
 #include <QScrollArea>
 #include <QSettings>
@@ -66,6 +67,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(canvas_, &StrokeCanvas::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 5000); });
   connect(&doc_, &Document::file_changed, this, &MainWindow::update_title);
+  ask_use_calibration_ = [this](const QString& path) {
+    return QMessageBox::question(this, tr("Use the new calibration"),
+                                 tr("Use %1 in the robot panel for plans and the preview?")
+                                     .arg(QFileInfo(path).fileName()),
+                                 QMessageBox::Yes | QMessageBox::No,
+                                 QMessageBox::Yes) == QMessageBox::Yes;
+  };
 
   build_actions();
   default_state_ = saveState();
@@ -247,6 +255,13 @@ void MainWindow::show_document_view() {
   else if (!p.strokes.strokes.empty())
     model_->set_camera(p.camera);  // a fixed camera, e.g. from `suiboku-cli paint --camera`
   use_model_view_ = p.orbit.has_value() || p.strokes.strokes.empty();
+}
+
+void MainWindow::offer_calibration(const QString& path) {
+  if (ask_use_calibration_(path)) {
+    robot_->use_calibration(path);
+    report_note(this, tr("The robot panel uses %1").arg(path), 5000);
+  }
 }
 
 MainWindow::~MainWindow() {

@@ -102,6 +102,12 @@ class MainWindow : public QMainWindow {
   void set_locate_mesh(std::function<QString(const QString& missing)> locate) {
     locate_mesh_ = std::move(locate);
   }
+  // The calibration wizard's Finish wrote `path`: asked whether the robot panel should use it
+  // (a message box unless replaced: tests answer), it does when the answer is yes.
+  void offer_calibration(const QString& path);
+  void set_ask_use_calibration(std::function<bool(const QString& path)> ask) {
+    ask_use_calibration_ = std::move(ask);
+  }
 
  protected:
   void closeEvent(QCloseEvent*) override;
@@ -146,6 +152,7 @@ class MainWindow : public QMainWindow {
   LiveView live_;
   QTimer pause_timer_;  // the view's painting once the mouse pauses
   std::function<QString(const QString&)> locate_mesh_;
+  std::function<bool(const QString&)> ask_use_calibration_;
   bool use_model_view_ = true;  // false: Extract re-extracts the project's fixed camera
   QProgressBar* progress_;
   QPushButton* cancel_;

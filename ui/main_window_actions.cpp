@@ -105,6 +105,7 @@ void MainWindow::build_actions() {
   QAction* calibrate = robot->addAction(tr("&Calibrate…"), this, [this] {
     guarded(this, tr("Calibrate"), [this] {
       CalibrationWizard wizard(default_calibration_path(), this);
+      connect(&wizard, &CalibrationWizard::saved, this, &MainWindow::offer_calibration);
       wizard.exec();
     });
   });

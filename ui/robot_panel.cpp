@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QStandardPaths>
 #include <QtConcurrent>
@@ -24,6 +25,7 @@ namespace suiboku::ui {
 namespace {
 
 constexpr const char* kSim = "sim";
+constexpr const char* kPortKey = "robot/port";  // QSettings: the port the last drawing used
 
 QString dobot_sim_binary() {
   const QString beside = QCoreApplication::applicationDirPath() + "/dobot-sim";
@@ -98,6 +100,9 @@ RobotPanel::RobotPanel(Document& doc, InkPreview& preview, QWidget* parent)
 void RobotPanel::add_link_rows(QFormLayout* form) {
   ports_ = new QComboBox;
   ports_->setObjectName("ports");
+  // A listed port, or a typed one (dobot-sim's pty, a by-id path): what draws is remembered.
+  ports_->setEditable(true);
+  ports_->setInsertPolicy(QComboBox::NoInsert);
   auto* refresh = new QPushButton(tr("Refresh"));
   auto* port_row = new QHBoxLayout;
   port_row->addWidget(ports_, 1);
@@ -159,7 +164,22 @@ RobotPanel::~RobotPanel() {
   stop_sim();
 }
 
+void RobotPanel::use_calibration(const QString& path) {
+  calibration_->setText(path);
+  program_.reset();  // a plan of another calibration
+  summary_->setText(tr("Not planned"));
+  update_buttons();
+  apply_physical_preview();
+}
+
+QString RobotPanel::chosen_port() const {
+  const QString typed = ports_->currentText().trimmed();
+  const int listed = ports_->findText(typed);
+  return listed >= 0 ? ports_->itemData(listed).toString() : typed;
+}
+
 void RobotPanel::refresh_ports() {
+  const QString remembered = QSettings().value(kPortKey, kSim).toString();
   ports_->clear();
   ports_->addItem(tr("Simulated Dobot"), kSim);
   guarded(
@@ -172,6 +192,12 @@ void RobotPanel::refresh_ports() {
               QString::fromStdString(p.name));
       },
       Report::StatusBar);
+  int at = ports_->findData(remembered);
+  if (at < 0) {  // a typed port the last drawing used, not listed now
+    ports_->addItem(remembered, remembered);
+    at = ports_->count() - 1;
+  }
+  ports_->setCurrentIndex(at);
 }
 
 std::filesystem::path RobotPanel::journal_path() const {
@@ -283,7 +309,12 @@ void RobotPanel::stop_sim() {
 void RobotPanel::draw(bool resume) {
   if (drawing()) return;
   if (!program_ && !plan()) return;
-  QString port = ports_->currentData().toString();
+  QString port = chosen_port();
+  if (port.isEmpty()) {
+    report_failure(this, tr("Draw"), tr("name the arm's port"));
+    return;
+  }
+  QSettings().setValue(kPortKey, port);
   if (port == kSim && !start_sim(port)) return;
   dobot::DrawSessionOptions o;
   o.journal = journal_path();

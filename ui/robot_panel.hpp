@@ -43,6 +43,8 @@ class RobotPanel : public QWidget {
   void set_sim_time_scale(double x) { sim_time_scale_ = x; }
   void refresh_ports();
   QComboBox* ports() { return ports_; }
+  // Plans and the physical preview use this calibration file from now on.
+  void use_calibration(const QString& path);
   QCheckBox* physical_preview() { return physical_; }
   QCheckBox* lead() { return lead_; }
   QPushButton* resume_button() { return resume_; }
@@ -62,6 +64,8 @@ class RobotPanel : public QWidget {
   void show_progress(const dobot::DrawProgress& p, int done, int strokes,
                      const Eigen::Vector3d& arm);
   void update_buttons();
+  // The listed port whose text is shown, else the text as typed (a path).
+  QString chosen_port() const;
   void show_width_warnings();
   void apply_physical_preview();
   void add_link_rows(QFormLayout* form);

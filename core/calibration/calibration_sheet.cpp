@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/error.hpp"
+#include "core/base/fixed_text.hpp"
 #include "core/io/json_fields.hpp"
 #include "core/planning/stroke_order.hpp"
 
@@ -154,6 +155,13 @@ Eigen::Vector2d sheet_to_robot(const Eigen::Vector2d& paper_mm, const Calibratio
   return {paper_mm.y() + c.paper.x_min, paper_mm.x() + c.paper.y_min};
 }
 
+void check_sheet_fits(const PaperRect& paper) {
+  const double w = paper.y_max - paper.y_min, h = paper.x_max - paper.x_min;
+  if (w < 80.0 || h < 80.0)
+    throw Error("the calibration sheet needs a paper of at least 80 × 80 mm; the corners span " +
+                fixed_text(w) + " × " + fixed_text(h) + " mm");
+}
+
 std::vector<double> fine_descents(const Calibration& c) {
   constexpr int kCount = 10;
   constexpr double kShallowest = 0.5;
@@ -178,8 +186,7 @@ CalibrationSheet layout_calibration_sheet(const Calibration& c, const SheetOptio
   CalibrationSheet s;
   s.width_mm = c.paper.y_max - c.paper.y_min;
   s.height_mm = c.paper.x_max - c.paper.x_min;
-  if (s.width_mm < 80.0 || s.height_mm < 80.0)
-    throw Error("the calibration sheet needs a paper of at least 80 × 80 mm");
+  check_sheet_fits(c.paper);
   const std::size_t n = o.descents_mm.size();
   if (n < 2 || n > 10) throw Error("the calibration sheet takes 2 to 10 descents");
   for (const double d : o.descents_mm) check_descent(d, c);

@@ -79,6 +79,10 @@ struct CalibrationSheet {
   Calibration calibration;  // the one that painted it
 };
 
+// Throws Error unless `paper` is large enough for the test sheet's layout (80 × 80 mm), naming
+// what the paper spans: the calibration wizard asks as soon as the corners are probed.
+void check_sheet_fits(const PaperRect& paper);
+
 // Ten descents from 0.5 mm to the calibration's max_descent_mm, in a geometric progression,
 // rounded to 0.05 mm.
 std::vector<double> fine_descents(const Calibration& c);

@@ -14,6 +14,9 @@ namespace suiboku {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
+// Less growth over the whole sheet than this is the measuring's scatter (hundredths of a mm),
+// not a brush that widens.
+constexpr double kMinWidthGrowthMm = 0.2;
 
 // Grey levels divided by the paper's brightness there (a smoothed maximum filter): paper ≈ 1, ink
 // well below, whatever the light.
@@ -270,6 +273,17 @@ Calibration measured_calibration(const CalibrationSheet& sheet, const SheetMeasu
       c.descent_table.push_back({s.descent_mm, s.width_mm});
   if (c.descent_table.size() < 2)
     throw Error("fewer than two strokes grow wider with the descent: no fit");
+  // Widths that differ by no more than the measuring's own scatter are one width: a brush that
+  // does not widen with the descent has no width law to calibrate.
+  const auto [narrowest, widest] = std::minmax_element(
+      m.strokes.begin(), m.strokes.end(),
+      [](const StrokeMeasure& a, const StrokeMeasure& b) { return a.width_mm < b.width_mm; });
+  if (widest->width_mm - narrowest->width_mm < kMinWidthGrowthMm)
+    throw Error("fewer than two strokes grow wider with the descent: every stroke is " +
+                fixed_text(narrowest->width_mm) + " to " + fixed_text(widest->width_mm) +
+                " mm wide from " + fixed_text(m.strokes.front().descent_mm) + " to " +
+                fixed_text(m.strokes.back().descent_mm) +
+                " mm of descent (is the brush saturated from the touch on?)");
   c.monotone_table = collapse_plateaus(m.monotone);
   if (c.monotone_table.size() < 2) c.monotone_table.clear();
   return c;

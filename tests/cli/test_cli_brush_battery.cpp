@@ -6,10 +6,12 @@
 // and one whose firm tip gives way to a belly that saturates; their tips sit 3 mm below to 3 mm
 // above the tool point's nominal touch, their papers tilt about both axes by up to 1.5°.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -154,5 +156,52 @@ INSTANTIATE_TEST_SUITE_P(Hidden, BrushBattery, ::testing::ValuesIn(kBrushes),
                          [](const ::testing::TestParamInfo<HiddenBrush>& i) {
                            return std::string(i.param.name);
                          });
+
+}  // namespace
+
+namespace {
+
+// A brush whose width does not grow with the descent is refused by dobot-sim naming its table,
+// and a sheet painted by one that stops growing before the sheet's shallowest stroke is refused
+// by `calibrate measure` naming the photo and what is wrong; neither writes its output.
+TEST(BrushBatteryRefusals, WidthsThatDoNotGrowAreRefusedAndNothingIsWritten) {
+  TempDir dir;
+  const std::string flat = dir.write("flat.json", R"({"suiboku_brush": 1,
+      "width_table": [[0, 3.0], [24, 3.0]]})")
+                               .string();
+  {
+    const std::string cmd = std::string(SUIBOKU_DOBOT_SIM) + " --brush " + flat + " 2>&1";
+    FILE* sim = popen(cmd.c_str(), "r");
+    ASSERT_NE(sim, nullptr);
+    std::string said;
+    char buf[512];
+    while (const std::size_t n = fread(buf, 1, sizeof buf, sim)) said.append(buf, n);
+    const int status = pclose(sim);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << said;
+    EXPECT_NE(said.find(flat + ": width_table: the widths must not all be the same"),
+              std::string::npos)
+        << said;
+  }
+  // Saturated at 3 mm from a quarter of a millimetre on: every stroke of the sheet as wide.
+  const std::string early = dir.write("early.json", R"({"suiboku_brush": 1,
+      "width_table": [[0, 1.0], [0.25, 3.0], [24, 3.0]]})")
+                                .string();
+  const std::string sheet = dir.file("sheet.json").string(), photo = dir.file("photo.jpg").string(),
+                    cal = dir.file("cal.json").string();
+  {
+    suiboku::test::SimProcess sim(SUIBOKU_DOBOT_SIM,
+                                  {"--brush", early, "--time-scale", "20", "--photo", photo});
+    ASSERT_FALSE(sim.port().empty());
+    std::string out;
+    ASSERT_EQ(run("calibrate sheet --port " + sim.port() + " -o " + sheet, &out), 0) << out;
+    ASSERT_EQ(sim.stop(), 0);
+  }
+  std::string out;
+  EXPECT_EQ(run("calibrate measure " + photo + " --sheet " + sheet + " -o " + cal, &out), 1);
+  EXPECT_NE(out.find(photo + ": fewer than two strokes grow wider with the descent"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(cal));
+}
 
 }  // namespace

@@ -106,6 +106,7 @@ class CalibrationWizardTest : public QObject {
  private slots:
   void drivesEveryPageToASavedCalibration();
   void cancelWritesNothing();
+  void theCornersPageKeepsItsButtonsAndRefusesASmallSheetAtOnce();
 };
 
 void CalibrationWizardTest::drivesEveryPageToASavedCalibration() {
@@ -253,10 +254,67 @@ void CalibrationWizardTest::cancelWritesNothing() {
   const QString refused = child<QLabel>(&w, "corners_report")->text();
   QVERIFY2(refused.contains("paper corners: the plane through them tilts"), qPrintable(refused));
   QVERIFY(!next(w)->isEnabled());
+  // Cancel asks first, since there are probes: No keeps the wizard and the probes, Yes ends it.
+  int asked = 0;
+  bool answer = false;
+  w.set_confirm_cancel([&] {
+    ++asked;
+    return answer;
+  });
   w.button(QWizard::CancelButton)->click();
+  QCOMPARE(asked, 1);
+  QVERIFY(w.isVisible());
+  QCOMPARE(w.state().probe->probes().corners.size(), std::size_t(3));
+  answer = true;
+  w.button(QWizard::CancelButton)->click();
+  QCOMPARE(asked, 2);
   QCOMPARE(w.result(), int(QDialog::Rejected));
   for (const auto& f : std::filesystem::recursive_directory_iterator(dir.path()))
     QVERIFY2(f.path().extension() != ".json", f.path().c_str());
+}
+
+// At 1000 × 640 with six corners probed the page's buttons keep their size (the list of corners
+// scrolls), and corners that span less than the test sheet needs are refused on this page.
+void CalibrationWizardTest::theCornersPageKeepsItsButtonsAndRefusesASmallSheetAtOnce() {
+  test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "20"});
+  QVERIFY(!sim.port().empty());
+  CalibrationWizard w(default_calibration_path());
+  w.resize(1000, 640);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  connect_and_home(w, sim.port());
+  next(w)->click();
+  QCOMPARE(w.currentId(), int(CalibrationWizard::Corners));
+  const PaperPlane plane = fit_paper_plane(w.state().base.paper_probes);
+  const auto touch = [&](double x, double y) {
+    w.state().probe->go({x, y, plane.z({x, y}) + 5.0});
+    w.state().probe->go({x, y, plane.z({x, y})});
+    click(w, "corner");
+    w.state().probe->go({x, y, plane.z({x, y}) + 5.0});
+  };
+  // A 60 × 60 mm square: a plane, but no room for the 80 × 80 mm sheet.
+  for (const auto& [x, y] : {std::pair{200.0, -30.0}, {260.0, -30.0}, {260.0, 30.0}}) touch(x, y);
+  const QString small = child<QLabel>(&w, "corners_report")->text();
+  QVERIFY2(small.contains("needs a paper of at least 80 × 80 mm; the corners span 60.00 × 60.00"),
+           qPrintable(small));
+  QVERIFY(!next(w)->isEnabled());
+  // Three more, the sheet's real corners: 120 × 100 mm, accepted.
+  for (const auto& [x, y] : {std::pair{180.0, -60.0}, {280.0, -60.0}, {280.0, 60.0}}) touch(x, y);
+  QCOMPARE(w.state().probe->probes().corners.size(), std::size_t(6));
+  QVERIFY2(next(w)->isEnabled(), qPrintable(child<QLabel>(&w, "corners_report")->text()));
+  QCoreApplication::processEvents();
+  int buttons = 0;
+  for (QAbstractButton* b : w.currentPage()->findChildren<QAbstractButton*>()) {
+    if (!b->isVisible()) continue;
+    ++buttons;
+    QVERIFY2(b->height() >= b->sizeHint().height(),
+             qPrintable(QString("%1: %2 px high, needs %3")
+                            .arg(b->objectName().isEmpty() ? b->text() : b->objectName())
+                            .arg(b->height())
+                            .arg(b->sizeHint().height())));
+  }
+  QVERIFY(buttons >= 8);  // the jog pad's and the page's own
+  w.set_confirm_cancel([] { return true; });
 }
 
 QTEST_MAIN(CalibrationWizardTest)

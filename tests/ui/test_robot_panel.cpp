@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QProgressBar>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStyle>
@@ -14,6 +15,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include "tests/support/sim_process.hpp"
 #include "tests/support/strokes.hpp"
 #include "tests/ui/window_fixture.hpp"
 
@@ -30,7 +32,33 @@ class RobotPanelTest : public BunnyWindowTest {
   Q_OBJECT
 
  private slots:
-  void initTestCase() { QVERIFY(open_bunny()); }
+  void initTestCase() {
+    QSettings().remove("robot/port");  // another run's typed port
+    QVERIFY(open_bunny());
+  }
+
+  // A typed port — here dobot-sim's pseudo-terminal, which no port listing shows — is drawn on
+  // and remembered: a panel made afterwards offers it first.
+  void aTypedPortIsDrawnOnAndRemembered() {
+    test::SimProcess sim(SUIBOKU_DOBOT_SIM, {"--time-scale", "40"});
+    const QString port = QString::fromStdString(sim.port());
+    QVERIFY(!port.isEmpty());
+    RobotPanel* r = w_->robot_panel();
+    r->ports()->setEditText(port);
+    QVERIFY(r->plan());
+    QSignalSpy ended(r, &RobotPanel::drawing_ended);
+    r->draw();
+    QVERIFY(ended.wait(180000));
+    QVERIFY2(ended[0][0].toString().startsWith("finished"), qPrintable(ended[0][0].toString()));
+    QCOMPARE(QSettings().value("robot/port").toString(), port);
+    RobotPanel again(w_->document(), *w_->preview());
+    QCOMPARE(again.ports()->currentText(), port);
+    // Back to the simulator for the tests after this one, and for the next run.
+    QSettings().remove("robot/port");
+    r->refresh_ports();
+    QCOMPARE(r->ports()->currentData().toString(), QString("sim"));
+    QFile::remove(QString::fromStdString(r->journal_path().string()));
+  }
 
   void drawsOnTheSimulatedDobotThroughTheRobotPanel() {
     RobotPanel* r = w_->robot_panel();
