@@ -12,6 +12,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRadioButton>
+#include <QSignalSpy>
 #include <QTest>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -211,7 +212,10 @@ void CalibrationWizardTest::drivesEveryPageToASavedCalibration() {
   // Nothing written before Finish: not the file, not the default in HOME.
   QVERIFY(!std::filesystem::exists(out));
   QVERIFY(!std::filesystem::exists(dir.file("calibration.json")));
+  QSignalSpy saved(&w, &CalibrationWizard::saved);  // what the main window offers the robot panel
   w.button(QWizard::FinishButton)->click();
+  QCOMPARE(saved.count(), 1);
+  QCOMPARE(saved[0][0].toString(), QString::fromStdString(out));
   QVERIFY2(std::filesystem::exists(out), qPrintable(child<QLabel>(&w, "save_status")->text()));
   QCOMPARE(w.result(), int(QDialog::Accepted));
   const Calibration c = load_calibration(out);

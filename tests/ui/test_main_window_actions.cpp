@@ -12,6 +12,7 @@
 #include <QFileInfo>
 #include <QIcon>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
@@ -23,6 +24,7 @@
 #include <QToolButton>
 #include <QUndoStack>
 
+#include "core/io/data_files.hpp"
 #include "tests/ui/window_fixture.hpp"
 
 using namespace suiboku;
@@ -69,6 +71,28 @@ class MainWindowActionsTest : public BunnyWindowTest {
     QVERIFY(open_bunny());
     // A previous run's layout must not leak in.
     for (QDockWidget* d : w_->findChildren<QDockWidget*>()) d->show();
+  }
+
+  // The calibration wizard's Finish: the robot panel takes the new file only when the user says
+  // yes, and then plans with it.
+  void aNewCalibrationIsOfferedToTheRobotPanel() {
+    auto* field = w_->robot_panel()->findChild<QLineEdit*>("calibration");
+    QVERIFY(field);
+    const QString before = field->text();
+    const QString path = QString::fromStdString(default_calibration_path());
+    QStringList asked;
+    bool answer = false;
+    w_->set_ask_use_calibration([&](const QString& p) {
+      asked << p;
+      return answer;
+    });
+    w_->offer_calibration("/somewhere/new.json");
+    QCOMPARE(asked, QStringList{"/somewhere/new.json"});
+    QCOMPARE(field->text(), before);  // no: kept
+    answer = true;
+    w_->offer_calibration(path);
+    QCOMPARE(field->text(), path);
+    QVERIFY(w_->robot_panel()->plan());  // and it plans with it
   }
 
   void everyStandardActionHasItsKeysAndATooltipGivingThem() {
