@@ -61,8 +61,13 @@ int run_plan(const Arguments& args) {
   naive_options.dip_every_stroke = true;
   const ProgramSummary naive = plan_for_project(args.positional()[0], in, naive_options).summary;
   const WidthLaw law = width_law(calibration);
-  for (const WidthWarning& w : program.width_warnings)
-    std::cerr << "warning: " << describe(w, law) << "\n";
+  // A few strokes named, then how many more: a painting's every taper may be narrower.
+  constexpr std::size_t kNamed = 8;
+  const auto& warnings = program.width_warnings;
+  for (std::size_t i = 0; i < warnings.size() && i < kNamed; ++i)
+    std::cerr << "warning: " << describe(warnings[i], law) << "\n";
+  if (warnings.size() > kNamed)
+    std::cerr << "warning: and " << warnings.size() - kNamed << " more strokes\n";
   const ProgramSummary& s = program.summary;
   std::cout << "wrote " << out << ": " << s.strokes << " strokes, " << s.dips << " dips, drawn "
             << s.drawn_mm << " mm, travel " << s.travel_mm << " mm (pen-up: artist order "

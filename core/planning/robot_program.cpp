@@ -249,7 +249,9 @@ std::string describe(const WidthWarning& w, const WidthLaw& law) {
       .append(range)
       .append(" mm are ")
       .append(narrow ? "narrower" : "wider")
-      .append(" than the calibration measured (")
+      .append(!law.table.empty() ? " than the calibration measured ("
+              : narrow ? " than the brush paints touching the paper by the calibration's line ("
+                       : " than it paints at the deepest descent by the calibration's line (")
       .append(mm(narrow ? law.narrowest_mm() : law.widest_mm()))
       .append(" mm): the arm paints them ")
       .append(painted)

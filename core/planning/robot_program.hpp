@@ -130,7 +130,8 @@ struct WidthWarning {
   double painted_min_mm = 0.0, painted_max_mm = 0.0;  // what the arm paints for them
 };
 // "stroke 3: widths 1.62–2.01 mm are narrower than the calibration measured (2.96 mm): the arm
-// paints them 2.96 mm wide".
+// paints them 2.96 mm wide" (a calibration without a table: "… than the brush paints touching
+// the paper by the calibration's line (0.68 mm) …").
 std::string describe(const WidthWarning& w, const WidthLaw& law);
 
 struct RobotProgram {

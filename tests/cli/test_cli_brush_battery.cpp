@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/base/fixed_text.hpp"
 #include "core/robot/calibration.hpp"
 #include "tests/cli/cli_run.hpp"
 #include "tests/cli/paper_compare.hpp"
@@ -202,6 +203,37 @@ TEST(BrushBatteryRefusals, WidthsThatDoNotGrowAreRefusedAndNothingIsWritten) {
             std::string::npos)
       << out;
   EXPECT_FALSE(std::filesystem::exists(cal));
+}
+
+}  // namespace
+
+namespace {
+
+// `plan` with the shipped calibration (the paper's line): the tapers narrower than the line's
+// touch width are warned about by stroke, at most eight named, then how many more.
+TEST(PlanWidthWarnings, TheNarrowTapersAreNamedAFewStrokesAtATime) {
+  TempDir dir;
+  const std::string project = dir.file("bunny.suiboku").string();
+  ASSERT_EQ(run("paint " + std::string(SUIBOKU_MODELS_DIR) +
+                "/bunny.ply --size 512 --simplifier none -o " + project),
+            0);
+  std::string out;
+  ASSERT_EQ(run("plan " + project + " -o " + dir.file("p.json").string(), &out), 0) << out;
+  std::size_t named = 0, at = 0;
+  while ((at = out.find("warning: stroke ", at)) != std::string::npos) ++named, ++at;
+  EXPECT_GE(named, 1u) << out;
+  EXPECT_LE(named, 8u) << out;
+  EXPECT_NE(out.find("narrower than the brush paints touching the paper by the calibration's line"),
+            std::string::npos)
+      << out;
+  const suiboku::WidthLaw law = suiboku::width_law(suiboku::load_calibration(
+      std::string(SUIBOKU_MODELS_DIR) + "/../resources/calibration.json"));
+  const std::string touch_width =
+      std::string("(").append(suiboku::fixed_text(law.narrowest_mm())).append(" mm)");
+  EXPECT_NE(out.find(touch_width), std::string::npos) << out;
+  if (named == 8) {
+    EXPECT_NE(out.find(" more strokes"), std::string::npos) << out;
+  }
 }
 
 }  // namespace
