@@ -5,7 +5,9 @@
 // Robotics 2024, 13(6):94) as first-order dynamics in the handle's arc length s:
 //
 //   L = c − h,   dL/ds = −(L + ℓ(δ) t̂) / σ(δ),   L = 0 while the brush is off the paper
-//   ℓ(δ) = max(0, lag_mm + lag_per_mm · δ)    the trail behind the handle on a straight run
+//   ℓ(δ) = max(0, lag_mm + lag_per_mm · δ)    the trail behind the handle on a straight run (or,
+//                                             given a table of measured (δ, ℓ), interpolated
+//                                             through it, constant beyond its ends)
 //   σ(δ) = relax_ratio · ℓ(δ)                 the handle distance over which the hairs swing round
 //
 // On a straight run the contact settles ℓ behind the handle. On a circle of handle radius R, with
@@ -26,6 +28,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 namespace suiboku {
@@ -35,8 +38,11 @@ struct BrushLag {
   double lag_per_mm = 0.0;   // dℓ/dδ
   double relax_ratio = 1.0;  // σ / ℓ
   double pivot_deg = 35.0;   // turns sharper than this within a lag are painted with a pivot
+  // Measured (descent, ℓ) pairs, descents increasing: ℓ follows them instead of the line, for a
+  // brush whose lag does not grow in proportion to the descent.
+  std::vector<std::pair<double, double>> table = {};
   double lag_at(double descent_mm) const;
-  bool none() const { return lag_mm <= 0.0 && lag_per_mm <= 0.0; }
+  bool none() const;
 };
 
 // handle.size() == descent.size(); returns one contact per handle sample.

@@ -55,8 +55,27 @@ BrushLag brush_lag(const json& j, const std::string& key, const std::string& src
   if (!j[key].is_object()) throw field_error(src, key, "must be an object");
   const json& l = j[key];
   const std::string where = src + ": " + key;
-  BrushLag lag{number(l, "lag_mm", where, -20.0, 20.0), number(l, "lag_per_mm", where, -2.0, 2.0),
-               number(l, "relax_ratio", where, 0.05, 20.0)};
+  BrushLag lag;
+  if (l.contains("table")) {  // measured lags, in place of the line
+    if (!l["table"].is_array() || l["table"].size() < 2)
+      throw field_error(src, key + ".table", "must be at least two [descent_mm, lag_mm] pairs");
+    for (std::size_t i = 0; i < l["table"].size(); ++i) {
+      const json& e = l["table"][i];
+      const std::string entry = key + ".table[" + std::to_string(i) + "]";
+      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
+        throw field_error(src, entry, "must be [descent_mm, lag_mm]");
+      const double d = e[0].get<double>(), ell = e[1].get<double>();
+      if (!(d >= 0.0 && d <= 60.0 && ell >= 0.0 && ell <= 30.0))
+        throw field_error(src, entry, "descent must lie in [0, 60] mm and the lag in [0, 30] mm");
+      if (!lag.table.empty() && !(d > lag.table.back().first))
+        throw field_error(src, entry, "descents must increase");
+      lag.table.emplace_back(d, ell);
+    }
+  } else {
+    lag.lag_mm = number(l, "lag_mm", where, -20.0, 20.0);
+    lag.lag_per_mm = number(l, "lag_per_mm", where, -2.0, 2.0);
+  }
+  lag.relax_ratio = number(l, "relax_ratio", where, 0.05, 20.0);
   if (l.contains("pivot_deg")) lag.pivot_deg = number(l, "pivot_deg", where, 5.0, 180.0);
   return lag;
 }
@@ -215,11 +234,18 @@ std::string calibration_to_json(const Calibration& c) {
     for (const auto& d : c.monotone_table) monotone.push_back({d.descent_mm, d.width_mm});
     j["monotone_table"] = monotone;
   }
-  if (!c.lag.none())
-    j["brush_lag"] = {{"lag_mm", c.lag.lag_mm},
-                      {"lag_per_mm", c.lag.lag_per_mm},
-                      {"relax_ratio", c.lag.relax_ratio},
-                      {"pivot_deg", c.lag.pivot_deg}};
+  if (!c.lag.none()) {
+    json lag = {{"relax_ratio", c.lag.relax_ratio}, {"pivot_deg", c.lag.pivot_deg}};
+    if (c.lag.table.empty()) {
+      lag["lag_mm"] = c.lag.lag_mm;
+      lag["lag_per_mm"] = c.lag.lag_per_mm;
+    } else {
+      json table = json::array();
+      for (const auto& [d, ell] : c.lag.table) table.push_back({d, ell});
+      lag["table"] = table;
+    }
+    j["brush_lag"] = lag;
+  }
   return j.dump(1) + "\n";
 }
 

@@ -14,8 +14,9 @@
 //   max_descent     the lowest allowed brush: this far below the paper plane
 //   speeds          drawing 50–120 mm/s (default 80), travel, acceleration
 //   brush_lag       optional: how far the pressed brush's contact trails the handle
-//                   (core/robot/brush_lag.hpp), measured from the test sheet's straight strokes;
-//                   the planner leads the handle by it. Absent: no lag (nothing compensated)
+//                   (core/robot/brush_lag.hpp), measured from the test sheet's straight strokes:
+//                   a line (lag_mm, lag_per_mm) or a table of (descent, lag); the planner leads
+//                   the handle by it. Absent: no lag (nothing compensated)
 // Defaults (resources/calibration.json holds the same): the paper's Table I, a flat paper 20 mm
 // below the shoulder, a 100 × 120 mm sheet in front of the arm, ink stones to its left.
 #pragma once

@@ -44,6 +44,30 @@ std::vector<Eigen::Vector2d> painted(const CompensatedPath& c, const BrushLag& l
 
 }  // namespace
 
+// A table of measured lags is interpolated through, held at its ends, never below zero, and
+// leads a straight run like the line of the same lag at that descent.
+TEST(BrushLag, ATableOfMeasuredLagsIsInterpolatedAndHeldAtItsEnds) {
+  BrushLag lag;
+  lag.table = {{1.0, 0.5}, {5.0, 2.5}, {15.0, 3.0}};  // concave: fast near the touch, then flat
+  EXPECT_DOUBLE_EQ(lag.lag_at(3.0), 1.5);
+  EXPECT_DOUBLE_EQ(lag.lag_at(10.0), 2.75);
+  EXPECT_DOUBLE_EQ(lag.lag_at(0.2), 0.5);
+  EXPECT_DOUBLE_EQ(lag.lag_at(40.0), 3.0);
+  EXPECT_DOUBLE_EQ(lag.lag_at(-1.0), 0.0);  // off the paper
+  EXPECT_FALSE(lag.none());
+  BrushLag line;
+  line.lag_mm = lag.lag_at(8.0);
+  std::vector<Eigen::Vector2d> handle;
+  for (int i = 0; i <= 40; ++i) handle.emplace_back(i, 0.0);
+  const std::vector<double> descent(handle.size(), 8.0);
+  const auto a = contact_path(handle, descent, lag), b = contact_path(handle, descent, line);
+  EXPECT_NEAR((a.back() - b.back()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(handle.back().x() - a.back().x(), lag.lag_at(8.0), 0.05);
+  BrushLag zero;
+  zero.table = {{1.0, 0.0}, {9.0, 0.0}};
+  EXPECT_TRUE(zero.none());
+}
+
 TEST(BrushLag, AStraightRunEndsTheLagShortOfTheHandleAtItsDescent) {
   const BrushLag lag{0.4, 0.25, 1.0};
   for (const double depth : {2.0, 8.0}) {

@@ -69,6 +69,39 @@ TEST(Calibration, TheBrushLagIsOptionalAndSurvivesTheFile) {
   EXPECT_THROW(parse_calibration(bad.dump(), "c.json"), Error);
 }
 
+// A lag measured as a table replaces the line in the file and reads back as written; a table out
+// of order or out of range is refused naming its entry.
+TEST(Calibration, ABrushLagTableSurvivesTheFileAndBadOnesNameTheEntry) {
+  Calibration c;
+  c.lag.relax_ratio = 1.4;
+  c.lag.table = {{0.5, 0.3}, {4.0, 1.4}, {10.0, 2.4}, {16.0, 2.9}, {22.0, 3.1}};  // concave
+  const json j = json::parse(calibration_to_json(c));
+  EXPECT_EQ(j["brush_lag"].count("lag_mm"), 0u);  // the table is the lag, not a line beside it
+  const Calibration back = parse_calibration(j.dump(), "c.json");
+  EXPECT_EQ(back.lag.table, c.lag.table);
+  EXPECT_EQ(back.lag.relax_ratio, 1.4);
+  EXPECT_EQ(calibration_to_json(back), calibration_to_json(c));
+  const auto refusal = [&](json bad) {
+    try {
+      parse_calibration(bad.dump(), "c.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  json unordered = j;
+  unordered["brush_lag"]["table"][2][0] = 3.0;
+  EXPECT_NE(refusal(unordered).find("c.json: brush_lag.table[2]: descents must increase"),
+            std::string::npos)
+      << refusal(unordered);
+  json negative = j;
+  negative["brush_lag"]["table"][1][1] = -1.0;
+  EXPECT_NE(refusal(negative).find("brush_lag.table[1]"), std::string::npos) << refusal(negative);
+  json one = j;
+  one["brush_lag"]["table"] = json::array({json::array({1.0, 1.0})});
+  EXPECT_NE(refusal(one).find("at least two"), std::string::npos) << refusal(one);
+}
+
 TEST(Calibration, PaperPlaneFollowsATiltedTable) {
   const PaperPlane p =
       fit_paper_plane({{200, -50, -20.0}, {260, -50, -17.0}, {260, 50, -15.0}, {200, 50, -18.0}});
