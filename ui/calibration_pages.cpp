@@ -24,15 +24,6 @@ QString point_text(const Eigen::Vector3d& p) {
   return QString("(%1, %2, %3)").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2).arg(p.z(), 0, 'f', 2);
 }
 
-// The rectangle the probed corners span (robot x, y).
-PaperRect corner_bounds(const std::vector<Eigen::Vector3d>& corners) {
-  PaperRect r{1e300, -1e300, 1e300, -1e300};
-  for (const Eigen::Vector3d& q : corners)
-    r = {std::min(r.x_min, q.x()), std::max(r.x_max, q.x()), std::min(r.y_min, q.y()),
-         std::max(r.y_max, q.y())};
-  return r;
-}
-
 }  // namespace
 
 void CalibrationPage::lay_out_probing(QWidget* pad, std::initializer_list<QPushButton*> buttons,
@@ -164,7 +155,7 @@ void CornersPage::report() {
                   .arg(p.tilt_deg, 0, 'f', 3) +
               "\n";
       // Refused here, where the corners are probed, not three pages on.
-      check_sheet_fits(corner_bounds(corners));
+      check_sheet_fits(probed_paper_rect(corners));
       plane_ok_ = true;
     });
   }

@@ -25,11 +25,17 @@ std::vector<Eigen::Vector2d> six_turn_curve(double sx, double sy) {
   return c;
 }
 
-RobotPath straight_path(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double descent,
-                        const Calibration& c, const PaperPlane& plane, std::uint64_t id) {
+// A path of the sheet, painted in thick ink, without its points yet.
+RobotPath sheet_path(std::uint64_t id) {
   RobotPath p;
   p.id = id;
   p.style.ink = InkStyle::NoutanThick;
+  return p;
+}
+
+RobotPath straight_path(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double descent,
+                        const Calibration& c, const PaperPlane& plane, std::uint64_t id) {
+  RobotPath p = sheet_path(id);
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm())));
   for (int i = 0; i <= n; ++i) {
     const Eigen::Vector2d xy = sheet_to_robot(a + (b - a) * (static_cast<double>(i) / n), c);
@@ -47,9 +53,7 @@ constexpr double kMarkSpiralMm = 2.0, kMarkPitchMm = 0.35, kMarkStepMm = 0.3;
 
 RobotPath mark_path(const Eigen::Vector2d& centre, double descent, const Calibration& c,
                     const PaperPlane& plane, std::uint64_t id) {
-  RobotPath p = straight_path(centre, centre, descent, c, plane, id);
-  p.points.clear();
-  p.width_mm.clear();
+  RobotPath p = sheet_path(id);
   const double k = kMarkPitchMm / (2.0 * M_PI);  // r = k θ
   for (double theta = 0.0; k * theta <= kMarkSpiralMm;) {
     const double r = k * theta;
@@ -222,10 +226,7 @@ RobotProgram calibration_sheet_program(const CalibrationSheet& s) {
     paths.push_back(straight_path(st.from_mm, st.to_mm, st.descent_mm, c, plane, id++));
   for (const SheetStroke& st : s.lag_strokes)
     paths.push_back(straight_path(st.from_mm, st.to_mm, st.descent_mm, c, plane, id++));
-  RobotPath curve =
-      straight_path(s.curve_mm.front(), s.curve_mm.front(), s.curve_descent_mm, c, plane, id++);
-  curve.points.clear();
-  curve.width_mm.clear();
+  RobotPath curve = sheet_path(id++);
   for (const Eigen::Vector2d& q : s.curve_mm) {
     const Eigen::Vector2d xy = sheet_to_robot(q, c);
     curve.points.emplace_back(xy.x(), xy.y(), plane.z(xy) - s.curve_descent_mm);

@@ -1,5 +1,6 @@
 #include "core/calibration/probe_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -60,6 +61,14 @@ ProbedPlane fit_probed_plane(const std::vector<Eigen::Vector3d>& corners, const 
   return r;
 }
 
+PaperRect probed_paper_rect(const std::vector<Eigen::Vector3d>& corners) {
+  PaperRect r{1e300, -1e300, 1e300, -1e300};
+  for (const Eigen::Vector3d& q : corners)
+    r = {std::min(r.x_min, q.x()), std::max(r.x_max, q.x()), std::min(r.y_min, q.y()),
+         std::max(r.y_max, q.y())};
+  return r;
+}
+
 Calibration calibration_from_probes(const Calibration& base, const Probes& p,
                                     const ProbeLimits& l) {
   Calibration c = base;
@@ -76,12 +85,9 @@ Calibration calibration_from_probes(const Calibration& base, const Probes& p,
       plane.c += jump;
     }
     c.paper_probes.clear();
-    c.paper = {1e300, -1e300, 1e300, -1e300};
-    for (const Eigen::Vector3d& q : p.corners) {
+    for (const Eigen::Vector3d& q : p.corners)
       c.paper_probes.emplace_back(q.x(), q.y(), plane.z(q.head<2>()));
-      c.paper = {std::min(c.paper.x_min, q.x()), std::max(c.paper.x_max, q.x()),
-                 std::min(c.paper.y_min, q.y()), std::max(c.paper.y_max, q.y())};
-    }
+    c.paper = probed_paper_rect(p.corners);
     if (c.paper.x_max - c.paper.x_min < 20.0 || c.paper.y_max - c.paper.y_min < 20.0)
       throw Error("paper corners: they span less than 20 × 20 mm — probe the sheet's corners");
   } else if (p.tip) {

@@ -39,6 +39,8 @@ struct ProbedPlane {
 
 ProbedPlane fit_probed_plane(const std::vector<Eigen::Vector3d>& corners,
                              const ProbeLimits& limits = {});
+// The rectangle the probed corners span (robot x, y): the calibration's paper.
+PaperRect probed_paper_rect(const std::vector<Eigen::Vector3d>& corners);
 Calibration calibration_from_probes(const Calibration& base, const Probes& probes,
                                     const ProbeLimits& limits = {});
 

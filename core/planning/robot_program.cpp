@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/fixed_text.hpp"
 #include "core/ink/brush_model.hpp"
 #include "core/planning/image_to_robot.hpp"
 #include "core/planning/stroke_order.hpp"
@@ -228,21 +229,16 @@ std::optional<WidthWarning> width_warning(const RobotPath& p, const WidthLaw& la
   return w;
 }
 
-std::string mm(double v) {
-  std::ostringstream s;
-  s.precision(2);
-  s << std::fixed << v;
-  return s.str();
-}
-
 }  // namespace
 
 std::string describe(const WidthWarning& w, const WidthLaw& law) {
   const bool narrow = w.wanted_min_mm < law.narrowest_mm();
-  std::string range = mm(w.wanted_min_mm);
-  if (w.wanted_max_mm > w.wanted_min_mm + 0.005) range.append("–").append(mm(w.wanted_max_mm));
-  std::string painted = mm(w.painted_min_mm);
-  if (w.painted_max_mm > w.painted_min_mm + 0.005) painted.append("–").append(mm(w.painted_max_mm));
+  std::string range = fixed_text(w.wanted_min_mm);
+  if (w.wanted_max_mm > w.wanted_min_mm + 0.005)
+    range.append("–").append(fixed_text(w.wanted_max_mm));
+  std::string painted = fixed_text(w.painted_min_mm);
+  if (w.painted_max_mm > w.painted_min_mm + 0.005)
+    painted.append("–").append(fixed_text(w.painted_max_mm));
   return std::string("stroke ")
       .append(std::to_string(w.stroke_id))
       .append(": widths ")
@@ -252,7 +248,7 @@ std::string describe(const WidthWarning& w, const WidthLaw& law) {
       .append(!law.table.empty() ? " than the calibration measured ("
               : narrow ? " than the brush paints touching the paper by the calibration's line ("
                        : " than it paints at the deepest descent by the calibration's line (")
-      .append(mm(narrow ? law.narrowest_mm() : law.widest_mm()))
+      .append(fixed_text(narrow ? law.narrowest_mm() : law.widest_mm()))
       .append(" mm): the arm paints them ")
       .append(painted)
       .append(" mm wide");

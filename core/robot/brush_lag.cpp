@@ -5,19 +5,17 @@
 #include <limits>
 #include <numbers>
 
+#include "core/base/piecewise_linear.hpp"
+
 namespace suiboku {
 
 double BrushLag::lag_at(double descent_mm) const {
   if (descent_mm < 0.0) return 0.0;
   if (table.empty()) return std::max(0.0, lag_mm + lag_per_mm * descent_mm);
-  if (descent_mm <= table.front().first) return std::max(0.0, table.front().second);
-  if (descent_mm >= table.back().first) return std::max(0.0, table.back().second);
-  const auto hi =
-      std::upper_bound(table.begin(), table.end(), descent_mm,
-                       [](double d, const std::pair<double, double>& e) { return d < e.first; });
-  const auto& [d0, l0] = *(hi - 1);
-  const auto& [d1, l1] = *hi;
-  return std::max(0.0, l0 + (descent_mm - d0) / (d1 - d0) * (l1 - l0));
+  using Entry = std::pair<double, double>;
+  return std::max(0.0, interpolate_held(
+                           table, descent_mm, [](const Entry& e) { return e.first; },
+                           [](const Entry& e) { return e.second; }));
 }
 
 bool BrushLag::none() const {

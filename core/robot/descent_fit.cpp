@@ -4,8 +4,19 @@
 #include <algorithm>
 
 #include "core/base/error.hpp"
+#include "core/base/piecewise_linear.hpp"
 
 namespace suiboku {
+namespace {
+
+double width_of(const DescentSample& s) {
+  return s.width_mm;
+}
+double descent_of(const DescentSample& s) {
+  return s.descent_mm;
+}
+
+}  // namespace
 
 std::vector<DescentSample> paper_descent_table() {
   const double widths[9] = {3, 4, 5, 6.5, 10.5, 12, 13, 14, 14.5};
@@ -16,14 +27,7 @@ std::vector<DescentSample> paper_descent_table() {
 
 double interpolate_descent(const std::vector<DescentSample>& t, double width_mm) {
   if (t.empty()) throw Error("the descent table is empty");
-  if (!(width_mm > t.front().width_mm)) return t.front().descent_mm;
-  if (!(width_mm < t.back().width_mm)) return t.back().descent_mm;
-  const auto hi = std::upper_bound(t.begin(), t.end(), width_mm,
-                                   [](double w, const DescentSample& s) { return w < s.width_mm; });
-  const DescentSample& a = *(hi - 1);
-  const DescentSample& b = *hi;
-  const double f = (width_mm - a.width_mm) / (b.width_mm - a.width_mm);
-  return a.descent_mm + f * (b.descent_mm - a.descent_mm);
+  return interpolate_held(t, width_mm, width_of, descent_of);
 }
 
 double WidthLaw::descent_for(double width_mm) const {
@@ -35,15 +39,7 @@ double WidthLaw::descent_for(double width_mm) const {
 double WidthLaw::width_at(double descent_mm) const {
   const double d = std::clamp(descent_mm, 0.0, max_descent_mm);
   if (table.empty()) return line.w > 0.0 ? std::max(0.0, (d - line.b) / line.w) : 0.0;
-  if (!(d > table.front().descent_mm)) return table.front().width_mm;
-  if (!(d < table.back().descent_mm)) return table.back().width_mm;
-  const auto hi =
-      std::upper_bound(table.begin(), table.end(), d,
-                       [](double x, const DescentSample& s) { return x < s.descent_mm; });
-  const DescentSample& a = *(hi - 1);
-  const DescentSample& b = *hi;
-  const double f = (d - a.descent_mm) / (b.descent_mm - a.descent_mm);
-  return a.width_mm + f * (b.width_mm - a.width_mm);
+  return interpolate_held(table, d, descent_of, width_of);
 }
 
 double WidthLaw::narrowest_mm() const {
