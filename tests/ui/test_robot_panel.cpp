@@ -1,14 +1,17 @@
 // The robot panel (ui/robot_panel.hpp) on the simulated Dobot: plan, draw, pause at a stroke end,
 // resume from the journal to the end, the arm over the preview, ink on the simulated paper; and
 // the window closing while a drawing runs without sitting it out.
+#include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QTemporaryDir>
@@ -35,6 +38,22 @@ class RobotPanelTest : public BunnyWindowTest {
   void initTestCase() {
     QSettings().remove("robot/port");  // another run's typed port
     QVERIFY(open_bunny());
+  }
+
+  // An empty port is refused by name before anything moves or is remembered.
+  void anEmptyPortIsRefusedBeforeTheArmMoves() {
+    RobotPanel* r = w_->robot_panel();
+    const QVariant remembered = QSettings().value("robot/port");
+    r->ports()->setEditText("  ");
+    QVERIFY(r->plan());
+    r->draw();
+    QVERIFY(!r->drawing());
+    QCOMPARE(QSettings().value("robot/port"), remembered);  // nothing remembered
+    QVERIFY(w_->statusBar()->currentMessage().contains("name the arm's port"));
+    for (QWidget* box : QApplication::topLevelWidgets())
+      if (box->objectName() == "failure_dialog") box->close();
+    for (QMessageBox* box : w_->findChildren<QMessageBox*>("failure_dialog")) box->close();
+    r->refresh_ports();
   }
 
   // A typed port — here dobot-sim's pseudo-terminal, which no port listing shows — is drawn on
